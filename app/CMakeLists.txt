@@ -1,0 +1,1 @@
+# Thin: CLI sub-commands, session state machine, protocol.

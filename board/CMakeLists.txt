@@ -1,0 +1,1 @@
+# Per-board constants (pin map, UART, sensor mode) and the composition of real drivers.

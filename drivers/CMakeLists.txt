@@ -1,0 +1,1 @@
+# Device drivers: one device class per folder, each an interface + real + fake.

@@ -1,0 +1,33 @@
+# Tests mirror the source tree. Each test binary is one CTest test; on the
+# aarch64 preset CTest runs it through qemu-aarch64 (CMAKE_CROSSCOMPILING_EMULATOR).
+
+add_library(stridecam_allocation_guard STATIC support/allocation_guard.cpp)
+target_link_libraries(stridecam_allocation_guard PUBLIC stridecam_core)
+
+add_library(stridecam_test_support INTERFACE)
+target_link_libraries(stridecam_test_support INTERFACE stridecam_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(stridecam_test_support INTERFACE
+  STRIDECAM_SHARED_DIR="${STRIDECAM_SHARED_DIR}"
+  STRIDECAM_TEST_TMP_DIR="${CMAKE_BINARY_DIR}/test-tmp")
+
+# stridecam_add_test(NAME <name> SOURCES <files...> [LIBS <targets...>] [OFFLINE])
+# OFFLINE: needs the host-only OpenCV modules; skipped where they are absent.
+function(stridecam_add_test)
+  cmake_parse_arguments(T "OFFLINE" "NAME" "SOURCES;LIBS" ${ARGN})
+  if(T_OFFLINE AND NOT STRIDECAM_OFFLINE_TOOLS)
+    return()
+  endif()
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE stridecam_test_support ${T_LIBS})
+  add_test(NAME ${T_NAME} COMMAND ${T_NAME})
+  # libcamera style: a test that finds no hardware or data exits 77 = skipped.
+  set_tests_properties(${T_NAME} PROPERTIES SKIP_RETURN_CODE 77)
+endfunction()
+
+add_subdirectory(support)
+add_subdirectory(algo)
+add_subdirectory(app)
+if(STRIDECAM_OFFLINE_TOOLS)
+  add_subdirectory(synth)
+  add_subdirectory(bench)
+endif()
