@@ -4,8 +4,17 @@
 add_library(stridecam_allocation_guard STATIC support/allocation_guard.cpp)
 target_link_libraries(stridecam_allocation_guard PUBLIC stridecam_core)
 
+add_library(stridecam_run_command STATIC support/run_command.cpp)
+target_link_libraries(stridecam_run_command PUBLIC stridecam_core)
+target_compile_definitions(stridecam_run_command PRIVATE STRIDECAM_TEST_TMP_DIR="${CMAKE_BINARY_DIR}/test-tmp")
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " emulator)
+  target_compile_definitions(stridecam_run_command PRIVATE STRIDECAM_TEST_EMULATOR="${emulator}")
+endif()
+
 add_library(stridecam_test_support INTERFACE)
-target_link_libraries(stridecam_test_support INTERFACE stridecam_core GTest::gtest GTest::gtest_main)
+target_link_libraries(stridecam_test_support INTERFACE stridecam_core stridecam_run_command
+                                                       GTest::gtest GTest::gtest_main)
 target_compile_definitions(stridecam_test_support INTERFACE
   STRIDECAM_SHARED_DIR="${STRIDECAM_SHARED_DIR}"
   STRIDECAM_TEST_TMP_DIR="${CMAKE_BINARY_DIR}/test-tmp")

@@ -9,7 +9,7 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 
 HOST_PACKAGES=(
   build-essential cmake ninja-build pkg-config git file ca-certificates
-  clang-format clang-tidy cppcheck valgrind
+  clang-format clang-tidy cppcheck valgrind ccache
   libopencv-dev libcamera-dev libcamera-tools libeigen3-dev libgpiod-dev gpiod
   nanopb libnanopb-dev libsimde-dev libgtest-dev libgmock-dev libbenchmark-dev
   protobuf-compiler python3 python3-protobuf ffmpeg
@@ -32,12 +32,15 @@ missing() {
   echo "${out[@]:-}"
 }
 
-if ! dpkg --print-foreign-architectures | grep -qx arm64; then
-  $SUDO dpkg --add-architecture arm64
-  NEED_UPDATE=1
+if [ "$(dpkg --print-architecture)" = arm64 ]; then
+  # Building natively on the board: the host packages are the arm64 ones.
+  todo=$(missing "${HOST_PACKAGES[@]}")
+else
+  if ! dpkg --print-foreign-architectures | grep -qx arm64; then
+    $SUDO dpkg --add-architecture arm64
+  fi
+  todo=$(missing "${HOST_PACKAGES[@]}" "${CROSS_PACKAGES[@]}" "${ARM64_PACKAGES[@]}")
 fi
-
-todo=$(missing "${HOST_PACKAGES[@]}" "${CROSS_PACKAGES[@]}" "${ARM64_PACKAGES[@]}")
 if [ -z "$todo" ]; then
   echo "setup: all dependencies already installed"
   exit 0

@@ -5,11 +5,11 @@
 #include <cstdio>
 #include <cstdlib>
 
-#define STRIDECAM_CHECK(cond)                                                             \
-  do {                                                                                    \
-    if (!(cond)) {                                                                        \
+#define STRIDECAM_CHECK(cond)                                                                \
+  do {                                                                                       \
+    if (!(cond)) {                                                                           \
       std::fprintf(stderr, "stridecam: internal error: check '%s' failed at %s:%d\n", #cond, \
-                   __FILE__, __LINE__);                                                   \
-      std::abort();                                                                       \
-    }                                                                                     \
+                   __FILE__, __LINE__);                                                      \
+      std::abort();                                                                          \
+    }                                                                                        \
   } while (0)

@@ -13,13 +13,14 @@ namespace stridecam {
 
 enum class StatusCode : std::uint8_t {
   kOk = 0,
-  kInvalidArgument,    // the caller passed something unusable
-  kNotFound,           // a file, device or runner that is not there
-  kUnavailable,        // a device that exists but cannot be used now
-  kDataLoss,           // corrupt or truncated data
-  kFailedPrecondition, // called in the wrong state (e.g. before configure())
-  kResourceExhausted,  // a fixed capacity or the disk is full
-  kIoError,            // the OS refused a read or write
+  kInvalidArgument,     // the caller passed something unusable
+  kNotFound,            // a file, device or runner that is not there
+  kUnavailable,         // a device that exists but cannot be used now
+  kDataLoss,            // corrupt or truncated data
+  kFailedPrecondition,  // called in the wrong state (e.g. before configure())
+  kResourceExhausted,   // a fixed capacity or the disk is full
+  kIoError,             // the OS refused a read or write
+  kEndOfStream,         // a source has no more frames (not an error for a file)
   kInternal,
 };
 
@@ -75,8 +76,8 @@ class [[nodiscard]] Result {
 }  // namespace stridecam
 
 // Propagates a failed Status to the caller.
-#define STRIDECAM_RETURN_IF_ERROR(expr)        \
-  do {                                         \
-    ::stridecam::Status status_ = (expr);      \
-    if (!status_.is_ok()) return status_;      \
+#define STRIDECAM_RETURN_IF_ERROR(expr)   \
+  do {                                    \
+    ::stridecam::Status status_ = (expr); \
+    if (!status_.is_ok()) return status_; \
   } while (0)

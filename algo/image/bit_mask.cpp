@@ -19,7 +19,8 @@ void pack_mask(ConstGrayView bytes, const BitMaskView& bits) {
       std::uint64_t word = 0;
       const int x0 = w * 64;
       const int n = bits.width - x0 < 64 ? bits.width - x0 : 64;
-      for (int i = 0; i < n; ++i) word |= static_cast<std::uint64_t>(src[x0 + i] != 0) << i;
+      for (int i = 0; i < n; ++i)
+        word |= static_cast<std::uint64_t>(src[x0 + i] != 0) << i;
       dst[w] = word;
     }
   }

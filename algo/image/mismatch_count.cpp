@@ -10,7 +10,8 @@ namespace stridecam {
 std::uint64_t mismatch_count_scalar(const std::uint64_t* a, const std::uint64_t* b,
                                     std::size_t words) {
   std::uint64_t count = 0;
-  for (std::size_t i = 0; i < words; ++i) count += static_cast<std::uint64_t>(std::popcount(a[i] ^ b[i]));
+  for (std::size_t i = 0; i < words; ++i)
+    count += static_cast<std::uint64_t>(std::popcount(a[i] ^ b[i]));
   return count;
 }
 

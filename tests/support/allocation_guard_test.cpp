@@ -12,7 +12,8 @@ namespace {
 TEST(AllocationGuard, CountsNothingWhenNothingIsAllocated) {
   int sum = 0;
   AllocationGuard guard;
-  for (int i = 0; i < 100; ++i) sum += i;
+  for (int i = 0; i < 100; ++i)
+    sum += i;
   EXPECT_EQ(guard.allocations(), 0U);
   EXPECT_EQ(sum, 4950);
 }
@@ -27,7 +28,8 @@ TEST(AllocationGuard, CountsEachOperatorNew) {
 TEST(AllocationGuard, CountsVectorGrowth) {
   std::vector<int> v;
   AllocationGuard guard;
-  for (int i = 0; i < 5; ++i) v.push_back(i);
+  for (int i = 0; i < 5; ++i)
+    v.push_back(i);
   EXPECT_GE(guard.allocations(), 3U);  // 1, 2, 4, 8 capacities
 }
 

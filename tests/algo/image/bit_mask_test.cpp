@@ -19,7 +19,8 @@ TEST(BitMask, RowsArePaddedToWholeVectors) {
 TEST(BitMask, PackKeepsEveryPixelAndZeroesThePadding) {
   const int w = 150, h = 7;
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(w * h));
-  for (int i = 0; i < w * h; ++i) bytes[static_cast<std::size_t>(i)] = (i * 7 % 5 == 0) ? 255 : 0;
+  for (int i = 0; i < w * h; ++i)
+    bytes[static_cast<std::size_t>(i)] = (i * 7 % 5 == 0) ? 255 : 0;
   std::vector<std::uint64_t> storage(BitMaskView::words_for(w, h), ~0ULL);
   const BitMaskView bits = BitMaskView::over(storage, w, h);
   pack_mask({bytes.data(), w, h, w}, bits);
@@ -30,7 +31,8 @@ TEST(BitMask, PackKeepsEveryPixelAndZeroesThePadding) {
       on += bits.get(x, y);
     }
   std::vector<std::uint64_t> zero(storage.size(), 0);
-  EXPECT_EQ(mismatch_count(storage.data(), zero.data(), storage.size()), static_cast<std::uint64_t>(on));
+  EXPECT_EQ(mismatch_count(storage.data(), zero.data(), storage.size()),
+            static_cast<std::uint64_t>(on));
 }
 
 }  // namespace

@@ -37,8 +37,10 @@ TEST(MismatchCount, VectorPathEqualsScalarTwinOnRandomMasks) {
   for (std::size_t words : {2U, 4U, 30U, 60U, 62U, 64U, 124U, 600U, 2402U}) {
     for (int trial = 0; trial < 20; ++trial) {
       std::vector<std::uint64_t> a(words), b(words);
-      for (auto& w : a) w = rng();
-      for (auto& w : b) w = trial % 2 ? rng() : ~0ULL;  // dense and random differences
+      for (auto& w : a)
+        w = rng();
+      for (auto& w : b)
+        w = trial % 2 ? rng() : ~0ULL;  // dense and random differences
       ASSERT_EQ(mismatch_count_neon(a.data(), b.data(), words),
                 mismatch_count_scalar(a.data(), b.data(), words))
           << "words=" << words << " trial=" << trial;

@@ -1,0 +1,34 @@
+// The contract's angles (shared/docs/contract.md, section 1): eight segment
+// angles in the runner's own frame, and the joint angles derived from them.
+// Degrees throughout. Sides are anatomical: index 0 = right, 1 = left.
+#pragma once
+
+namespace stridecam {
+
+enum Side : int { kRight = 0, kLeft = 1 };
+
+struct SegmentAngles {
+  float trunk_deg = 0;  // hip midpoint -> neck; + leans forward
+  float pelvis_deg = 0;
+  float thigh_deg[2] = {};  // hip -> knee; 0 straight down, + knee ahead
+  float shank_deg[2] = {};  // knee -> ankle
+  float foot_deg[2] = {};   // heel -> toe sole line; +90 flat on the belt
+};
+
+struct JointAngles {
+  float hip_deg[2] = {};    // thigh + trunk: flexion +
+  float knee_deg[2] = {};   // thigh - shank: flexion +
+  float ankle_deg[2] = {};  // foot - shank - 90: dorsiflexion +
+};
+
+inline JointAngles joint_angles_from(const SegmentAngles& s) {
+  JointAngles j;
+  for (int side = 0; side < 2; ++side) {
+    j.hip_deg[side] = s.thigh_deg[side] + s.trunk_deg;
+    j.knee_deg[side] = s.thigh_deg[side] - s.shank_deg[side];
+    j.ankle_deg[side] = s.foot_deg[side] - s.shank_deg[side] - 90.0f;
+  }
+  return j;
+}
+
+}  // namespace stridecam

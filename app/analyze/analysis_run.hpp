@@ -1,0 +1,24 @@
+// The offline pipeline behind `stridecam analyze`: reads every frame of the
+// video, runs the per-frame pipeline and writes the contract's files.
+#pragma once
+
+#include <cstdint>
+
+#include "algo/core/status.hpp"
+#include "app/analyze/analyze_options.hpp"
+
+namespace stridecam {
+
+struct AnalysisReport {
+  std::int64_t frames = 0;
+  std::int64_t valid_frames = 0;
+  double fps = 0;
+};
+
+// progress(done, total) is called as frames are read (total < 0 if unknown).
+Result<AnalysisReport> run_analysis(const AnalyzeOptions& options,
+                                    void (*progress)(void* ctx, std::int64_t done,
+                                                     std::int64_t total),
+                                    void* progress_ctx);
+
+}  // namespace stridecam

@@ -1,0 +1,34 @@
+#include <cstdio>
+
+#include "app/analyze/analysis_run.hpp"
+#include "app/cli/command_table.hpp"
+#include "app/cli/commands.hpp"
+#include "app/cli/progress_bar.hpp"
+
+namespace stridecam::cli {
+
+int run_analyze_command(int argc, char** argv) {
+  auto options = parse_analyze_options(argc, argv);
+  if (!options) {
+    print_error("analyze", options.status().message());
+    return kExitUsage;
+  }
+  ProgressBar bar("analyze");
+  auto report = run_analysis(
+      options.value(),
+      [](void* ctx, std::int64_t done, std::int64_t total) {
+        static_cast<ProgressBar*>(ctx)->update(done, total);
+      },
+      &bar);
+  bar.finish();
+  if (!report) {
+    print_error("analyze", report.status().message());
+    return kExitFailure;
+  }
+  std::printf("analyzed %lld frames at %.2f fps (%lld with a tracked runner); results in %s\n",
+              static_cast<long long>(report->frames), report->fps,
+              static_cast<long long>(report->valid_frames), options->out_dir.c_str());
+  return kExitOk;
+}
+
+}  // namespace stridecam::cli

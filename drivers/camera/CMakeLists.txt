@@ -1,0 +1,10 @@
+add_library(stridecam_camera STATIC
+  libcamera_probe.cpp
+  open_video.cpp
+  y4m_file_source.cpp
+)
+target_link_libraries(stridecam_camera PUBLIC stridecam_core PRIVATE stridecam::libcamera)
+if(STRIDECAM_OFFLINE_TOOLS)
+  target_sources(stridecam_camera PRIVATE opencv_video_source.cpp)
+  target_link_libraries(stridecam_camera PUBLIC stridecam::opencv_videoio stridecam::opencv_imgproc)
+endif()

@@ -1,0 +1,36 @@
+// Reads YUV4MPEG2 (.y4m) files without FFmpeg: the uncompressed format of the
+// synthetic generator, usable on the board (whose OpenCV has no videoio) and
+// under valgrind. 8-bit 4:2:0 and mono streams; only the Y plane is kept.
+#pragma once
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "drivers/camera/frame_source.hpp"
+
+namespace stridecam {
+
+class Y4mFileSource final : public FrameSource {
+ public:
+  static Result<std::unique_ptr<Y4mFileSource>> open(const std::string& path);
+  ~Y4mFileSource() override;
+
+  const VideoInfo& info() const override { return info_; }
+  Status next(Frame& frame) override;
+
+ private:
+  Y4mFileSource() = default;
+  Status parse_header();
+
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  VideoInfo info_;
+  std::size_t chroma_bytes_ = 0;
+  std::vector<std::uint8_t> luma_;
+  std::vector<std::uint8_t> chroma_;  // read to keep the stream in step, then unused
+  std::uint64_t sequence_ = 0;
+};
+
+}  // namespace stridecam

@@ -1,0 +1,2 @@
+add_library(stridecam_storage STATIC atomic_file.cpp)
+target_link_libraries(stridecam_storage PUBLIC stridecam_core)

@@ -1,0 +1,6 @@
+stridecam_add_test(NAME analyze_command_test SOURCES analyze_command_test.cpp LIBS stridecam_app)
+target_compile_definitions(analyze_command_test PRIVATE STRIDECAM_BINARY="$<TARGET_FILE:stridecam>")
+add_dependencies(analyze_command_test stridecam)
+if(STRIDECAM_OFFLINE_TOOLS)
+  target_link_libraries(analyze_command_test PRIVATE stridecam::opencv_videoio)
+endif()

@@ -1,0 +1,203 @@
+// `stridecam analyze` run as a user runs it: real files in, exit status,
+// stderr and the output directory checked.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "app/cli/command_table.hpp"
+#include "tests/support/run_command.hpp"
+
+#if defined(STRIDECAM_OFFLINE_TOOLS)
+#include <opencv2/videoio.hpp>
+#endif
+
+namespace stridecam {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::fresh_test_dir;
+using testing::run_command;
+
+const std::string kHeader =
+    "frame,time_s,valid,trunk,pelvis,r_thigh,l_thigh,r_shank,l_shank,r_foot,l_foot,"
+    "r_hip,l_hip,r_knee,l_knee,r_ankle,l_ankle";
+
+// A small 4:2:0 YUV4MPEG2 clip: a bright square moving over grey.
+void write_y4m(const std::string& path, int frames, std::size_t cut_bytes = 0) {
+  const int w = 64, h = 48;
+  std::string data = "YUV4MPEG2 W64 H48 F120:1 Ip A1:1 C420jpeg\n";
+  for (int f = 0; f < frames; ++f) {
+    data += "FRAME\n";
+    std::string y(static_cast<std::size_t>(w * h), '\x50');
+    for (int r = 10; r < 30; ++r)
+      for (int c = f % 40; c < f % 40 + 12; ++c)
+        y[static_cast<std::size_t>(r * w + c)] = '\xC0';
+    data += y + std::string(static_cast<std::size_t>(w * h / 2), '\x80');
+  }
+  data.resize(data.size() - cut_bytes);
+  std::ofstream(path, std::ios::binary) << data;
+}
+
+std::vector<std::string> read_lines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);)
+    lines.push_back(l);
+  return lines;
+}
+
+int line_count(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
+
+// Exactly one line on stderr, naming the problem, and nothing that looks complete.
+void expect_clean_failure(const testing::CommandResult& r, int code, const std::string& needle,
+                          const std::string& out_dir) {
+  EXPECT_EQ(r.exit_code, code) << r.err;
+  EXPECT_EQ(line_count(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+  if (fs::exists(out_dir)) {
+    for (const auto& e : fs::directory_iterator(out_dir))
+      ADD_FAILURE() << "left behind: " << e.path();
+  }
+}
+
+TEST(Analyze, WritesOneUntrackedRowPerFrameWithTheContractHeader) {
+  const std::string dir = fresh_test_dir("analyze_ok");
+  write_y4m(dir + "/clip.y4m", 30);
+  const auto r =
+      run_command({STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/out"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = read_lines(dir + "/out/angles.csv");
+  ASSERT_EQ(lines.size(), 31U);
+  EXPECT_EQ(lines[0], kHeader);
+  EXPECT_EQ(lines[1], "0,0.000000,0,,,,,,,,,,,,,,");
+  EXPECT_EQ(lines[30], "29,0.241667,0,,,,,,,,,,,,,,");  // time_s = frame / fps
+}
+
+TEST(Analyze, FpsOptionOverridesTheFileRate) {
+  const std::string dir = fresh_test_dir("analyze_fps");
+  write_y4m(dir + "/clip.y4m", 3);
+  const auto r = run_command(
+      {STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/out", "--fps", "240"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_lines(dir + "/out/angles.csv")[2], "1,0.004167,0,,,,,,,,,,,,,,");
+}
+
+TEST(Analyze, MissingVideoFails) {
+  const std::string dir = fresh_test_dir("analyze_missing");
+  const auto r =
+      run_command({STRIDECAM_BINARY, "analyze", dir + "/nope.mp4", "--out", dir + "/out"});
+  expect_clean_failure(r, 1, "does not exist", dir + "/out");
+}
+
+TEST(Analyze, TextFileIsNotAVideo) {
+  const std::string dir = fresh_test_dir("analyze_text");
+  std::ofstream(dir + "/notes.mp4") << "this is not a video\n";
+  const auto r =
+      run_command({STRIDECAM_BINARY, "analyze", dir + "/notes.mp4", "--out", dir + "/out"});
+  expect_clean_failure(r, 1, "not a video", dir + "/out");
+}
+
+TEST(Analyze, BinaryGarbageIsNotAVideo) {
+  const std::string dir = fresh_test_dir("analyze_garbage");
+  std::string junk(20000, '\0');
+  for (std::size_t i = 0; i < junk.size(); ++i)
+    junk[i] = static_cast<char>((i * 2654435761U) >> 13);
+  std::ofstream(dir + "/junk.avi", std::ios::binary) << junk;
+  const auto r =
+      run_command({STRIDECAM_BINARY, "analyze", dir + "/junk.avi", "--out", dir + "/out"});
+  EXPECT_NE(r.exit_code, 0);
+  expect_clean_failure(r, 1, "junk.avi", dir + "/out");
+}
+
+TEST(Analyze, TruncatedY4mFailsAndLeavesNoOutput) {
+  const std::string dir = fresh_test_dir("analyze_trunc_y4m");
+  write_y4m(dir + "/clip.y4m", 20, 1000);
+  const auto r =
+      run_command({STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/out"});
+  expect_clean_failure(r, 1, "truncated", dir + "/out");
+}
+
+#if defined(STRIDECAM_OFFLINE_TOOLS)
+TEST(Analyze, TruncatedMp4Fails) {
+  const std::string dir = fresh_test_dir("analyze_trunc_mp4");
+  {
+    cv::VideoWriter writer(dir + "/full.mp4", cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 30,
+                           {64, 48});
+    ASSERT_TRUE(writer.isOpened());
+    for (int f = 0; f < 60; ++f)
+      writer.write(cv::Mat(48, 64, CV_8UC3, cv::Scalar(f * 4, 80, 200 - f)));
+  }
+  std::ifstream in(dir + "/full.mp4", std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 2000U);
+  std::ofstream(dir + "/cut.mp4", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  const auto ok =
+      run_command({STRIDECAM_BINARY, "analyze", dir + "/full.mp4", "--out", dir + "/good"});
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(read_lines(dir + "/good/angles.csv").size(), 61U);
+  const auto r =
+      run_command({STRIDECAM_BINARY, "analyze", dir + "/cut.mp4", "--out", dir + "/out"});
+  expect_clean_failure(r, 1, "cut.mp4", dir + "/out");
+}
+#endif
+
+TEST(Analyze, UnwritableOutputDirectoryFailsBeforeReading) {
+  const std::string dir = fresh_test_dir("analyze_unwritable");
+  write_y4m(dir + "/clip.y4m", 3);
+  std::ofstream(dir + "/file") << "x";
+  // A directory below a regular file cannot exist, even for root.
+  const auto r =
+      run_command({STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/file/out"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(line_count(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("output directory"), std::string::npos) << r.err;
+}
+
+TEST(Analyze, UnknownOptionIsAUsageError) {
+  const std::string dir = fresh_test_dir("analyze_usage");
+  write_y4m(dir + "/clip.y4m", 3);
+  const auto r = run_command(
+      {STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/out", "--speed", "3"});
+  expect_clean_failure(r, 2, "unknown option '--speed'", dir + "/out");
+}
+
+TEST(Analyze, BadOptionValuesAreUsageErrors) {
+  const std::string dir = fresh_test_dir("analyze_values");
+  write_y4m(dir + "/clip.y4m", 3);
+  for (const std::vector<std::string>& extra : {std::vector<std::string>{"--fps", "fast"},
+                                                {"--fps", "-5"},
+                                                {"--facing", "up"},
+                                                {"--subject-height", "18"}}) {
+    std::vector<std::string> argv = {STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out",
+                                     dir + "/out"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    const auto r = run_command(argv);
+    expect_clean_failure(r, 2, extra[0], dir + "/out");
+  }
+  const auto none = run_command({STRIDECAM_BINARY, "analyze", "--out", dir + "/out"});
+  expect_clean_failure(none, 2, "VIDEO", dir + "/out");
+}
+
+TEST(Cli, VersionAndHelpListEveryCommand) {
+  const auto v = run_command({STRIDECAM_BINARY, "--version"});
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_EQ(v.out, std::string("stridecam ") + STRIDECAM_VERSION + "\n");
+  const auto h = run_command({STRIDECAM_BINARY, "--help"});
+  EXPECT_EQ(h.exit_code, 0);
+  ASSERT_FALSE(cli::commands().empty());
+  for (const cli::Command& c : cli::commands()) {
+    EXPECT_NE(h.out.find("  " + std::string(c.name) + " "), std::string::npos) << c.name;
+  }
+  const auto bad = run_command({STRIDECAM_BINARY, "fly"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("unknown command 'fly'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace stridecam

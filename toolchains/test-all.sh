@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The project's whole test run (README: "run the tests"; CI calls it):
+# host build + tests, sanitizer build + tests, arm64 cross build + tests under
+# qemu-aarch64 -cpu cortex-a72, and the clang-format check.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+./toolchains/setup-debian12.sh
+jobs=$(nproc)
+
+# Compiler cache outside the clone, so a second CI run on the same machine is quick.
+if command -v ccache >/dev/null; then
+  export CCACHE_DIR=${CCACHE_DIR:-/var/cache/stridecam/ccache}
+  mkdir -p "$CCACHE_DIR"
+  launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+else
+  launcher=()
+fi
+
+presets=(${STRIDECAM_PRESETS:-host host-asan aarch64})
+for preset in "${presets[@]}"; do
+  echo "=== $preset: configure, build, test"
+  start=$SECONDS
+  cmake --preset "$preset" "${launcher[@]}" >/dev/null
+  cmake --build --preset "$preset" -j "$jobs"
+  ctest --preset "$preset" -j "$jobs"
+  echo "=== $preset: done in $((SECONDS - start)) s"
+done
+
+echo "=== clang-format"
+files=$(git ls-files '*.cpp' '*.hpp' '*.h' '*.cc')
+if ! clang-format --dry-run -Werror $files; then
+  echo "clang-format: the files above are not formatted (run: clang-format -i <file>)" >&2
+  exit 1
+fi
+echo "=== all checks passed"
