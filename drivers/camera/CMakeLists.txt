@@ -1,5 +1,6 @@
 add_library(stridecam_camera STATIC
   libcamera_probe.cpp
+  libcamera_source.cpp
   open_video.cpp
   y4m_file_source.cpp
 )

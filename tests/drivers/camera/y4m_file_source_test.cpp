@@ -1,0 +1,82 @@
+#include "drivers/camera/y4m_file_source.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+#include "tests/support/run_command.hpp"
+
+namespace stridecam {
+namespace {
+
+std::string write_clip(const std::string& name, const std::string& header, int frames,
+                       std::size_t frame_bytes, std::size_t cut = 0) {
+  const std::string path = testing::fresh_test_dir("y4m_" + name) + "/clip.y4m";
+  std::string data = header + "\n";
+  for (int f = 0; f < frames; ++f) {
+    data += "FRAME\n";
+    for (std::size_t i = 0; i < frame_bytes; ++i)
+      data += static_cast<char>((f * 31 + i) & 0xFF);
+  }
+  data.resize(data.size() - cut);
+  std::ofstream(path, std::ios::binary) << data;
+  return path;
+}
+
+TEST(Y4mFileSource, ReadsEveryFramesLumaWithRateAndCount) {
+  const auto path =
+      write_clip("ok", "YUV4MPEG2 W8 H4 F60000:1001 Ip A1:1 C420jpeg", 5, 8 * 4 + 2 * 4 * 2);
+  auto src = Y4mFileSource::open(path);
+  ASSERT_TRUE(src.is_ok()) << src.status().message();
+  EXPECT_EQ((*src)->info().width, 8);
+  EXPECT_EQ((*src)->info().height, 4);
+  EXPECT_NEAR((*src)->info().fps, 59.94, 0.01);
+  EXPECT_EQ((*src)->info().frame_count, 5);
+  Frame frame;
+  for (int f = 0; f < 5; ++f) {
+    ASSERT_TRUE((*src)->next(frame).is_ok());
+    EXPECT_EQ(frame.sequence, static_cast<std::uint64_t>(f));
+    EXPECT_EQ(frame.luma.at(0, 0), static_cast<std::uint8_t>(f * 31));
+    EXPECT_EQ(frame.luma.at(3, 1), static_cast<std::uint8_t>(f * 31 + 11));  // Y only: row stride 8
+  }
+  EXPECT_EQ((*src)->next(frame).code(), StatusCode::kEndOfStream);
+}
+
+TEST(Y4mFileSource, MonoStreamsHaveNoChroma) {
+  const auto path = write_clip("mono", "YUV4MPEG2 W6 H2 F30:1 Cmono", 3, 12);
+  auto src = Y4mFileSource::open(path);
+  ASSERT_TRUE(src.is_ok());
+  EXPECT_EQ((*src)->info().frame_count, 3);
+  Frame frame;
+  for (int f = 0; f < 3; ++f)
+    ASSERT_TRUE((*src)->next(frame).is_ok());
+  EXPECT_EQ((*src)->next(frame).code(), StatusCode::kEndOfStream);
+}
+
+TEST(Y4mFileSource, TruncatedLastFrameIsDataLoss) {
+  const auto path = write_clip("cut", "YUV4MPEG2 W8 H4 F30:1 C420jpeg", 3, 48, 5);
+  auto src = Y4mFileSource::open(path);
+  ASSERT_TRUE(src.is_ok());
+  Frame frame;
+  ASSERT_TRUE((*src)->next(frame).is_ok());
+  ASSERT_TRUE((*src)->next(frame).is_ok());
+  const Status s = (*src)->next(frame);
+  EXPECT_EQ(s.code(), StatusCode::kDataLoss);
+  EXPECT_NE(s.message().find("truncated"), std::string_view::npos);
+}
+
+TEST(Y4mFileSource, RejectsBadHeaders) {
+  for (const char* header : {"YUV4MPEG2 W0 H4 F30:1", "YUV4MPEG2 W8 H4 F0:1",
+                             "YUV4MPEG2 W8 H4 F30:1 C444", "NOTAY4M W8 H4"}) {
+    const auto path = write_clip("bad", header, 1, 48);
+    EXPECT_FALSE(Y4mFileSource::open(path).is_ok()) << header;
+  }
+}
+
+TEST(Y4mFileSource, MissingFileIsNotFound) {
+  EXPECT_EQ(Y4mFileSource::open("/nonexistent/clip.y4m").status().code(), StatusCode::kNotFound);
+}
+
+}  // namespace
+}  // namespace stridecam
