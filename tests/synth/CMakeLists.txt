@@ -1,1 +1,19 @@
+# Synthetic side-view treadmill videos with exact truth (issue 3). Host-only:
+# needs OpenCV videoio/imgcodecs. Library for tests/benchmarks + a thin tool.
+add_library(stridecam_synth STATIC
+  angles.cpp body.cpp bvh.cpp clip_renderer.cpp contact_sheet.cpp fukuchi.cpp generator.cpp
+  loop.cpp motion.cpp motion_csv.cpp scenarios.cpp scene.cpp truth_files.cpp upper_body.cpp
+  validate.cpp y4m_writer.cpp)
+target_link_libraries(stridecam_synth PUBLIC stridecam_core Eigen3::Eigen stridecam::opencv_core
+  stridecam::opencv_imgproc stridecam::opencv_videoio stridecam::opencv_imgcodecs)
+target_compile_definitions(stridecam_synth PRIVATE STRIDECAM_SHARED_DIR="${STRIDECAM_SHARED_DIR}")
 
+add_executable(stridecam-synth main.cpp)
+target_link_libraries(stridecam-synth PRIVATE stridecam_synth)
+
+stridecam_add_test(NAME synth_validation_test SOURCES synth_validation_test.cpp
+                   LIBS stridecam_synth OFFLINE)
+stridecam_add_test(NAME synth_clip_test SOURCES synth_clip_test.cpp
+                   LIBS stridecam_synth OFFLINE)
+stridecam_add_test(NAME synth_motion_test SOURCES synth_motion_test.cpp
+                   LIBS stridecam_synth OFFLINE)
