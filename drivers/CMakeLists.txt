@@ -3,3 +3,4 @@
 add_subdirectory(camera)
 add_subdirectory(gpio)
 add_subdirectory(storage)
+add_subdirectory(serial)

@@ -13,6 +13,7 @@ HOST_PACKAGES=(
   libopencv-dev libcamera-dev libcamera-tools libeigen3-dev libgpiod-dev gpiod
   nanopb libnanopb-dev libsimde-dev libgtest-dev libgmock-dev libbenchmark-dev
   protobuf-compiler python3 python3-protobuf ffmpeg
+  clang libclang-rt-14-dev chromium nodejs socat
 )
 CROSS_PACKAGES=(
   g++-aarch64-linux-gnu qemu-user
@@ -41,6 +42,12 @@ else
   fi
   todo=$(missing "${HOST_PACKAGES[@]}" "${CROSS_PACKAGES[@]}" "${ARM64_PACKAGES[@]}")
 fi
+# npm comes inside NodeSource's nodejs; Debian's own nodejs needs the npm package.
+if ! command -v npm >/dev/null 2>&1 && ! dpkg-query -W -f='${Version}' nodejs 2>/dev/null | grep -q nodesource; then
+  todo="$todo npm"
+fi
+todo=$(echo $todo)
+
 if [ -z "$todo" ]; then
   echo "setup: all dependencies already installed"
   exit 0

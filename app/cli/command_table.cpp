@@ -4,6 +4,8 @@
 #include <string>
 
 #include "app/cli/commands.hpp"
+#include "app/cli/protocol_commands.hpp"
+#include "app/device/device_command.hpp"
 
 namespace stridecam::cli {
 namespace {
@@ -14,6 +16,11 @@ constexpr Command kCommands[] = {
      "                  [--facing auto|left|right] [--background IMAGE] [--overlay FILE]",
      "analyse a recorded video offline: angles.csv (and more) in DIR", run_analyze_command},
     {"devices", "", "list the cameras and GPIO chips this board offers", run_devices_command},
+    {"run", "[--config FILE]",
+     "the board service: wait for the button, track, record and stream sessions",
+     device::run_device_command},
+    {"replay", kReplaySynopsis, kReplaySummary, run_replay_command},
+    {"decode", kDecodeSynopsis, kDecodeSummary, run_decode_command},
 };
 
 void print_help(std::FILE* out) {

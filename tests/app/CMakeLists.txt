@@ -1,1 +1,3 @@
 add_subdirectory(cli)
+add_subdirectory(protocol)
+add_subdirectory(device)

@@ -1,0 +1,230 @@
+// stridecam decode PORT|FILE|- [--format csv|json] [--baud N] [--idle-exit S]
+//
+// Packets go to stdout, one JSON object per line or CSV rows (see
+// app/protocol/packet_text.hpp); every rejected frame is one line on stderr
+// ("CRC error at byte N, resynced"), and a closing line counts them all.
+#include <sys/stat.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string_view>
+
+#include "app/cli/protocol_commands.hpp"
+#include "app/protocol/packet_text.hpp"
+#include "app/protocol/stream_decoder.hpp"
+#include "drivers/serial/termios_serial_port.hpp"
+
+namespace stridecam::cli {
+namespace {
+
+using protocol::DecodeEvent;
+
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitUsage = 2;
+
+std::atomic<bool> g_interrupted{false};
+void on_interrupt(int) {
+  g_interrupted.store(true);
+}
+
+const char* event_text(DecodeEvent event) {
+  switch (event) {
+    case DecodeEvent::kJoinSkipped:
+      return "joined mid-frame, skipped to the next frame";
+    case DecodeEvent::kCrcError:
+      return "CRC error, resynced";
+    case DecodeEvent::kMalformedFrame:
+      return "malformed frame (bad COBS), resynced";
+    case DecodeEvent::kOversizeFrame:
+      return "oversize frame (no delimiter), resynced";
+    case DecodeEvent::kVersionMismatch:
+      return "unknown protocol version, skipped";
+    case DecodeEvent::kDecodeError:
+      return "CRC good but not a valid packet, skipped";
+    default:
+      return "";
+  }
+}
+
+struct DecodeOptions {
+  const char* input = nullptr;
+  bool json = false;
+  std::uint32_t baud = 115200;
+  double idle_exit_s = 0.0;  // 0: read a port until interrupted
+};
+
+void usage_error(const char* message) {
+  std::fprintf(stderr, "stridecam decode: %s\nusage: stridecam decode %s\n", message,
+               kDecodeSynopsis);
+}
+
+bool parse(int argc, char** argv, DecodeOptions& options) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (arg == "--format" && has_value) {
+      const std::string_view value = argv[++i];
+      if (value != "csv" && value != "json") {
+        usage_error("--format must be csv or json");
+        return false;
+      }
+      options.json = value == "json";
+    } else if (arg == "--baud" && has_value) {
+      options.baud = static_cast<std::uint32_t>(std::strtoul(argv[++i], nullptr, 10));
+      if (!drivers::is_supported_baud(options.baud)) {
+        usage_error("--baud must be one of 9600 ... 921600 (a standard rate)");
+        return false;
+      }
+    } else if (arg == "--idle-exit" && has_value) {
+      options.idle_exit_s = std::strtod(argv[++i], nullptr);
+    } else if (arg.size() > 1 && arg[0] == '-' && arg != "-") {
+      std::fprintf(stderr, "stridecam decode: unknown or incomplete option '%s'\n", argv[i]);
+      return false;
+    } else if (options.input == nullptr) {
+      options.input = argv[i];
+    } else {
+      usage_error("only one input may be given");
+      return false;
+    }
+  }
+  if (options.input == nullptr) {
+    usage_error("no input given");
+    return false;
+  }
+  return true;
+}
+
+class Printer {
+ public:
+  explicit Printer(bool json) : json_(json) {}
+
+  void feed(std::span<const std::uint8_t> bytes) {
+    decoder_.feed(
+        bytes,
+        [this](const stridecam_link_Packet& packet, std::uint8_t sequence) {
+          text_.clear();
+          if (json_) {
+            text_.append("{\"seq\":%u,\"type\":\"%s\",\"packet\":", sequence,
+                         protocol::packet_type_name(packet));
+            protocol::append_packet_json(packet, text_);
+            text_.append("}\n");
+          } else {
+            csv_.append(packet, text_);
+          }
+          std::fwrite(text_.c_str(), 1, text_.view().size(), stdout);
+        },
+        [](DecodeEvent event, std::uint64_t offset) {
+          std::fprintf(stderr, "decode: byte %llu: %s\n", static_cast<unsigned long long>(offset),
+                       event_text(event));
+        });
+    std::fflush(stdout);
+  }
+
+  void report() const {
+    const protocol::DecoderCounters& c = decoder_.counters();
+    std::fprintf(stderr,
+                 "decode: %llu bytes, %llu packets; %llu CRC errors, %llu malformed, %llu "
+                 "oversize, %llu bad packets, %llu resyncs, %llu bytes skipped, %llu packets "
+                 "missed (sequence gaps)\n",
+                 static_cast<unsigned long long>(c.bytes),
+                 static_cast<unsigned long long>(c.packets),
+                 static_cast<unsigned long long>(c.crc_errors),
+                 static_cast<unsigned long long>(c.malformed_frames),
+                 static_cast<unsigned long long>(c.oversize_frames),
+                 static_cast<unsigned long long>(c.decode_errors) + c.version_mismatches,
+                 static_cast<unsigned long long>(c.resyncs),
+                 static_cast<unsigned long long>(c.bytes_skipped),
+                 static_cast<unsigned long long>(c.packets_missed));
+  }
+
+ private:
+  bool json_;
+  protocol::StreamDecoder decoder_;
+  protocol::CsvPacketWriter csv_;
+  protocol::TextSink text_;
+};
+
+int decode_file(std::FILE* file, Printer& printer) {
+  std::uint8_t chunk[4096];
+  while (!g_interrupted.load()) {
+    const std::size_t n = std::fread(chunk, 1, sizeof chunk, file);
+    if (n == 0) break;
+    printer.feed(std::span(chunk, n));
+  }
+  const bool failed = std::ferror(file) != 0;
+  printer.report();
+  if (failed) {
+    std::fprintf(stderr, "stridecam decode: read error: %s\n", std::strerror(errno));
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+int decode_port(const DecodeOptions& options, Printer& printer) {
+  drivers::TermiosSerialPort port(options.input, options.baud);
+  const Status opened = port.open();
+  if (!opened.is_ok()) {
+    std::fprintf(stderr, "stridecam decode: %.*s\n", static_cast<int>(opened.message().size()),
+                 opened.message().data());
+    return kExitFailure;
+  }
+  using Clock = std::chrono::steady_clock;
+  auto last_byte = Clock::now();
+  std::uint8_t chunk[4096];
+  int status = kExitOk;
+  while (!g_interrupted.load()) {
+    if (!port.wait_readable(100).is_ok()) break;
+    const auto got = port.read_some(chunk);
+    if (!got.is_ok()) {
+      std::fprintf(stderr, "stridecam decode: %.*s\n",
+                   static_cast<int>(got.status().message().size()), got.status().message().data());
+      status = kExitFailure;
+      break;
+    }
+    if (got.value() > 0) {
+      last_byte = Clock::now();
+      printer.feed(std::span(chunk, got.value()));
+    } else if (options.idle_exit_s > 0 &&
+               std::chrono::duration<double>(Clock::now() - last_byte).count() >
+                   options.idle_exit_s) {
+      break;
+    }
+  }
+  printer.report();
+  return status;
+}
+
+}  // namespace
+
+int run_decode_command(int argc, char** argv) {
+  DecodeOptions options;
+  if (!parse(argc, argv, options)) return kExitUsage;
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  auto printer = std::make_unique<Printer>(options.json);
+
+  if (std::string_view(options.input) == "-") return decode_file(stdin, *printer);
+  struct stat st {};
+  if (::stat(options.input, &st) != 0) {
+    std::fprintf(stderr, "stridecam decode: '%s' does not exist\n", options.input);
+    return kExitFailure;
+  }
+  if (S_ISCHR(st.st_mode)) return decode_port(options, *printer);
+  std::FILE* file = std::fopen(options.input, "rb");
+  if (file == nullptr) {
+    std::fprintf(stderr, "stridecam decode: cannot open '%s': %s\n", options.input,
+                 std::strerror(errno));
+    return kExitFailure;
+  }
+  const int status = decode_file(file, *printer);
+  std::fclose(file);
+  return status;
+}
+
+}  // namespace stridecam::cli

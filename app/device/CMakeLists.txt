@@ -1,0 +1,19 @@
+# Device mode: the session state machine, the pipeline threads and queues, the
+# session recorder, the device configuration and `stridecam run`.
+add_library(stridecam_device STATIC
+  csv_format.cpp
+  device_command.cpp
+  device_config.cpp
+  device_controller.cpp
+  foreground_count_processor.cpp
+  libcamera_device_camera.cpp
+  link_session_sink.cpp
+  session_pipeline.cpp
+  session_recorder.cpp
+  session_sink.cpp
+  session_state_machine.cpp
+  sink_worker.cpp
+)
+target_link_libraries(stridecam_device PUBLIC stridecam_core stridecam_camera stridecam_gpio
+                                              stridecam_storage stridecam_board stridecam_link
+                                              Threads::Threads)

@@ -1,0 +1,199 @@
+#include "app/device/device_command.hpp"
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "app/device/device_config.hpp"
+#include "app/device/device_controller.hpp"
+#include "app/device/foreground_count_processor.hpp"
+#include "app/device/libcamera_device_camera.hpp"
+#include "app/device/link_session_sink.hpp"
+#include "app/protocol/link_writer.hpp"
+#include "app/device/session_pipeline.hpp"
+#include "app/device/session_recorder.hpp"
+#include "board/board_profile.hpp"
+#include "board/rpi4/board_constants.hpp"
+#include "board/systemd/service_notifier.hpp"
+#include "drivers/gpio/gpiod_button.hpp"
+#include "drivers/gpio/gpiod_led.hpp"
+#include "drivers/serial/termios_serial_port.hpp"
+#include "drivers/storage/session_store.hpp"
+
+namespace stridecam::device {
+namespace {
+
+constexpr int kExitOk = 0, kExitFailure = 1, kExitUsage = 2;
+std::atomic<bool> g_quit{false};
+
+void request_quit(int) {
+  g_quit.store(true);
+}
+
+void say(std::string_view message) {
+  std::fprintf(stderr, "stridecam run: %.*s\n", static_cast<int>(message.size()), message.data());
+}
+
+// The configuration: --config FILE, else the installed file if there is one,
+// else the built-in defaults; board defaults filled in.
+Result<DeviceConfig> configuration(int argc, char** argv) {
+  std::string path;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (a == "--config" && i + 1 < argc) {
+      path = argv[++i];
+    } else if (a.rfind("--config=", 0) == 0) {
+      path = std::string(a.substr(9));
+    } else {
+      return Status::error(StatusCode::kInvalidArgument,
+                           "unexpected argument '%s' (usage: "
+                           "stridecam run [--config FILE])",
+                           argv[i]);
+    }
+  }
+  std::error_code ec;
+  if (path.empty() && std::filesystem::exists(kDefaultConfigPath, ec)) path = kDefaultConfigPath;
+  Result<DeviceConfig> config =
+      path.empty() ? Result<DeviceConfig>(DeviceConfig{}) : load_device_config(path);
+  if (!config) return config;
+  const board::BoardProfile* profile =
+      config->board == "auto" ? board::detect_board() : board::find_board(config->board);
+  // Not a known Pi (a development machine): the Pi 4's pin map, so the
+  // messages below name real devices.
+  apply_board_defaults(config.value(), profile != nullptr ? *profile : board::rpi4::kProfile);
+  return config;
+}
+
+struct Hardware {
+  std::unique_ptr<LibcameraDeviceCamera> camera;
+  std::unique_ptr<GpiodButton> button;
+  std::unique_ptr<GpiodLed> led;
+};
+
+// Opens every device and reports each one that is missing.
+bool open_hardware(const DeviceConfig& c, Hardware& hw) {
+  bool ok = true;
+  CameraSettings camera;
+  camera.width = c.camera_width;
+  camera.height = c.camera_height;
+  camera.fps = c.camera_fps;
+  if (const board::BoardProfile* p = board::find_board(c.board)) {
+    camera.sensor_width = p->sensor_width;
+    camera.sensor_height = p->sensor_height;
+  }
+  if (auto opened = LibcameraDeviceCamera::open(camera)) {
+    hw.camera = std::move(opened.value());
+  } else {
+    say(opened.status().message());
+    ok = false;
+  }
+  GpioLineSettings button{c.gpio_chip, static_cast<unsigned>(c.button_line), c.button_active_low};
+  if (auto opened = GpiodButton::open(button)) {
+    hw.button = std::move(opened.value());
+  } else {
+    say(opened.status().message());
+    ok = false;
+  }
+  GpioLineSettings led{c.gpio_chip, static_cast<unsigned>(c.led_line), c.led_active_low};
+  if (hw.button) {  // the LED shares the button's chip: no second message about it
+    if (auto opened = GpiodLed::open(led)) {
+      hw.led = std::move(opened.value());
+    } else {
+      say(opened.status().message());
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+}  // namespace
+
+int run_device_command(int argc, char** argv) {
+  auto config = configuration(argc, argv);
+  if (!config) {
+    say(config.status().message());
+    return config.status().code() == StatusCode::kInvalidArgument ? kExitUsage : kExitFailure;
+  }
+  const DeviceConfig& c = config.value();
+  Hardware hw;
+  if (!open_hardware(c, hw)) return kExitFailure;
+
+  SessionStore store(c.session_dir);
+  bool recording = true;
+  if (Status s = store.prepare(); !s) {
+    say(s.message());
+    say("sessions will not be recorded");
+    recording = false;
+  } else if (auto recovered = store.recover_interrupted(recovered_session_summary); !recovered) {
+    say(recovered.status().message());
+  } else {
+    for (const RecoveredSession& r : recovered.value())
+      std::fprintf(stderr, "stridecam run: recovered interrupted session %s (%llu rows kept)\n",
+                   r.dir.c_str(), static_cast<unsigned long long>(r.csv_rows));
+  }
+
+  RecorderSettings recorder_settings;
+  recorder_settings.flush_period_ns = static_cast<std::int64_t>(c.flush_period_ms) * 1'000'000;
+  recorder_settings.config_text = format_device_config(c);
+  SessionRecorder recorder(store, recorder_settings);
+  NullSessionSink no_recording;
+
+  // The phone link: the pipeline posts packets to the streamer, the writer's
+  // thread drains them into the port, so the camera never waits on the link.
+  auto streamer = std::make_unique<protocol::LinkStreamer>();  // ~45 KB, once
+  protocol::LinkSessionSink link(*streamer, {.baud = static_cast<std::uint32_t>(c.serial_baud)});
+  drivers::TermiosSerialPort port(c.serial_device.c_str(), static_cast<std::uint32_t>(c.serial_baud));
+  protocol::LinkWriter writer(*streamer, port);
+  if (Status s = writer.start(); !s) {
+    say(s.message());
+    return kExitFailure;
+  }
+
+  ForegroundCountSettings processor_settings;
+  processor_settings.background_frames = c.background_frames;
+  processor_settings.model_frames = c.model_frames;
+  ForegroundCountProcessor processor(processor_settings);
+
+  // The stream the camera actually configured (the ISP may align the size).
+  const VideoInfo& stream = hw.camera->frames().info();
+  PipelineSettings pipeline_settings;
+  pipeline_settings.width = stream.width > 0 ? stream.width : c.camera_width;
+  pipeline_settings.height = stream.height > 0 ? stream.height : c.camera_height;
+  pipeline_settings.fps = stream.fps > 0 ? stream.fps : c.camera_fps;
+  pipeline_settings.exposure_settle_frames = c.exposure_settle_frames;
+  SessionPipeline pipeline(*hw.camera, processor, link,
+                           recording ? static_cast<SessionSink&>(recorder) : no_recording,
+                           pipeline_settings);
+  if (Status s = pipeline.configure(); !s) {
+    say(s.message());
+    return kExitFailure;
+  }
+
+  SteadyClock clock;
+  SdNotifier notifier = SdNotifier::from_environment();
+  ControllerSettings controller_settings;
+  controller_settings.debounce.debounce_ns = static_cast<std::int64_t>(c.debounce_ms) * 1'000'000;
+  controller_settings.debounce.long_press_ns =
+      static_cast<std::int64_t>(c.long_press_ms) * 1'000'000;
+  controller_settings.camera_stall_ns = static_cast<std::int64_t>(c.camera_stall_ms) * 1'000'000;
+  DeviceController controller(clock, *hw.button, *hw.led, pipeline, notifier, controller_settings);
+  std::signal(SIGTERM, request_quit);
+  std::signal(SIGINT, request_quit);
+  if (Status s = controller.start(); !s) {
+    say(s.message());
+    return kExitFailure;
+  }
+  say("ready: press the button to start a session");
+  const Status end = controller.run(g_quit);
+  writer.stop(/*drain_timeout_ms=*/500);
+  if (!end) {
+    say(end.message());
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace stridecam::device

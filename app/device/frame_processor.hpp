@@ -1,0 +1,62 @@
+// Per-frame processing as the device pipeline sees it: segmentation, body
+// model generation and tracking behind one interface, so the real tracker
+// plugs in where the stand-in (ForegroundCountProcessor) is now. configure()
+// sizes every buffer once; process() then neither allocates nor throws, and
+// fills a fixed-size result. The processor decides when the background is
+// learned and when the model is ready, through the phase it reports.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "algo/core/status.hpp"
+#include "algo/gait/body_angles.hpp"
+#include "drivers/camera/frame_source.hpp"
+
+namespace stridecam::device {
+
+enum class ProcessingPhase : std::uint8_t { kLearningBackground, kGeneratingModel, kTracking };
+
+enum JointIndex : std::uint8_t {
+  kNeck,
+  kHipCentre,
+  kRightKnee,
+  kLeftKnee,
+  kRightAnkle,
+  kLeftAnkle,
+  kRightToe,
+  kLeftToe,
+  kJointCount
+};
+
+struct PixelPoint {
+  float x_px = 0;
+  float y_px = 0;
+};
+
+struct FrameResult {
+  std::uint64_t sequence = 0;     // the camera's frame number
+  std::int64_t timestamp_ns = 0;  // sensor time
+  ProcessingPhase phase = ProcessingPhase::kLearningBackground;
+  bool valid = false;  // angles and joints mean something only when true
+  SegmentAngles angles;
+  std::array<PixelPoint, kJointCount> joints_px{};
+  std::uint32_t foreground_px = 0;  // silhouette size, for status and diagnostics
+};
+
+class FrameProcessor {
+ public:
+  virtual ~FrameProcessor() = default;
+  // Once, at start-up, with the camera's frame size.
+  virtual Status configure(int width, int height) = 0;
+  // Forgets the last session's background and model (no allocation).
+  virtual void begin_session() = 0;
+  virtual void process(const Frame& frame, FrameResult& result) = 0;
+  // The body model as text for the session record, once the phase is
+  // kTracking; returns the bytes written into `out` (0: nothing to store).
+  virtual std::size_t describe_model(std::span<char> out) const = 0;
+};
+
+}  // namespace stridecam::device

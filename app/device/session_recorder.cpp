@@ -1,0 +1,181 @@
+#include "app/device/session_recorder.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <string_view>
+
+#include "app/device/csv_format.hpp"
+
+namespace stridecam::device {
+namespace {
+
+constexpr std::string_view kAnglesHeader =
+    "frame,time_s,valid,trunk,pelvis,r_thigh,l_thigh,r_shank,l_shank,r_foot,l_foot,"
+    "r_hip,l_hip,r_knee,l_knee,r_ankle,l_ankle\n";
+constexpr std::string_view kEventsHeader = "time_s,frame,event,detail\n";
+
+std::unique_ptr<AppendFile> or_posix(std::unique_ptr<AppendFile> file) {
+  return file ? std::move(file) : std::make_unique<PosixAppendFile>();
+}
+
+std::string folder_name(const std::string& dir) {
+  const std::size_t slash = dir.find_last_of('/');
+  return slash == std::string::npos ? dir : dir.substr(slash + 1);
+}
+
+}  // namespace
+
+SessionRecorder::SessionRecorder(const SessionStore& store, const RecorderSettings& settings,
+                                 std::unique_ptr<AppendFile> angles_file,
+                                 std::unique_ptr<AppendFile> events_file)
+    : store_(store),
+      settings_(settings),
+      angles_(or_posix(std::move(angles_file)), settings.buffer_bytes),
+      events_(or_posix(std::move(events_file)), settings.buffer_bytes / 4) {}
+
+void SessionRecorder::note(const Status& status) {
+  if (status || !last_error_.is_ok()) return;
+  last_error_ = status;
+  std::fprintf(stderr, "stridecam run: recording: %.*s\n",
+               static_cast<int>(status.message().size()), status.message().data());
+  gave_up_.store(true, std::memory_order_release);
+}
+
+void SessionRecorder::on_session_start(const SessionStartInfo&) {
+  last_error_ = Status::ok();
+  last_dir_.clear();
+  gave_up_.store(false, std::memory_order_release);
+  have_first_ = false;
+  auto dir = store_.begin_session(settings_.config_text);
+  if (!dir) {
+    dir_.clear();
+    note(dir.status());
+    return;
+  }
+  dir_ = dir.value();
+  Status s = angles_.open(dir_ + "/angles.csv");
+  if (s) s = events_.open(dir_ + "/events.csv");
+  if (s) s = angles_.append(kAnglesHeader);
+  if (s) s = events_.append(kEventsHeader);
+  if (s) s = angles_.flush();
+  if (s) s = events_.flush();
+  note(s);
+}
+
+double SessionRecorder::seconds_since_start(std::int64_t timestamp_ns) const {
+  return have_first_ ? static_cast<double>(timestamp_ns - first_timestamp_ns_) * 1e-9 : 0.0;
+}
+
+void SessionRecorder::flush_all() {
+  note(angles_.flush());
+  note(events_.flush());
+}
+
+void SessionRecorder::on_frame(const FrameResult& r) {
+  if (dir_.empty() || gave_up()) return;
+  if (!have_first_) {
+    have_first_ = true;
+    first_timestamp_ns_ = r.timestamp_ns;
+    first_sequence_ = r.sequence;
+    next_flush_ns_ = r.timestamp_ns + settings_.flush_period_ns;
+  }
+  LineBuilder line(line_);
+  line.u64(r.sequence - first_sequence_).ch(',').fixed(seconds_since_start(r.timestamp_ns), 6);
+  line.ch(',').ch(r.valid ? '1' : '0');
+  const JointAngles joints = joint_angles_from(r.angles);
+  const float values[] = {
+      r.angles.trunk_deg,        r.angles.pelvis_deg,        r.angles.thigh_deg[kRight],
+      r.angles.thigh_deg[kLeft], r.angles.shank_deg[kRight], r.angles.shank_deg[kLeft],
+      r.angles.foot_deg[kRight], r.angles.foot_deg[kLeft],   joints.hip_deg[kRight],
+      joints.hip_deg[kLeft],     joints.knee_deg[kRight],    joints.knee_deg[kLeft],
+      joints.ankle_deg[kRight],  joints.ankle_deg[kLeft]};
+  for (float v : values) {
+    line.ch(',');
+    if (r.valid) line.fixed(v, 2);
+  }
+  line.ch('\n');
+  note(angles_.append(line.view()));
+  if (r.timestamp_ns >= next_flush_ns_) {
+    next_flush_ns_ = r.timestamp_ns + settings_.flush_period_ns;
+    flush_all();
+  }
+}
+
+void SessionRecorder::on_event(const DeviceEvent& e) {
+  if (dir_.empty()) return;
+  LineBuilder line(line_);
+  line.fixed(seconds_since_start(e.time_ns), 6).ch(',');
+  line.u64(e.frame >= first_sequence_ ? e.frame - first_sequence_ : 0).ch(',');
+  line.text(device_event_name(e.kind)).text(",\"");
+  for (const char* c = e.detail; *c != '\0'; ++c)
+    line.ch(*c == '"' ? '\'' : *c);
+  line.text("\"\n");
+  // Events are few and worth keeping: written even after the angles stopped.
+  if (!events_.disk_full()) note(events_.append(line.view()));
+  flush_all();
+}
+
+void SessionRecorder::on_model(std::string_view model_text) {
+  if (dir_.empty() || gave_up()) return;
+  note(store_.write_file(dir_, "model.txt", model_text));
+}
+
+void SessionRecorder::on_session_end(const SessionSummary& summary) {
+  if (dir_.empty()) return;
+  note(angles_.close());
+  note(events_.close());
+  const PipelineCounters& c = summary.counters;
+  char json[1024];
+  std::snprintf(
+      json, sizeof json,
+      "{\"session\": \"%s\", \"end\": \"%s\", \"recovered\": false,\n"
+      " \"frames_captured\": %llu, \"frames_processed\": %llu, \"valid_frames\": %llu,\n"
+      " \"frames_recorded\": %llu, \"frames_settling\": %llu, \"frames_dropped_full\": %llu,\n"
+      " \"camera_dropped\": %llu, \"link_frames_dropped\": %llu, \"storage_frames_dropped\": "
+      "%llu,\n"
+      " \"records_lost\": %llu, \"duration_s\": %.3f, \"storage_full\": %s}\n",
+      folder_name(dir_.substr(0, dir_.size() - SessionStore::kPartialSuffix.size())).c_str(),
+      session_end_name(summary.end), static_cast<unsigned long long>(c.frames_captured),
+      static_cast<unsigned long long>(c.frames_processed),
+      static_cast<unsigned long long>(c.valid_frames),
+      static_cast<unsigned long long>(frames_recorded()),
+      static_cast<unsigned long long>(c.frames_settling),
+      static_cast<unsigned long long>(c.frames_dropped_full),
+      static_cast<unsigned long long>(c.camera_dropped),
+      static_cast<unsigned long long>(c.link_frames_dropped),
+      static_cast<unsigned long long>(c.storage_frames_dropped),
+      static_cast<unsigned long long>(c.records_lost),
+      static_cast<double>(summary.last_timestamp_ns - summary.first_timestamp_ns) * 1e-9,
+      summary.storage_full || gave_up() ? "true" : "false");
+  auto committed = store_.commit_session(dir_, json);
+  if (committed) {
+    last_dir_ = committed.value();
+  } else {
+    // Left as .partial: recovery at the next start-up finishes it.
+    note(committed.status());
+  }
+  dir_.clear();
+}
+
+std::string recovered_session_summary(const std::string& session_dir) {
+  std::ifstream in(session_dir + "/angles.csv", std::ios::binary);
+  std::string line, last;
+  std::uint64_t rows = 0;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    ++rows;
+    last.swap(line);
+  }
+  // time_s is the second field of a row.
+  std::string duration = "0";
+  if (const std::size_t comma = last.find(','); comma != std::string::npos)
+    duration = last.substr(comma + 1, last.find(',', comma + 1) - comma - 1);
+  if (duration.empty()) duration = "0";
+  return "{\"session\": \"" +
+         folder_name(
+             session_dir.substr(0, session_dir.size() - SessionStore::kPartialSuffix.size())) +
+         "\", \"end\": \"interrupted\", \"recovered\": true,\n \"frames_recorded\": " +
+         std::to_string(rows) + ", \"duration_s\": " + duration + "}\n";
+}
+
+}  // namespace stridecam::device

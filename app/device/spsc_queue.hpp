@@ -1,0 +1,58 @@
+// A bounded single-producer single-consumer queue, lock-free, storage fixed at
+// compile time (ETL's habit: a full queue is an answer, never a reallocation).
+// One thread pushes, one thread pops; the producer may hand over to another
+// thread only across a synchronising event (thread start or join).
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <cstddef>
+#include <new>
+
+namespace stridecam::device {
+
+template <typename T, std::size_t Capacity>
+class SpscQueue {
+  static_assert(Capacity >= 2 && (Capacity & (Capacity - 1)) == 0, "capacity: a power of two");
+
+ public:
+  static constexpr std::size_t capacity() { return Capacity; }
+
+  bool push(const T& value) {
+    const std::size_t tail = tail_.load(std::memory_order_relaxed);
+    if (tail - head_cache_ == Capacity) {
+      head_cache_ = head_.load(std::memory_order_acquire);
+      if (tail - head_cache_ == Capacity) return false;
+    }
+    slots_[tail & (Capacity - 1)] = value;
+    tail_.store(tail + 1, std::memory_order_release);
+    return true;
+  }
+
+  bool pop(T& out) {
+    const std::size_t head = head_.load(std::memory_order_relaxed);
+    if (head == tail_cache_) {
+      tail_cache_ = tail_.load(std::memory_order_acquire);
+      if (head == tail_cache_) return false;
+    }
+    out = slots_[head & (Capacity - 1)];
+    head_.store(head + 1, std::memory_order_release);
+    return true;
+  }
+
+  // Exact for the calling producer or consumer, an estimate for anyone else.
+  std::size_t size() const {
+    return tail_.load(std::memory_order_acquire) - head_.load(std::memory_order_acquire);
+  }
+  bool empty() const { return size() == 0; }
+
+ private:
+  static constexpr std::size_t kLine = 64;
+  alignas(kLine) std::atomic<std::size_t> head_{0};  // consumer's
+  std::size_t tail_cache_ = 0;                       // consumer's view of tail_
+  alignas(kLine) std::atomic<std::size_t> tail_{0};  // producer's
+  std::size_t head_cache_ = 0;                       // producer's view of head_
+  alignas(kLine) std::array<T, Capacity> slots_{};
+};
+
+}  // namespace stridecam::device

@@ -1,0 +1,41 @@
+// One camera frame's angles as the pipeline hands them to the link, and their
+// fixed-point wire form.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include "app/protocol/packet_codec.hpp"
+
+namespace stridecam::protocol {
+
+// Contract order (docs/contract.md section 1).
+enum class Segment : std::uint8_t {
+  kTrunk = 0,
+  kPelvis,
+  kRightThigh,
+  kLeftThigh,
+  kRightShank,
+  kLeftShank,
+  kRightFoot,
+  kLeftFoot,
+};
+
+struct FrameSample {
+  std::uint32_t frame = 0;
+  std::uint64_t sensor_time_us = 0;  // from session start
+  bool valid = false;                // angles are ignored when false
+  std::array<float, kSegmentCount> segment_deg{};
+};
+
+// Degrees to centidegrees, wrapped into (-180, 180] as the contract states.
+inline std::int32_t to_centidegrees(float deg) {
+  auto cdeg = static_cast<std::int64_t>(std::lround(static_cast<double>(deg) * 100.0));
+  cdeg %= 36000;
+  if (cdeg <= -kMaxAbsAngleCdeg) cdeg += 36000;
+  if (cdeg > kMaxAbsAngleCdeg) cdeg -= 36000;
+  return static_cast<std::int32_t>(cdeg);
+}
+
+}  // namespace stridecam::protocol

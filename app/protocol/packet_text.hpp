@@ -1,0 +1,35 @@
+// Human- and machine-readable forms of a decoded Packet, for
+// `stridecam decode` and the interoperability tests.
+//
+// JSON: one object per packet, the protobuf JSON mapping with the .proto's own
+// field names and enum value names, every field of the struct present (an
+// unset optional or submessage is left out), raw wire units.
+//
+// CSV: one row per packet, or per frame for a FrameBatch; first column the
+// packet type. Frame rows follow angles.csv (frame, time_s, valid and the
+// eight segment angles in degrees); other types have their own columns,
+// announced by a "#<type>,..." header row the first time the type appears.
+#pragma once
+
+#include <cstdint>
+
+#include "app/protocol/stridecam_link.pb.h"
+#include "app/protocol/text_sink.hpp"
+
+namespace stridecam::protocol {
+
+const char* packet_type_name(const stridecam_link_Packet& packet);  // "frame", "gait_event", ...
+
+void append_packet_json(const stridecam_link_Packet& packet, TextSink& out);
+
+class CsvPacketWriter {
+ public:
+  // Appends the rows (and any first-time header row) of one packet.
+  void append(const stridecam_link_Packet& packet, TextSink& out);
+
+ private:
+  void header_once(int type_index, const char* header, TextSink& out);
+  bool header_written_[8] = {};
+};
+
+}  // namespace stridecam::protocol

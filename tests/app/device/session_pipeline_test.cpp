@@ -1,0 +1,176 @@
+// The device pipeline with its real threads, queues and recorder, on a
+// generated camera: allocation-free steady state, conservation of frames, and
+// the faults (wedged or failing link, full disk, lost camera).
+#include "app/device/session_pipeline.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tests/app/device/pipeline_rig.hpp"
+#include "tests/support/allocation_guard.hpp"
+#include "tests/support/run_command.hpp"
+
+namespace stridecam::device {
+namespace {
+
+using namespace stridecam::device::testing;
+using stridecam::testing::fresh_test_dir;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::uint64_t lines_of(const std::string& text) {
+  std::uint64_t n = 0;
+  for (char c : text)
+    n += c == '\n';
+  return n;
+}
+
+void expect_frames_conserved(const SessionSummary& s) {
+  const PipelineCounters& c = s.counters;
+  EXPECT_EQ(c.frames_captured, c.frames_settling + c.frames_dropped_full + c.frames_processed);
+}
+
+TEST(SessionPipeline, SteadyStateAllocatesNothingOver1200Frames) {
+  GeneratedCameraSettings cam_settings;
+  cam_settings.width = 320;
+  cam_settings.height = 240;
+  cam_settings.fps = 600;
+  cam_settings.real_time = true;
+  GeneratedCamera camera(cam_settings);
+  ForegroundCountProcessor processor(quick_processor());
+  CountingSink link;
+  SessionStore store(fresh_test_dir("pipeline_allocations"));
+  ASSERT_TRUE(store.prepare().is_ok());
+  SessionRecorder recorder(store, {});
+  SessionPipeline pipeline(camera, processor, link, recorder, pipeline_settings_for(cam_settings));
+  ASSERT_TRUE(pipeline.configure().is_ok());
+  ASSERT_TRUE(pipeline.start_session().is_ok());
+  ASSERT_TRUE(wait_for([&] { return pipeline.progress().frames_processed >= 200; }));
+  ASSERT_EQ(pipeline.progress().phase, ProcessingPhase::kTracking);
+  std::uint64_t allocations = 0, frames = 0;
+  {
+    stridecam::testing::AllocationGuard guard;
+    const std::uint64_t from = pipeline.progress().frames_processed;
+    while (pipeline.progress().frames_processed < from + 1200)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    allocations = guard.allocations();
+    frames = pipeline.progress().frames_processed - from;
+  }
+  const SessionSummary summary = pipeline.finish_session(SessionEnd::kButton);
+  std::printf("allocation guard: %llu allocations over %llu frames (malloc counted: %s)\n",
+              static_cast<unsigned long long>(allocations), static_cast<unsigned long long>(frames),
+              stridecam::testing::AllocationGuard::counts_malloc() ? "yes" : "no, ASan");
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_GE(frames, 1200u);
+  expect_frames_conserved(summary);
+  EXPECT_EQ(recorder.frames_recorded() + summary.counters.storage_frames_dropped,
+            summary.counters.frames_processed);
+  EXPECT_FALSE(recorder.last_session_dir().empty()) << recorder.last_error().message();
+  const std::string angles = slurp(recorder.last_session_dir() + "/angles.csv");
+  EXPECT_EQ(lines_of(angles), recorder.frames_recorded() + 1);
+  EXPECT_EQ(angles.substr(0, 20), "frame,time_s,valid,t");
+  EXPECT_NE(slurp(recorder.last_session_dir() + "/events.csv").find("model_ready"),
+            std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(recorder.last_session_dir() + "/model.txt"));
+  EXPECT_EQ(camera.exposure_locks(), 1);
+}
+
+TEST(SessionPipeline, WedgedLinkDropsItsFramesButNothingElseWaits) {
+  GeneratedCameraSettings cam_settings;
+  cam_settings.fps = 1000;
+  cam_settings.real_time = true;
+  GeneratedCamera camera(cam_settings);
+  ForegroundCountProcessor processor(quick_processor());
+  BlockingSink link;
+  CountingSink storage;
+  SessionPipeline pipeline(camera, processor, link, storage, pipeline_settings_for(cam_settings));
+  ASSERT_TRUE(pipeline.configure().is_ok());
+  ASSERT_TRUE(pipeline.start_session().is_ok());
+  ASSERT_TRUE(wait_for([&] { return pipeline.progress().frames_processed >= 1000; }));
+  EXPECT_EQ(pipeline.progress().phase, ProcessingPhase::kTracking);
+  const SessionSummary summary = pipeline.finish_session(SessionEnd::kButton);
+  ASSERT_TRUE(wait_for([&] { return storage.ends.load() == 1; }));
+  EXPECT_EQ(link.frames.load(), 1u) << "the link took one frame and never returned";
+  EXPECT_GE(summary.counters.link_frames_dropped,
+            summary.counters.frames_processed - SinkWorker::kFrameLimit - 1);
+  EXPECT_EQ(storage.frames.load() + summary.counters.storage_frames_dropped,
+            summary.counters.frames_processed);
+  expect_frames_conserved(summary);
+  link.release();  // lets the worker drain before the pipeline is destroyed
+}
+
+TEST(SessionPipeline, FailingSerialWritesLeaveThePipelineAlone) {
+  GeneratedCameraSettings cam_settings;
+  cam_settings.fps = 1000;
+  cam_settings.real_time = true;
+  GeneratedCamera camera(cam_settings);
+  ForegroundCountProcessor processor(quick_processor());
+  drivers::FakeSerialPort port(115200, 1 << 16, 64);
+  ASSERT_TRUE(port.open().is_ok());
+  port.unplug();  // every write fails from now on
+  SerialRecordSink link(port);
+  CountingSink storage;
+  SessionPipeline pipeline(camera, processor, link, storage, pipeline_settings_for(cam_settings));
+  ASSERT_TRUE(pipeline.configure().is_ok());
+  ASSERT_TRUE(pipeline.start_session().is_ok());
+  ASSERT_TRUE(wait_for([&] { return pipeline.progress().frames_processed >= 600; }));
+  const SessionSummary summary = pipeline.finish_session(SessionEnd::kButton);
+  ASSERT_TRUE(wait_for([&] { return link.ends.load() == 1 && storage.ends.load() == 1; }));
+  EXPECT_EQ(link.write_failures.load(), link.frames.load());
+  EXPECT_EQ(link.frames.load() + summary.counters.link_frames_dropped,
+            summary.counters.frames_processed);
+  EXPECT_EQ(storage.frames.load() + summary.counters.storage_frames_dropped,
+            summary.counters.frames_processed);
+  EXPECT_TRUE(storage.event_seen[static_cast<int>(DeviceEventKind::kModelReady)].load());
+}
+
+TEST(SessionPipeline, FullDiskStopsRecordingNotTracking) {
+  GeneratedCameraSettings cam_settings;
+  cam_settings.fps = 1000;
+  cam_settings.real_time = true;
+  GeneratedCamera camera(cam_settings);
+  ForegroundCountProcessor processor(quick_processor());
+  CountingSink link;
+  SessionStore store(fresh_test_dir("pipeline_disk_full"));
+  ASSERT_TRUE(store.prepare().is_ok());
+  LimitedDisk disk(20'000);
+  RecorderSettings recorder_settings;
+  recorder_settings.buffer_bytes = 4096;
+  recorder_settings.flush_period_ns = 50'000'000;
+  SessionRecorder recorder(store, recorder_settings, std::make_unique<LimitedAppendFile>(disk),
+                           std::make_unique<LimitedAppendFile>(disk));
+  SessionPipeline pipeline(camera, processor, link, recorder, pipeline_settings_for(cam_settings));
+  ASSERT_TRUE(pipeline.configure().is_ok());
+  ASSERT_TRUE(pipeline.start_session().is_ok());
+  ASSERT_TRUE(wait_for([&] { return pipeline.progress().storage_gave_up; }));
+  const std::uint64_t at_full = pipeline.progress().frames_processed;
+  ASSERT_TRUE(wait_for([&] { return pipeline.progress().frames_processed >= at_full + 500; }))
+      << "tracking goes on after the disk filled";
+  EXPECT_EQ(pipeline.progress().phase, ProcessingPhase::kTracking);
+  const SessionSummary summary = pipeline.finish_session(SessionEnd::kButton);
+  EXPECT_TRUE(summary.storage_full);
+  ASSERT_TRUE(wait_for([&] { return link.ends.load() == 1; }));
+  EXPECT_TRUE(link.event_seen[static_cast<int>(DeviceEventKind::kStorageFull)].load())
+      << "the phone is told";
+  EXPECT_EQ(recorder.last_error().code(), StatusCode::kResourceExhausted);
+  ASSERT_FALSE(recorder.last_session_dir().empty()) << "the summary still commits the folder";
+  const std::string angles = slurp(recorder.last_session_dir() + "/angles.csv");
+  ASSERT_FALSE(angles.empty());
+  EXPECT_EQ(angles.back(), '\n') << "the file ends on a whole row";
+  EXPECT_EQ(lines_of(angles), recorder.frames_recorded() + 1);
+  EXPECT_LT(recorder.frames_recorded(), summary.counters.frames_processed);
+  EXPECT_NE(slurp(recorder.last_session_dir() + "/summary.json").find("\"storage_full\": true"),
+            std::string::npos);
+  EXPECT_EQ(disk.free_bytes(), 0u);
+}
+
+}  // namespace
+}  // namespace stridecam::device

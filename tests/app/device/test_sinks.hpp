@@ -1,0 +1,62 @@
+// SessionSinks for tests: one that counts what it gets, one that blocks (a
+// wedged serial link) until released, one that writes to a FakeSerialPort.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "app/device/session_sink.hpp"
+#include "drivers/serial/fake_serial_port.hpp"
+
+namespace stridecam::device::testing {
+
+class CountingSink : public SessionSink {
+ public:
+  void on_session_start(const SessionStartInfo&) override { ++starts; }
+  void on_frame(const FrameResult& r) override {
+    ++frames;
+    last_sequence = r.sequence;
+    if (r.valid) ++valid;
+  }
+  void on_event(const DeviceEvent& e) override {
+    ++events;
+    event_seen[static_cast<int>(e.kind)] = true;
+  }
+  void on_status(const PipelineCounters&) override { ++statuses; }
+  void on_session_end(const SessionSummary&) override { ++ends; }
+
+  std::atomic<int> starts{0}, ends{0}, events{0}, statuses{0};
+  std::atomic<std::uint64_t> frames{0}, valid{0}, last_sequence{0};
+  std::atomic<bool> event_seen[16] = {};
+};
+
+// Blocks in on_frame until release(): the link is wedged.
+class BlockingSink final : public CountingSink {
+ public:
+  void on_frame(const FrameResult& r) override {
+    CountingSink::on_frame(r);
+    while (!released.load())
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  void release() { released = true; }
+  std::atomic<bool> released{false};
+};
+
+// Writes one small record per frame to a serial port; counts refused writes.
+class SerialRecordSink final : public CountingSink {
+ public:
+  explicit SerialRecordSink(drivers::SerialPort& port) : port_(port) {}
+  void on_frame(const FrameResult& r) override {
+    CountingSink::on_frame(r);
+    const std::uint8_t record[8] = {static_cast<std::uint8_t>(r.sequence), 1, 2, 3, 4, 5, 6, '\n'};
+    auto written = port_.write_some(record);
+    if (!written || written.value() < sizeof record) ++write_failures;
+  }
+  std::atomic<std::uint64_t> write_failures{0};
+
+ private:
+  drivers::SerialPort& port_;
+};
+
+}  // namespace stridecam::device::testing

@@ -1,0 +1,132 @@
+// `replay` and `decode` as a user runs them: replay streams a real video on a
+// pty exactly as the device would (session start, every frame marked invalid
+// because nothing tracks yet, status, summary; no invented events or
+// strides), and decode reads it back.
+#include <poll.h>
+#include <pty.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <iterator>
+#include <thread>
+#include <vector>
+
+#include "app/protocol/stream_decoder.hpp"
+#include "tests/support/run_command.hpp"
+
+namespace stridecam::protocol {
+namespace {
+
+const std::string kTool = PROTOCOL_COMMANDS_TOOL;
+const std::string kVideo = STRIDECAM_SHARED_DIR "/data/video/running-side-outdoor.mp4";
+
+std::vector<std::uint8_t> read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(ReplayCommand, StreamsARealVideoOnAPtyAsTheDeviceWould) {
+  if (!std::ifstream(kVideo)) GTEST_SKIP() << "no " << kVideo;
+  int master = -1, slave = -1;
+  char slave_path[128] = {};
+  ASSERT_EQ(::openpty(&master, &slave, slave_path, nullptr, nullptr), 0);
+  const std::string dir = testing::fresh_test_dir("replay_command");
+  const std::string capture = dir + "/capture.bin";
+
+  std::atomic<bool> done{false};
+  testing::CommandResult result;
+  std::thread replay([&] {
+    result = testing::run_command({kTool, "replay", kVideo, "--serial", slave_path, "--baud",
+                                   "115200", "--capture", capture});
+    done.store(true);
+  });
+  std::vector<std::uint8_t> received;
+  auto quiet_since = std::chrono::steady_clock::now();
+  while (!done.load() ||
+         std::chrono::steady_clock::now() - quiet_since < std::chrono::milliseconds(300)) {
+    pollfd entry{master, POLLIN, 0};
+    if (::poll(&entry, 1, 20) <= 0) continue;
+    std::uint8_t chunk[4096];
+    const ssize_t n = ::read(master, chunk, sizeof chunk);
+    if (n <= 0) continue;
+    received.insert(received.end(), chunk, chunk + n);
+    quiet_since = std::chrono::steady_clock::now();
+  }
+  replay.join();
+  ::close(slave);
+  ::close(master);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+
+  StreamDecoder decoder;
+  std::uint32_t frames = 0, valid = 0, starts = 0, events = 0, summaries = 0;
+  stridecam_link_SessionStart start = stridecam_link_SessionStart_init_zero;
+  stridecam_link_SessionSummary summary = stridecam_link_SessionSummary_init_zero;
+  decoder.feed(received, [&](const stridecam_link_Packet& p, std::uint8_t) {
+    switch (p.which_body) {
+      case stridecam_link_Packet_session_start_tag:
+        ++starts;
+        start = p.body.session_start;
+        break;
+      case stridecam_link_Packet_frame_tag:
+        EXPECT_EQ(p.body.frame.frame, frames) << "frames in order, none missing";
+        ++frames;
+        valid += p.body.frame.valid ? 1 : 0;
+        break;
+      case stridecam_link_Packet_gait_event_tag:
+      case stridecam_link_Packet_stride_tag:
+        ++events;
+        break;
+      case stridecam_link_Packet_summary_tag:
+        ++summaries;
+        summary = p.body.summary;
+        break;
+      default:
+        break;
+    }
+  });
+  EXPECT_EQ(decoder.counters().resyncs, 0U);
+  EXPECT_EQ(starts, 1U);
+  EXPECT_EQ(start.processing_width_px, 480U);
+  EXPECT_EQ(start.processing_height_px, 352U);
+  EXPECT_NEAR(start.fps_milli, 29970, 40);  // the file says 29.97 or 30
+  EXPECT_EQ(start.link_baud, 115200U);
+  EXPECT_EQ(start.frame_mode, stridecam_link_FrameMode_FRAME_MODE_FULL_RATE);
+  EXPECT_EQ(frames, 47U);
+  EXPECT_EQ(valid, 0U) << "no tracker yet: no invented angles";
+  EXPECT_EQ(events, 0U) << "no tracker yet: no invented events or strides";
+  ASSERT_EQ(summaries, 1U);
+  EXPECT_EQ(summary.frames, 47U);
+  EXPECT_EQ(summary.valid_frames, 0U);
+  EXPECT_EQ(summary.link.frames_captured, 47U);
+  EXPECT_EQ(summary.link.frames_sent + summary.link.frames_pending, 47U);
+  EXPECT_EQ(read_file(capture), received) << "--capture holds exactly the bytes sent";
+
+  const auto decoded = testing::run_command({kTool, "decode", capture});
+  EXPECT_EQ(decoded.exit_code, 0);
+  EXPECT_NE(decoded.out.find("\nframe,46,1.53"), std::string::npos) << decoded.out;
+  EXPECT_EQ(decoded.out.rfind("summary,"), decoded.out.rfind('\n', decoded.out.size() - 2) + 1)
+      << "the summary comes last, after every frame";
+  EXPECT_NE(decoded.err.find("0 CRC errors"), std::string::npos) << decoded.err;
+}
+
+TEST(ProtocolCommands, BadInputIsOneClearLineAndANonZeroExit) {
+  const auto missing = testing::run_command({kTool, "decode", "/nonexistent/capture.bin"});
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_EQ(missing.err, "stridecam decode: '/nonexistent/capture.bin' does not exist\n");
+  const auto format = testing::run_command({kTool, "decode", "x", "--format", "xml"});
+  EXPECT_EQ(format.exit_code, 2);
+  const auto no_video =
+      testing::run_command({kTool, "replay", "/nonexistent.mp4", "--serial", "/dev/null"});
+  EXPECT_EQ(no_video.exit_code, 1);
+  EXPECT_NE(no_video.err.find("does not exist"), std::string::npos) << no_video.err;
+  const auto bad_baud = testing::run_command(
+      {kTool, "replay", "/nonexistent.mp4", "--serial", "/dev/null", "--baud", "1234"});
+  EXPECT_EQ(bad_baud.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace stridecam::protocol

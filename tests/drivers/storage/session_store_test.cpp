@@ -1,0 +1,91 @@
+#include "drivers/storage/session_store.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tests/support/run_command.hpp"
+
+namespace stridecam {
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void append(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary | std::ios::app) << text;
+}
+
+TEST(SessionStore, CommitRenamesThePartialFolderWithItsSummary) {
+  SessionStore store(testing::fresh_test_dir("session_store_commit"));
+  ASSERT_TRUE(store.prepare().is_ok());
+  auto dir = store.begin_session("board = rpi4\n");
+  ASSERT_TRUE(dir.is_ok()) << dir.status().message();
+  EXPECT_EQ(std::filesystem::path(dir.value()).filename(), "session-000001.partial");
+  EXPECT_EQ(slurp(dir.value() + "/config.txt"), "board = rpi4\n");
+  EXPECT_TRUE(store.committed_sessions().empty()) << "an open session is not complete";
+  auto done = store.commit_session(dir.value(), "{}\n");
+  ASSERT_TRUE(done.is_ok()) << done.status().message();
+  EXPECT_EQ(std::filesystem::path(done.value()).filename(), "session-000001");
+  EXPECT_EQ(slurp(done.value() + "/summary.json"), "{}\n");
+  EXPECT_FALSE(std::filesystem::exists(dir.value()));
+  auto second = store.begin_session("");
+  ASSERT_TRUE(second.is_ok());
+  EXPECT_EQ(std::filesystem::path(second.value()).filename(), "session-000002.partial");
+}
+
+TEST(SessionStore, RecoveryKeepsWhatWasFlushedCutsTheTornRowAndLeavesOthersAlone) {
+  const std::string root = testing::fresh_test_dir("session_store_recover");
+  SessionStore store(root);
+  ASSERT_TRUE(store.prepare().is_ok());
+  auto first = store.begin_session("a\n");
+  ASSERT_TRUE(first.is_ok());
+  append(first.value() + "/angles.csv", "frame,x\n0,1\n1,2\n");
+  auto committed = store.commit_session(first.value(), "{\"ok\": 1}\n");
+  ASSERT_TRUE(committed.is_ok());
+  const std::string first_angles = slurp(committed.value() + "/angles.csv");
+
+  auto interrupted = store.begin_session("b\n");
+  ASSERT_TRUE(interrupted.is_ok());
+  append(interrupted.value() + "/angles.csv", "frame,x\n0,1\n1,2\n2,3\n3,");  // torn last row
+  append(interrupted.value() + "/events.csv", "time_s,event\n0.0,start\n");
+
+  std::string seen_dir;
+  auto recovered = store.recover_interrupted([&](const std::string& dir) {
+    seen_dir = dir;
+    return std::string("{\"recovered\": true}\n");
+  });
+  ASSERT_TRUE(recovered.is_ok()) << recovered.status().message();
+  ASSERT_EQ(recovered->size(), 1u);
+  EXPECT_EQ(seen_dir, interrupted.value());
+  const RecoveredSession& r = recovered->front();
+  EXPECT_EQ(std::filesystem::path(r.dir).filename(), "session-000002");
+  EXPECT_EQ(r.bytes_cut, 2u);
+  EXPECT_EQ(r.csv_rows, 4u);  // 3 angle rows + 1 event row
+  EXPECT_EQ(slurp(r.dir + "/angles.csv"), "frame,x\n0,1\n1,2\n2,3\n");
+  EXPECT_EQ(slurp(r.dir + "/summary.json"), "{\"recovered\": true}\n");
+  EXPECT_EQ(slurp(committed.value() + "/angles.csv"), first_angles);
+  EXPECT_EQ(slurp(committed.value() + "/summary.json"), "{\"ok\": 1}\n");
+  EXPECT_EQ(store.committed_sessions().size(), 2u);
+  auto again = store.recover_interrupted([](const std::string&) { return std::string(); });
+  ASSERT_TRUE(again.is_ok());
+  EXPECT_TRUE(again->empty());
+}
+
+TEST(TrimTornTail, FileWithoutNewlineBecomesEmpty) {
+  const std::string dir = testing::fresh_test_dir("trim_torn_tail");
+  append(dir + "/x.csv", "no newline");
+  auto cut = trim_torn_tail(dir + "/x.csv");
+  ASSERT_TRUE(cut.is_ok());
+  EXPECT_EQ(cut.value(), 10u);
+  EXPECT_EQ(slurp(dir + "/x.csv"), "");
+}
+
+}  // namespace
+}  // namespace stridecam
