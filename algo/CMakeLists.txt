@@ -7,3 +7,7 @@ if(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64|arm64")
 endif()
 
 add_subdirectory(image)
+add_subdirectory(segment)
+add_subdirectory(body)
+add_subdirectory(track)
+add_subdirectory(gait)

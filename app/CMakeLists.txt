@@ -1,4 +1,5 @@
-# Thin: CLI sub-commands, session state machine, protocol.
+# Thin: CLI sub-commands, the offline analysis, the session state machine
+# (device/), the protocol (protocol/) and the phone viewer (viewer/).
 add_subdirectory(protocol)
 add_subdirectory(device)
 
@@ -6,14 +7,35 @@ add_library(stridecam_app STATIC
   analyze/analysis_run.cpp
   analyze/analyze_options.cpp
   analyze/angles_csv.cpp
+  analyze/cycle_curves.cpp
+  analyze/events_csv.cpp
+  analyze/frame_tracking.cpp
+  analyze/gait_analysis.cpp
+  analyze/gait_outputs.cpp
+  analyze/overlay_video.cpp
+  analyze/report_html.cpp
+  analyze/summary_json.cpp
+  analyze/svg_plot.cpp
+  calibrate/camera_calibration.cpp
+  calibrate/frame_undistorter.cpp
   cli/analyze_command.cpp
+  cli/calibrate_command.cpp
   cli/command_table.cpp
   cli/devices_command.cpp
   cli/option_parser.cpp
   cli/progress_bar.cpp
 )
 target_link_libraries(stridecam_app PUBLIC stridecam_core stridecam_camera stridecam_gpio stridecam_storage
-                                           stridecam_device stridecam_protocol_commands)
+                                           stridecam_gait stridecam_segment stridecam_track stridecam_body
+                                           stridecam_device stridecam_protocol_commands
+                                           stridecam::opencv_imgproc)
+# Finding checkerboards and Zhang's calibration need OpenCV calib3d/imgcodecs,
+# which only the host (offline) build has; reading a calibration file and
+# undistorting frames work everywhere.
+if(STRIDECAM_OFFLINE_TOOLS)
+  target_sources(stridecam_app PRIVATE calibrate/board_calibration.cpp)
+  target_link_libraries(stridecam_app PUBLIC stridecam::opencv_calib3d stridecam::opencv_imgcodecs)
+endif()
 
 add_executable(stridecam main.cpp)
 target_link_libraries(stridecam PRIVATE stridecam_app)

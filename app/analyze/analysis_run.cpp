@@ -1,45 +1,175 @@
 #include "app/analyze/analysis_run.hpp"
 
-#include "app/analyze/angles_csv.hpp"
+#include <optional>
+#include <vector>
+
+#include "app/analyze/frame_tracking.hpp"
+#include "app/analyze/gait_outputs.hpp"
+#include "app/calibrate/camera_calibration.hpp"
+#include "app/calibrate/frame_undistorter.hpp"
 #include "drivers/camera/open_video.hpp"
 #include "drivers/storage/atomic_file.hpp"
+#if defined(STRIDECAM_OFFLINE_TOOLS)
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#endif
 
 namespace stridecam {
+namespace {
 
-Result<AnalysisReport> run_analysis(const AnalyzeOptions& options,
-                                    void (*progress)(void* ctx, std::int64_t done,
-                                                     std::int64_t total),
-                                    void* progress_ctx) {
+// --background: an empty-treadmill picture at the video's size (host builds).
+Status load_background(const std::string& path, const VideoInfo& video, FrameTracking& tracking) {
+#if defined(STRIDECAM_OFFLINE_TOOLS)
+  cv::Mat gray;
+  try {
+    gray = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception&) {
+    gray.release();
+  }
+  if (gray.empty()) {
+    return Status::error(StatusCode::kDataLoss, "background image '%s' cannot be read",
+                         path.c_str());
+  }
+  if (gray.cols != video.width || gray.rows != video.height) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "background image '%s' is %dx%d but the video is %dx%d", path.c_str(),
+                         gray.cols, gray.rows, video.width, video.height);
+  }
+  return tracking.set_background({gray.ptr<const std::uint8_t>(0), gray.cols, gray.rows,
+                                  static_cast<std::ptrdiff_t>(gray.step[0])});
+#else
+  (void)video;
+  (void)tracking;
+  return Status::error(StatusCode::kInvalidArgument,
+                       "--background '%s' needs image files, which this build cannot read",
+                       path.c_str());
+#endif
+}
+
+// A clip that starts with the runner in view (a runner filmed passing by, not
+// on a treadmill) often ends empty: its last frame is the next best background.
+Result<std::vector<std::uint8_t>> read_last_frame(const AnalyzeOptions& options,
+                                                  const VideoInfo& info) {
+  auto opened = open_video(options.video_path, options.fps_override);
+  if (!opened) return opened.status();
+  std::vector<std::uint8_t> last(static_cast<std::size_t>(info.width) *
+                                 static_cast<std::size_t>(info.height));
+  Frame frame;
+  for (;;) {
+    const Status s = opened.value()->next(frame);
+    if (s.code() == StatusCode::kEndOfStream) return last;
+    if (!s) return s;
+    for (int y = 0; y < info.height; ++y) {
+      std::copy_n(frame.luma.row(y), info.width,
+                  last.data() + static_cast<std::size_t>(y) * info.width);
+    }
+  }
+}
+
+Status write_model_file(const std::string& dir, const std::string& text) {
+  if (text.empty()) return Status::ok();
+  AtomicFile file;
+  STRIDECAM_RETURN_IF_ERROR(file.open(dir, "body_model.txt"));
+  STRIDECAM_RETURN_IF_ERROR(file.write(text));
+  return file.commit();
+}
+
+}  // namespace
+
+namespace {
+
+Result<AnalysisReport> analyse_once(
+    const AnalyzeOptions& options, const std::vector<std::uint8_t>* background,
+    void (*progress)(void* ctx, std::int64_t done, std::int64_t total), void* progress_ctx) {
   // Output first: a run that cannot write should fail before minutes of work.
   STRIDECAM_RETURN_IF_ERROR(prepare_output_directory(options.out_dir));
+  std::optional<CameraCalibration> calibration;
+  if (!options.calibration_path.empty()) {
+    auto loaded = load_calibration(options.calibration_path);
+    if (!loaded) return loaded.status();
+    calibration = *loaded;
+  }
   auto opened = open_video(options.video_path, options.fps_override);
   if (!opened) return opened.status();
   FrameSource& source = *opened.value();
+  const VideoInfo info = source.info();
 
-  AtomicFile angles;
-  STRIDECAM_RETURN_IF_ERROR(angles.open(options.out_dir, "angles.csv"));
-  STRIDECAM_RETURN_IF_ERROR(angles.write(kAnglesCsvHeader));
+  FrameTracking tracking;
+  STRIDECAM_RETURN_IF_ERROR(tracking.configure(options, info.width, info.height, info.fps));
+  if (!options.background_path.empty()) {
+    STRIDECAM_RETURN_IF_ERROR(load_background(options.background_path, info, tracking));
+  } else if (background != nullptr) {
+    STRIDECAM_RETURN_IF_ERROR(
+        tracking.set_background({background->data(), info.width, info.height, info.width}));
+  }
+  FrameUndistorter undistorter;
+  std::vector<std::uint8_t> undistorted;
+  if (calibration) {
+    STRIDECAM_RETURN_IF_ERROR(undistorter.configure(*calibration, info.width, info.height));
+    undistorted.resize(static_cast<std::size_t>(info.width) *
+                       static_cast<std::size_t>(info.height));
+  }
 
   AnalysisReport report;
-  report.fps = source.info().fps;
-  char row[kAnglesRowCapacity];
+  report.fps = info.fps;
+  std::vector<TrackedFrame> tracked;
+  if (info.frame_count > 0) tracked.reserve(static_cast<std::size_t>(info.frame_count));
   Frame frame;
   for (;;) {
     const Status s = source.next(frame);
     if (s.code() == StatusCode::kEndOfStream) break;
     if (!s) return s;
-    // No tracker yet: every frame is reported untracked, never with invented angles.
-    const std::size_t n = format_angles_row(row, sizeof row, report.frames, report.fps, nullptr);
-    STRIDECAM_RETURN_IF_ERROR(angles.write({row, n}));
+    ConstGrayView luma = frame.luma;
+    if (calibration) {
+      const GrayView out{undistorted.data(), info.width, info.height, info.width};
+      undistorter.apply(frame.luma, out);
+      luma = out;
+    }
+    STRIDECAM_RETURN_IF_ERROR(tracking.process(luma, tracked));
     ++report.frames;
-    if (progress) progress(progress_ctx, report.frames, source.info().frame_count);
+    if (progress) progress(progress_ctx, report.frames, info.frame_count);
   }
   if (report.frames == 0) {
     return Status::error(StatusCode::kDataLoss, "video '%s' holds no frames",
                          options.video_path.c_str());
   }
-  STRIDECAM_RETURN_IF_ERROR(angles.commit());
+  if (!tracking.learned_background()) {
+    return Status::error(StatusCode::kFailedPrecondition,
+                         "the video ends before the empty background was learned (%lld frames)",
+                         static_cast<long long>(report.frames));
+  }
+
+  AnalysisScene scene = scene_from_options(options, info.fps, info.width, info.height);
+  if (calibration && calibration->plane_px_per_m) scene.px_per_m = *calibration->plane_px_per_m;
+  auto gait = write_gait_outputs(tracked, scene, options.out_dir,
+                                 {options.video_path, options.fps_override, options.overlay_path});
+  if (!gait) return gait.status();
+  STRIDECAM_RETURN_IF_ERROR(write_model_file(options.out_dir, tracking.model_text()));
+  report.valid_frames = gait->valid_frames;
+  report.strides = gait->strides;
   return report;
+}
+
+}  // namespace
+
+Result<AnalysisReport> run_analysis(const AnalyzeOptions& options,
+                                    void (*progress)(void* ctx, std::int64_t done,
+                                                     std::int64_t total),
+                                    void* progress_ctx) {
+  auto first = analyse_once(options, nullptr, progress, progress_ctx);
+  if (first || first.status().code() != StatusCode::kFailedPrecondition ||
+      !options.background_path.empty()) {
+    return first;
+  }
+  // No empty treadmill at the start: try the clip's last frame as the background.
+  auto opened = open_video(options.video_path, options.fps_override);
+  if (!opened) return opened.status();
+  auto last = read_last_frame(options, opened.value()->info());
+  if (!last) return last.status();
+  auto second = analyse_once(options, &last.value(), progress, progress_ctx);
+  if (!second && second.status().code() == StatusCode::kFailedPrecondition) return first;
+  if (second) second->background_from_last_frame = true;
+  return second;
 }
 
 }  // namespace stridecam

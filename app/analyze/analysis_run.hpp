@@ -12,6 +12,8 @@ namespace stridecam {
 struct AnalysisReport {
   std::int64_t frames = 0;
   std::int64_t valid_frames = 0;
+  int strides = 0;
+  bool background_from_last_frame = false;  // the clip had no empty frames at its start
   double fps = 0;
 };
 

@@ -42,21 +42,18 @@ Result<AnalyzeOptions> parse_analyze_options(int argc, char** argv) {
   }
   if (auto v = p.get("facing")) {
     if (*v == "auto")
-      o.facing = Facing::kAuto;
+      o.facing = FacingOption::kAuto;
     else if (*v == "left")
-      o.facing = Facing::kLeft;
+      o.facing = FacingOption::kLeft;
     else if (*v == "right")
-      o.facing = Facing::kRight;
+      o.facing = FacingOption::kRight;
     else
       return Status::error(StatusCode::kInvalidArgument,
                            "--facing must be auto, left or right, not '%s'", v->c_str());
   }
-  for (const char* unsupported : {"calibration", "background", "overlay"}) {
-    if (p.has(unsupported)) {
-      return Status::error(StatusCode::kInvalidArgument,
-                           "--%s is not available in this version of stridecam", unsupported);
-    }
-  }
+  if (auto v = p.get("calibration")) o.calibration_path = *v;
+  if (auto v = p.get("background")) o.background_path = *v;
+  if (auto v = p.get("overlay")) o.overlay_path = *v;
   return o;
 }
 

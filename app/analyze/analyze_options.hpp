@@ -8,7 +8,7 @@
 
 namespace stridecam {
 
-enum class Facing { kAuto, kLeft, kRight };
+enum class FacingOption { kAuto, kLeft, kRight };
 
 struct AnalyzeOptions {
   std::string video_path;
@@ -19,7 +19,7 @@ struct AnalyzeOptions {
   std::string calibration_path;
   std::string background_path;
   std::string overlay_path;
-  Facing facing = Facing::kAuto;
+  FacingOption facing = FacingOption::kAuto;
 };
 
 // Parses analyze's command line (argv[0] = "analyze").

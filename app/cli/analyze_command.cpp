@@ -25,9 +25,14 @@ int run_analyze_command(int argc, char** argv) {
     print_error("analyze", report.status().message());
     return kExitFailure;
   }
-  std::printf("analyzed %lld frames at %.2f fps (%lld with a tracked runner); results in %s\n",
-              static_cast<long long>(report->frames), report->fps,
-              static_cast<long long>(report->valid_frames), options->out_dir.c_str());
+  if (report->background_from_last_frame) {
+    std::printf("no empty background at the start of the video: used its last frame instead\n");
+  }
+  std::printf(
+      "analyzed %lld frames at %.2f fps (%lld with a tracked runner, %d strides); results in %s "
+      "(angles.csv, events.csv, summary.json, report.html)\n",
+      static_cast<long long>(report->frames), report->fps,
+      static_cast<long long>(report->valid_frames), report->strides, options->out_dir.c_str());
   return kExitOk;
 }
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <string>
 
+#include "app/cli/calibrate_command.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/protocol_commands.hpp"
 #include "app/device/device_command.hpp"
@@ -15,6 +16,7 @@ constexpr Command kCommands[] = {
      "VIDEO --out DIR [--fps F] [--subject-height M] [--belt-speed MPS] [--calibration FILE]\n"
      "                  [--facing auto|left|right] [--background IMAGE] [--overlay FILE]",
      "analyse a recorded video offline: angles.csv (and more) in DIR", run_analyze_command},
+    {"calibrate", kCalibrateSynopsis, kCalibrateSummary, run_calibrate_command},
     {"devices", "", "list the cameras and GPIO chips this board offers", run_devices_command},
     {"run", "[--config FILE]",
      "the board service: wait for the button, track, record and stream sessions",

@@ -1,1 +1,5 @@
 add_subdirectory(image)
+add_subdirectory(segment)
+add_subdirectory(body)
+add_subdirectory(track)
+add_subdirectory(gait)

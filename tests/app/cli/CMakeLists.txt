@@ -2,5 +2,5 @@ stridecam_add_test(NAME analyze_command_test SOURCES analyze_command_test.cpp LI
 target_compile_definitions(analyze_command_test PRIVATE STRIDECAM_BINARY="$<TARGET_FILE:stridecam>")
 add_dependencies(analyze_command_test stridecam)
 if(STRIDECAM_OFFLINE_TOOLS)
-  target_link_libraries(analyze_command_test PRIVATE stridecam::opencv_videoio)
+  target_link_libraries(analyze_command_test PRIVATE stridecam::opencv_videoio stridecam_synth)
 endif()

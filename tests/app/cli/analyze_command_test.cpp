@@ -13,6 +13,8 @@
 
 #if defined(STRIDECAM_OFFLINE_TOOLS)
 #include <opencv2/videoio.hpp>
+
+#include "tests/synth/generator.hpp"
 #endif
 
 namespace stridecam {
@@ -27,13 +29,14 @@ const std::string kHeader =
     "r_hip,l_hip,r_knee,l_knee,r_ankle,l_ankle";
 
 // A small 4:2:0 YUV4MPEG2 clip: a bright square moving over grey.
-void write_y4m(const std::string& path, int frames, std::size_t cut_bytes = 0) {
+void write_y4m(const std::string& path, int frames, std::size_t cut_bytes = 0,
+               bool with_square = true) {
   const int w = 64, h = 48;
   std::string data = "YUV4MPEG2 W64 H48 F120:1 Ip A1:1 C420jpeg\n";
   for (int f = 0; f < frames; ++f) {
     data += "FRAME\n";
     std::string y(static_cast<std::size_t>(w * h), '\x50');
-    for (int r = 10; r < 30; ++r)
+    for (int r = 10; with_square && r < 30; ++r)
       for (int c = f % 40; c < f % 40 + 12; ++c)
         y[static_cast<std::size_t>(r * w + c)] = '\xC0';
     data += y + std::string(static_cast<std::size_t>(w * h / 2), '\x80');
@@ -66,27 +69,46 @@ void expect_clean_failure(const testing::CommandResult& r, int code, const std::
   }
 }
 
-TEST(Analyze, WritesOneUntrackedRowPerFrameWithTheContractHeader) {
-  const std::string dir = fresh_test_dir("analyze_ok");
-  write_y4m(dir + "/clip.y4m", 30);
+TEST(Analyze, AClipWithNoRunnerFailsWithoutInventingResults) {
+  const std::string dir = fresh_test_dir("analyze_no_runner");
+  write_y4m(dir + "/clip.y4m", 200, 0, /*with_square=*/false);
   const auto r =
       run_command({STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/out"});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto lines = read_lines(dir + "/out/angles.csv");
-  ASSERT_EQ(lines.size(), 31U);
-  EXPECT_EQ(lines[0], kHeader);
-  EXPECT_EQ(lines[1], "0,0.000000,0,,,,,,,,,,,,,,");
-  EXPECT_EQ(lines[30], "29,0.241667,0,,,,,,,,,,,,,,");  // time_s = frame / fps
+  expect_clean_failure(r, 1, "no runner", dir + "/out");
 }
 
-TEST(Analyze, FpsOptionOverridesTheFileRate) {
-  const std::string dir = fresh_test_dir("analyze_fps");
-  write_y4m(dir + "/clip.y4m", 3);
-  const auto r = run_command(
-      {STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/out", "--fps", "240"});
+#if defined(STRIDECAM_OFFLINE_TOOLS)
+// A real (synthetic) runner: every frame gets a row, tracked rows carry
+// numbers, untracked rows none, and time_s follows --fps.
+TEST(Analyze, WritesOneRowPerFrameWithTheContractHeader) {
+  const std::string dir = fresh_test_dir("analyze_runner");
+  auto clip = synth::scenario_by_name("quick");
+  ASSERT_TRUE(clip.is_ok());
+  ASSERT_TRUE(synth::generate_clip(*clip, dir + "/clip").is_ok());
+  const std::string video = dir + "/clip/video.y4m";
+  const auto r = run_command({STRIDECAM_BINARY, "analyze", video, "--out", dir + "/out"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(read_lines(dir + "/out/angles.csv")[2], "1,0.004167,0,,,,,,,,,,,,,,");
+  const auto lines = read_lines(dir + "/out/angles.csv");
+  const auto truth = read_lines(dir + "/clip/angles.csv");
+  ASSERT_EQ(lines.size(), truth.size());
+  EXPECT_EQ(lines[0], kHeader);
+  EXPECT_EQ(lines[1], "0,0.000000,0,,,,,,,,,,,,,,");  // the empty treadmill
+  int tracked = 0;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const bool valid = lines[i].find(",1,") != std::string::npos;
+    tracked += valid;
+    if (!valid) EXPECT_NE(lines[i].find(",0,,,,,,,,,,,,,,"), std::string::npos) << lines[i];
+  }
+  EXPECT_GT(tracked, static_cast<int>(lines.size()) / 2);
+  for (const char* file : {"events.csv", "summary.json", "report.html", "body_model.txt"}) {
+    EXPECT_TRUE(fs::exists(dir + "/out/" + file)) << file;
+  }
+  const auto slow =
+      run_command({STRIDECAM_BINARY, "analyze", video, "--out", dir + "/slow", "--fps", "59.94"});
+  ASSERT_EQ(slow.exit_code, 0) << slow.err;
+  EXPECT_EQ(read_lines(dir + "/slow/angles.csv")[2].substr(0, 11), "1,0.016683,");
 }
+#endif
 
 TEST(Analyze, MissingVideoFails) {
   const std::string dir = fresh_test_dir("analyze_missing");
@@ -137,13 +159,13 @@ TEST(Analyze, TruncatedMp4Fails) {
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   ASSERT_GT(bytes.size(), 2000U);
   std::ofstream(dir + "/cut.mp4", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  // The whole file decodes (it only lacks a runner); half of it does not.
   const auto ok =
       run_command({STRIDECAM_BINARY, "analyze", dir + "/full.mp4", "--out", dir + "/good"});
-  ASSERT_EQ(ok.exit_code, 0) << ok.err;
-  EXPECT_EQ(read_lines(dir + "/good/angles.csv").size(), 61U);
+  expect_clean_failure(ok, 1, "no runner", dir + "/good");
   const auto r =
       run_command({STRIDECAM_BINARY, "analyze", dir + "/cut.mp4", "--out", dir + "/out"});
-  expect_clean_failure(r, 1, "cut.mp4", dir + "/out");
+  expect_clean_failure(r, 1, "truncated", dir + "/out");
 }
 #endif
 

@@ -1,0 +1,137 @@
+#include "algo/body/proportional_model.hpp"
+
+#include <initializer_list>
+
+namespace stridecam {
+namespace {
+
+// Body frame: x forward, y up, units of stature, origin on the floor below
+// the hip joint.
+struct BodyPoint {
+  float forward;
+  float up;
+};
+
+class ModelBuilder {
+ public:
+  explicit ModelBuilder(const ProportionalModelSpec& spec) : spec_(spec) {
+    model_.width_px = spec.width_px;
+    model_.height_px = spec.height_px;
+    model_.facing = spec.facing;
+  }
+
+  Point2f to_image(BodyPoint p) const {
+    const float sign = spec_.facing == Facing::kRight ? 1.0F : -1.0F;
+    return {spec_.floor_below_hip_px.x + sign * p.forward * spec_.stature_px,
+            spec_.floor_below_hip_px.y - p.up * spec_.stature_px};
+  }
+
+  void add_polygon(BodySegment segment, std::initializer_list<BodyPoint> points) {
+    SegmentShape& shape = model_.shapes[index_of(segment)];
+    ConvexPolygon& polygon = shape.polygons[shape.polygon_count++];
+    for (const BodyPoint& p : points)
+      polygon.vertices[polygon.count++] = to_image(p);
+    if (polygon_area_px2(polygon) < 0) {
+      for (int i = 0, j = polygon.count - 1; i < j; ++i, --j) {
+        const Point2f t = polygon.vertices[i];
+        polygon.vertices[i] = polygon.vertices[j];
+        polygon.vertices[j] = t;
+      }
+    }
+  }
+
+  void set_landmark(Landmark l, BodyPoint p) { model_.landmarks[index_of(l)] = to_image(p); }
+
+  BodyModel take() const { return model_; }
+
+ private:
+  ProportionalModelSpec spec_;
+  BodyModel model_;
+};
+
+// Winter's heights (fractions of stature).
+constexpr float kHipUp = 0.530F;
+constexpr float kKneeUp = 0.285F;
+constexpr float kAnkleUp = 0.039F;
+constexpr float kFootLength = 0.152F;
+constexpr float kShoulderUp = 0.818F;
+constexpr float kNeckUp = 0.870F;  // base of the head, at chin height
+
+void add_leg(ModelBuilder& b, float d, BodySegment thigh, BodySegment shank, BodySegment foot) {
+  // Thigh: from just above the hip (overlapping the pelvis) to just below the
+  // knee, tapering from the buttock/groin depth to the knee depth.
+  b.add_polygon(thigh, {{0.050F * d, kHipUp + 0.030F},
+                        {0.053F * d, kHipUp - 0.060F},
+                        {0.030F * d, kKneeUp - 0.010F},
+                        {-0.028F * d, kKneeUp - 0.010F},
+                        {-0.045F * d, kHipUp - 0.080F},
+                        {-0.048F * d, kHipUp + 0.030F}});
+  // Shank: knee to ankle with the calf bulge behind.
+  b.add_polygon(shank, {{0.029F * d, kKneeUp + 0.015F},
+                        {0.019F * d, kAnkleUp + 0.005F},
+                        {-0.017F * d, kAnkleUp + 0.005F},
+                        {-0.037F * d, kKneeUp - 0.070F},
+                        {-0.032F * d, kKneeUp + 0.015F}});
+  // Foot (with shoe): heel behind the ankle, sole on the floor.
+  const float heel = -0.042F;
+  const float toe = heel + kFootLength;
+  b.add_polygon(foot, {{heel, 0.000F},
+                       {toe, 0.000F},
+                       {toe, 0.014F},
+                       {0.030F, 0.050F},
+                       {-0.018F, 0.062F},
+                       {heel, 0.040F}});
+}
+
+}  // namespace
+
+BodyModel proportional_body_model(const ProportionalModelSpec& spec) {
+  ModelBuilder b(spec);
+  const float t = spec.trunk_depth_scale;
+  const float d = spec.limb_depth_scale;
+
+  // Trunk (with the arms held beside it) and head.
+  b.add_polygon(BodySegment::kTrunk, {{-0.070F * t, 0.590F},
+                                      {0.060F * t, 0.590F},
+                                      {0.075F * t, 0.700F},
+                                      {0.065F * t, kShoulderUp},
+                                      {0.025F * t, kShoulderUp + 0.025F},
+                                      {-0.045F * t, kShoulderUp + 0.025F},
+                                      {-0.070F * t, kShoulderUp - 0.020F},
+                                      {-0.075F * t, 0.700F}});
+  b.add_polygon(BodySegment::kTrunk, {{-0.030F, kShoulderUp + 0.010F},
+                                      {0.030F, kShoulderUp + 0.010F},
+                                      {0.070F, 0.915F},
+                                      {0.060F, 0.975F},
+                                      {0.015F, 1.000F},
+                                      {-0.035F, 0.995F},
+                                      {-0.062F, 0.950F},
+                                      {-0.058F, 0.890F}});
+  // Pelvis: buttocks behind, belly in front, from the thigh tops to the iliac crest.
+  b.add_polygon(BodySegment::kPelvis, {{-0.078F * t, kHipUp - 0.035F},
+                                       {0.058F * t, kHipUp - 0.025F},
+                                       {0.062F * t, 0.625F},
+                                       {-0.070F * t, 0.625F}});
+  add_leg(b, d, BodySegment::kRightThigh, BodySegment::kRightShank, BodySegment::kRightFoot);
+  add_leg(b, d, BodySegment::kLeftThigh, BodySegment::kLeftShank, BodySegment::kLeftFoot);
+
+  b.set_landmark(Landmark::kNeck, {0.0F, kNeckUp});
+  b.set_landmark(Landmark::kLumbosacral, {-0.035F, 0.590F});
+  for (const Landmark hip : {Landmark::kRightHip, Landmark::kLeftHip})
+    b.set_landmark(hip, {0, kHipUp});
+  for (const Landmark knee : {Landmark::kRightKnee, Landmark::kLeftKnee}) {
+    b.set_landmark(knee, {0, kKneeUp});
+  }
+  for (const Landmark ankle : {Landmark::kRightAnkle, Landmark::kLeftAnkle}) {
+    b.set_landmark(ankle, {0, kAnkleUp});
+  }
+  for (const Landmark heel : {Landmark::kRightHeel, Landmark::kLeftHeel}) {
+    b.set_landmark(heel, {-0.042F, 0.0F});
+  }
+  for (const Landmark toe : {Landmark::kRightToe, Landmark::kLeftToe}) {
+    b.set_landmark(toe, {-0.042F + kFootLength, 0.0F});
+  }
+  return b.take();
+}
+
+}  // namespace stridecam

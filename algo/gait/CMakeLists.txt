@@ -1,0 +1,13 @@
+# Gait analysis: smoothing, gait events, stride parameters. Pure computation.
+add_library(stridecam_gait STATIC
+  banded_solver.cpp
+  belt_line.cpp
+  belt_speed.cpp
+  fixed_lag_smoother.cpp
+  gait_events.cpp
+  live_angle_smoother.cpp
+  series_smoother.cpp
+  smoothing_spline.cpp
+  stride_parameters.cpp
+)
+target_link_libraries(stridecam_gait PUBLIC stridecam_core Eigen3::Eigen)

@@ -1,0 +1,21 @@
+// Where the belt is, from the feet alone: every stance puts the lowest point
+// of the sole on the belt, and a runner spends about a third of each stride
+// per foot in stance, so the deepest fifth of all foot samples lies on it.
+// Image convention: y grows downwards (pixels).
+#pragma once
+
+#include <optional>
+#include <span>
+
+namespace stridecam {
+
+struct BeltLine {
+  double y_px = 0;       // belt surface
+  double spread_px = 0;  // robust spread of the stance samples (noise level)
+};
+
+// lowest_foot_y_px: per frame and foot, the largest y of heel and toe; NaN
+// where untracked. Empty when there are too few samples to say.
+std::optional<BeltLine> find_belt_line(std::span<const double> lowest_foot_y_px);
+
+}  // namespace stridecam

@@ -1,0 +1,42 @@
+// Measured choices of the gait analysis, in one place (README: "Smoothing").
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+namespace stridecam {
+
+// Half-gain frequency of the angle smoothing spline. Chosen by
+// tests/algo/gait/smoothing_accuracy_test.cpp: real RBDS001 joint-angle cycles
+// with tracker-like noise; near the RMSE minimum at 60, 120 and 240 fps. The
+// paper's MATLAB csaps p = 0.8 on frame numbers is 0.225 * fps (27 Hz at 120).
+inline constexpr double kAngleSmoothingCutoffHz = 10.0;
+
+// Live latency of the fixed-lag smoother: beyond ~1/(2.5 * cutoff) seconds
+// the newest samples no longer move the estimate (same test).
+inline constexpr double kLiveSmoothingLagS = 0.075;
+inline int live_smoothing_lag_frames(double fps) {
+  return std::max(1, static_cast<int>(std::lround(kLiveSmoothingLagS * fps)));
+}
+
+// Gaps of invalid frames up to this long are bridged by the spline.
+inline constexpr double kMaxFilledGapS = 0.1;
+
+// A foot is on the belt while its heel or its ball is within this fraction of
+// the foot length of that point's stance level: 13 mm for a 26 cm foot. On the
+// RBDS001 markers vs force plate (fukuchi_events_test.cpp) 10-12 mm is best
+// (3.4-3.7 ms MAE); on the generator's nominal clip 0.05 beat 0.03 and 0.08
+// (tests/bench/analysis_bench.cpp, README "Gait events").
+inline constexpr double kContactThresholdPerFootLength = 0.05;
+// ... and at least this many sigmas of the smoothed foot points' noise (MAD
+// of second differences, scaled by the smoothing), so tracking jitter does
+// not chop one stance into several.
+inline constexpr double kContactThresholdNoiseSigmas = 3.0;
+// The ball of the foot at this fraction of the heel-toe sole line (the
+// metatarsal heads; the generator's and RBDS001's feet put them at 0.78-0.85).
+inline constexpr double kBallOfFootFraction = 0.85;
+// Foot points are smoothed lightly before contact detection (bridging short
+// gaps); 20 Hz keeps the landing's corner (12 Hz moved strikes by ~1 ms more).
+inline constexpr double kFootSmoothingCutoffHz = 20.0;
+
+}  // namespace stridecam

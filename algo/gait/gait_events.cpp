@@ -1,0 +1,88 @@
+#include "algo/gait/gait_events.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace stridecam {
+namespace {
+
+bool on_belt(double c, double threshold) {
+  return std::isfinite(c) && c < threshold;
+}
+
+// Fractional frame where the clearance crosses the threshold between a and a+1.
+double crossing(std::span<const double> c, std::size_t a, double threshold) {
+  const double d = c[a] - c[a + 1];
+  if (d == 0) return static_cast<double>(a) + 0.5;
+  const double u = std::clamp((c[a] - threshold) / d, 0.0, 1.0);
+  return static_cast<double>(a) + u;
+}
+
+}  // namespace
+
+std::vector<ContactInterval> find_contacts(std::span<const double> c, const GaitEventOptions& o) {
+  std::vector<ContactInterval> runs;
+  const std::size_t n = c.size();
+  std::size_t i = 0;
+  while (i < n) {
+    if (!on_belt(c[i], o.contact_threshold)) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j + 1 < n && on_belt(c[j + 1], o.contact_threshold))
+      ++j;
+    ContactInterval run;
+    run.start_seen = i > 0 && std::isfinite(c[i - 1]);
+    run.end_seen = j + 1 < n && std::isfinite(c[j + 1]);
+    run.start_frame =
+        run.start_seen ? crossing(c, i - 1, o.contact_threshold) : static_cast<double>(i);
+    run.end_frame = run.end_seen ? crossing(c, j, o.contact_threshold) : static_cast<double>(j);
+    runs.push_back(run);
+    i = j + 1;
+  }
+  // Merge stances split by a short lift (noise), then drop brief dips.
+  std::vector<ContactInterval> merged;
+  for (const ContactInterval& r : runs) {
+    if (!merged.empty() && merged.back().end_seen && r.start_seen &&
+        (r.start_frame - merged.back().end_frame) / o.fps < o.min_swing_s) {
+      merged.back().end_frame = r.end_frame;
+      merged.back().end_seen = r.end_seen;
+    } else {
+      merged.push_back(r);
+    }
+  }
+  std::erase_if(merged, [&](const ContactInterval& r) {
+    return r.start_seen && r.end_seen && (r.end_frame - r.start_frame) / o.fps < o.min_contact_s;
+  });
+  return merged;
+}
+
+Result<std::vector<GaitEvent>> detect_gait_events(std::span<const double> right_clearance,
+                                                  std::span<const double> left_clearance,
+                                                  const GaitEventOptions& o) {
+  if (!(o.fps > 0) || !(o.contact_threshold > 0) ||
+      right_clearance.size() != left_clearance.size()) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "gait events need a frame rate, a contact threshold and equal series");
+  }
+  std::vector<GaitEvent> events;
+  const std::span<const double> series[2] = {right_clearance, left_clearance};
+  for (int side = 0; side < 2; ++side) {
+    for (const ContactInterval& r : find_contacts(series[side], o)) {
+      if (r.start_seen) {
+        const double t = r.start_frame / o.fps + o.foot_strike_offset_s;
+        events.push_back({static_cast<Side>(side), GaitEventType::kFootStrike, t, t * o.fps});
+      }
+      if (r.end_seen) {
+        const double t = r.end_frame / o.fps + o.toe_off_offset_s;
+        events.push_back({static_cast<Side>(side), GaitEventType::kToeOff, t, t * o.fps});
+      }
+    }
+  }
+  std::sort(events.begin(), events.end(),
+            [](const GaitEvent& a, const GaitEvent& b) { return a.time_s < b.time_s; });
+  return events;
+}
+
+}  // namespace stridecam

@@ -1,0 +1,54 @@
+// Foot strike and toe-off per side from the foot's clearance above the belt:
+// a foot is on the belt while its lowest sole point is within a threshold of
+// it. Times are interpolated between frames where the clearance crosses the
+// threshold, so they are sub-frame. An event needs a tracked frame on both
+// sides of its crossing: contacts cut by the clip's ends or a tracking gap
+// give no invented event.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "algo/core/status.hpp"
+#include "algo/gait/body_angles.hpp"
+
+namespace stridecam {
+
+enum class GaitEventType : std::uint8_t { kFootStrike, kToeOff };
+
+struct GaitEvent {
+  Side side = kRight;
+  GaitEventType type = GaitEventType::kFootStrike;
+  double time_s = 0;  // sub-frame
+  double frame = 0;   // time_s * fps, fractional
+};
+
+struct GaitEventOptions {
+  double fps = 120;
+  // Clearance (same unit as the series) below which the foot is on the belt.
+  double contact_threshold = 0;
+  // A constant shift of strikes/toe-offs, seconds, for a threshold crossing
+  // that leads or lags the force-plate event (measured, see README).
+  double foot_strike_offset_s = 0;
+  double toe_off_offset_s = 0;
+  double min_contact_s = 0.08;  // shorter dips are a swinging foot brushing the line
+  double min_swing_s = 0.12;    // shorter lifts are noise inside one stance
+};
+
+// clearance[side][frame]: height of the foot's lowest point above the belt;
+// NaN where the foot is untracked. Events come out sorted by time.
+Result<std::vector<GaitEvent>> detect_gait_events(std::span<const double> right_clearance,
+                                                  std::span<const double> left_clearance,
+                                                  const GaitEventOptions& options);
+
+// Contact intervals [strike, toe-off] in fractional frames for one side,
+// including those cut by the clip's ends (for belt-speed estimation).
+struct ContactInterval {
+  double start_frame = 0, end_frame = 0;
+  bool start_seen = false, end_seen = false;  // crossing observed, not cut off
+};
+std::vector<ContactInterval> find_contacts(std::span<const double> clearance,
+                                           const GaitEventOptions& options);
+
+}  // namespace stridecam

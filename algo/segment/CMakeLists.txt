@@ -1,0 +1,12 @@
+add_library(stridecam_segment STATIC
+  background_model.cpp
+  background_model_kernels.cpp
+  bit_morphology.cpp
+  blob_labeller.cpp
+  distance_transform.cpp
+  luma_downsampler.cpp
+  mask_kernels.cpp
+  segmenter.cpp
+  segmenter_stages.cpp
+)
+target_link_libraries(stridecam_segment PUBLIC stridecam_core stridecam_image)

@@ -1,0 +1,220 @@
+#include "algo/segment/segmenter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+#include "algo/segment/segmenter_stages.hpp"
+
+namespace stridecam {
+using namespace segmenter_detail;  // NOLINT(google-build-using-namespace)
+namespace {
+
+int fraction_of(float fraction, int size) {
+  return static_cast<int>(std::lround(std::clamp(fraction, 0.0F, 1.0F) * static_cast<float>(size)));
+}
+
+}  // namespace
+
+BitMaskView Segmenter::bits(std::vector<std::uint64_t>& storage) const {
+  return {storage.data(), width_, height_, words_per_row_};
+}
+
+GrayView Segmenter::plane(std::vector<std::uint8_t>& storage) const {
+  return {storage.data(), width_, height_, width_};
+}
+
+Status Segmenter::configure(const SegmenterConfig& config, int input_width, int input_height) {
+  phase_ = SegmentationPhase::kUnconfigured;
+  if (input_width < 8 || input_height < 8 || input_width > 8192 || input_height > 8192) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "input size %dx%d is outside 8..8192 pixels per side", input_width,
+                         input_height);
+  }
+  if (config.processing_width < 8 || config.processing_height < 0 || config.learning_frames < 0 ||
+      !(config.frame_rate_hz > 0.0F) || config.learning_s < 0.0F) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "processing width must be >= 8, frame rate > 0, learning time >= 0");
+  }
+  config_ = config;
+  learning_frames_ =
+      config.learning_frames > 0
+          ? config.learning_frames
+          : std::max(1, static_cast<int>(std::lround(config.learning_s * config.frame_rate_hz)));
+  input_width_ = input_width;
+  input_height_ = input_height;
+  processing_size_for(input_width, input_height, config.processing_width, config.processing_height,
+                      width_, height_);
+  STRIDECAM_RETURN_IF_ERROR(downsampler_.configure(input_width, input_height, width_, height_));
+  STRIDECAM_RETURN_IF_ERROR(model_.configure(config, width_, height_));
+  STRIDECAM_RETURN_IF_ERROR(labeller_.configure(width_, height_));
+  STRIDECAM_RETURN_IF_ERROR(distance_.configure(width_, height_));
+  words_per_row_ = BitMaskView::words_per_row_for(width_);
+  const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  smooth_rows_.assign(static_cast<std::size_t>(width_), 0);
+  for (auto* p : {&luma_, &model_input_, &previous_luma_, &raw_, &silhouette_, &sobel_, &edges_,
+                  &distance_px_}) {
+    p->assign(pixels, 0);
+  }
+  gate_.assign(pixels, kGateOpen);
+  reference_.assign(
+      static_cast<std::size_t>((width_ + kBrightnessGridStep - 1) / kBrightnessGridStep) *
+          static_cast<std::size_t>((height_ + kBrightnessGridStep - 1) / kBrightnessGridStep),
+      0);
+  const std::size_t words = BitMaskView::words_for(width_, height_);
+  for (auto* p : {&raw_bits_, &clean_bits_, &silhouette_bits_, &edge_bits_, &scratch_bits_}) {
+    p->assign(words, 0);
+  }
+  frame_box_ = {0, 0, width_, height_};
+  const RoiFractions& r = config.roi;
+  configured_roi_ = PixelBox{fraction_of(r.left, width_), fraction_of(r.top, height_),
+                             fraction_of(r.right, width_), fraction_of(r.bottom, height_)}
+                        .clipped(frame_box_);
+  if (configured_roi_.empty()) {
+    return Status::error(StatusCode::kInvalidArgument, "the region of interest is empty");
+  }
+  min_runner_area_px_ =
+      std::max(1, static_cast<int>(config.min_runner_area_fraction * static_cast<float>(pixels)));
+  restart_learning();
+  return Status::ok();
+}
+
+void Segmenter::restart_learning() {
+  if (width_ == 0) return;
+  model_.begin_learning();
+  learning_seen_ = 0;
+  moving_frames_ = 0;
+  frame_index_ = 0;
+  std::fill(gate_.begin(), gate_.end(), kGateOpen);
+  runner_found_ = false;
+  frames_since_runner_ = 1 << 20;
+  zone_valid_ = false;
+  clear_outputs();
+  phase_ = SegmentationPhase::kLearning;
+}
+
+Status Segmenter::check_input(ConstGrayView luma) const {
+  if (phase_ == SegmentationPhase::kUnconfigured) {
+    return Status::error(StatusCode::kFailedPrecondition, "the segmenter is not configured");
+  }
+  if (luma.empty()) return Status::error(StatusCode::kInvalidArgument, "empty luma frame");
+  if (!luma.same_size(input_width_, input_height_) || luma.stride < luma.width) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "luma frame is %dx%d (stride %td), configured for %dx%d", luma.width,
+                         luma.height, luma.stride, input_width_, input_height_);
+  }
+  return Status::ok();
+}
+
+Status Segmenter::set_background(ConstGrayView luma) {
+  STRIDECAM_RETURN_IF_ERROR(check_input(luma));
+  reduce(luma);
+  model_.learn_from_single_image(plane(model_input_));
+  take_brightness_reference();
+  std::fill(gate_.begin(), gate_.end(), kGateOpen);
+  runner_found_ = false;
+  frames_since_runner_ = 1 << 20;
+  zone_valid_ = false;
+  clear_outputs();
+  phase_ = SegmentationPhase::kTracking;
+  return Status::ok();
+}
+
+Result<SegmentationFrame> Segmenter::process(ConstGrayView luma) {
+  STRIDECAM_RETURN_IF_ERROR(check_input(luma));
+  if (phase_ == SegmentationPhase::kNoEmptyBackground) {
+    return Status::error(StatusCode::kFailedPrecondition,
+                         "the runner was in view from the first frame, so there is no empty "
+                         "background to learn; give an empty-treadmill image (--background IMAGE)");
+  }
+  reduce(luma);
+  if (phase_ == SegmentationPhase::kLearning) {
+    learn(plane(model_input_));
+    if (phase_ == SegmentationPhase::kNoEmptyBackground) {
+      return Status::error(StatusCode::kFailedPrecondition,
+                           "someone moved in view during %d of %d learning frames: no empty "
+                           "background; start with the treadmill empty or give --background IMAGE",
+                           moving_frames_, learning_seen_);
+    }
+  } else {
+    track();
+  }
+  ++frame_index_;
+  return make_frame();
+}
+
+void Segmenter::reduce(ConstGrayView luma) {
+  downsampler_.run(luma, plane(luma_));
+  if (!config_.smooth_input) {
+    std::copy(luma_.begin(), luma_.end(), model_input_.begin());
+    return;
+  }
+  for (int y = 0; y < height_; ++y) {
+    const std::uint8_t* row = luma_.data() + std::ptrdiff_t{y} * width_;
+    const std::uint8_t* above = y > 0 ? row - width_ : row;
+    const std::uint8_t* below = y + 1 < height_ ? row + width_ : row;
+    smooth_row_neon(above, row, below, width_, smooth_rows_.data(),
+                    model_input_.data() + std::ptrdiff_t{y} * width_);
+  }
+}
+
+void Segmenter::learn(ConstGrayView small) {
+  if (learning_seen_ > 0) {
+    int moving = 0;
+    for (std::size_t i = 0; i < luma_.size(); ++i) {
+      moving += std::abs(luma_[i] - previous_luma_[i]) > config_.presence_change_luma;
+    }
+    const auto limit = config_.presence_moving_pixels_fraction * static_cast<float>(luma_.size());
+    if (static_cast<float>(moving) > limit) ++moving_frames_;
+  }
+  std::copy(luma_.begin(), luma_.end(), previous_luma_.begin());
+  model_.accumulate(small);
+  ++learning_seen_;
+  if (learning_seen_ < learning_frames_) return;
+  const float pairs = static_cast<float>(std::max(1, learning_seen_ - 1));
+  if (learning_seen_ > 1 &&
+      static_cast<float>(moving_frames_) > config_.presence_moving_frames_fraction * pairs) {
+    phase_ = SegmentationPhase::kNoEmptyBackground;
+    return;
+  }
+  model_.finish_learning();
+  take_brightness_reference();
+  phase_ = SegmentationPhase::kTracking;
+}
+
+void Segmenter::clear_outputs() {
+  std::fill(raw_.begin(), raw_.end(), 0);
+  std::fill(gate_.begin(), gate_.end(), kGateOpen);
+  drawn_box_ = gated_box_ = {};
+  std::fill(silhouette_.begin(), silhouette_.end(), 0);
+  std::fill(edges_.begin(), edges_.end(), 0);
+  std::fill(distance_px_.begin(), distance_px_.end(), 255);
+  std::fill(silhouette_bits_.begin(), silhouette_bits_.end(), 0U);
+  std::fill(edge_bits_.begin(), edge_bits_.end(), 0U);
+  runner_area_px_ = 0;
+  runner_box_ = {};
+  search_box_ = configured_roi_;
+  shadow_row_begin_ = shadow_row_end_ = 0;
+}
+
+SegmentationFrame Segmenter::make_frame() {
+  SegmentationFrame f;
+  f.phase = phase_;
+  f.frame_index = frame_index_ - 1;
+  f.runner_found = phase_ == SegmentationPhase::kTracking && runner_found_;
+  f.runner_area_px = f.runner_found ? runner_area_px_ : 0;
+  f.runner_box = f.runner_found ? runner_box_ : PixelBox{};
+  f.search_box = search_box_;
+  f.brightness_gain = gain_;
+  f.luma = plane(luma_);
+  f.raw_foreground = plane(raw_);
+  f.silhouette = plane(silhouette_);
+  f.silhouette_bits = bits(silhouette_bits_);
+  f.edges = plane(edges_);
+  f.edge_bits = bits(edge_bits_);
+  f.edge_distance_px = plane(distance_px_);
+  return f;
+}
+
+}  // namespace stridecam

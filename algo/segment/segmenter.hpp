@@ -1,0 +1,143 @@
+// The runner's silhouette from the camera's luma, frame by frame: reduce to
+// the processing size, classify against the background mixture, clean up on
+// bit-packed masks, keep the runner's blob, fill its holes, and derive the
+// maps the pose registration needs. All memory is sized in configure();
+// process() never allocates.
+//
+//   Segmenter seg;
+//   seg.configure(config, 640, 360);          // -> processing size 320x180
+//   for (each frame) {
+//     Result<SegmentationFrame> r = seg.process(luma);
+//     if (!r) report(r.status());              // bad frame, or no empty background
+//     else if (r->phase == SegmentationPhase::kTracking && r->runner_found)
+//     use(r->silhouette_bits);
+//   }
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "algo/core/image_view.hpp"
+#include "algo/core/status.hpp"
+#include "algo/image/bit_mask.hpp"
+#include "algo/segment/background_model.hpp"
+#include "algo/segment/blob_labeller.hpp"
+#include "algo/segment/distance_transform.hpp"
+#include "algo/segment/luma_downsampler.hpp"
+#include "algo/segment/segmenter_config.hpp"
+
+namespace stridecam {
+
+enum class SegmentationPhase : std::uint8_t {
+  kUnconfigured,
+  kLearning,           // still learning the empty treadmill: no silhouette yet
+  kTracking,           // silhouettes are valid
+  kNoEmptyBackground,  // the runner was in view while learning: call set_background()
+};
+
+// Views into the segmenter's buffers, valid until the next process() call.
+// All maps are at the processing size.
+struct SegmentationFrame {
+  SegmentationPhase phase = SegmentationPhase::kUnconfigured;
+  std::int64_t frame_index = 0;  // counts process() calls that succeeded
+  bool runner_found = false;
+  int runner_area_px = 0;
+  PixelBox runner_box;           // bounding box of the silhouette
+  PixelBox search_box;           // where blobs were searched (the region of interest)
+  float brightness_gain = 1.0F;  // applied to the input to match the learned background
+  ConstGrayView luma;            // the reduced input
+  ConstGrayView raw_foreground;  // the model's classification before clean-up (0/255)
+  ConstGrayView silhouette;      // 0/255
+  BitMaskView silhouette_bits;
+  ConstGrayView edges;  // Sobel edge of the silhouette, inner boundary (0/255)
+  BitMaskView edge_bits;
+  // Chamfer distance to the nearest edge in pixels; 255 = far, or outside the
+  // runner's box grown by 16 px (the only place a pose search looks).
+  ConstGrayView edge_distance_px;
+};
+
+class Segmenter {
+ public:
+  // Sizes everything for luma frames of input_width x input_height.
+  Status configure(const SegmenterConfig& config, int input_width, int input_height);
+
+  // One luma frame at the configured input size. Errors: wrong size or an
+  // empty view (kInvalidArgument), not configured (kFailedPrecondition), the
+  // runner in view while learning (kFailedPrecondition, phase kNoEmptyBackground).
+  Result<SegmentationFrame> process(ConstGrayView luma);
+
+  // The remedy for a session without empty frames: a known empty image at the
+  // input size replaces the learning phase; tracking starts with the next frame.
+  Status set_background(ConstGrayView luma);
+  // Starts a new learning phase (a new session).
+  void restart_learning();
+
+  SegmentationPhase phase() const { return phase_; }
+  int processing_width() const { return width_; }
+  int processing_height() const { return height_; }
+  int learning_frames() const { return learning_frames_; }
+  const SegmenterConfig& config() const { return config_; }
+  // For diagnostics and tests: the model and the gate the next frame will use.
+  const BackgroundModel& model() const { return model_; }
+  ConstGrayView gate() const { return {gate_.data(), width_, height_, width_}; }
+
+ private:
+  Status check_input(ConstGrayView luma) const;
+  void reduce(ConstGrayView luma);
+  void learn(ConstGrayView small);
+  void track();
+  void select_runner(const PixelBox& search);
+  void fill_holes();
+  void derive_maps();
+  void prepare_gate();
+  void take_brightness_reference();
+  void track_runner_zone();
+  PixelBox runner_zone() const;
+  void estimate_brightness();
+  void clear_outputs();
+  BitMaskView bits(std::vector<std::uint64_t>& storage) const;
+  GrayView plane(std::vector<std::uint8_t>& storage) const;
+  SegmentationFrame make_frame();
+
+  SegmenterConfig config_;
+  SegmentationPhase phase_ = SegmentationPhase::kUnconfigured;
+  int input_width_ = 0, input_height_ = 0;
+  int width_ = 0, height_ = 0;
+  int words_per_row_ = 0;
+  PixelBox frame_box_, configured_roi_;
+  int min_runner_area_px_ = 0;
+  int learning_frames_ = 1;
+
+  LumaDownsampler downsampler_;
+  BackgroundModel model_;
+  BlobLabeller labeller_;
+  DistanceTransform distance_;
+
+  std::vector<std::uint8_t> luma_, previous_luma_, gate_, raw_, silhouette_, sobel_, edges_,
+      distance_px_;
+  std::vector<std::uint64_t> raw_bits_, clean_bits_, silhouette_bits_, edge_bits_, scratch_bits_;
+
+  // Brightness compensation: the learned background on a sparse grid.
+  std::vector<std::uint8_t> reference_;
+  std::vector<std::uint8_t> model_input_;  // the reduced luma, smoothed: what the model sees
+  std::vector<std::uint8_t> smooth_rows_;
+  float gain_ = 1.0F;
+
+  // Learning and presence detection.
+  int learning_seen_ = 0;
+  int moving_frames_ = 0;
+  // Tracking state.
+  std::int64_t frame_index_ = 0;
+  bool runner_found_ = false;
+  int runner_area_px_ = 0;
+  PixelBox runner_box_, search_box_;
+  PixelBox drawn_box_, gated_box_;  // where last frame's maps and gate differ from the defaults
+  int frames_since_runner_ = 1 << 20;
+  int shadow_row_begin_ = 0, shadow_row_end_ = 0;  // where the shadow test runs next frame
+  struct {
+    float x0, y0, x1, y1;
+  } zone_{};  // the held runner box (see track_runner_zone)
+  bool zone_valid_ = false;
+};
+
+}  // namespace stridecam

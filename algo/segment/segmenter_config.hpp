@@ -1,0 +1,106 @@
+// Everything the segmenter can be told, in the units a person thinks in. The
+// segmenter turns these into fixed-point parameters once, in configure().
+#pragma once
+
+#include <cstdint>
+
+namespace stridecam {
+
+// A rectangle in fractions of the frame (0..1), so one setting fits every
+// processing size. The default is the whole frame.
+struct RoiFractions {
+  float left = 0.0F;
+  float top = 0.0F;
+  float right = 1.0F;
+  float bottom = 1.0F;
+};
+
+struct SegmenterConfig {
+  // Processing size: the camera's luma is reduced to this width; height 0 keeps
+  // the input's aspect ratio (640x360 -> 320x180, 640x480 -> 320x240).
+  int processing_width = 320;
+  int processing_height = 0;
+
+  // Times below are in seconds of video at this frame rate.
+  float frame_rate_hz = 120.0F;
+
+  // Learning phase: the first learning_s of the empty treadmill build the
+  // model (learning_frames > 0 overrides it with a frame count).
+  float learning_s = 1.0F;
+  int learning_frames = 0;
+  // During learning, a frame counts as "moving" when more than this fraction of
+  // its pixels changed by more than presence_change_luma since the previous
+  // frame; when more than presence_moving_frames_fraction of the learning frames
+  // move, someone is in view and the background cannot be learned.
+  float presence_moving_pixels_fraction = 0.004F;
+  int presence_change_luma = 24;
+  float presence_moving_frames_fraction = 0.25F;
+
+  // The model sees the reduced luma smoothed by a 3x3 binomial: noise drops
+  // to 0.375 of itself, so a grey shirt a few levels off a grey wall shows.
+  bool smooth_input = true;
+  int smoothing_shrink_px = 1;  // the silhouette is eroded by this much to undo the spread
+
+  // Mixture model (two Gaussians per pixel on luma).
+  float match_sigmas = 2.5F;     // a pixel matches a component within this many sigmas
+  float min_sigma_luma = 0.8F;   // floor (after smoothing): camera noise, compression
+  float max_sigma_luma = 15.0F;  // ceiling: keeps a busy pixel from matching everything
+  float new_component_sigma_luma = 10.0F;
+  float new_component_weight = 0.05F;
+  float secondary_background_weight = 0.3F;  // a second component this heavy is background too
+  // Means and variances follow the scene (lighting) with this time constant;
+  // a new steady value away from the runner (a moved object) becomes
+  // background after about absorption_time_s. Both round to rates 2^-n per frame.
+  float adaptation_time_s = 1.0F;
+  float absorption_time_s = 4.0F;
+
+  // Global brightness: each frame is scaled back to the brightness the
+  // background was learned at (estimated on background pixels), so light
+  // that changes while the runner covers the same pixels for minutes leaves
+  // the model under the runner valid.
+  bool compensate_brightness = true;
+
+  // Shadows: a pixel darker than the background by a ratio in [min, max] (luma
+  // only) is a shadow, which is background.
+  bool suppress_shadows = true;
+  // A luma-only test cannot tell a shadow from skin or a grey shirt darker
+  // than the wall, so by default it applies only where the runner's shadow
+  // falls: on the belt, in the rows from shadow_band_above_fraction of the
+  // runner's height above the floor line (the lowest the feet reach) to
+  // shadow_band_below_fraction below it. The feet themselves stay out of it.
+  bool shadows_only_near_feet = true;
+  float shadow_band_above_fraction = 0.03F;
+  float shadow_band_below_fraction = 0.10F;
+  float shadow_ratio_min = 0.55F;
+  float shadow_ratio_max = 0.90F;
+
+  // Clean-up on the bit-packed mask, radii of square structuring elements.
+  int open_radius_px = 1;
+  int close_radius_px = 1;
+  // Holes enclosed by the runner up to this fraction of the runner's area are filled.
+  float max_hole_fraction = 0.05F;
+  // The runner's blob must cover at least this fraction of the frame.
+  float min_runner_area_fraction = 0.002F;
+  // Other blobs join the runner when at least this fraction of its area and
+  // within join_margin_fraction of its box (a hand or foot cut off by a gap).
+  float min_part_area_fraction = 0.005F;
+  float join_margin_fraction = 0.35F;
+
+  // Region of interest: blobs are searched inside `roi` only. With auto_roi
+  // the search also narrows to the runner's previous box grown by
+  // auto_roi_margin_fraction of its larger side on each side, so the treadmill
+  // console, rails and passers-by away from the runner never join the silhouette.
+  RoiFractions roi;
+  bool auto_roi = true;
+  float auto_roi_margin_fraction = 0.5F;
+
+  // Selective update: the model never learns inside the runner's box grown
+  // by frozen_margin_px; in a further protect_margin_px around it, it learns
+  // only where it already sees background (lighting), never new foreground.
+  int frozen_margin_px = 2;
+  int protect_margin_px = 6;
+
+  bool compute_distance = true;  // distance transform of the edge map
+};
+
+}  // namespace stridecam

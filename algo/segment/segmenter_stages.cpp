@@ -1,0 +1,233 @@
+// The per-frame stages of the segmenter after the background model:
+// clean-up, the runner's blob, holes, the output maps and the next gate.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "algo/segment/bit_morphology.hpp"
+#include "algo/segment/mask_kernels.hpp"
+#include "algo/segment/segmenter.hpp"
+#include "algo/segment/segmenter_stages.hpp"
+
+namespace stridecam {
+using namespace segmenter_detail;  // NOLINT(google-build-using-namespace)
+
+void Segmenter::take_brightness_reference() {
+  gain_ = 1.0F;
+  model_.set_input_gain(gain_);
+  const auto mean = model_.mean0();
+  std::size_t k = 0;
+  for (int y = 0; y < height_; y += kBrightnessGridStep)
+    for (int x = 0; x < width_; x += kBrightnessGridStep)
+      reference_[k++] = static_cast<std::uint8_t>(
+          std::clamp((mean[static_cast<std::size_t>(y) * width_ + x] + 64) >> 7, 0, 255));
+}
+
+void Segmenter::estimate_brightness() {
+  // Background pixels that may teach the model and still look like the
+  // learned background (within 25 %) after the current gain: their mean
+  // ratio to it is the scene's remaining gain.
+  float now = 0.0F, then = 0.0F;
+  int count = 0;
+  std::size_t k = 0;
+  for (int y = 0; y < height_; y += kBrightnessGridStep) {
+    const std::size_t row = static_cast<std::size_t>(y) * width_;
+    for (int x = 0; x < width_; x += kBrightnessGridStep, ++k) {
+      if ((x / kBrightnessGridStep + y / kBrightnessGridStep) % 2 != 0) continue;  // checkerboard
+      const std::size_t i = row + static_cast<std::size_t>(x);
+      const float ref = reference_[k], value = gain_ * model_input_[i];
+      if (raw_[i] != 0 || gate_[i] != kGateOpen || ref < 16.0F || model_input_[i] >= 250) continue;
+      if (4.0F * std::fabs(value - ref) > ref) continue;
+      now += value;
+      then += ref;
+      ++count;
+    }
+  }
+  if (count < 64) return;  // too little visible background to tell
+  const float ratio = now / then;
+  gain_ = std::clamp(gain_ / (1.0F + kBrightnessSmoothing * (ratio - 1.0F)), 0.5F, 1.99F);
+  model_.set_input_gain(gain_);
+}
+
+void Segmenter::track() {
+  model_.classify_and_update(model_input_.data(), gate_.data(), raw_.data(), shadow_row_begin_,
+                             shadow_row_end_);
+  if (config_.compensate_brightness) estimate_brightness();
+  const BitMaskView raw = bits(raw_bits_), clean = bits(clean_bits_), scratch = bits(scratch_bits_);
+  for (int y = 0; y < height_; ++y) {
+    pack_mask_row_neon(raw_.data() + std::ptrdiff_t{y} * width_, width_, raw.row(y),
+                       words_per_row_);
+  }
+  copy_bits(raw, clean);
+  erode_square(clean, scratch, config_.open_radius_px);
+  dilate_square(clean, scratch, config_.open_radius_px + config_.close_radius_px);
+  // Smoothing spreads the runner by about a pixel: take it back.
+  erode_square(clean, scratch,
+               config_.close_radius_px + (config_.smooth_input ? config_.smoothing_shrink_px : 0));
+
+  search_box_ = configured_roi_;
+  if (config_.auto_roi && frames_since_runner_ <= kAutoRoiMemoryFrames) {
+    const int margin = static_cast<int>(
+        config_.auto_roi_margin_fraction *
+        static_cast<float>(std::max(runner_zone().width(), runner_zone().height())));
+    search_box_ = runner_zone().grown(margin, margin).clipped(configured_roi_);
+  }
+  select_runner(search_box_);
+  if (runner_found_) fill_holes();
+  frames_since_runner_ = runner_found_ ? 0 : frames_since_runner_ + 1;
+  if (runner_found_) {
+    track_runner_zone();
+  }
+  derive_maps();
+  prepare_gate();
+}
+
+void Segmenter::track_runner_zone() {
+  // Once a stride the feet reach the belt and the limbs their furthest, so
+  // the runner's box held and let go slowly (2 px/s per side) is where the
+  // runner is, even in a frame that misses a foot: the zone the model must
+  // not learn, whose bottom is the floor line where shadows fall.
+  const float decay_px = 2.0F / config_.frame_rate_hz;
+  const PixelBox& b = runner_box_;
+  if (!zone_valid_) {
+    zone_ = {static_cast<float>(b.x0), static_cast<float>(b.y0), static_cast<float>(b.x1),
+             static_cast<float>(b.y1)};
+    zone_valid_ = true;
+    return;
+  }
+  zone_.x0 = std::min(static_cast<float>(b.x0), zone_.x0 + decay_px);
+  zone_.y0 = std::min(static_cast<float>(b.y0), zone_.y0 + decay_px);
+  zone_.x1 = std::max(static_cast<float>(b.x1), zone_.x1 - decay_px);
+  zone_.y1 = std::max(static_cast<float>(b.y1), zone_.y1 - decay_px);
+}
+
+PixelBox Segmenter::runner_zone() const {
+  if (!zone_valid_) return runner_box_;
+  return {static_cast<int>(std::floor(zone_.x0)), static_cast<int>(std::floor(zone_.y0)),
+          static_cast<int>(std::ceil(zone_.x1)), static_cast<int>(std::ceil(zone_.y1))};
+}
+
+void Segmenter::select_runner(const PixelBox& search) {
+  const BitMaskView clean = bits(clean_bits_), silhouette = bits(silhouette_bits_);
+  std::fill(silhouette_bits_.begin(), silhouette_bits_.end(), 0U);
+  const int count = labeller_.label(clean, true, search);
+  const auto blobs = labeller_.blobs();
+  int main = -1;
+  for (int i = 0; i < count; ++i) {
+    if (main < 0 || blobs[i].area_px > blobs[main].area_px) main = i;
+  }
+  runner_found_ = main >= 0 && blobs[main].area_px >= min_runner_area_px_;
+  runner_area_px_ = 0;
+  if (!runner_found_) {
+    runner_box_ = {};
+    return;
+  }
+  const Blob& runner = blobs[main];
+  const int reach =
+      static_cast<int>(config_.join_margin_fraction *
+                       static_cast<float>(std::max(runner.box.width(), runner.box.height())));
+  const PixelBox near = runner.box.grown(reach, reach);
+  const float min_part = config_.min_part_area_fraction * static_cast<float>(runner.area_px);
+  PixelBox box;
+  for (int i = 0; i < count; ++i) {
+    if (i != main &&
+        (static_cast<float>(blobs[i].area_px) < min_part || !blobs[i].box.intersects(near))) {
+      continue;
+    }
+    labeller_.select(i);
+    box = box.united(blobs[i].box);
+    runner_area_px_ += blobs[i].area_px;
+  }
+  labeller_.paint_selected(silhouette);
+  runner_box_ = box;
+}
+
+void Segmenter::fill_holes() {
+  const BitMaskView silhouette = bits(silhouette_bits_);
+  const int count = labeller_.label(silhouette, false, runner_box_);
+  const auto holes = labeller_.blobs();
+  const float max_hole = config_.max_hole_fraction * static_cast<float>(runner_area_px_);
+  for (int i = 0; i < count; ++i) {
+    // A clear blob that reaches the runner's box edge is outside, not a hole.
+    if (holes[i].touches_edge || static_cast<float>(holes[i].area_px) > max_hole) continue;
+    labeller_.select(i);
+    runner_area_px_ += holes[i].area_px;
+  }
+  labeller_.paint_selected(silhouette);
+}
+
+void Segmenter::derive_maps() {
+  const BitMaskView silhouette = bits(silhouette_bits_), edge_bits = bits(edge_bits_);
+  // Only the box the last frame drew into can be non-zero.
+  for (int y = drawn_box_.y0; y < drawn_box_.y1; ++y) {
+    const std::ptrdiff_t row = std::ptrdiff_t{y} * width_ + drawn_box_.x0;
+    std::memset(silhouette_.data() + row, 0, static_cast<std::size_t>(drawn_box_.width()));
+    std::memset(edges_.data() + row, 0, static_cast<std::size_t>(drawn_box_.width()));
+  }
+  drawn_box_ = {};
+  std::fill(edge_bits_.begin(), edge_bits_.end(), 0U);
+  if (runner_found_) {
+    // Everything outside the runner's box (and one pixel around it) is zero.
+    const PixelBox around = runner_box_.grown(1, 1).clipped(frame_box_);
+    for (int y = around.y0; y < around.y1; ++y) {
+      unpack_mask_row_neon(silhouette.row(y), width_,
+                           silhouette_.data() + std::ptrdiff_t{y} * width_);
+    }
+    drawn_box_ = {0, around.y0, width_, around.y1};  // whole rows were unpacked
+    const int x0 = std::max(1, around.x0) - 1, x1 = std::min(width_ - 1, around.x1) + 1;
+    for (int y = std::max(1, around.y0); y < std::min(height_ - 1, around.y1); ++y) {
+      const std::uint8_t* row = silhouette_.data() + std::ptrdiff_t{y} * width_ + x0;
+      std::uint8_t* sobel = sobel_.data() + std::ptrdiff_t{y} * width_ + x0;
+      std::uint8_t* edge = edges_.data() + std::ptrdiff_t{y} * width_;
+      sobel_row_neon(row - width_, row, row + width_, x1 - x0, sobel);
+      and_bytes_neon(sobel, row, x1 - x0, edge + x0);
+      pack_mask_row_neon(edge, width_, edge_bits.row(y), words_per_row_);
+    }
+  }
+  if (config_.compute_distance) {
+    const PixelBox box =
+        runner_found_ ? runner_box_.grown(kDistanceMarginPx, kDistanceMarginPx) : PixelBox{};
+    distance_.run(plane(edges_), box, plane(distance_px_));
+  }
+}
+
+void Segmenter::prepare_gate() {
+  // Only last frame's zone around the runner can differ from "open".
+  for (int y = gated_box_.y0; y < gated_box_.y1; ++y) {
+    std::memset(gate_.data() + std::ptrdiff_t{y} * width_ + gated_box_.x0, kGateOpen,
+                static_cast<std::size_t>(gated_box_.width()));
+  }
+  gated_box_ = {};
+  shadow_row_begin_ = shadow_row_end_ = 0;
+  if (!runner_found_) return;
+  // Near the runner the model learns only what already looks like background...
+  const int frozen_px = std::max(0, config_.frozen_margin_px);
+  const PixelBox zone = runner_zone();
+  const PixelBox frozen_box = zone.grown(frozen_px, frozen_px).clipped(frame_box_);
+  const int near_px = frozen_px + std::max(0, config_.protect_margin_px);
+  const PixelBox near = zone.grown(near_px, near_px).clipped(frame_box_);
+  gated_box_ = near;
+  for (int y = near.y0; y < near.y1; ++y) {
+    std::memset(gate_.data() + std::ptrdiff_t{y} * width_ + near.x0, kGateIfBackground,
+                static_cast<std::size_t>(near.width()));
+  }
+  // ...and nothing inside the runner's box: a pixel of the runner the model
+  // happens to match must not teach it either, or a low-contrast runner
+  // fades into the background. Global light changes still reach these
+  // pixels through the brightness gain.
+  for (int y = frozen_box.y0; y < frozen_box.y1; ++y) {
+    std::memset(gate_.data() + std::ptrdiff_t{y} * width_ + frozen_box.x0, kGateFrozen,
+                static_cast<std::size_t>(frozen_box.width()));
+  }
+  // Shadows fall on the belt: the shadow test runs in a band of rows at the
+  // floor line, the bottom of the runner's zone (or everywhere, if so configured).
+  if (config_.suppress_shadows) {
+    const auto tall = static_cast<float>(zone.height());
+    const int above = static_cast<int>(config_.shadow_band_above_fraction * tall);
+    const int below = static_cast<int>(config_.shadow_band_below_fraction * tall);
+    shadow_row_begin_ = config_.shadows_only_near_feet ? zone.y1 - above : 0;
+    shadow_row_end_ = config_.shadows_only_near_feet ? zone.y1 + below : height_;
+  }
+}
+
+}  // namespace stridecam

@@ -1,0 +1,15 @@
+// Constants shared by the segmenter's stages (segmenter.cpp, segmenter_stages.cpp).
+#pragma once
+
+namespace stridecam::segmenter_detail {
+
+// After this many frames without a runner, search everywhere again.
+inline constexpr int kAutoRoiMemoryFrames = 15;
+// Brightness is sampled on every 4th row and column and followed smoothly.
+inline constexpr int kBrightnessGridStep = 4;
+inline constexpr float kBrightnessSmoothing = 0.2F;
+// The distance map covers the runner's box grown by this much (and is 255
+// beyond): the pose search never strays further from the silhouette.
+inline constexpr int kDistanceMarginPx = 16;
+
+}  // namespace stridecam::segmenter_detail

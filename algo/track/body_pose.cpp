@@ -1,0 +1,56 @@
+#include "algo/track/body_pose.hpp"
+
+#include <utility>
+
+#include "algo/track/fast_trig.hpp"
+
+namespace stridecam {
+
+SegmentTransforms segment_transforms(const BodyModel& model, Point2f trunk_pivot,
+                                     const BodyPose& pose) {
+  SegmentTransforms t;
+  // Parents come before children in BodySegment order.
+  for (int i = 0; i < kBodySegmentCount; ++i) {
+    const auto segment = static_cast<BodySegment>(i);
+    Rigid2& r = t[i];
+    sin_cos(pose.rotation_rad[i], &r.s, &r.c);
+    const int parent = parent_segment(segment);
+    Point2f pivot;
+    Point2f moved_pivot;
+    if (parent < 0) {
+      pivot = trunk_pivot;
+      moved_pivot = {trunk_pivot.x + pose.tx_px, trunk_pivot.y + pose.ty_px};
+    } else {
+      pivot = landmark(model, pivot_landmark(segment));
+      moved_pivot = t[parent].apply(pivot);
+    }
+    r.tx = moved_pivot.x - (r.c * pivot.x - r.s * pivot.y);
+    r.ty = moved_pivot.y - (r.s * pivot.x + r.c * pivot.y);
+  }
+  return t;
+}
+
+std::array<Point2f, kLandmarkCount> posed_landmarks(const BodyModel& model,
+                                                    const SegmentTransforms& transforms) {
+  std::array<Point2f, kLandmarkCount> out;
+  for (int i = 0; i < kLandmarkCount; ++i) {
+    const auto l = static_cast<Landmark>(i);
+    out[i] = transforms[index_of(landmark_owner(l))].apply(model.landmarks[i]);
+  }
+  return out;
+}
+
+BodyPose with_legs_swapped(const BodyPose& pose) {
+  BodyPose out = pose;
+  const std::pair<BodySegment, BodySegment> pairs[] = {
+      {BodySegment::kRightThigh, BodySegment::kLeftThigh},
+      {BodySegment::kRightShank, BodySegment::kLeftShank},
+      {BodySegment::kRightFoot, BodySegment::kLeftFoot}};
+  for (const auto& [r, l] : pairs) {
+    out.rotation_rad[index_of(r)] = pose.rotation_rad[index_of(l)];
+    out.rotation_rad[index_of(l)] = pose.rotation_rad[index_of(r)];
+  }
+  return out;
+}
+
+}  // namespace stridecam

@@ -1,0 +1,42 @@
+// A pose of the body model (the paper's equations 1-2): the trunk is
+// translated by (tx, ty) and rotated about its centroid; every other segment
+// is rotated about its proximal joint, which moves with its parent. Rotations
+// are absolute (from the segment's reference orientation, not from its
+// parent's), in image coordinates (y down): a positive angle turns +x into +y.
+#pragma once
+
+#include <array>
+
+#include "algo/body/body_model.hpp"
+
+namespace stridecam {
+
+struct BodyPose {
+  float tx_px = 0;
+  float ty_px = 0;
+  std::array<float, kBodySegmentCount> rotation_rad{};
+};
+
+// p' = [c -s; s c] p + (tx, ty)
+struct Rigid2 {
+  float c = 1;
+  float s = 0;
+  float tx = 0;
+  float ty = 0;
+  Point2f apply(Point2f p) const { return {c * p.x - s * p.y + tx, s * p.x + c * p.y + ty}; }
+};
+
+using SegmentTransforms = std::array<Rigid2, kBodySegmentCount>;
+
+// The model's trunk pivot (its centroid) is passed in: it is constant per model.
+SegmentTransforms segment_transforms(const BodyModel& model, Point2f trunk_pivot,
+                                     const BodyPose& pose);
+
+// Landmarks of the posed model, in image pixels.
+std::array<Point2f, kLandmarkCount> posed_landmarks(const BodyModel& model,
+                                                    const SegmentTransforms& transforms);
+
+// Exchanges the right and left leg parameters (thigh, shank, foot).
+BodyPose with_legs_swapped(const BodyPose& pose);
+
+}  // namespace stridecam

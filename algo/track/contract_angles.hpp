@@ -1,0 +1,26 @@
+// From a posed model to the contract's segment angles (shared/docs/contract.md
+// section 1): every axis is measured between posed landmarks, exactly as the
+// contract defines it, in the runner's frame (forward = the facing direction).
+#pragma once
+
+#include <array>
+
+#include "algo/body/body_model.hpp"
+#include "algo/gait/body_angles.hpp"
+
+namespace stridecam {
+
+// `landmarks` in image pixels (y down). `right_is_model_right` false means the
+// model's right leg is the runner's anatomical left (the resolver's decision).
+SegmentAngles contract_segment_angles(const std::array<Point2f, kLandmarkCount>& landmarks,
+                                      Facing facing, bool right_is_model_right);
+
+// The same angles with the anatomical sides exchanged: for re-labelling
+// frames output before the near leg was known (PoseEstimate::sides_decided).
+SegmentAngles with_sides_swapped(const SegmentAngles& angles);
+
+// `angle` moved by whole turns to lie within 180 degrees of `reference`, so
+// series stay continuous.
+float unwrap_near_deg(float angle_deg, float reference_deg);
+
+}  // namespace stridecam

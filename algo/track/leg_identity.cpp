@@ -1,0 +1,134 @@
+#include "algo/track/leg_identity.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cstdlib>
+
+namespace stridecam {
+namespace {
+
+// interior = mask pixels whose 4 neighbours are all in the mask.
+void erode4(const BitMaskView& mask, const BitMaskView& out, RowRange rows) {
+  for (int y = rows.first; y < rows.last; ++y) {
+    const std::uint64_t* row = mask.row(y);
+    const std::uint64_t* up = y > 0 ? mask.row(y - 1) : nullptr;
+    const std::uint64_t* down = y + 1 < mask.height ? mask.row(y + 1) : nullptr;
+    std::uint64_t* dst = out.row(y);
+    for (int w = 0; w < mask.words_per_row; ++w) {
+      const std::uint64_t m = row[w];
+      const std::uint64_t left = (m << 1) | (w > 0 ? row[w - 1] >> 63 : 0);
+      const std::uint64_t right = (m >> 1) | (w + 1 < mask.words_per_row ? row[w + 1] << 63 : 0);
+      dst[w] = m & left & right & (up ? up[w] : 0) & (down ? down[w] : 0);
+    }
+  }
+}
+
+int gradient_at(ConstGrayView luma, int x, int y) {
+  if (x < 1 || y < 1 || x + 1 >= luma.width || y + 1 >= luma.height) return 0;
+  return std::abs(int{luma.at(x + 1, y)} - int{luma.at(x - 1, y)}) +
+         std::abs(int{luma.at(x, y + 1)} - int{luma.at(x, y - 1)});
+}
+
+}  // namespace
+
+Status LegIdentityResolver::configure(int width_px, int height_px) {
+  width_ = width_px;
+  height_ = height_px;
+  const std::size_t words = BitMaskView::words_for(width_px, height_px);
+  for (int c = 0; c < 2; ++c) {
+    leg_words_[c].assign(words, 0);
+    interior_words_[c].assign(words, 0);
+    leg_[c] = BitMaskView::over(leg_words_[c], width_px, height_px);
+    interior_[c] = BitMaskView::over(interior_words_[c], width_px, height_px);
+  }
+  reset();
+  return Status::ok();
+}
+
+void LegIdentityResolver::reset() {
+  evidence_ = 0;
+  decided_ = false;
+  near_chain_ = 0;
+}
+
+void LegIdentityResolver::outline_inside_other(int chain, ConstGrayView luma,
+                                               OcclusionScore* score) const {
+  const BitMaskView& mine = leg_[chain];
+  const BitMaskView& my_interior = interior_[chain];
+  const BitMaskView& other_interior = interior_[1 - chain];
+  long sum = 0;
+  int count = 0;
+  for (int y = rows_.first; y < rows_.last; ++y) {
+    for (int w = 0; w < mine.words_per_row; ++w) {
+      std::uint64_t bits = mine.row(y)[w] & ~my_interior.row(y)[w] & other_interior.row(y)[w];
+      while (bits != 0) {
+        const int x = w * 64 + std::countr_zero(bits);
+        bits &= bits - 1;
+        sum += gradient_at(luma, x, y);
+        ++count;
+      }
+    }
+  }
+  score->pixels[chain] = count;
+  score->mean_gradient[chain] = count > 0 ? static_cast<float>(sum) / static_cast<float>(count) : 0;
+}
+
+OcclusionScore LegIdentityResolver::observe(PoseCost& cost, const BodyPose& pose,
+                                            ConstGrayView luma) {
+  OcclusionScore score;
+  if (luma.empty() || !luma.same_size(width_, height_)) return score;
+  RowRange drawn[2];
+  for (int c = 0; c < 2; ++c) {
+    const BodySegment leg[2] = {kLegChain[c][0], kLegChain[c][1]};
+    cost.draw_segments(pose, leg, leg_[c], &drawn[c]);
+    // The far leg is only seen where the silhouette is.
+    const BitMaskView& sil = cost.silhouette_bits();
+    for (int y = drawn[c].first; y < drawn[c].last; ++y) {
+      for (int w = 0; w < leg_[c].words_per_row; ++w)
+        leg_[c].row(y)[w] &= sil.row(y)[w];
+    }
+  }
+  rows_ = drawn[0];
+  rows_.include(drawn[1].first, drawn[1].last);
+  if (rows_.empty()) return score;
+  for (int c = 0; c < 2; ++c) {
+    std::fill(interior_words_[c].begin(), interior_words_[c].end(), 0);
+    erode4(leg_[c], interior_[c], rows_);
+  }
+  outline_inside_other(0, luma, &score);
+  outline_inside_other(1, luma, &score);
+  if (score.pixels[0] >= kMinOutlinePixels && score.pixels[1] >= kMinOutlinePixels) {
+    const float a = score.mean_gradient[0];
+    const float b = score.mean_gradient[1];
+    // A leaky sum: old crossings fade, so if the optimiser ever exchanges
+    // the two chains, the next few crossings turn the decision over.
+    evidence_ = kEvidenceRetention * evidence_ + (a - b) / (a + b + 4.0F);
+    if (evidence_ >= kDecisionEvidence) {
+      decided_ = true;
+      near_chain_ = 0;
+    } else if (evidence_ <= -kDecisionEvidence) {
+      decided_ = true;
+      near_chain_ = 1;
+    }
+  }
+  return score;
+}
+
+bool LegIdentityResolver::prefers_swap(const BodyPose& pose, const BodyPose& predicted) {
+  float keep = 0;
+  float swap = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int r = index_of(kLegChain[0][k]);
+    const int l = index_of(kLegChain[1][k]);
+    const float dr = pose.rotation_rad[r] - predicted.rotation_rad[r];
+    const float dl = pose.rotation_rad[l] - predicted.rotation_rad[l];
+    const float sr = pose.rotation_rad[r] - predicted.rotation_rad[l];
+    const float sl = pose.rotation_rad[l] - predicted.rotation_rad[r];
+    keep += dr * dr + dl * dl;
+    swap += sr * sr + sl * sl;
+  }
+  // Hysteresis: swapping must be clearly better (a crossing makes both equal).
+  return swap * 2.0F < keep;
+}
+
+}  // namespace stridecam

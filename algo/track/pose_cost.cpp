@@ -1,0 +1,188 @@
+#include "algo/track/pose_cost.hpp"
+
+#include <algorithm>
+#include <bit>
+
+#include "algo/core/check.hpp"
+#include "algo/image/mismatch_count.hpp"
+#include "algo/track/union_mismatch.hpp"
+
+namespace stridecam {
+
+Status PoseCost::configure(int width_px, int height_px) {
+  if (width_px <= 0 || height_px <= 0 || width_px > 4096 || height_px > 4096) {
+    return Status::error(StatusCode::kInvalidArgument, "tracking size %dx%d is out of range",
+                         width_px, height_px);
+  }
+  width_ = width_px;
+  height_ = height_px;
+  const std::size_t words = BitMaskView::words_for(width_px, height_px);
+  silhouette_words_.assign(words, 0);
+  base_words_.assign(words, 0);
+  moving_words_.assign(words, 0);
+  other_leg_words_.assign(words, 0);
+  other_leg_ = BitMaskView::over(other_leg_words_, width_px, height_px);
+  other_drawn_ = {};
+  silhouette_ = BitMaskView::over(silhouette_words_, width_px, height_px);
+  base_ = BitMaskView::over(base_words_, width_px, height_px);
+  moving_ = BitMaskView::over(moving_words_, width_px, height_px);
+  base_row_prefix_.assign(static_cast<std::size_t>(height_px) + 1, 0);
+  base_drawn_ = {};
+  moving_drawn_ = {};
+  return Status::ok();
+}
+
+void PoseCost::set_silhouette(ConstGrayView mask) {
+  STRIDECAM_CHECK(mask.same_size(width_, height_));
+  pack_mask(mask, silhouette_);
+  update_stats();
+}
+
+void PoseCost::set_silhouette_bits(const BitMaskView& bits) {
+  STRIDECAM_CHECK(bits.width == width_ && bits.height == height_);
+  STRIDECAM_CHECK(bits.words_per_row == silhouette_.words_per_row);
+  std::copy(bits.words, bits.words + bits.word_count(), silhouette_.words);
+  update_stats();
+}
+
+void PoseCost::update_stats() {
+  // Masks of the bit positions whose index has bit j set: the sum of the
+  // indices of a word's set bits is sum_j 2^j popcount(word & kIndexBit[j]).
+  static constexpr std::uint64_t kIndexBit[6] = {0xAAAAAAAAAAAAAAAAULL, 0xCCCCCCCCCCCCCCCCULL,
+                                                 0xF0F0F0F0F0F0F0F0ULL, 0xFF00FF00FF00FF00ULL,
+                                                 0xFFFF0000FFFF0000ULL, 0xFFFFFFFF00000000ULL};
+  SilhouetteStats s;
+  s.x_first = width_;
+  std::uint64_t sum_x = 0;
+  std::uint64_t sum_y = 0;
+  for (int y = 0; y < height_; ++y) {
+    const std::uint64_t* row = silhouette_.row(y);
+    std::uint32_t row_count = 0;
+    for (int w = 0; w < silhouette_.words_per_row; ++w) {
+      const std::uint64_t word = row[w];
+      if (word == 0) continue;
+      const auto n = static_cast<std::uint32_t>(std::popcount(word));
+      row_count += n;
+      std::uint64_t index_sum = static_cast<std::uint64_t>(w) * 64U * n;
+      for (int j = 0; j < 6; ++j) {
+        index_sum += static_cast<std::uint64_t>(std::popcount(word & kIndexBit[j])) << j;
+      }
+      sum_x += index_sum;
+      const int first = w * 64 + std::countr_zero(word);
+      const int last = w * 64 + 63 - std::countl_zero(word);
+      if (first < s.x_first) s.x_first = first;
+      if (last > s.x_last) s.x_last = last;
+    }
+    if (row_count == 0) continue;
+    s.rows.include(y, y + 1);
+    s.area_px += row_count;
+    sum_y += static_cast<std::uint64_t>(row_count) * static_cast<std::uint64_t>(y);
+  }
+  if (s.area_px > 0) {
+    s.centroid_x = static_cast<float>(static_cast<double>(sum_x) / s.area_px) + 0.5F;
+    s.centroid_y = static_cast<float>(static_cast<double>(sum_y) / s.area_px) + 0.5F;
+  }
+  stats_ = s;
+}
+
+void PoseCost::set_model(const BodyModel& model) {
+  model_ = model;
+  trunk_pivot_ = trunk_centroid(model);
+}
+
+std::uint32_t PoseCost::full_mismatch(const BodyPose& pose) {
+  const SegmentTransforms t = segment_transforms(model_, trunk_pivot_, pose);
+  const PolygonRasterizer raster;
+  clear_rows(moving_, moving_drawn_);
+  moving_drawn_ = {};
+  for (int i = 0; i < kBodySegmentCount; ++i) {
+    raster.draw_segment(model_.shapes[i], t[i], moving_, &moving_drawn_);
+  }
+  RowRange rows = moving_drawn_;
+  rows.include(stats_.rows.first, stats_.rows.last);
+  if (rows.empty()) return 0;
+  const std::size_t words = static_cast<std::size_t>(rows.last - rows.first) *
+                            static_cast<std::size_t>(moving_.words_per_row);
+  return static_cast<std::uint32_t>(
+      mismatch_count(moving_.row(rows.first), silhouette_.row(rows.first), words));
+}
+
+std::uint32_t PoseCost::uncovered_from_row(int first_row) const {
+  std::uint32_t count = 0;
+  for (int y = first_row < 0 ? 0 : first_row; y < height_; ++y) {
+    const std::uint64_t* s = silhouette_.row(y);
+    const std::uint64_t* m = moving_.row(y);
+    for (int w = 0; w < silhouette_.words_per_row; ++w) {
+      count += static_cast<std::uint32_t>(std::popcount(s[w] & ~m[w]));
+    }
+  }
+  return count;
+}
+
+void PoseCost::begin_leg_stage(const BodyPose& pose, int chain) {
+  STRIDECAM_CHECK(chain == 0 || chain == 1);
+  leg_chain_ = chain;
+  const SegmentTransforms t = segment_transforms(model_, trunk_pivot_, pose);
+  const PolygonRasterizer raster;
+  clear_rows(base_, base_drawn_);
+  base_drawn_ = {};
+  for (int i = 0; i < kBodySegmentCount; ++i) {
+    const auto s = static_cast<BodySegment>(i);
+    if (s == kLegChain[chain][0] || s == kLegChain[chain][1] || s == kLegChain[chain][2]) continue;
+    raster.draw_segment(model_.shapes[i], t[i], base_, &base_drawn_);
+  }
+  clear_rows(other_leg_, other_drawn_);
+  other_drawn_ = {};
+  for (const BodySegment s : kLegChain[1 - chain]) {
+    raster.draw_segment(model_.shapes[index_of(s)], t[index_of(s)], other_leg_, &other_drawn_);
+  }
+  const auto wpr = static_cast<std::size_t>(base_.words_per_row);
+  base_row_prefix_[0] = 0;
+  for (int y = 0; y < height_; ++y) {
+    base_row_prefix_[y + 1] = base_row_prefix_[y] + static_cast<std::uint32_t>(mismatch_count(
+                                                        base_.row(y), silhouette_.row(y), wpr));
+  }
+}
+
+std::uint32_t PoseCost::leg_mismatch(const BodyPose& pose) {
+  const SegmentTransforms t = segment_transforms(model_, trunk_pivot_, pose);
+  const PolygonRasterizer raster;
+  clear_rows(moving_, moving_drawn_);
+  moving_drawn_ = {};
+  for (const BodySegment s : kLegChain[leg_chain_]) {
+    raster.draw_segment(model_.shapes[index_of(s)], t[index_of(s)], moving_, &moving_drawn_);
+  }
+  const std::uint32_t total = base_row_prefix_[height_];
+  if (moving_drawn_.empty()) return total;
+  const RowRange r = moving_drawn_;
+  const std::size_t words =
+      static_cast<std::size_t>(r.last - r.first) * static_cast<std::size_t>(moving_.words_per_row);
+  const auto inside = static_cast<std::uint32_t>(union_mismatch_count(
+      base_.row(r.first), moving_.row(r.first), silhouette_.row(r.first), words));
+  return total - (base_row_prefix_[r.last] - base_row_prefix_[r.first]) + inside;
+}
+
+std::uint32_t PoseCost::leg_overlap() const {
+  RowRange r = moving_drawn_;
+  if (r.empty() || other_drawn_.empty()) return 0;
+  if (other_drawn_.first > r.first) r.first = other_drawn_.first;
+  if (other_drawn_.last < r.last) r.last = other_drawn_.last;
+  if (r.empty()) return 0;
+  const std::size_t words =
+      static_cast<std::size_t>(r.last - r.first) * static_cast<std::size_t>(moving_.words_per_row);
+  return static_cast<std::uint32_t>(
+      overlap_count(moving_.row(r.first), other_leg_.row(r.first), words));
+}
+
+void PoseCost::draw_segments(const BodyPose& pose, std::span<const BodySegment> segments,
+                             const BitMaskView& out, RowRange* drawn) {
+  const SegmentTransforms t = segment_transforms(model_, trunk_pivot_, pose);
+  const PolygonRasterizer raster;
+  std::fill(out.words, out.words + out.word_count(), 0);
+  *drawn = {};
+  for (const BodySegment s : segments) {
+    raster.draw_segment(model_.shapes[index_of(s)], t[index_of(s)], out, drawn);
+  }
+}
+
+}  // namespace stridecam

@@ -1,0 +1,91 @@
+// The registration cost of the paper's equation 3, |m - d|: the number of
+// pixels where the posed model and the observed silhouette disagree, counted
+// bit-packed (XOR + popcount, 128 pixels per NEON instruction pair). A staged
+// search evaluates one leg at a time: the rest of the body is drawn once into
+// a base mask and only the moving leg is drawn per evaluation; per-row base
+// counts make the result the exact whole-image mismatch anyway.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "algo/body/body_model.hpp"
+#include "algo/core/image_view.hpp"
+#include "algo/core/status.hpp"
+#include "algo/image/bit_mask.hpp"
+#include "algo/track/body_pose.hpp"
+#include "algo/track/polygon_raster.hpp"
+
+namespace stridecam {
+
+// The three segments of one leg, proximal first. Chain 0 = the model's right leg.
+inline constexpr BodySegment kLegChain[2][3] = {
+    {BodySegment::kRightThigh, BodySegment::kRightShank, BodySegment::kRightFoot},
+    {BodySegment::kLeftThigh, BodySegment::kLeftShank, BodySegment::kLeftFoot}};
+
+struct SilhouetteStats {
+  std::uint32_t area_px = 0;
+  RowRange rows;
+  int x_first = 0;  // inclusive column bounds of the silhouette
+  int x_last = -1;
+  float centroid_x = 0;
+  float centroid_y = 0;
+};
+
+class PoseCost {
+ public:
+  // Sizes every buffer; the only place this class allocates.
+  Status configure(int width_px, int height_px);
+
+  // The observed silhouette (0 = background, else runner), at the configured size.
+  void set_silhouette(ConstGrayView mask);
+  // The same, already bit-packed (the segmenter's silhouette_bits).
+  void set_silhouette_bits(const BitMaskView& bits);
+  const SilhouetteStats& silhouette_stats() const { return stats_; }
+  const BitMaskView& silhouette_bits() const { return silhouette_; }
+
+  void set_model(const BodyModel& model);
+  const BodyModel& model() const { return model_; }
+  Point2f trunk_pivot() const { return trunk_pivot_; }
+
+  // Whole-body mismatch (every segment drawn per call).
+  std::uint32_t full_mismatch(const BodyPose& pose);
+
+  // Silhouette pixels the pose drawn by the last full_mismatch() leaves
+  // uncovered in rows [first_row, height): a leg the search has lost.
+  std::uint32_t uncovered_from_row(int first_row) const;
+
+  // Leg stage: draws everything except leg `chain` at `pose` into the base once;
+  // leg_mismatch() then draws only that leg (with the pose's other parameters
+  // unchanged from begin_leg_stage()).
+  void begin_leg_stage(const BodyPose& pose, int chain);
+  std::uint32_t leg_mismatch(const BodyPose& pose);
+  // Pixels the leg drawn by the last leg_mismatch() shares with the other leg.
+  std::uint32_t leg_overlap() const;
+
+  // Draws the given segments of a pose into `out` (cleared first); for the
+  // left/right resolver and tests.
+  void draw_segments(const BodyPose& pose, std::span<const BodySegment> segments,
+                     const BitMaskView& out, RowRange* drawn);
+  int width_px() const { return width_; }
+  int height_px() const { return height_; }
+
+ private:
+  void update_stats();
+
+  int width_ = 0;
+  int height_ = 0;
+  BodyModel model_;
+  Point2f trunk_pivot_;
+  std::vector<std::uint64_t> silhouette_words_, base_words_, moving_words_, other_leg_words_;
+  BitMaskView silhouette_, base_, moving_, other_leg_;
+  RowRange other_drawn_;
+  std::vector<std::uint32_t> base_row_prefix_;  // mismatch of base vs silhouette, rows [0, y)
+  RowRange base_drawn_;
+  RowRange moving_drawn_;
+  int leg_chain_ = 0;
+  SilhouetteStats stats_;
+};
+
+}  // namespace stridecam

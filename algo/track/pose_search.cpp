@@ -1,0 +1,175 @@
+#include "algo/track/pose_search.hpp"
+
+#include "algo/track/contract_angles.hpp"
+
+namespace stridecam {
+namespace {
+
+constexpr float kRadPerDeg = 0.017453292519943295F;
+
+// The interval of v for which sign * v lies in [lo, hi].
+void signed_interval(float sign, float lo, float hi, float* v_lo, float* v_hi) {
+  if (sign > 0) {
+    *v_lo = lo;
+    *v_hi = hi;
+  } else {
+    *v_lo = -hi;
+    *v_hi = -lo;
+  }
+}
+
+// [centre - w, centre + w] intersected with [lo, hi]; a window entirely
+// outside the limits becomes the strip of width w along the nearer limit.
+void intersect(float centre, float w, float lo, float hi, float* out_lo, float* out_hi) {
+  float a = centre - w > lo ? centre - w : lo;
+  float b = centre + w < hi ? centre + w : hi;
+  if (a > b) {
+    if (centre + w < lo) {
+      a = lo;
+      b = lo + w < hi ? lo + w : hi;
+    } else {
+      b = hi;
+      a = hi - w > lo ? hi - w : lo;
+    }
+  }
+  *out_lo = a;
+  *out_hi = b;
+}
+
+float prior_term(float x, float centre, float half_width) {
+  if (half_width <= 0) return 0;
+  const float u = (x - centre) / half_width;
+  return u * u;
+}
+
+}  // namespace
+
+float PoseSearch::search_trunk(const BodyPose& centre, const SearchWindow& window,
+                               StageBudget budget, BodyPose* pose) {
+  const int trunk = index_of(BodySegment::kTrunk);
+  const int pelvis = index_of(BodySegment::kPelvis);
+  // The pelvis is searched relative to the trunk: a silhouette shows almost
+  // none of it (trunk and thighs cover it), so alone it would wander to
+  // cover an arm; tied to the trunk it only follows the small pelvic tilt.
+  auto to_vars = [&](const BodyPose& p, float* v) {
+    v[0] = p.tx_px;
+    v[1] = p.ty_px;
+    v[2] = p.rotation_rad[trunk];
+    v[3] = p.rotation_rad[pelvis] - p.rotation_rad[trunk];
+  };
+  float c[4];
+  float start[4];
+  to_vars(centre, c);
+  to_vars(*pose, start);
+  const float w[4] = {window.translation_px, window.translation_px, window.trunk_rad,
+                      window.pelvis_rad};
+  SwarmProblem problem;
+  problem.dims = 4;
+  for (int d = 0; d < 4; ++d) {
+    problem.lower[d] = c[d] - w[d];
+    problem.upper[d] = c[d] + w[d];
+  }
+  problem.lower[2] = clamp_rotation(problem.lower[2]);
+  problem.upper[2] = clamp_rotation(problem.upper[2]);
+  intersect(c[3], w[3], -pelvis_tilt_limit_rad_, pelvis_tilt_limit_rad_, &problem.lower[3],
+            &problem.upper[3]);
+  problem.seed_count = 2;
+  for (int d = 0; d < 4; ++d) {
+    problem.seeds[0][d] = c[d];
+    problem.seeds[1][d] = start[d];
+  }
+  BodyPose trial = *pose;
+  auto apply = [&](const float* x, BodyPose* p) {
+    p->tx_px = x[0];
+    p->ty_px = x[1];
+    p->rotation_rad[trunk] = x[2];
+    p->rotation_rad[pelvis] = x[2] + x[3];
+  };
+  auto cost = [&](const float* x) {
+    apply(x, &trial);
+    ++evaluations_;
+    float prior = 0;
+    for (int d = 0; d < 4; ++d)
+      prior += prior_term(x[d], c[d], w[d]);
+    return static_cast<float>(cost_.full_mismatch(trial)) + prior_px_ * prior;
+  };
+  const SwarmResult r = swarm_.minimize(problem, budget.particles, budget.iterations, rng_, cost);
+  apply(r.best.data(), pose);
+  return r.best_cost;
+}
+
+void PoseSearch::set_model_geometry(const BodyModel& model, const RangeOfMotion& range) {
+  const BodyPose identity;
+  const SegmentTransforms t = segment_transforms(model, trunk_centroid(model), identity);
+  const SegmentAngles ref = contract_segment_angles(posed_landmarks(model, t), model.facing, true);
+  const JointAngles ref_joints = joint_angles_from(ref);
+  // Facing right a contract angle is (reference - rotation); facing left (reference + rotation).
+  const float s = model.facing == Facing::kRight ? 1.0F : -1.0F;
+  for (int chain = 0; chain < 2; ++chain) {
+    const float ref_thigh = ref.thigh_deg[chain];
+    const float ref_knee = ref_joints.knee_deg[chain];
+    const float ref_ankle = ref_joints.ankle_deg[chain];
+    // thigh = ref - s * rotation
+    signed_interval(s, (ref_thigh - range.thigh_max_deg) * kRadPerDeg,
+                    (ref_thigh - range.thigh_min_deg) * kRadPerDeg, &leg_lower_[chain][0],
+                    &leg_upper_[chain][0]);
+    // knee = ref + s * (shank - thigh rotation)
+    signed_interval(s, (range.knee_min_deg - ref_knee) * kRadPerDeg,
+                    (range.knee_max_deg - ref_knee) * kRadPerDeg, &leg_lower_[chain][1],
+                    &leg_upper_[chain][1]);
+    // ankle = ref - s * (foot - shank rotation)
+    signed_interval(s, (ref_ankle - range.ankle_max_deg) * kRadPerDeg,
+                    (ref_ankle - range.ankle_min_deg) * kRadPerDeg, &leg_lower_[chain][2],
+                    &leg_upper_[chain][2]);
+  }
+}
+
+float PoseSearch::search_leg(int chain, const BodyPose& centre, const SearchWindow& window,
+                             StageBudget budget, BodyPose* pose) {
+  int seg[3];
+  for (int k = 0; k < 3; ++k)
+    seg[k] = index_of(kLegChain[chain][k]);
+  cost_.begin_leg_stage(*pose, chain);
+  // Search variables: thigh rotation, shank relative to thigh, foot relative
+  // to shank — the joint angles the range of motion bounds.
+  auto to_vars = [&](const BodyPose& p, float* v) {
+    v[0] = p.rotation_rad[seg[0]];
+    v[1] = p.rotation_rad[seg[1]] - p.rotation_rad[seg[0]];
+    v[2] = p.rotation_rad[seg[2]] - p.rotation_rad[seg[1]];
+  };
+  float c[3];
+  float start[3];
+  to_vars(centre, c);
+  to_vars(*pose, start);
+  SwarmProblem problem;
+  problem.dims = 3;
+  for (int k = 0; k < 3; ++k) {
+    intersect(c[k], window.leg_rad[k], leg_lower_[chain][k], leg_upper_[chain][k],
+              &problem.lower[k], &problem.upper[k]);
+    problem.seeds[0][k] = c[k];
+    problem.seeds[1][k] = start[k];
+  }
+  problem.seed_count = 2;
+  BodyPose trial = *pose;
+  auto apply = [&](const float* x, BodyPose* p) {
+    p->rotation_rad[seg[0]] = x[0];
+    p->rotation_rad[seg[1]] = x[0] + x[1];
+    p->rotation_rad[seg[2]] = x[0] + x[1] + x[2];
+  };
+  auto cost = [&](const float* x) {
+    apply(x, &trial);
+    float prior = 0;
+    for (int k = 0; k < 3; ++k)
+      prior += prior_term(x[k], c[k], window.leg_rad[k]);
+    ++evaluations_;
+    const float mismatch = static_cast<float>(cost_.leg_mismatch(trial));
+    const float overlap =
+        overlap_weight_ > 0 ? overlap_weight_ * static_cast<float>(cost_.leg_overlap()) : 0.0F;
+    return mismatch + overlap + prior_px_ * prior;
+  };
+  const SwarmResult r = swarm_.minimize(problem, budget.particles, budget.iterations, rng_, cost);
+  apply(r.best.data(), pose);
+  return r.best_cost;
+}
+
+}  // namespace stridecam

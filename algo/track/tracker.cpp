@@ -1,0 +1,263 @@
+#include "algo/track/tracker.hpp"
+
+#include <cmath>
+
+#include "algo/track/contract_angles.hpp"
+
+namespace stridecam {
+namespace {
+
+constexpr float kRadPerDeg = 0.017453292519943295F;
+
+float abs_f(float x) {
+  return x < 0 ? -x : x;
+}
+
+}  // namespace
+
+Status Tracker::configure(const TrackerConfig& config) {
+  if (config.fps <= 0 || config.particles < 2 || config.particles > kSwarmMaxParticles ||
+      config.acquisition_particles < 2 || config.acquisition_particles > kSwarmMaxParticles ||
+      config.iterations < 0 || config.acquisition_iterations < 0 || config.leg_passes < 1) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "tracker: fps must be > 0 and particles 2..%d per stage",
+                         kSwarmMaxParticles);
+  }
+  STRIDECAM_RETURN_IF_ERROR(cost_.configure(config.width_px, config.height_px));
+  STRIDECAM_RETURN_IF_ERROR(identity_.configure(config.width_px, config.height_px));
+  config_ = config;
+  configured_ = true;
+  model_given_ = false;
+  reset();
+  return Status::ok();
+}
+
+Status Tracker::set_model(const BodyModel& model) {
+  if (!configured_) return Status::error(StatusCode::kFailedPrecondition, "tracker not configured");
+  if (!is_well_formed(model)) {
+    return Status::error(StatusCode::kInvalidArgument, "body model is not well formed");
+  }
+  const float factor = static_cast<float>(config_.width_px) / static_cast<float>(model.width_px);
+  cost_.set_model(scaled(model, factor, config_.width_px, config_.height_px));
+  search_.set_model_geometry(cost_.model(), RangeOfMotion{});
+  model_given_ = true;
+  reset();
+  return Status::ok();
+}
+
+void Tracker::reset() {
+  state_ = model_given_ ? TrackState::kLost : TrackState::kNoModel;
+  history_ = 0;
+  frame_index_ = 0;
+  lost_since_ = 0;
+  reference_area_px_ = 0;
+  typical_mismatch_ = -1;
+  typical_deficit_px_ = -1;
+  have_last_angles_ = false;
+  identity_.reset();
+  search_.reseed(config_.seed);
+  search_.set_rotation_limit(config_.rotation_limit_deg * kRadPerDeg);
+  search_.set_overlap_weight(config_.leg_overlap_weight);
+}
+
+bool Tracker::silhouette_plausible() const {
+  const SilhouetteStats& s = cost_.silhouette_stats();
+  if (s.area_px < 64 || s.rows.empty()) return false;
+  // A runner cut by the frame's left/right edge or top is not measurable.
+  if (s.x_first <= 0 || s.x_last >= config_.width_px - 1 || s.rows.first <= 0) return false;
+  if (reference_area_px_ > 0) {
+    const float ratio = static_cast<float>(s.area_px) / reference_area_px_;
+    if (ratio < config_.min_area_ratio || ratio > config_.max_area_ratio) return false;
+  }
+  return true;
+}
+
+SearchWindow Tracker::window_for(const BodyPose& centre) const {
+  const float rate = 120.0F / config_.fps;
+  const float gain = config_.velocity_window_gain;
+  SearchWindow w;
+  const bool moving = history_ >= 2;
+  auto speed = [&](int i) {
+    return moving ? abs_f(previous_.rotation_rad[i] - before_previous_.rotation_rad[i]) : 0.0F;
+  };
+  const float t_speed = moving ? abs_f(previous_.tx_px - before_previous_.tx_px) +
+                                     abs_f(previous_.ty_px - before_previous_.ty_px)
+                               : 0.0F;
+  w.translation_px = config_.translation_window_px * rate + gain * t_speed;
+  w.trunk_rad = config_.trunk_window_deg * kRadPerDeg * rate + gain * speed(0);
+  w.pelvis_rad = config_.pelvis_window_deg * kRadPerDeg * rate + gain * speed(1);
+  const float leg_deg[3] = {config_.thigh_window_deg, config_.shank_window_deg,
+                            config_.foot_window_deg};
+  for (int k = 0; k < 3; ++k) {
+    const float s = speed(index_of(kLegChain[0][k])) > speed(index_of(kLegChain[1][k]))
+                        ? speed(index_of(kLegChain[0][k]))
+                        : speed(index_of(kLegChain[1][k]));
+    w.leg_rad[k] = leg_deg[k] * kRadPerDeg * rate + gain * s;
+  }
+  (void)centre;
+  return w;
+}
+
+BodyPose Tracker::predicted_pose() const {
+  if (history_ < 2) return previous_;
+  const float k = config_.velocity_damping;
+  BodyPose p = previous_;
+  p.tx_px += k * (previous_.tx_px - before_previous_.tx_px);
+  p.ty_px += k * (previous_.ty_px - before_previous_.ty_px);
+  for (int i = 0; i < kBodySegmentCount; ++i) {
+    p.rotation_rad[i] += k * (previous_.rotation_rad[i] - before_previous_.rotation_rad[i]);
+  }
+  return p;
+}
+
+void Tracker::track_one_frame(BodyPose* pose) {
+  const BodyPose centre = predicted_pose();
+  const SearchWindow window = window_for(centre);
+  const StageBudget budget{config_.particles, config_.iterations};
+  search_.set_prior_px(config_.prior_px);
+  *pose = centre;
+  search_.search_trunk(centre, window, {config_.trunk_particles, config_.trunk_iterations}, pose);
+  for (int pass = 0; pass < config_.leg_passes; ++pass) {
+    for (int chain = 0; chain < 2; ++chain)
+      search_.search_leg(chain, centre, window, budget, pose);
+  }
+  recover_lost_leg(pose);
+  if (config_.continuity_swap_check && history_ >= 2 &&
+      LegIdentityResolver::prefers_swap(*pose, centre)) {
+    *pose = with_legs_swapped(*pose);
+  }
+}
+
+void Tracker::recover_lost_leg(BodyPose* pose) {
+  // Where the legs cross, one chain can latch onto the other leg and follow
+  // it away: the silhouette's real leg is then left uncovered. Seen as a
+  // jump in uncovered pixels below the hips, each chain gets a wide search
+  // inside the range of motion and the better result is kept.
+  const float full = static_cast<float>(cost_.full_mismatch(*pose));
+  const SegmentTransforms t = segment_transforms(cost_.model(), cost_.trunk_pivot(), *pose);
+  const int hip_row = static_cast<int>(
+      t[index_of(BodySegment::kPelvis)].apply(landmark(cost_.model(), Landmark::kRightHip)).y);
+  const auto deficit = static_cast<float>(cost_.uncovered_from_row(hip_row));
+  const bool lost =
+      typical_deficit_px_ >= 0 &&
+      deficit > config_.lost_leg_factor * typical_deficit_px_ + config_.lost_leg_margin_px;
+  if (!lost) {
+    typical_deficit_px_ = typical_deficit_px_ < 0
+                              ? deficit
+                              : typical_deficit_px_ + 0.05F * (deficit - typical_deficit_px_);
+    return;
+  }
+  SearchWindow wide;
+  wide.leg_rad = {2.6F, 2.8F, 1.8F};  // the range of motion bounds
+  const StageBudget budget{config_.recovery_particles, config_.recovery_iterations};
+  search_.set_prior_px(0.0F);
+  BodyPose best = *pose;
+  float best_cost = full;
+  for (int chain = 0; chain < 2; ++chain) {
+    BodyPose trial = *pose;
+    search_.search_leg(chain, *pose, wide, budget, &trial);
+    const float c = static_cast<float>(cost_.full_mismatch(trial));
+    if (c < best_cost) {
+      best_cost = c;
+      best = trial;
+    }
+  }
+  search_.set_prior_px(config_.prior_px);
+  *pose = best;
+  ++recoveries_;
+}
+
+PoseEstimate Tracker::make_estimate(const BodyPose& pose, bool valid, float mismatch_fraction) {
+  PoseEstimate e;
+  e.state = state_;
+  e.valid = valid;
+  e.mismatch_fraction = mismatch_fraction;
+  e.cost_evaluations = search_.evaluations();
+  if (!valid) return e;
+  e.pose = pose;
+  const SegmentTransforms t = segment_transforms(cost_.model(), cost_.trunk_pivot(), pose);
+  e.landmarks = posed_landmarks(cost_.model(), t);
+  const Facing facing = cost_.model().facing;
+  e.right_is_model_right = (identity_.near_chain() == 0) == (facing == Facing::kRight);
+  e.sides_decided = identity_.decided();
+  e.angles = contract_segment_angles(e.landmarks, facing, e.right_is_model_right);
+  if (have_last_angles_) {
+    e.angles.trunk_deg = unwrap_near_deg(e.angles.trunk_deg, last_angles_.trunk_deg);
+    e.angles.pelvis_deg = unwrap_near_deg(e.angles.pelvis_deg, last_angles_.pelvis_deg);
+    for (int s = 0; s < 2; ++s) {
+      e.angles.thigh_deg[s] = unwrap_near_deg(e.angles.thigh_deg[s], last_angles_.thigh_deg[s]);
+      e.angles.shank_deg[s] = unwrap_near_deg(e.angles.shank_deg[s], last_angles_.shank_deg[s]);
+      e.angles.foot_deg[s] = unwrap_near_deg(e.angles.foot_deg[s], last_angles_.foot_deg[s]);
+    }
+  }
+  last_angles_ = e.angles;
+  have_last_angles_ = true;
+  e.joints = joint_angles_from(e.angles);
+  return e;
+}
+
+Result<PoseEstimate> Tracker::track(const SilhouetteFrame& frame) {
+  if (!configured_) return Status::error(StatusCode::kFailedPrecondition, "tracker not configured");
+  if (!frame.silhouette.same_size(config_.width_px, config_.height_px)) {
+    return Status::error(
+        StatusCode::kInvalidArgument, "silhouette is %dx%d, the tracker is configured for %dx%d",
+        frame.silhouette.width, frame.silhouette.height, config_.width_px, config_.height_px);
+  }
+  search_.reset_evaluations();
+  const BitMaskView& bits = frame.silhouette_bits;
+  if (bits.words != nullptr && bits.width == config_.width_px && bits.height == config_.height_px &&
+      bits.words_per_row == BitMaskView::words_per_row_for(config_.width_px)) {
+    cost_.set_silhouette_bits(bits);
+  } else {
+    cost_.set_silhouette(frame.silhouette);
+  }
+  const std::int64_t index = frame_index_++;
+  const SilhouetteStats& stats = cost_.silhouette_stats();
+  BodyPose pose;
+  bool registered = false;
+  if (!silhouette_plausible()) {
+    // Nothing to register.
+  } else if (state_ == TrackState::kNoModel) {
+    registered = generate_model();
+    if (registered) {
+      pose = previous_;
+      reference_area_px_ = static_cast<float>(stats.area_px);
+    }
+  } else if (state_ == TrackState::kTracking) {
+    track_one_frame(&pose);
+    registered = true;
+  } else if ((index - lost_since_) % config_.reacquire_interval_frames == 0) {
+    acquire(&pose);
+    registered = true;
+  }
+  float fraction = 1.0F;
+  if (registered) {
+    fraction = static_cast<float>(cost_.full_mismatch(pose)) /
+               static_cast<float>(stats.area_px > 0 ? stats.area_px : 1);
+    const float limit = typical_mismatch_ < 0 ? config_.max_mismatch_fraction
+                                              : typical_mismatch_ + config_.mismatch_rise;
+    registered = fraction <= limit && fraction <= config_.max_mismatch_fraction;
+  }
+  if (!registered) {
+    if (state_ == TrackState::kTracking) {
+      state_ = TrackState::kLost;
+      lost_since_ = index + 1;
+      history_ = 0;
+    }
+    return make_estimate(pose, false, fraction);
+  }
+  if (state_ != TrackState::kTracking) {
+    state_ = TrackState::kTracking;
+    history_ = 0;
+  }
+  if (reference_area_px_ <= 0) reference_area_px_ = static_cast<float>(stats.area_px);
+  typical_mismatch_ =
+      typical_mismatch_ < 0 ? fraction : typical_mismatch_ + 0.05F * (fraction - typical_mismatch_);
+  before_previous_ = previous_;
+  previous_ = pose;
+  if (history_ < 2) ++history_;
+  identity_.observe(cost_, pose, frame.luma);
+  return make_estimate(pose, true, fraction);
+}
+
+}  // namespace stridecam

@@ -1,0 +1,110 @@
+// The tracker: silhouettes in, poses and the contract's angles out.
+//
+//   Tracker tracker;
+//   STRIDECAM_RETURN_IF_ERROR(tracker.configure(config));   // sizes everything
+//   // optional, the paper's manual route: tracker.set_model(labelled_model);
+//   for (each segmented frame) {
+//     Result<PoseEstimate> r = tracker.track({frame.silhouette, frame.luma});
+//     if (!r) fail(r.status());                  // only on wrong sizes / unconfigured
+//     else if (r->valid) write(r->angles, r->joints);   else write an invalid row
+//   }
+//   tracker.model();  // the model used (generated or given), for saving
+//
+// Without a given model, the first trackable silhouette generates one
+// (proportional_body_model fitted in scale, facing and pose); a silhouette
+// that does not fit (runner gone, a second person) makes the frame invalid
+// and tracking re-acquires by itself. track() never allocates.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "algo/body/body_model.hpp"
+#include "algo/core/image_view.hpp"
+#include "algo/core/status.hpp"
+#include "algo/gait/body_angles.hpp"
+#include "algo/track/body_pose.hpp"
+#include "algo/track/leg_identity.hpp"
+#include "algo/track/pose_cost.hpp"
+#include "algo/track/pose_search.hpp"
+#include "algo/track/tracker_config.hpp"
+
+namespace stridecam {
+
+struct SilhouetteFrame {
+  ConstGrayView silhouette;  // 0 = background, else runner; processing size
+  ConstGrayView luma;        // optional, same size: tells the near leg where legs cross
+  // Optional: the same silhouette already bit-packed (the segmenter's
+  // silhouette_bits); used instead of packing `silhouette` again.
+  BitMaskView silhouette_bits{};
+};
+
+enum class TrackState : std::uint8_t { kNoModel, kTracking, kLost };
+
+struct PoseEstimate {
+  bool valid = false;
+  SegmentAngles angles;  // contract convention (runner's frame, anatomical sides)
+  JointAngles joints;
+  BodyPose pose;  // model parameters (chain 0 = the model's right leg)
+  std::array<Point2f, kLandmarkCount> landmarks{};  // posed, model's labels, pixels
+  bool right_is_model_right = true;                 // anatomical right = the model's right chain
+  bool sides_decided = false;                       // near leg known from occlusion evidence yet
+  float mismatch_fraction = 1.0F;                   // mismatched pixels / silhouette area
+  int cost_evaluations = 0;
+  TrackState state = TrackState::kNoModel;
+};
+
+class Tracker {
+ public:
+  Tracker() : search_(cost_) {}
+  Tracker(const Tracker&) = delete;
+  Tracker& operator=(const Tracker&) = delete;
+
+  // Sizes every buffer; the only place the tracker allocates.
+  Status configure(const TrackerConfig& config);
+  // A model to use instead of generating one; scaled to the processing size
+  // from its own size.
+  Status set_model(const BodyModel& model);
+  // Forget the session (the model too, unless it was given).
+  void reset();
+
+  Result<PoseEstimate> track(const SilhouetteFrame& frame);
+
+  bool has_model() const { return state_ != TrackState::kNoModel; }
+  const BodyModel& model() const { return cost_.model(); }
+  Facing facing() const { return cost_.model().facing; }
+  const TrackerConfig& config() const { return config_; }
+  int lost_leg_recoveries() const { return recoveries_; }
+
+ private:
+  bool silhouette_plausible() const;
+  bool generate_model();
+  float acquire(BodyPose* pose);
+  void track_one_frame(BodyPose* pose);
+  void recover_lost_leg(BodyPose* pose);
+  SearchWindow window_for(const BodyPose& centre) const;
+  BodyPose predicted_pose() const;
+  PoseEstimate make_estimate(const BodyPose& pose, bool valid, float mismatch_fraction);
+  float model_area_px() const;
+
+  TrackerConfig config_;
+  bool configured_ = false;
+  bool model_given_ = false;
+  PoseCost cost_;
+  PoseSearch search_;
+  LegIdentityResolver identity_;
+  TrackState state_ = TrackState::kNoModel;
+  BodyPose previous_;
+  BodyPose before_previous_;
+  int history_ = 0;  // consecutive tracked frames behind previous_ (0..2)
+  std::int64_t frame_index_ = 0;
+  std::int64_t lost_since_ = 0;
+  float reference_area_px_ = 0;
+  float typical_mismatch_ = -1;    // running mean over valid frames; < 0 before the first
+  float typical_deficit_px_ = -1;  // running mean of uncovered leg pixels
+  int recoveries_ = 0;
+  SegmentAngles last_angles_;
+  bool have_last_angles_ = false;
+};
+
+}  // namespace stridecam

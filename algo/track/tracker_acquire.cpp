@@ -1,0 +1,127 @@
+// Model generation and (re-)acquisition: a wide staged search with no prior,
+// run once when the runner first appears and again after a loss.
+#include <cmath>
+
+#include "algo/body/proportional_model.hpp"
+#include "algo/track/tracker.hpp"
+
+namespace stridecam {
+namespace {
+
+constexpr float kRadPerDeg = 0.017453292519943295F;
+
+// Stature of a model in pixels, from its own landmarks (neck at 0.870 H, the
+// sole at 0): exact for the proportional model, close for a labelled one.
+float model_stature_px(const BodyModel& model) {
+  const float neck_y = landmark(model, Landmark::kNeck).y;
+  const float heel_y = landmark(model, Landmark::kRightHeel).y;
+  const float dy = heel_y - neck_y;
+  return (dy < 0 ? -dy : dy) / 0.87F;
+}
+
+}  // namespace
+
+float Tracker::acquire(BodyPose* pose) {
+  const float stature = model_stature_px(cost_.model());
+  const SilhouetteStats& s = cost_.silhouette_stats();
+  // Start with the model's feet on the silhouette's lowest row and its trunk
+  // centroid over the silhouette's centroid.
+  BodyPose start;
+  const Point2f pivot = cost_.trunk_pivot();
+  float model_bottom = landmark(cost_.model(), Landmark::kRightHeel).y;
+  start.tx_px = s.centroid_x - pivot.x;
+  start.ty_px = static_cast<float>(s.rows.last) - model_bottom;
+  *pose = start;
+  const StageBudget budget{config_.acquisition_particles, config_.acquisition_iterations};
+  search_.set_prior_px(0.0F);
+
+  SearchWindow wide;
+  wide.translation_px = 0.12F * stature;
+  wide.trunk_rad = 30 * kRadPerDeg;
+  wide.pelvis_rad = 15 * kRadPerDeg;
+  wide.leg_rad = {150 * kRadPerDeg, 160 * kRadPerDeg,
+                  100 * kRadPerDeg};  // the range of motion bounds
+  search_.search_trunk(*pose, wide, budget, pose);
+  const BodyPose wide_centre = *pose;
+  search_.search_leg(0, wide_centre, wide, budget, pose);
+  search_.search_leg(1, wide_centre, wide, budget, pose);
+
+  SearchWindow medium;
+  medium.translation_px = 0.03F * stature;
+  medium.trunk_rad = 8 * kRadPerDeg;
+  medium.pelvis_rad = 8 * kRadPerDeg;
+  medium.leg_rad = {30 * kRadPerDeg, 35 * kRadPerDeg, 40 * kRadPerDeg};
+  search_.search_trunk(*pose, medium, budget, pose);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int chain = 0; chain < 2; ++chain) {
+      const BodyPose centre = *pose;
+      search_.search_leg(chain, centre, medium, budget, pose);
+    }
+  }
+  SearchWindow fine = medium;
+  fine.translation_px = 0.015F * stature;
+  fine.trunk_rad = 4 * kRadPerDeg;
+  fine.pelvis_rad = 4 * kRadPerDeg;
+  fine.leg_rad = {8 * kRadPerDeg, 10 * kRadPerDeg, 12 * kRadPerDeg};
+  const BodyPose centre = *pose;
+  search_.search_trunk(centre, fine, budget, pose);
+  for (int chain = 0; chain < 2; ++chain) {
+    const BodyPose c = *pose;
+    search_.search_leg(chain, c, fine, budget, pose);
+  }
+  return static_cast<float>(cost_.full_mismatch(*pose));
+}
+
+bool Tracker::generate_model() {
+  const SilhouetteStats& s = cost_.silhouette_stats();
+  const float silhouette_height = static_cast<float>(s.rows.last - s.rows.first);
+  const bool stature_known = config_.subject_height_m > 0 && config_.pixels_per_metre > 0;
+  const float stature = stature_known ? config_.subject_height_m * config_.pixels_per_metre
+                                      : silhouette_height * kRunningHeightToStature;
+  static constexpr float kKnownScales[] = {1.0F, 0.97F, 1.03F};
+  static constexpr float kGuessedScales[] = {0.98F, 0.90F, 0.94F, 1.02F, 1.06F};
+  const float* scales = stature_known ? kKnownScales : kGuessedScales;
+  const int scale_count = stature_known ? 3 : 5;
+  Facing facings[2] = {Facing::kRight, Facing::kLeft};
+  int facing_count = 2;
+  if (config_.facing == FacingChoice::kLeft) facings[0] = Facing::kLeft;
+  if (config_.facing != FacingChoice::kAuto) facing_count = 1;
+
+  float best_cost = 0;
+  bool have_best = false;
+  BodyModel best_model;
+  BodyPose best_pose;
+  auto try_model = [&](Facing facing, float scale) {
+    ProportionalModelSpec spec;
+    spec.stature_px = stature * scale;
+    spec.facing = facing;
+    spec.floor_below_hip_px = {s.centroid_x, static_cast<float>(s.rows.last)};
+    spec.width_px = config_.width_px;
+    spec.height_px = config_.height_px;
+    cost_.set_model(proportional_body_model(spec));
+    search_.set_model_geometry(cost_.model(), RangeOfMotion{});
+    BodyPose pose;
+    const float c = acquire(&pose);
+    if (!have_best || c < best_cost) {
+      have_best = true;
+      best_cost = c;
+      best_model = cost_.model();
+      best_pose = pose;
+    }
+  };
+  // Facing first at the first scale (a mirrored model must bend its knees
+  // forwards to fit, which the range of motion forbids), then the scales.
+  for (int f = 0; f < facing_count; ++f)
+    try_model(facings[f], scales[0]);
+  const Facing facing = best_model.facing;
+  for (int k = 1; k < scale_count; ++k)
+    try_model(facing, scales[k]);
+  cost_.set_model(best_model);
+  search_.set_model_geometry(cost_.model(), RangeOfMotion{});
+  previous_ = best_pose;
+  state_ = TrackState::kTracking;
+  history_ = 0;
+  return true;
+}
+
+}  // namespace stridecam

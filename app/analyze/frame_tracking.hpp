@@ -1,0 +1,40 @@
+// The per-frame half of the offline pipeline: segmentation then registration,
+// turned into TrackedFrames with anatomical sides and input-resolution pixels.
+// Frames tracked before the near leg is known are relabelled once it is.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "algo/core/image_view.hpp"
+#include "algo/core/status.hpp"
+#include "algo/segment/segmenter.hpp"
+#include "algo/track/tracker.hpp"
+#include "app/analyze/analyze_options.hpp"
+#include "app/analyze/tracked_frame.hpp"
+
+namespace stridecam {
+
+class FrameTracking {
+ public:
+  Status configure(const AnalyzeOptions& options, int width_px, int height_px, double fps);
+  // An empty-treadmill image at the input size, for clips without empty frames.
+  Status set_background(ConstGrayView luma);
+  // Appends one TrackedFrame for `luma` to `out` (invalid when untracked).
+  Status process(ConstGrayView luma, std::vector<TrackedFrame>& out);
+
+  bool learned_background() const;
+  // The model used, in the documented text format (empty before one exists).
+  std::string model_text() const;
+
+ private:
+  std::unique_ptr<Segmenter> segmenter_;
+  std::unique_ptr<Tracker> tracker_;
+  float scale_ = 1;  // input pixels per processing pixel
+  bool sides_decided_ = false;
+  std::size_t provisional_begin_ = 0;  // first frame labelled before the sides were known
+  std::vector<bool> provisional_right_is_model_right_;
+};
+
+}  // namespace stridecam

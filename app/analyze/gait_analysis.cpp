@@ -1,0 +1,263 @@
+#include "app/analyze/gait_analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "algo/gait/belt_line.hpp"
+#include "algo/gait/belt_speed.hpp"
+#include "algo/gait/gait_defaults.hpp"
+#include "algo/gait/series_smoother.hpp"
+
+namespace stridecam {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double median(std::vector<double> v) {
+  if (v.empty()) return kNaN;
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+double distance(const PixelPoint& a, const PixelPoint& b) {
+  return std::hypot(static_cast<double>(a.x - b.x), static_cast<double>(a.y - b.y));
+}
+
+float* channel(SegmentAngles& s, int c) {
+  switch (c) {
+    case 0:
+      return &s.trunk_deg;
+    case 1:
+      return &s.pelvis_deg;
+    case 2:
+      return &s.thigh_deg[kRight];
+    case 3:
+      return &s.thigh_deg[kLeft];
+    case 4:
+      return &s.shank_deg[kRight];
+    case 5:
+      return &s.shank_deg[kLeft];
+    case 6:
+      return &s.foot_deg[kRight];
+    default:
+      return &s.foot_deg[kLeft];
+  }
+}
+constexpr int kChannels = 8;
+
+const Joint kHeel[2] = {Joint::kRightHeel, Joint::kLeftHeel};
+const Joint kToe[2] = {Joint::kRightToe, Joint::kLeftToe};
+const Joint kHip[2] = {Joint::kRightHip, Joint::kLeftHip};
+const Joint kKnee[2] = {Joint::kRightKnee, Joint::kLeftKnee};
+const Joint kAnkle[2] = {Joint::kRightAnkle, Joint::kLeftAnkle};
+
+// The ball of the foot (metatarsal heads) on the heel-toe sole line: what a
+// forefoot strike lands on and what the foot rolls over before toe-off.
+double ball_y(const TrackedFrame& f, int s) {
+  const double u = kBallOfFootFraction;
+  return f.joint(kHeel[s]).y + u * (f.joint(kToe[s]).y - f.joint(kHeel[s]).y);
+}
+
+// Robust per-sample noise of a tracked coordinate: the MAD of second
+// differences, which a smooth trajectory keeps near zero (sigma * sqrt(6)).
+double noise_sigma_px(const std::vector<double>& y) {
+  std::vector<double> d2;
+  for (std::size_t i = 2; i < y.size(); ++i)
+    if (std::isfinite(y[i]) && std::isfinite(y[i - 1]) && std::isfinite(y[i - 2]))
+      d2.push_back(std::abs(y[i] - 2 * y[i - 1] + y[i - 2]));
+  if (d2.empty()) return 0;
+  return 1.4826 * median(d2) / std::sqrt(6.0);
+}
+
+// Spline-smoothed copy of one coordinate series (NaN where untracked).
+std::vector<double> smooth_foot_points(const std::vector<double>& y, double fps, double cutoff_hz) {
+  std::vector<std::uint8_t> valid(y.size());
+  for (std::size_t i = 0; i < y.size(); ++i)
+    valid[i] = std::isfinite(y[i]) ? 1 : 0;
+  std::vector<double> in(y), out(y.size());
+  for (std::size_t i = 0; i < y.size(); ++i)
+    if (!valid[i]) in[i] = 0;
+  std::vector<std::uint8_t> out_valid(y.size());
+  if (!smooth_series(in, valid, {fps, cutoff_hz, kMaxFilledGapS}, out, out_valid).is_ok()) return y;
+  for (std::size_t i = 0; i < y.size(); ++i)
+    if (!out_valid[i]) out[i] = NAN;  // short gaps are bridged, long ones stay empty
+  return out;
+}
+
+Status smooth_angles(std::span<const TrackedFrame> frames, double fps, GaitAnalysis& out) {
+  const std::size_t n = frames.size();
+  std::vector<std::uint8_t> valid(n);
+  for (std::size_t i = 0; i < n; ++i)
+    valid[i] = frames[i].valid ? 1 : 0;
+  out.angles.assign(n, SegmentAngles{});
+  out.angles_valid.assign(n, 0);
+  std::vector<double> raw(n), smooth(n);
+  std::vector<std::uint8_t> smooth_valid(n);
+  for (int c = 0; c < kChannels; ++c) {
+    for (std::size_t i = 0; i < n; ++i) {
+      SegmentAngles a = frames[i].angles;
+      raw[i] = *channel(a, c);
+    }
+    unwrap_degrees(raw, valid);
+    STRIDECAM_RETURN_IF_ERROR(smooth_series(
+        raw, valid, {fps, kAngleSmoothingCutoffHz, kMaxFilledGapS}, smooth, smooth_valid));
+    for (std::size_t i = 0; i < n; ++i) {
+      *channel(out.angles[i], c) = static_cast<float>(smooth[i]);
+      out.angles_valid[i] = smooth_valid[i];  // the same mask for every channel
+    }
+  }
+  return Status::ok();
+}
+
+// Belt line, foot clearances and the events. The heel and the toe each get
+// their own stance level (as each marker does in the RBDS001 test): a model's
+// sole points need not both touch the belt line, only return to one level
+// every stance.
+Status find_events(std::span<const TrackedFrame> frames, double fps, GaitAnalysis& out,
+                   std::vector<ContactInterval> contacts[2]) {
+  const std::size_t n = frames.size();
+  std::vector<double> heel[2], ball[2], foot_len, leg_len;
+  for (int s = 0; s < 2; ++s) {
+    heel[s].assign(n, kNaN);
+    ball[s].assign(n, kNaN);
+    for (std::size_t i = 0; i < n; ++i) {
+      const TrackedFrame& f = frames[i];
+      if (!f.valid) continue;
+      heel[s][i] = f.joint(kHeel[s]).y;
+      ball[s][i] = ball_y(f, s);
+      foot_len.push_back(distance(f.joint(kHeel[s]), f.joint(kToe[s])));
+      leg_len.push_back(distance(f.joint(kHip[s]), f.joint(kKnee[s])) +
+                        distance(f.joint(kKnee[s]), f.joint(kAnkle[s])));
+    }
+  }
+  double sigma = 0;
+  for (int s = 0; s < 2; ++s)
+    sigma = std::max({sigma, noise_sigma_px(heel[s]), noise_sigma_px(ball[s])});
+  for (int s = 0; s < 2; ++s) {
+    heel[s] = smooth_foot_points(heel[s], fps, kFootSmoothingCutoffHz);
+    ball[s] = smooth_foot_points(ball[s], fps, kFootSmoothingCutoffHz);
+  }
+  std::vector<double> all_heel, all_ball;
+  for (int s = 0; s < 2; ++s) {
+    all_heel.insert(all_heel.end(), heel[s].begin(), heel[s].end());
+    all_ball.insert(all_ball.end(), ball[s].begin(), ball[s].end());
+  }
+  const auto heel_level = find_belt_line(all_heel);
+  const auto ball_level = find_belt_line(all_ball);
+  if (!heel_level || !ball_level) {
+    return Status::error(StatusCode::kNotFound,
+                         "the runner was tracked in too few frames to find the belt line");
+  }
+  out.belt_line_y_px = std::max(heel_level->y_px, ball_level->y_px);
+  out.foot_length_px = median(foot_len);
+  out.leg_length_px = median(leg_len);
+  // The spline's gain 1 / (1 + (f/fc)^4) leaves this much white-noise variance.
+  const double smoothed_sigma =
+      sigma * std::sqrt(std::min(1.0, 2.0 * kFootSmoothingCutoffHz / fps * 0.8330));
+  out.contact_threshold_px = std::max(kContactThresholdPerFootLength * out.foot_length_px,
+                                      kContactThresholdNoiseSigmas * smoothed_sigma);
+  std::vector<double> clearance[2];
+  for (int s = 0; s < 2; ++s) {
+    clearance[s].assign(n, kNaN);
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::isfinite(heel[s][i]))
+        clearance[s][i] = std::min(heel_level->y_px - heel[s][i], ball_level->y_px - ball[s][i]);
+  }
+  GaitEventOptions o;
+  o.fps = fps;
+  o.contact_threshold = out.contact_threshold_px;
+  auto events = detect_gait_events(clearance[0], clearance[1], o);
+  if (!events) return events.status();
+  out.events = std::move(events.value());
+  for (int s = 0; s < 2; ++s)
+    contacts[s] = find_contacts(clearance[s], o);
+  return Status::ok();
+}
+
+void find_scale_and_speed(std::span<const TrackedFrame> frames, const AnalysisScene& scene,
+                          const std::vector<ContactInterval> contacts[2], GaitAnalysis& out) {
+  out.px_per_m = kNaN;
+  if (scene.px_per_m) {
+    out.scale_source = ScaleSource::kCalibration;
+    out.px_per_m = *scene.px_per_m;
+  } else if (scene.subject_height_m && std::isfinite(out.leg_length_px)) {
+    out.scale_source = ScaleSource::kSubjectHeight;
+    out.px_per_m = px_per_m_from_leg_length(out.leg_length_px, *scene.subject_height_m);
+  }
+  std::vector<double> hip_x(frames.size(), kNaN);
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    if (frames[i].valid) hip_x[i] = 0.5 * (frames[i].joint(kHip[0]).x + frames[i].joint(kHip[1]).x);
+  out.treadmill =
+      scene.treadmill ? *scene.treadmill : looks_like_treadmill(hip_x, out.leg_length_px);
+  out.belt_speed_mps = kNaN;
+  if (!out.treadmill) {
+    out.notes.push_back(
+        "not a treadmill: the runner travels across the image, so belt speed, stride and step "
+        "length and stride angle are not reported");
+    return;
+  }
+  if (scene.belt_speed_mps) {
+    out.belt_speed_source = BeltSpeedSource::kGiven;
+    out.belt_speed_mps = *scene.belt_speed_mps;
+    return;
+  }
+  if (out.scale_source == ScaleSource::kNone) {
+    out.notes.push_back(
+        "no belt speed: give --belt-speed, or --calibration or --subject-height to estimate it");
+    return;
+  }
+  std::vector<double> speeds;
+  for (int s = 0; s < 2; ++s) {
+    std::vector<double> foot_x(frames.size(), kNaN);
+    for (std::size_t i = 0; i < frames.size(); ++i)
+      if (frames[i].valid)
+        foot_x[i] = 0.5 * (frames[i].joint(kHeel[s]).x + frames[i].joint(kToe[s]).x);
+    if (auto v = stance_foot_velocity_px_per_s(foot_x, contacts[s], out.fps))
+      speeds.push_back(std::abs(*v) / out.px_per_m);
+  }
+  if (speeds.empty()) {
+    out.notes.push_back("no belt speed: no stance long enough to measure the belt's motion");
+    return;
+  }
+  out.belt_speed_source = BeltSpeedSource::kEstimated;
+  out.belt_speed_mps = 0;
+  for (double v : speeds)
+    out.belt_speed_mps += v / static_cast<double>(speeds.size());
+}
+
+}  // namespace
+
+Result<GaitAnalysis> analyze_gait(std::span<const TrackedFrame> frames,
+                                  const AnalysisScene& scene) {
+  if (!(scene.fps > 0)) {
+    return Status::error(StatusCode::kInvalidArgument, "the video has no frame rate: give --fps");
+  }
+  GaitAnalysis out;
+  out.fps = scene.fps;
+  out.frames = static_cast<std::int64_t>(frames.size());
+  for (const TrackedFrame& f : frames)
+    out.valid_frames += f.valid ? 1 : 0;
+  if (out.valid_frames == 0) {
+    return Status::error(StatusCode::kNotFound, "no runner was found in the video");
+  }
+  STRIDECAM_RETURN_IF_ERROR(smooth_angles(frames, scene.fps, out));
+  std::vector<ContactInterval> contacts[2];
+  STRIDECAM_RETURN_IF_ERROR(find_events(frames, scene.fps, out, contacts));
+  find_scale_and_speed(frames, scene, contacts, out);
+  std::optional<double> speed;
+  if (std::isfinite(out.belt_speed_mps)) speed = out.belt_speed_mps;
+  out.strides = strides_from_events(out.events, speed);
+  if (out.strides.empty()) {
+    return Status::error(StatusCode::kNotFound,
+                         "the runner never completes a stride in the video (%zu gait events "
+                         "found; a stride needs two strikes of one foot)",
+                         out.events.size());
+  }
+  out.all = summarize_strides(out.strides, std::nullopt);
+  out.side[kRight] = summarize_strides(out.strides, kRight);
+  out.side[kLeft] = summarize_strides(out.strides, kLeft);
+  return out;
+}
+
+}  // namespace stridecam

@@ -1,0 +1,43 @@
+// From tracked frames to the numbers of the contract's outputs: smoothed,
+// gap-filled angles, the belt line, gait events, strides and their summary,
+// with the metric scale and belt speed worked out from what the scene offers.
+// Nothing is invented: unknown quantities stay NaN and become null in JSON.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "algo/core/status.hpp"
+#include "algo/gait/stride_parameters.hpp"
+#include "app/analyze/tracked_frame.hpp"
+
+namespace stridecam {
+
+enum class BeltSpeedSource { kGiven, kEstimated, kNone };
+enum class ScaleSource { kCalibration, kSubjectHeight, kNone };
+
+struct GaitAnalysis {
+  double fps = 0;
+  std::int64_t frames = 0, valid_frames = 0;
+  std::vector<SegmentAngles> angles;  // smoothed, per frame
+  std::vector<std::uint8_t> angles_valid;
+  double belt_line_y_px = 0;
+  double contact_threshold_px = 0;
+  double foot_length_px = 0, leg_length_px = 0;
+  bool treadmill = true;
+  ScaleSource scale_source = ScaleSource::kNone;
+  double px_per_m = 0;  // NaN without a scale
+  BeltSpeedSource belt_speed_source = BeltSpeedSource::kNone;
+  double belt_speed_mps = 0;  // NaN when unknown
+  std::vector<GaitEvent> events;
+  std::vector<Stride> strides;
+  GaitParameters all, side[2];
+  std::vector<std::string> notes;  // human sentences for the summary and report
+};
+
+// Fails (one sentence) when no runner was tracked or no stride is complete.
+Result<GaitAnalysis> analyze_gait(std::span<const TrackedFrame> frames, const AnalysisScene& scene);
+
+}  // namespace stridecam

@@ -1,0 +1,66 @@
+#include "app/analyze/gait_outputs.hpp"
+
+#include <filesystem>
+
+#include "app/analyze/angles_csv.hpp"
+#include "app/analyze/events_csv.hpp"
+#include "app/analyze/gait_analysis.hpp"
+#include "app/analyze/report_html.hpp"
+#include "app/analyze/summary_json.hpp"
+#include "drivers/storage/atomic_file.hpp"
+
+namespace stridecam {
+
+AnalysisScene scene_from_options(const AnalyzeOptions& options, double fps, int width_px,
+                                 int height_px) {
+  AnalysisScene scene;
+  scene.fps = fps;
+  scene.width_px = width_px;
+  scene.height_px = height_px;
+  scene.video_name = std::filesystem::path(options.video_path).filename().string();
+  scene.subject_height_m = options.subject_height_m;
+  scene.belt_speed_mps = options.belt_speed_mps;
+  return scene;
+}
+
+Result<GaitOutputsReport> write_gait_outputs(std::span<const TrackedFrame> frames,
+                                             const AnalysisScene& scene, const std::string& out_dir,
+                                             const OverlayRequest& overlay) {
+  auto analyzed = analyze_gait(frames, scene);
+  if (!analyzed) return analyzed.status();
+  const GaitAnalysis& a = analyzed.value();
+
+  AtomicFile angles, events, summary, report;
+  STRIDECAM_RETURN_IF_ERROR(angles.open(out_dir, "angles.csv"));
+  STRIDECAM_RETURN_IF_ERROR(events.open(out_dir, "events.csv"));
+  STRIDECAM_RETURN_IF_ERROR(summary.open(out_dir, "summary.json"));
+  STRIDECAM_RETURN_IF_ERROR(report.open(out_dir, "report.html"));
+
+  STRIDECAM_RETURN_IF_ERROR(angles.write(kAnglesCsvHeader));
+  char row[kAnglesRowCapacity];
+  for (std::size_t i = 0; i < a.angles.size(); ++i) {
+    // The contract's valid = tracked: a gap the spline bridges stays empty here
+    // (its filled values feed the gait-cycle curves only).
+    const bool tracked = frames[i].valid && a.angles_valid[i];
+    const std::size_t n = format_angles_row(row, sizeof row, static_cast<std::int64_t>(i), a.fps,
+                                            tracked ? &a.angles[i] : nullptr);
+    STRIDECAM_RETURN_IF_ERROR(angles.write({row, n}));
+  }
+  STRIDECAM_RETURN_IF_ERROR(events.write(format_events_csv(a.events)));
+  STRIDECAM_RETURN_IF_ERROR(summary.write(format_summary_json(a)));
+  STRIDECAM_RETURN_IF_ERROR(report.write(format_report_html(a, scene)));
+  if (!overlay.out_path.empty()) STRIDECAM_RETURN_IF_ERROR(write_overlay_video(overlay, frames, a));
+  // summary.json last: its presence says the run is complete.
+  STRIDECAM_RETURN_IF_ERROR(angles.commit());
+  STRIDECAM_RETURN_IF_ERROR(events.commit());
+  STRIDECAM_RETURN_IF_ERROR(report.commit());
+  STRIDECAM_RETURN_IF_ERROR(summary.commit());
+
+  GaitOutputsReport r;
+  r.valid_frames = a.valid_frames;
+  r.strides = a.all.strides;
+  r.events = static_cast<int>(a.events.size());
+  return r;
+}
+
+}  // namespace stridecam

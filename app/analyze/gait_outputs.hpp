@@ -1,0 +1,35 @@
+// The analysis step after the frame loop of `stridecam analyze`: smooths and
+// analyses the tracked frames and writes angles.csv, events.csv, summary.json
+// and report.html into the output directory. Every file is written beside
+// its final name and renamed only when all four are complete, so a failure
+// (no runner, no complete stride, a full disk) leaves none of them behind.
+#pragma once
+
+#include <span>
+#include <string>
+
+#include "algo/core/status.hpp"
+#include "app/analyze/analyze_options.hpp"
+#include "app/analyze/overlay_video.hpp"
+#include "app/analyze/tracked_frame.hpp"
+
+namespace stridecam {
+
+struct GaitOutputsReport {
+  std::int64_t valid_frames = 0;
+  int strides = 0;
+  int events = 0;
+};
+
+// The scene as the command line describes it; the caller adds what the video
+// and calibration tell (fps, size, px_per_m).
+AnalysisScene scene_from_options(const AnalyzeOptions& options, double fps, int width_px,
+                                 int height_px);
+
+// overlay.out_path empty: no overlay video. The overlay draws the frames
+// as given (the tracker's joints).
+Result<GaitOutputsReport> write_gait_outputs(std::span<const TrackedFrame> frames,
+                                             const AnalysisScene& scene, const std::string& out_dir,
+                                             const OverlayRequest& overlay = {});
+
+}  // namespace stridecam

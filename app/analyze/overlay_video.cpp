@@ -1,0 +1,113 @@
+#include "app/analyze/overlay_video.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#if defined(STRIDECAM_OFFLINE_TOOLS)
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "drivers/camera/open_video.hpp"
+#endif
+
+namespace stridecam {
+
+#if defined(STRIDECAM_OFFLINE_TOOLS)
+namespace {
+
+const cv::Scalar kSideColour[2] = {{43, 57, 192}, {176, 98, 32}};  // BGR: right red, left blue
+const cv::Scalar kBodyColour{60, 200, 60};
+
+cv::Point2f at(const TrackedFrame& f, Joint j) {
+  return {f.joint(j).x, f.joint(j).y};
+}
+
+void draw_model(cv::Mat& img, const TrackedFrame& f) {
+  const cv::Point2f hip_mid = 0.5f * (at(f, Joint::kRightHip) + at(f, Joint::kLeftHip));
+  cv::line(img, hip_mid, at(f, Joint::kNeck), kBodyColour, 2, cv::LINE_AA);
+  cv::line(img, hip_mid, at(f, Joint::kLumbosacral), kBodyColour, 2, cv::LINE_AA);
+  // The far leg first, so the near one is drawn over it.
+  for (int side : {kLeft, kRight}) {
+    const bool r = side == kRight;
+    const Joint chain[] = {
+        r ? Joint::kRightHip : Joint::kLeftHip, r ? Joint::kRightKnee : Joint::kLeftKnee,
+        r ? Joint::kRightAnkle : Joint::kLeftAnkle, r ? Joint::kRightHeel : Joint::kLeftHeel,
+        r ? Joint::kRightToe : Joint::kLeftToe};
+    for (int i = 0; i + 1 < 5; ++i)
+      cv::line(img, at(f, chain[i]), at(f, chain[i + 1]), kSideColour[side], 2, cv::LINE_AA);
+    cv::line(img, at(f, chain[2]), at(f, chain[4]), kSideColour[side], 1, cv::LINE_AA);
+    for (const Joint j : chain)
+      cv::circle(img, at(f, j), 3, kSideColour[side], cv::FILLED, cv::LINE_AA);
+  }
+}
+
+}  // namespace
+
+Status write_overlay_video(const OverlayRequest& request, std::span<const TrackedFrame> frames,
+                           const GaitAnalysis& analysis) {
+  auto opened = open_video(request.video_path, request.fps_override);
+  if (!opened) return opened.status();
+  FrameSource& source = *opened.value();
+  const VideoInfo& info = source.info();
+  const std::filesystem::path out(request.out_path);
+  const std::filesystem::path partial =
+      out.parent_path() / ("." + out.stem().string() + ".partial" + out.extension().string());
+  cv::VideoWriter writer;
+  try {
+    writer.open(partial.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), info.fps,
+                {info.width, info.height});
+  } catch (const cv::Exception&) {
+  }
+  if (!writer.isOpened()) {
+    return Status::error(StatusCode::kIoError, "cannot write the overlay video '%s'",
+                         request.out_path.c_str());
+  }
+  cv::Mat bgr;
+  Frame frame;
+  std::size_t index = 0;
+  char label[48];
+  for (;; ++index) {
+    const Status s = source.next(frame);
+    if (s.code() == StatusCode::kEndOfStream) break;
+    if (!s) return s;
+    const cv::Mat gray(frame.luma.height, frame.luma.width, CV_8UC1,
+                       const_cast<std::uint8_t*>(frame.luma.data),
+                       static_cast<std::size_t>(frame.luma.stride));
+    cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
+    const int belt_y = static_cast<int>(analysis.belt_line_y_px + 0.5);
+    cv::line(bgr, {0, belt_y}, {bgr.cols - 1, belt_y}, {0, 200, 255}, 1);
+    if (index < frames.size() && frames[index].valid) draw_model(bgr, frames[index]);
+    int row = 0;
+    for (const GaitEvent& e : analysis.events) {
+      const double since_s = static_cast<double>(index) / analysis.fps - e.time_s;
+      if (since_s < 0 || since_s > 0.15) continue;
+      std::snprintf(label, sizeof label, "%s %s", e.side == kRight ? "right" : "left",
+                    e.type == GaitEventType::kFootStrike ? "foot strike" : "toe-off");
+      cv::putText(bgr, label, {10, 24 + 22 * row++}, cv::FONT_HERSHEY_SIMPLEX, 0.6,
+                  kSideColour[e.side], 2, cv::LINE_AA);
+    }
+    writer.write(bgr);
+  }
+  writer.release();
+  std::error_code ec;
+  std::filesystem::rename(partial, out, ec);
+  if (ec) {
+    std::filesystem::remove(partial, ec);
+    return Status::error(StatusCode::kIoError, "cannot finish the overlay video '%s'",
+                         request.out_path.c_str());
+  }
+  return Status::ok();
+}
+
+#else
+
+Status write_overlay_video(const OverlayRequest& request, std::span<const TrackedFrame>,
+                           const GaitAnalysis&) {
+  return Status::error(StatusCode::kUnavailable,
+                       "--overlay needs the host build's OpenCV video writer (cannot write '%s')",
+                       request.out_path.c_str());
+}
+
+#endif
+
+}  // namespace stridecam

@@ -1,0 +1,26 @@
+// --overlay FILE: the input video again with the fitted model drawn on it
+// (the smoothed joints as a stick figure, right red and left blue, the belt
+// line, and each gait event named for a few frames). Host build only: it
+// writes through OpenCV's FFmpeg writer (mp4v), first beside the final name,
+// renamed when complete.
+#pragma once
+
+#include <span>
+#include <string>
+
+#include "algo/core/status.hpp"
+#include "app/analyze/gait_analysis.hpp"
+#include "app/analyze/tracked_frame.hpp"
+
+namespace stridecam {
+
+struct OverlayRequest {
+  std::string video_path;   // the analysed input
+  double fps_override = 0;  // as analyze --fps
+  std::string out_path;     // empty: no overlay
+};
+
+Status write_overlay_video(const OverlayRequest& request, std::span<const TrackedFrame> frames,
+                           const GaitAnalysis& analysis);
+
+}  // namespace stridecam

@@ -1,0 +1,15 @@
+// report.html: one self-contained page (inline CSS and SVG, no scripts, no
+// fonts, no network) with the parameter table beside published values for
+// similar speeds and the segment and joint angles over the normalised gait
+// cycle, mean +- SD per side (Ferryanto et al. 2022, Figures 6 and 7).
+#pragma once
+
+#include <string>
+
+#include "app/analyze/gait_analysis.hpp"
+
+namespace stridecam {
+
+std::string format_report_html(const GaitAnalysis& analysis, const AnalysisScene& scene);
+
+}  // namespace stridecam

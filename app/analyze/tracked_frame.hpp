@@ -1,0 +1,59 @@
+// What the frame loop hands the gait analysis: per frame, whether the runner
+// was tracked, the contract's segment angles and the joints in pixels; and
+// what is known about the scene. Sides are anatomical (the tracker's left/
+// right resolution already applied), image y grows downwards, and every pixel
+// quantity (joints, px_per_m) is in one and the same image's pixels.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "algo/gait/body_angles.hpp"
+
+namespace stridecam {
+
+// The joints the analysis reads, in the order of algo/body's Landmark enum
+// (so a tracker's landmarks copy over index by index once its model sides are
+// mapped to anatomical ones). Not that enum itself: app/ headers that include
+// both would see two different `Facing`s.
+enum class Joint : int {
+  kNeck = 0,
+  kLumbosacral,
+  kRightHip,
+  kLeftHip,
+  kRightKnee,
+  kLeftKnee,
+  kRightAnkle,
+  kLeftAnkle,
+  kRightHeel,
+  kLeftHeel,
+  kRightToe,
+  kLeftToe,
+};
+inline constexpr int kJointCount = 12;
+
+struct PixelPoint {
+  float x = 0, y = 0;
+};
+
+struct TrackedFrame {
+  bool valid = false;
+  SegmentAngles angles;
+  std::array<PixelPoint, kJointCount> joints_px{};  // by Joint, anatomical sides
+
+  const PixelPoint& joint(Joint j) const { return joints_px[static_cast<int>(j)]; }
+  PixelPoint& joint(Joint j) { return joints_px[static_cast<int>(j)]; }
+};
+
+struct AnalysisScene {
+  double fps = 0;
+  int width_px = 0, height_px = 0;
+  std::string video_name;                  // for the report's title
+  std::optional<double> px_per_m;          // metric scale at the running plane (calibration)
+  std::optional<double> subject_height_m;  // scale from the body when px_per_m is absent
+  std::optional<double> belt_speed_mps;    // given on the command line
+  std::optional<bool> treadmill;           // empty: decided from the hip's travel
+};
+
+}  // namespace stridecam

@@ -1,0 +1,145 @@
+// The event detector and the belt line on constructed foot trajectories
+// whose contact times are known exactly.
+#include "algo/gait/gait_events.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "algo/gait/belt_line.hpp"
+#include "algo/gait/belt_speed.hpp"
+
+namespace stridecam {
+namespace {
+
+// A foot that lands at `strike_s` and lifts at `off_s` every `stride_s`,
+// moving linearly through the threshold height `thr` (clearance in mm).
+std::vector<double> foot(double fps, double seconds, double phase_s, double stride_s,
+                         double contact_s, double speed_mm_per_s) {
+  std::vector<double> c;
+  for (int f = 0; f < static_cast<int>(seconds * fps); ++f) {
+    const double t = std::fmod(f / fps - phase_s + 10 * stride_s, stride_s);
+    const double to_strike = stride_s - t;  // time until the next strike
+    const double since_off = t - contact_s;
+    c.push_back(t < contact_s ? 0.0 : speed_mm_per_s * std::min(to_strike, since_off));
+  }
+  return c;
+}
+
+GaitEventOptions opts(double fps) {
+  GaitEventOptions o;
+  o.fps = fps;
+  o.contact_threshold = 10;
+  return o;
+}
+
+TEST(GaitEvents, ThresholdCrossingsAreInterpolatedBetweenFrames) {
+  const double fps = 120, stride = 0.7, contact = 0.23, v = 500;  // 10 mm = 20 ms from contact
+  const auto right = foot(fps, 5, 0.3037, stride, contact, v);
+  const auto left = foot(fps, 5, 0.3037 + stride / 2, stride, contact, v);
+  auto events = detect_gait_events(right, left, opts(fps));
+  ASSERT_TRUE(events.is_ok());
+  int strikes = 0, offs = 0;
+  for (const GaitEvent& e : events.value()) {
+    const double phase = e.side == kRight ? 0.3037 : 0.3037 + stride / 2;
+    const double t = std::fmod(e.time_s - phase + 10 * stride, stride);
+    if (e.type == GaitEventType::kFootStrike) {
+      EXPECT_NEAR(stride - t, 0.02, 1e-6) << e.time_s;  // crosses 10 mm, 20 ms before contact
+      ++strikes;
+    } else {
+      EXPECT_NEAR(t - contact, 0.02, 1e-6) << e.time_s;
+      ++offs;
+    }
+    EXPECT_DOUBLE_EQ(e.frame, e.time_s * fps);
+  }
+  EXPECT_GE(strikes, 12);
+  EXPECT_GE(offs, 12);
+  for (std::size_t i = 1; i < events->size(); ++i)
+    EXPECT_LE(events.value()[i - 1].time_s, events.value()[i].time_s);
+}
+
+TEST(GaitEvents, ContactsCutByTheClipOrATrackingGapGiveNoEvent) {
+  const double fps = 120;
+  // On the belt from the first frame; a gap of NaN in the middle of a swing.
+  std::vector<double> c(300, 50.0);
+  for (int f = 0; f < 30; ++f)
+    c[static_cast<std::size_t>(f)] = 0;  // stance from before the clip starts
+  for (int f = 100; f < 130; ++f)
+    c[static_cast<std::size_t>(f)] = NAN;  // lost: the strike at 110 is not seen
+  for (int f = 110; f < 140; ++f)
+    if (f >= 130) c[static_cast<std::size_t>(f)] = 0;
+  for (int f = 200; f < 300; ++f)
+    c[static_cast<std::size_t>(f)] = 0;  // stance until the end
+  std::vector<double> none(300, 50.0);
+  auto events = detect_gait_events(c, none, opts(fps));
+  ASSERT_TRUE(events.is_ok());
+  // Only: toe-off at ~30, toe-off at ~140, strike at ~200.
+  ASSERT_EQ(events->size(), 3U);
+  EXPECT_EQ(events.value()[0].type, GaitEventType::kToeOff);
+  EXPECT_NEAR(events.value()[0].frame, 29.2, 1e-9);  // 0 -> 50 mm crosses 10 at 0.2
+  EXPECT_EQ(events.value()[1].type, GaitEventType::kToeOff);
+  EXPECT_EQ(events.value()[2].type, GaitEventType::kFootStrike);
+  EXPECT_NEAR(events.value()[2].frame, 199.8, 1e-9);
+}
+
+TEST(GaitEvents, BriefDipsAndFlickersAreNotEvents) {
+  const double fps = 100;
+  std::vector<double> c(200, 40.0);
+  for (int f = 50; f < 53; ++f)
+    c[static_cast<std::size_t>(f)] = 5;  // a swinging toe brushing the line for 30 ms
+  for (int f = 100; f < 130; ++f)
+    c[static_cast<std::size_t>(f)] = (f == 115) ? 12 : 0;  // one noisy frame inside a stance
+  auto events = detect_gait_events(c, std::vector<double>(200, 40.0), opts(fps));
+  ASSERT_TRUE(events.is_ok());
+  ASSERT_EQ(events->size(), 2U);
+  EXPECT_NEAR(events.value()[0].frame, 99.75, 1e-9);  // 40 -> 0 crosses 10 at 0.75
+  EXPECT_NEAR(events.value()[1].frame, 129.25, 1e-9);
+}
+
+TEST(GaitEvents, RejectsAMissingThreshold) {
+  std::vector<double> c(10, 1.0);
+  GaitEventOptions o;
+  EXPECT_FALSE(detect_gait_events(c, c, o).is_ok());
+  o.contact_threshold = 1;
+  EXPECT_FALSE(detect_gait_events(c, std::vector<double>(9, 1.0), o).is_ok());
+}
+
+TEST(BeltLine, FoundFromNoisyFeetWithinANoiseSigma) {
+  std::mt19937 rng(2);
+  std::normal_distribution<double> noise(0, 1.5);
+  std::vector<double> y;
+  for (int side = 0; side < 2; ++side) {
+    const auto c = foot(120, 8, side * 0.35, 0.7, 0.23, 800);
+    for (double v : c)
+      y.push_back(300.0 - std::min(v, 120.0) + noise(rng));  // belt at row 300, 1.5 px noise
+  }
+  y[7] = NAN;
+  const auto belt = find_belt_line(y);
+  ASSERT_TRUE(belt.has_value());
+  EXPECT_NEAR(belt->y_px, 300, 1.5);
+  EXPECT_GT(belt->spread_px, 1.0);
+  EXPECT_LT(belt->spread_px, 6.0);
+  EXPECT_FALSE(find_belt_line(std::vector<double>(10, 3.0)).has_value());
+}
+
+TEST(BeltSpeed, StanceSlopeAndScale) {
+  const double fps = 120;
+  std::vector<double> x(240, NAN);
+  for (int f = 20; f < 60; ++f)
+    x[static_cast<std::size_t>(f)] = 400 - 700.0 * f / fps;  // 700 px/s backwards
+  for (int f = 100; f < 140; ++f)
+    x[static_cast<std::size_t>(f)] = 410 - 710.0 * f / fps;
+  const std::vector<ContactInterval> contacts = {{20, 59, true, true}, {100, 139, true, true}};
+  const auto v = stance_foot_velocity_px_per_s(x, contacts, fps);
+  ASSERT_TRUE(v.has_value());
+  EXPECT_NEAR(*v, -705, 1e-6);
+  EXPECT_NEAR(px_per_m_from_leg_length(0.491 * 1.8 * 200, 1.8), 200, 1e-9);
+  std::vector<double> hip_in_place = {300, 305, 298, 302}, hip_moving = {100, 200, 300, 400};
+  EXPECT_TRUE(looks_like_treadmill(hip_in_place, 150));
+  EXPECT_FALSE(looks_like_treadmill(hip_moving, 150));
+}
+
+}  // namespace
+}  // namespace stridecam

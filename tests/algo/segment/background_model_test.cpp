@@ -1,0 +1,132 @@
+#include "algo/segment/background_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+namespace stridecam {
+namespace {
+
+class BackgroundModelTest : public ::testing::Test {
+ protected:
+  static constexpr int kW = 40, kH = 8;
+  void SetUp() override {
+    ASSERT_TRUE(model_.configure(config_, kW, kH).is_ok());
+    frame_.assign(kW * kH, 100);
+    gate_.assign(kW * kH, kGateOpen);
+    fg_.assign(kW * kH, 0);
+  }
+  void learn_constant(int value, int frames, int noise = 0) {
+    std::mt19937 rng(3);
+    model_.begin_learning();
+    for (int f = 0; f < frames; ++f) {
+      for (auto& p : frame_)
+        p = static_cast<std::uint8_t>(
+            value + (noise ? static_cast<int>(rng() % (2 * noise + 1)) - noise : 0));
+      model_.accumulate({frame_.data(), kW, kH, kW});
+    }
+    model_.finish_learning();
+  }
+  void step(int value) {
+    std::fill(frame_.begin(), frame_.end(), static_cast<std::uint8_t>(value));
+    model_.classify_and_update(frame_.data(), gate_.data(), fg_.data(), shadow_rows_ ? 0 : kH, kH);
+  }
+  int foreground_count() const {
+    int n = 0;
+    for (auto v : fg_)
+      n += v != 0;
+    return n;
+  }
+
+  SegmenterConfig config_;
+  BackgroundModel model_;
+  std::vector<std::uint8_t> frame_, gate_, fg_;
+  bool shadow_rows_ = false;  // run the shadow test on every row
+};
+
+TEST_F(BackgroundModelTest, LearningEstimatesTheMeanExactly) {
+  learn_constant(100, 10);
+  EXPECT_EQ(model_.mean0()[0], 100 * 128);
+  step(100);
+  EXPECT_EQ(foreground_count(), 0);
+}
+
+TEST_F(BackgroundModelTest, BrighterObjectIsForegroundAndDarkerByAShadowRatioIsNot) {
+  learn_constant(100, 10);
+  step(160);
+  EXPECT_EQ(foreground_count(), kW * kH);
+  learn_constant(100, 10);
+  step(75);  // ratio 0.75, but outside the shadow zone: an object
+  EXPECT_EQ(foreground_count(), kW * kH);
+  shadow_rows_ = true;
+  learn_constant(100, 10);
+  step(75);  // ratio 0.75 in the shadow zone: a shadow
+  EXPECT_EQ(foreground_count(), 0);
+  learn_constant(100, 10);
+  step(30);  // ratio 0.3: too dark for a shadow, an object
+  EXPECT_EQ(foreground_count(), kW * kH);
+}
+
+TEST_F(BackgroundModelTest, AFrozenGateNeverAbsorbsAStationaryObject) {
+  learn_constant(100, 10);
+  std::fill(gate_.begin(), gate_.end(), kGateFrozen);
+  for (int i = 0; i < 5000; ++i)
+    step(160);
+  EXPECT_EQ(foreground_count(), kW * kH);
+  EXPECT_EQ(model_.mean0()[0], 100 * 128);
+}
+
+TEST_F(BackgroundModelTest, AnOpenGateAbsorbsAStationaryObjectEventually) {
+  learn_constant(100, 10);
+  for (int i = 0; i < 2000; ++i)
+    step(160);
+  EXPECT_EQ(foreground_count(), 0);  // a new component took over: the scene changed
+}
+
+TEST_F(BackgroundModelTest, BackgroundOnlyGateFollowsSlowLightButNotObjects) {
+  learn_constant(100, 10, 2);
+  std::fill(gate_.begin(), gate_.end(), kGateIfBackground);
+  // 100 -> 130 over 6000 frames: slow enough to track at rate 2^-9.
+  for (int i = 0; i <= 6000; ++i)
+    step(100 + i / 200);
+  EXPECT_EQ(foreground_count(), 0);
+  EXPECT_NEAR(model_.mean0()[0] / 128.0, 130.0, 2.0);
+  for (int i = 0; i < 3000; ++i)
+    step(200);  // an object: never taught
+  EXPECT_EQ(foreground_count(), kW * kH);
+}
+
+TEST_F(BackgroundModelTest, SingleImageGivesAUsableModel) {
+  std::fill(frame_.begin(), frame_.end(), 90);
+  model_.learn_from_single_image({frame_.data(), kW, kH, kW});
+  step(92);
+  EXPECT_EQ(foreground_count(), 0);
+  step(150);
+  EXPECT_EQ(foreground_count(), kW * kH);
+}
+
+TEST(MixtureParams, RatesFollowTimeConstantsInFrames) {
+  SegmenterConfig c;
+  c.frame_rate_hz = 120.0F;
+  c.adaptation_time_s = 1.0F;
+  c.absorption_time_s = 4.0F;
+  EXPECT_EQ(MixtureParams::from(c).rate_q15, 273);  // 32768 / 120
+  EXPECT_EQ(MixtureParams::from(c).weight_rate_q15, 68);
+  c.frame_rate_hz = 30.0F;
+  EXPECT_EQ(MixtureParams::from(c).rate_q15, 1092);
+}
+
+TEST(MixtureParams, ConvertsUnitsToFixedPoint) {
+  SegmenterConfig c;
+  c.match_sigmas = 2.5F;
+  c.min_sigma_luma = 2.0F;
+  c.shadow_ratio_min = 0.5F;
+  const MixtureParams p = MixtureParams::from(c);
+  EXPECT_EQ(p.limit_min_q7, 5 * 128);  // 2.5 sigma of 2 luma
+  EXPECT_EQ(p.shadow_min_q15, 16384);
+}
+
+}  // namespace
+}  // namespace stridecam

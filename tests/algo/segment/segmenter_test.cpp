@@ -1,0 +1,231 @@
+#include "algo/segment/segmenter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "tests/algo/segment/synthetic_scene.hpp"
+#include "tests/support/allocation_guard.hpp"
+
+namespace stridecam {
+namespace {
+
+using testing::f1_score;
+using testing::SceneOptions;
+using testing::SyntheticScene;
+
+constexpr int kLearningFrames = 30;
+
+SegmenterConfig test_config() {
+  SegmenterConfig c;
+  c.learning_frames = kLearningFrames;
+  return c;
+}
+
+// Learns on an empty scene, then runs `frames` frames with a running figure.
+struct SceneRun {
+  explicit SceneRun(int w = 320, int h = 240) : scene(w, h), options{} {
+    options.width = w;
+    options.height = h;
+  }
+  void learn() {
+    for (int i = 0; i < kLearningFrames; ++i) {
+      auto r = seg.process(scene.render(options));
+      ASSERT_TRUE(r.is_ok()) << r.status().message();
+      ASSERT_EQ(r->phase, i + 1 < kLearningFrames ? SegmentationPhase::kLearning
+                                                  : SegmentationPhase::kTracking);
+    }
+  }
+  // Renders frame `t` of a runner who stays put (treadmill) with swinging legs.
+  Result<SegmentationFrame> step(int t) {
+    options.runner_visible = true;
+    options.leg_phase_rad = 0.1F * static_cast<float>(t);
+    options.runner_x = 160.0F * static_cast<float>(options.width) / 320.0F +
+                       3.0F * std::sin(0.05F * static_cast<float>(t));
+    return seg.process(scene.render(options));
+  }
+  SyntheticScene scene;
+  SceneOptions options;
+  Segmenter seg;
+};
+
+TEST(Segmenter, SegmentsTheRunnerAfterLearning) {
+  SceneRun run;
+  ASSERT_TRUE(run.seg.configure(test_config(), 320, 240).is_ok());
+  run.learn();
+  double worst = 1.0;
+  for (int t = 0; t < 60; ++t) {
+    auto r = run.step(t);
+    ASSERT_TRUE(r.is_ok());
+    ASSERT_TRUE(r->runner_found);
+    worst = std::min(worst, f1_score(r->silhouette, run.scene.truth()));
+  }
+  EXPECT_GT(worst, 0.95);
+}
+
+TEST(Segmenter, AStationaryRunnerIsNeverAbsorbed) {
+  SceneRun run(160, 120);
+  ASSERT_TRUE(run.seg.configure(test_config(), 160, 120).is_ok());
+  run.learn();
+  double first = 0.0, last = 0.0;
+  // 20 s at 120 fps: forty time constants of the background's adaptation.
+  for (int t = 0; t < 2400; ++t) {
+    auto r = run.step(t);
+    ASSERT_TRUE(r.is_ok());
+    if (t < 100) first += f1_score(r->silhouette, run.scene.truth()) / 100;
+    if (t >= 2300) last += f1_score(r->silhouette, run.scene.truth()) / 100;
+  }
+  EXPECT_GT(first, 0.93);
+  EXPECT_NEAR(last, first, 0.01);
+}
+
+TEST(Segmenter, FollowsSlowLightingWithoutLosingTheRunner) {
+  SceneRun run(160, 120);
+  ASSERT_TRUE(run.seg.configure(test_config(), 160, 120).is_ok());
+  run.learn();
+  double last = 0.0;
+  for (int t = 0; t < 2400; ++t) {
+    run.options.gain = 1.0F + 0.25F * static_cast<float>(t) / 2400.0F;  // +25 % over 20 s
+    auto r = run.step(t);
+    ASSERT_TRUE(r.is_ok());
+    if (t >= 2300) last += f1_score(r->silhouette, run.scene.truth()) / 100;
+  }
+  EXPECT_GT(last, 0.90);
+}
+
+TEST(Segmenter, ShadowsAreNotPartOfTheSilhouette) {
+  SegmenterConfig with = test_config(), without = test_config();
+  without.suppress_shadows = false;
+  double f1_with = 0.0, f1_without = 0.0;
+  for (const bool suppress : {true, false}) {
+    SceneRun run;
+    ASSERT_TRUE(run.seg.configure(suppress ? with : without, 320, 240).is_ok());
+    run.learn();
+    run.options.shadow = true;
+    // The shadow test runs near the floor line, which the first frames find.
+    double sum = 0.0;
+    for (int t = 0; t < 40; ++t) {
+      auto r = run.step(t);
+      ASSERT_TRUE(r.is_ok());
+      if (t >= 10) sum += f1_score(r->silhouette, run.scene.truth()) / 30;
+    }
+    (suppress ? f1_with : f1_without) = sum;
+  }
+  EXPECT_GT(f1_with, 0.92) << "without suppression: " << f1_without;
+  EXPECT_GT(f1_with, f1_without + 0.05);
+}
+
+TEST(Segmenter, ReportsARunnerPresentFromTheFirstFrameAndAcceptsABackgroundImage) {
+  SceneRun run;
+  ASSERT_TRUE(run.seg.configure(test_config(), 320, 240).is_ok());
+  Status last = Status::ok();
+  for (int t = 0; t < kLearningFrames && last.is_ok(); ++t)
+    last = run.step(t * 3).status();
+  ASSERT_FALSE(last.is_ok());
+  EXPECT_EQ(last.code(), StatusCode::kFailedPrecondition);
+  EXPECT_NE(last.message().find("--background"), std::string_view::npos) << last.message();
+  EXPECT_EQ(run.seg.phase(), SegmentationPhase::kNoEmptyBackground);
+  EXPECT_FALSE(run.step(99).is_ok());  // stays refused until told what the background is
+
+  SceneOptions empty = run.options;
+  empty.runner_visible = false;
+  ASSERT_TRUE(run.seg.set_background(run.scene.render(empty)).is_ok());
+  auto r = run.step(100);
+  ASSERT_TRUE(r.is_ok());
+  EXPECT_GT(f1_score(r->silhouette, run.scene.truth()), 0.9);
+}
+
+TEST(Segmenter, OutputsAgreeWithEachOther) {
+  SceneRun run;
+  ASSERT_TRUE(run.seg.configure(test_config(), 320, 240).is_ok());
+  run.learn();
+  auto r = run.step(5);
+  ASSERT_TRUE(r.is_ok() && r->runner_found);
+  int area = 0, edges = 0;
+  for (int y = 0; y < 240; ++y)
+    for (int x = 0; x < 320; ++x) {
+      const bool on = r->silhouette.at(x, y) != 0;
+      ASSERT_EQ(on, r->silhouette_bits.get(x, y));
+      ASSERT_EQ(r->edges.at(x, y) != 0, r->edge_bits.get(x, y));
+      if (r->edges.at(x, y)) {
+        ASSERT_TRUE(on) << "edges lie on the silhouette";
+        ASSERT_EQ(r->edge_distance_px.at(x, y), 0);
+      }
+      area += on;
+      edges += r->edges.at(x, y) != 0;
+    }
+  EXPECT_EQ(area, r->runner_area_px);
+  EXPECT_GT(edges, 200);
+  EXPECT_LT(edges, area);
+  // The head's centre is about 10 px from its outline.
+  EXPECT_NEAR(r->edge_distance_px.at(160, 40), 9, 2);
+}
+
+TEST(Segmenter, DownsamplesTwiceTheProcessingSize) {
+  SceneRun run(640, 360);
+  SegmenterConfig c = test_config();
+  ASSERT_TRUE(run.seg.configure(c, 640, 360).is_ok());
+  EXPECT_EQ(run.seg.processing_width(), 320);
+  EXPECT_EQ(run.seg.processing_height(), 180);
+  run.learn();
+  auto r = run.step(3);
+  ASSERT_TRUE(r.is_ok() && r->runner_found);
+  EXPECT_EQ(r->silhouette.width, 320);
+  EXPECT_EQ(r->silhouette.height, 180);
+}
+
+TEST(Segmenter, RegionOfInterestKeepsOutAnotherMover) {
+  SceneRun run;
+  SegmenterConfig c = test_config();
+  c.roi = {0.0F, 0.0F, 0.7F, 1.0F};
+  ASSERT_TRUE(run.seg.configure(c, 320, 240).is_ok());
+  run.learn();
+  auto r = run.step(0);
+  ASSERT_TRUE(r.is_ok() && r->runner_found);
+  EXPECT_LE(r->search_box.x1, 224);
+  EXPECT_LE(r->runner_box.x1, 224);
+}
+
+TEST(Segmenter, RejectsBadFramesWithoutTouchingThem) {
+  Segmenter seg;
+  std::vector<std::uint8_t> pixels(320 * 240, 0);
+  EXPECT_EQ(seg.process({pixels.data(), 320, 240, 320}).status().code(),
+            StatusCode::kFailedPrecondition);  // not configured
+  EXPECT_FALSE(seg.configure(test_config(), 0, 240).is_ok());
+  EXPECT_FALSE(seg.configure(test_config(), 4, 4).is_ok());
+  ASSERT_TRUE(seg.configure(test_config(), 320, 240).is_ok());
+  EXPECT_EQ(seg.process({}).status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(seg.process({pixels.data(), 160, 120, 160}).status().code(),
+            StatusCode::kInvalidArgument);
+  EXPECT_EQ(seg.process({pixels.data(), 320, 240, 100}).status().code(),
+            StatusCode::kInvalidArgument);  // stride shorter than a row
+  EXPECT_EQ(seg.process({nullptr, 320, 240, 320}).status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(seg.set_background({pixels.data(), 10, 10, 10}).code(), StatusCode::kInvalidArgument);
+  EXPECT_TRUE(seg.process({pixels.data(), 320, 240, 320}).is_ok());  // still usable
+}
+
+TEST(Segmenter, SteadyStateAllocatesNothing) {
+  SceneRun run;
+  ASSERT_TRUE(run.seg.configure(test_config(), 320, 240).is_ok());
+  run.learn();
+  std::vector<std::vector<std::uint8_t>> frames;
+  for (int t = 0; t < 20; ++t) {
+    const ConstGrayView f = run.scene.render([&] {
+      SceneOptions o = run.options;
+      o.runner_visible = true;
+      o.leg_phase_rad = 0.3F * static_cast<float>(t);
+      return o;
+    }());
+    frames.emplace_back(f.data, f.data + 320 * 240);
+  }
+  testing::AllocationGuard guard;
+  for (int i = 0; i < 200; ++i) {
+    auto r = run.seg.process({frames[static_cast<std::size_t>(i % 20)].data(), 320, 240, 320});
+    ASSERT_TRUE(r.is_ok());
+  }
+  EXPECT_EQ(guard.allocations(), 0U);
+}
+
+}  // namespace
+}  // namespace stridecam

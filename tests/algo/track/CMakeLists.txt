@@ -1,0 +1,7 @@
+stridecam_add_test(NAME track_kernels_test
+                   SOURCES union_mismatch_test.cpp polygon_raster_test.cpp
+                           swarm_optimizer_test.cpp contract_angles_test.cpp
+                           leg_identity_test.cpp
+                   LIBS stridecam_track)
+stridecam_add_test(NAME tracker_test SOURCES tracker_test.cpp
+                   LIBS stridecam_track stridecam_allocation_guard)

@@ -1,0 +1,69 @@
+#include "algo/track/contract_angles.hpp"
+
+#include <gtest/gtest.h>
+
+namespace stridecam {
+namespace {
+
+// A hand-placed pose facing right: trunk leaning forward 10 degrees, right
+// thigh 30 degrees ahead, right knee bent 40, right foot flat; the left leg
+// straight down with the toe pointing down.
+std::array<Point2f, kLandmarkCount> sample_pose() {
+  std::array<Point2f, kLandmarkCount> p{};
+  auto set = [&p](Landmark l, float x, float y) { p[index_of(l)] = {x, y}; };
+  set(Landmark::kRightHip, 100, 100);
+  set(Landmark::kLeftHip, 100, 100);
+  set(Landmark::kNeck, 100 + 50 * 0.17364818F, 100 - 50 * 0.98480775F);  // 10 deg forward
+  set(Landmark::kLumbosacral, 95, 90);
+  set(Landmark::kRightKnee, 100 + 40 * 0.5F, 100 + 40 * 0.8660254F);  // thigh +30
+  const Point2f knee = p[index_of(Landmark::kRightKnee)];
+  set(Landmark::kRightAnkle, knee.x - 40 * 0.17364818F, knee.y + 40 * 0.98480775F);  // shank -10
+  const Point2f ankle = p[index_of(Landmark::kRightAnkle)];
+  set(Landmark::kRightHeel, ankle.x - 5, ankle.y + 5);
+  set(Landmark::kRightToe, ankle.x + 20, ankle.y + 5);  // flat: +90
+  set(Landmark::kLeftKnee, 100, 140);
+  set(Landmark::kLeftAnkle, 100, 180);
+  set(Landmark::kLeftHeel, 100, 180);
+  set(Landmark::kLeftToe, 100, 200);  // pointing down: 0
+  return p;
+}
+
+TEST(ContractAngles, FacingRightFollowsTheContract) {
+  const SegmentAngles a = contract_segment_angles(sample_pose(), Facing::kRight, true);
+  EXPECT_NEAR(a.trunk_deg, 10, 1e-3);
+  EXPECT_NEAR(a.pelvis_deg, -26.565F, 1e-2);  // lumbosacral behind the hips
+  EXPECT_NEAR(a.thigh_deg[kRight], 30, 1e-3);
+  EXPECT_NEAR(a.shank_deg[kRight], -10, 1e-3);
+  EXPECT_NEAR(a.foot_deg[kRight], 90, 1e-3);
+  EXPECT_NEAR(a.thigh_deg[kLeft], 0, 1e-3);
+  EXPECT_NEAR(a.foot_deg[kLeft], 0, 1e-3);
+  const JointAngles j = joint_angles_from(a);
+  EXPECT_NEAR(j.knee_deg[kRight], 40, 1e-3);
+  EXPECT_NEAR(j.hip_deg[kRight], 40, 1e-3);
+  EXPECT_NEAR(j.ankle_deg[kRight], 10, 1e-3);
+}
+
+TEST(ContractAngles, MirroredImageFacingLeftGivesTheSameAngles) {
+  std::array<Point2f, kLandmarkCount> p = sample_pose();
+  for (Point2f& q : p)
+    q.x = 320 - q.x;
+  const SegmentAngles a = contract_segment_angles(p, Facing::kLeft, true);
+  EXPECT_NEAR(a.trunk_deg, 10, 1e-3);
+  EXPECT_NEAR(a.thigh_deg[kRight], 30, 1e-3);
+  EXPECT_NEAR(a.foot_deg[kRight], 90, 1e-3);
+}
+
+TEST(ContractAngles, SwappedSidesExchangeTheLegs) {
+  const SegmentAngles a = contract_segment_angles(sample_pose(), Facing::kRight, false);
+  EXPECT_NEAR(a.thigh_deg[kLeft], 30, 1e-3);
+  EXPECT_NEAR(a.thigh_deg[kRight], 0, 1e-3);
+}
+
+TEST(ContractAngles, UnwrapKeepsSeriesContinuous) {
+  EXPECT_FLOAT_EQ(unwrap_near_deg(-179, 179), 181);
+  EXPECT_FLOAT_EQ(unwrap_near_deg(10, 0), 10);
+  EXPECT_FLOAT_EQ(unwrap_near_deg(350, 0), -10);
+}
+
+}  // namespace
+}  // namespace stridecam

@@ -1,0 +1,86 @@
+#include "algo/track/polygon_raster.hpp"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <vector>
+
+#include "algo/track/fast_trig.hpp"
+
+namespace stridecam {
+namespace {
+
+struct Canvas {
+  Canvas(int w, int h)
+      : words(BitMaskView::words_for(w, h), 0), mask(BitMaskView::over(words, w, h)) {}
+  std::uint64_t count() const {
+    std::uint64_t n = 0;
+    for (std::uint64_t word : words)
+      n += static_cast<std::uint64_t>(std::popcount(word));
+    return n;
+  }
+  std::vector<std::uint64_t> words;
+  BitMaskView mask;
+};
+
+ConvexPolygon rectangle(float x0, float y0, float x1, float y1) {
+  ConvexPolygon p;
+  p.count = 4;
+  p.vertices[0] = {x0, y0};
+  p.vertices[1] = {x1, y0};
+  p.vertices[2] = {x1, y1};
+  p.vertices[3] = {x0, y1};
+  return p;
+}
+
+TEST(PolygonRaster, AxisAlignedRectangleCoversExactlyItsPixels) {
+  Canvas c(200, 50);
+  RowRange rows;
+  PolygonRasterizer().draw(rectangle(60, 10, 140, 20), Rigid2{}, c.mask, &rows);
+  EXPECT_EQ(c.count(), 80U * 10U);  // spans two 64-bit words
+  EXPECT_EQ(rows.first, 10);
+  EXPECT_EQ(rows.last, 20);
+  EXPECT_TRUE(c.mask.get(60, 10));
+  EXPECT_TRUE(c.mask.get(139, 19));
+  EXPECT_FALSE(c.mask.get(140, 19));
+  EXPECT_FALSE(c.mask.get(59, 10));
+}
+
+TEST(PolygonRaster, RotatedAreaMatchesTheGeometry) {
+  for (float deg : {0.0F, 17.0F, 45.0F, 90.0F, 133.0F, -61.0F}) {
+    Canvas c(320, 180);
+    Rigid2 r;
+    sin_cos(deg * 0.0174532925F, &r.s, &r.c);
+    // Rotate about (160, 90).
+    r.tx = 160 - (r.c * 160 - r.s * 90);
+    r.ty = 90 - (r.s * 160 + r.c * 90);
+    RowRange rows;
+    PolygonRasterizer().draw(rectangle(130, 80, 190, 100), r, c.mask, &rows);
+    EXPECT_NEAR(static_cast<double>(c.count()), 1200.0, 1200.0 * 0.04) << deg;
+  }
+}
+
+TEST(PolygonRaster, ClipsAtTheBorders) {
+  Canvas c(100, 40);
+  RowRange rows;
+  PolygonRasterizer().draw(rectangle(-50, -10, 30, 15), Rigid2{}, c.mask, &rows);
+  EXPECT_EQ(c.count(), 30U * 15U);
+  PolygonRasterizer().draw(rectangle(90, 30, 150, 80), Rigid2{}, c.mask, &rows);
+  EXPECT_EQ(c.count(), 30U * 15U + 10U * 10U);
+  EXPECT_EQ(rows.first, 0);
+  EXPECT_EQ(rows.last, 40);
+}
+
+TEST(FastTrig, MatchesLibmClosely) {
+  for (float a = -7.0F; a <= 7.0F; a += 0.001F) {
+    float s = 0;
+    float co = 0;
+    sin_cos(a, &s, &co);
+    ASSERT_NEAR(s, std::sin(static_cast<double>(a)), 5e-7) << a;
+    ASSERT_NEAR(co, std::cos(static_cast<double>(a)), 5e-7) << a;
+  }
+}
+
+}  // namespace
+}  // namespace stridecam

@@ -1,0 +1,323 @@
+// The optimiser against its own model: silhouettes rendered from the model at
+// known poses along a running-like cycle must be registered back to those
+// poses. (Accuracy against real motion capture is the tracking benchmark's.)
+#include "algo/track/tracker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "algo/body/model_text_format.hpp"
+#include "algo/body/proportional_model.hpp"
+#include "algo/track/contract_angles.hpp"
+#include "tests/support/allocation_guard.hpp"
+
+namespace stridecam {
+namespace {
+
+constexpr int kWidth = 320;
+constexpr int kHeight = 180;
+constexpr float kRad = 0.017453292F;
+
+BodyModel truth_model(Facing facing) {
+  ProportionalModelSpec spec;
+  spec.stature_px = 118;
+  spec.facing = facing;
+  spec.floor_below_hip_px = {160, 172};
+  spec.width_px = kWidth;
+  spec.height_px = kHeight;
+  return proportional_body_model(spec);
+}
+
+// A running-like cycle (image rotations; facing right, + turns the distal end backwards).
+BodyPose cycle_pose(float phase, Facing facing) {
+  const float w = 2 * 3.14159265F * phase;
+  const float sign = facing == Facing::kRight ? 1.0F : -1.0F;
+  BodyPose p;
+  p.tx_px = 1.5F * std::sin(w);
+  p.ty_px = -2.0F + 1.5F * std::cos(2 * w);
+  p.rotation_rad[index_of(BodySegment::kTrunk)] = sign * 8 * kRad;
+  p.rotation_rad[index_of(BodySegment::kPelvis)] = sign * (5 + 2 * std::sin(2 * w)) * kRad;
+  for (int side = 0; side < 2; ++side) {
+    const float ws = w + static_cast<float>(side) * 3.14159265F;
+    const float thigh = 10 + 30 * std::sin(ws);
+    const float knee = 45 - 40 * std::cos(ws - 0.5F);
+    const float foot = 5 + 20 * std::sin(ws + 0.8F);
+    p.rotation_rad[index_of(kLegChain[side][0])] = -sign * thigh * kRad;
+    p.rotation_rad[index_of(kLegChain[side][1])] = -sign * (thigh - knee) * kRad;
+    p.rotation_rad[index_of(kLegChain[side][2])] = -sign * (thigh - knee + foot) * kRad;
+  }
+  return p;
+}
+
+class Renderer {
+ public:
+  explicit Renderer(const BodyModel& model) : bytes_(kWidth * kHeight, 0) {
+    EXPECT_TRUE(cost_.configure(kWidth, kHeight).is_ok());
+    cost_.set_model(model);
+    words_.assign(BitMaskView::words_for(kWidth, kHeight), 0);
+    bits_ = BitMaskView::over(words_, kWidth, kHeight);
+  }
+  ConstGrayView render(const BodyPose& pose) {
+    static constexpr BodySegment kAll[] = {BodySegment::kTrunk,      BodySegment::kPelvis,
+                                           BodySegment::kRightThigh, BodySegment::kLeftThigh,
+                                           BodySegment::kRightShank, BodySegment::kLeftShank,
+                                           BodySegment::kRightFoot,  BodySegment::kLeftFoot};
+    RowRange rows;
+    cost_.draw_segments(pose, kAll, bits_, &rows);
+    for (int y = 0; y < kHeight; ++y) {
+      for (int x = 0; x < kWidth; ++x)
+        bytes_[y * kWidth + x] = bits_.get(x, y) ? 255 : 0;
+    }
+    return {bytes_.data(), kWidth, kHeight, kWidth};
+  }
+  ConstGrayView empty() {
+    std::fill(bytes_.begin(), bytes_.end(), 0);
+    return {bytes_.data(), kWidth, kHeight, kWidth};
+  }
+  SegmentAngles angles(const BodyPose& pose, Facing facing) {
+    const SegmentTransforms t = segment_transforms(cost_.model(), cost_.trunk_pivot(), pose);
+    return contract_segment_angles(posed_landmarks(cost_.model(), t), facing, true);
+  }
+
+ private:
+  PoseCost cost_;
+  std::vector<std::uint64_t> words_;
+  BitMaskView bits_;
+  std::vector<std::uint8_t> bytes_;
+};
+
+TrackerConfig config_for(FacingChoice facing) {
+  TrackerConfig c;
+  c.width_px = kWidth;
+  c.height_px = kHeight;
+  c.fps = 120;
+  c.facing = facing;
+  return c;
+}
+
+struct Errors {
+  float thigh_shank_rms_deg = 0;  // over both legs, best labelling per frame
+  float foot_rms_deg = 0;
+  float trunk_rms_deg = 0;
+  int valid = 0;
+};
+
+// Tracks `frames` frames of the cycle (1.4 strides per second at 120 fps).
+Errors track_cycle(Tracker& tracker, Renderer& renderer, Facing facing, int frames) {
+  Errors e;
+  double limb_sq = 0;
+  double foot_sq = 0;
+  double trunk_sq = 0;
+  int n = 0;
+  for (int f = 0; f < frames; ++f) {
+    const BodyPose truth = cycle_pose(static_cast<float>(f) * 1.4F / 120.0F, facing);
+    Result<PoseEstimate> r = tracker.track({renderer.render(truth), {}});
+    EXPECT_TRUE(r.is_ok());
+    if (!r->valid) continue;
+    ++e.valid;
+    const SegmentAngles t = renderer.angles(truth, facing);
+    // Without luma the sides are not told apart: compare with the better labelling.
+    double best_limb = 1e30;
+    double best_foot = 0;
+    for (int swap = 0; swap < 2; ++swap) {
+      double limb = 0;
+      double foot = 0;
+      for (int side = 0; side < 2; ++side) {
+        const int other = swap ? 1 - side : side;
+        const double dt = r->angles.thigh_deg[side] - t.thigh_deg[other];
+        const double ds = r->angles.shank_deg[side] - t.shank_deg[other];
+        const double df = r->angles.foot_deg[side] - t.foot_deg[other];
+        limb += dt * dt + ds * ds;
+        foot += df * df;
+      }
+      if (limb < best_limb) {
+        best_limb = limb;
+        best_foot = foot;
+      }
+    }
+    const double dtrunk = r->angles.trunk_deg - t.trunk_deg;
+    limb_sq += best_limb / 4;
+    foot_sq += best_foot / 2;
+    trunk_sq += dtrunk * dtrunk;
+    ++n;
+  }
+  if (n > 0) {
+    e.thigh_shank_rms_deg = static_cast<float>(std::sqrt(limb_sq / n));
+    e.foot_rms_deg = static_cast<float>(std::sqrt(foot_sq / n));
+    e.trunk_rms_deg = static_cast<float>(std::sqrt(trunk_sq / n));
+  }
+  return e;
+}
+
+// Bounds are about 1.5x what the tracker reaches here (thighs and shanks
+// 1.3-2.8 deg RMS, feet 5-7.6, trunk ~1): a regression fails them.
+TEST(Tracker, RecoversRenderedPosesOfItsOwnModelFamily) {
+  Renderer renderer(truth_model(Facing::kRight));
+  Tracker tracker;
+  ASSERT_TRUE(tracker.configure(config_for(FacingChoice::kRight)).is_ok());
+  const Errors e = track_cycle(tracker, renderer, Facing::kRight, 240);
+  EXPECT_EQ(e.valid, 240);
+  EXPECT_LT(e.thigh_shank_rms_deg, 4.0F);
+  EXPECT_LT(e.foot_rms_deg, 11.0F);
+  EXPECT_LT(e.trunk_rms_deg, 2.5F);
+  EXPECT_EQ(tracker.facing(), Facing::kRight);
+}
+
+TEST(Tracker, DetectsFacingLeftAndTracksIt) {
+  Renderer renderer(truth_model(Facing::kLeft));
+  Tracker tracker;
+  ASSERT_TRUE(tracker.configure(config_for(FacingChoice::kAuto)).is_ok());
+  const Errors e = track_cycle(tracker, renderer, Facing::kLeft, 120);
+  EXPECT_EQ(tracker.facing(), Facing::kLeft);
+  EXPECT_EQ(e.valid, 120);
+  EXPECT_LT(e.thigh_shank_rms_deg, 4.0F);
+  EXPECT_LT(e.foot_rms_deg, 11.0F);
+}
+
+TEST(Tracker, EmptyFramesAreInvalidAndTrackingRecovers) {
+  Renderer renderer(truth_model(Facing::kRight));
+  Tracker tracker;
+  ASSERT_TRUE(tracker.configure(config_for(FacingChoice::kRight)).is_ok());
+  Result<PoseEstimate> r = tracker.track({renderer.empty(), {}});
+  ASSERT_TRUE(r.is_ok());
+  EXPECT_FALSE(r->valid);
+  EXPECT_FALSE(tracker.has_model());
+  track_cycle(tracker, renderer, Facing::kRight, 30);
+  for (int f = 0; f < 10; ++f)
+    EXPECT_FALSE(tracker.track({renderer.empty(), {}})->valid);
+  // Back in view: re-acquired within the re-acquisition interval.
+  const Errors e = track_cycle(tracker, renderer, Facing::kRight, 60);
+  EXPECT_GE(e.valid, 60 - tracker.config().reacquire_interval_frames);
+  EXPECT_LT(e.thigh_shank_rms_deg, 5.0F);
+}
+
+TEST(Tracker, SteadyStateTrackingDoesNotAllocate) {
+  Renderer renderer(truth_model(Facing::kRight));
+  Tracker tracker;
+  ASSERT_TRUE(tracker.configure(config_for(FacingChoice::kRight)).is_ok());
+  std::vector<std::vector<std::uint8_t>> frames;
+  for (int f = 0; f < 60; ++f) {
+    const ConstGrayView v =
+        renderer.render(cycle_pose(static_cast<float>(f) * 1.4F / 120, Facing::kRight));
+    frames.emplace_back(v.data, v.data + kWidth * kHeight);
+  }
+  ASSERT_TRUE(tracker.track({{frames[0].data(), kWidth, kHeight, kWidth}, {}})->valid);
+  testing::AllocationGuard guard;
+  int valid = 0;
+  for (int f = 1; f < 60; ++f) {
+    Result<PoseEstimate> r = tracker.track({{frames[f].data(), kWidth, kHeight, kWidth}, {}});
+    valid += r.is_ok() && r->valid ? 1 : 0;
+  }
+  EXPECT_EQ(guard.allocations(), 0U);
+  EXPECT_EQ(valid, 59);
+}
+
+TEST(Tracker, SameSeedSameAngles) {
+  Renderer renderer(truth_model(Facing::kRight));
+  Tracker a;
+  Tracker b;
+  ASSERT_TRUE(a.configure(config_for(FacingChoice::kRight)).is_ok());
+  ASSERT_TRUE(b.configure(config_for(FacingChoice::kRight)).is_ok());
+  for (int f = 0; f < 20; ++f) {
+    const ConstGrayView v =
+        renderer.render(cycle_pose(static_cast<float>(f) * 1.4F / 120, Facing::kRight));
+    const PoseEstimate ra = a.track({v, {}}).value();
+    const PoseEstimate rb = b.track({v, {}}).value();
+    ASSERT_EQ(ra.valid, rb.valid);
+    EXPECT_EQ(ra.angles.thigh_deg[0], rb.angles.thigh_deg[0]);
+    EXPECT_EQ(ra.angles.foot_deg[1], rb.angles.foot_deg[1]);
+  }
+}
+
+// The paper's manual route: a label image (segment number per pixel) and a
+// landmarks file, here made from the proportional model in a running frame
+// with the legs apart (later segments drawn over earlier ones, near leg last).
+TEST(Tracker, TracksWithAHandLabelledModel) {
+  const BodyModel reference = truth_model(Facing::kRight);
+  const BodyPose labelled_frame = cycle_pose(0.25F, Facing::kRight);
+  PoseCost painter;
+  ASSERT_TRUE(painter.configure(kWidth, kHeight).is_ok());
+  painter.set_model(reference);
+  std::vector<std::uint64_t> words(BitMaskView::words_for(kWidth, kHeight));
+  const BitMaskView bits = BitMaskView::over(words, kWidth, kHeight);
+  std::vector<std::uint8_t> labels(kWidth * kHeight, 0);
+  static constexpr BodySegment kPaintOrder[] = {BodySegment::kTrunk,      BodySegment::kPelvis,
+                                                BodySegment::kLeftThigh,  BodySegment::kLeftShank,
+                                                BodySegment::kLeftFoot,   BodySegment::kRightThigh,
+                                                BodySegment::kRightShank, BodySegment::kRightFoot};
+  for (const BodySegment s : kPaintOrder) {
+    const BodySegment one[] = {s};
+    RowRange rows;
+    painter.draw_segments(labelled_frame, one, bits, &rows);
+    for (int y = 0; y < kHeight; ++y) {
+      for (int x = 0; x < kWidth; ++x) {
+        if (bits.get(x, y)) labels[y * kWidth + x] = static_cast<std::uint8_t>(index_of(s) + 1);
+      }
+    }
+  }
+  const auto posed = posed_landmarks(
+      reference, segment_transforms(reference, trunk_centroid(reference), labelled_frame));
+  std::string landmarks = "stridecam-body-model 1\nsize 320 180\nfacing right\n";
+  char line[96];
+  for (int i = 0; i < kLandmarkCount; ++i) {
+    std::snprintf(line, sizeof line, "landmark %s %.3f %.3f\n",
+                  landmark_name(static_cast<Landmark>(i)), static_cast<double>(posed[i].x),
+                  static_cast<double>(posed[i].y));
+    landmarks += line;
+  }
+  Result<BodyModel> labelled =
+      body_model_from_labels({labels.data(), kWidth, kHeight, kWidth}, landmarks);
+  ASSERT_TRUE(labelled.is_ok()) << labelled.status().message();
+
+  Renderer renderer(reference);
+  Tracker tracker;
+  ASSERT_TRUE(tracker.configure(config_for(FacingChoice::kRight)).is_ok());
+  ASSERT_TRUE(tracker.set_model(labelled.value()).is_ok());
+  EXPECT_TRUE(tracker.has_model());
+  const Errors e = track_cycle(tracker, renderer, Facing::kRight, 120);
+  EXPECT_GE(e.valid, 119);
+  EXPECT_LT(e.thigh_shank_rms_deg, 5.0F);
+}
+
+TEST(PoseCost, PackedAndBytesSilhouettesGiveTheSameCost) {
+  Renderer renderer(truth_model(Facing::kRight));
+  const BodyPose pose = cycle_pose(0.3F, Facing::kRight);
+  const ConstGrayView bytes = renderer.render(pose);
+  std::vector<std::uint64_t> words(BitMaskView::words_for(kWidth, kHeight));
+  const BitMaskView bits = BitMaskView::over(words, kWidth, kHeight);
+  pack_mask(bytes, bits);
+  PoseCost a;
+  PoseCost b;
+  ASSERT_TRUE(a.configure(kWidth, kHeight).is_ok());
+  ASSERT_TRUE(b.configure(kWidth, kHeight).is_ok());
+  a.set_model(truth_model(Facing::kRight));
+  b.set_model(truth_model(Facing::kRight));
+  a.set_silhouette(bytes);
+  b.set_silhouette_bits(bits);
+  EXPECT_EQ(a.silhouette_stats().area_px, b.silhouette_stats().area_px);
+  EXPECT_GT(a.silhouette_stats().area_px, 1000U);
+  EXPECT_EQ(a.silhouette_stats().x_first, b.silhouette_stats().x_first);
+  EXPECT_FLOAT_EQ(a.silhouette_stats().centroid_x, b.silhouette_stats().centroid_x);
+  BodyPose off = pose;
+  off.rotation_rad[index_of(BodySegment::kLeftThigh)] += 0.2F;
+  EXPECT_EQ(a.full_mismatch(pose), 0U);  // the model drawn at its own pose
+  EXPECT_EQ(a.full_mismatch(off), b.full_mismatch(off));
+  EXPECT_GT(a.full_mismatch(off), 50U);
+}
+
+TEST(Tracker, RejectsWrongSizes) {
+  Tracker tracker;
+  std::vector<std::uint8_t> small(100, 0);
+  EXPECT_EQ(tracker.track({{small.data(), 10, 10, 10}, {}}).status().code(),
+            StatusCode::kFailedPrecondition);
+  ASSERT_TRUE(tracker.configure(config_for(FacingChoice::kRight)).is_ok());
+  EXPECT_EQ(tracker.track({{small.data(), 10, 10, 10}, {}}).status().code(),
+            StatusCode::kInvalidArgument);
+}
+
+}  // namespace
+}  // namespace stridecam

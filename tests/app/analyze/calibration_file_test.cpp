@@ -1,0 +1,111 @@
+#include "app/calibrate/camera_calibration.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "tests/support/run_command.hpp"
+
+namespace stridecam {
+namespace {
+
+CameraCalibration example() {
+  CameraCalibration c;
+  c.width_px = 1280;
+  c.height_px = 720;
+  c.fx = 1001.5;
+  c.fy = 1000.25;
+  c.cx = 641.2;
+  c.cy = 359.8;
+  c.k1 = -0.21;
+  c.k2 = 0.051;
+  c.p1 = 1e-4;
+  c.p2 = -2e-4;
+  c.k3 = 0;
+  c.reprojection_error_px = 0.183;
+  c.views = 14;
+  c.board_cols = 9;
+  c.board_rows = 6;
+  c.square_mm = 25;
+  c.plane_px_per_m = 412.625;
+  return c;
+}
+
+TEST(CalibrationFile, RoundTripsThroughItsTextForm) {
+  const std::string text = format_calibration(example());
+  EXPECT_EQ(text.rfind("stridecam-calibration 1\n", 0), 0U);
+  auto back = parse_calibration(text, "cam.txt");
+  ASSERT_TRUE(back.is_ok()) << back.status().message();
+  EXPECT_EQ(back->width_px, 1280);
+  EXPECT_DOUBLE_EQ(back->fx, 1001.5);
+  EXPECT_DOUBLE_EQ(back->k1, -0.21);
+  EXPECT_EQ(back->views, 14);
+  ASSERT_TRUE(back->plane_px_per_m.has_value());
+  EXPECT_DOUBLE_EQ(*back->plane_px_per_m, 412.625);
+  CameraCalibration no_plane = example();
+  no_plane.plane_px_per_m.reset();
+  auto b2 = parse_calibration(format_calibration(no_plane), "cam.txt");
+  ASSERT_TRUE(b2.is_ok());
+  EXPECT_FALSE(b2->plane_px_per_m.has_value());
+}
+
+TEST(CalibrationFile, CorruptFilesAreRejectedWithTheReason) {
+  const std::string good = format_calibration(example());
+  auto replace = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  const std::pair<std::string, std::string> cases[] = {
+      {"", "does not start with"},
+      {"\x89PNG\r\n\x1a\n....", "does not start with"},
+      {replace("camera_matrix", "kamera_matrix"), "unknown entry 'kamera_matrix'"},
+      {replace("distortion -0.21", "distortion"), "'distortion' needs 5 numbers"},
+      {replace("views 14", "views many"), "'views' needs 1 numbers"},
+      {replace("image_size 1280 720\n", ""), "'image_size' is missing"},
+      {replace("camera_matrix 1001.5", "camera_matrix -1001.5"), "out of range"},
+      {replace("camera_matrix 1001.5", "camera_matrix nan"), "'camera_matrix' needs 4"},
+      {good + "views 3\n", "'views' appears twice"},
+      {good.substr(0, good.size() / 2), "is corrupt"},  // cut mid-line or before an entry
+  };
+  for (const auto& [text, reason] : cases) {
+    auto r = parse_calibration(text, "cam.txt");
+    ASSERT_FALSE(r.is_ok()) << text;
+    EXPECT_NE(r.status().message().find("calibration file 'cam.txt' is corrupt"),
+              std::string::npos);
+    EXPECT_NE(r.status().message().find(reason), std::string::npos) << r.status().message();
+  }
+}
+
+TEST(CalibrationFile, SavesAtomicallyAndLoads) {
+  const std::string dir = testing::fresh_test_dir("calibration_file");
+  ASSERT_TRUE(save_calibration(example(), dir + "/cam.txt").is_ok());
+  auto loaded = load_calibration(dir + "/cam.txt");
+  ASSERT_TRUE(loaded.is_ok());
+  EXPECT_DOUBLE_EQ(loaded->cy, 359.8);
+  auto missing = load_calibration(dir + "/nope.txt");
+  ASSERT_FALSE(missing.is_ok());
+  EXPECT_NE(missing.status().message().find("does not exist"), std::string::npos);
+  EXPECT_FALSE(save_calibration(example(), dir + "/no/such/dir/cam.txt").is_ok());
+}
+
+TEST(CalibrationFile, UndistortInvertsTheLensModel) {
+  const CameraCalibration c = example();
+  for (double x : {10.0, 300.0, 640.0, 1200.0}) {
+    for (double y : {15.0, 360.0, 700.0}) {
+      double dx = 0, dy = 0, ux = 0, uy = 0;
+      distort_pixel(c, x, y, &dx, &dy);
+      undistort_pixel(c, dx, dy, &ux, &uy);
+      EXPECT_NEAR(ux, x, 0.01) << x << "," << y;
+      EXPECT_NEAR(uy, y, 0.01);
+    }
+  }
+  double dx = 0, dy = 0;
+  distort_pixel(c, 1200, 700, &dx, &dy);
+  EXPECT_GT(std::hypot(dx - 1200, dy - 700), 20);  // barrel distortion pulls corners in
+}
+
+}  // namespace
+}  // namespace stridecam

@@ -1,0 +1,198 @@
+// write_gait_outputs on frames made from real treadmill mocap (RBDS001),
+// checked against the force plate, and its refusals on bad input.
+#include "app/analyze/gait_outputs.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/analyze/gait_analysis.hpp"
+#include "tests/algo/gait/fukuchi_trial.hpp"
+#include "tests/app/analyze/mocap_frames.hpp"
+#include "tests/support/run_command.hpp"
+
+namespace stridecam {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+double json_number(const std::string& text, const std::string& key) {
+  const auto at = text.find("\"" + key + "\": ");
+  if (at == std::string::npos) return NAN;
+  return std::strtod(text.c_str() + at + key.size() + 4, nullptr);
+}
+
+AnalysisScene scene_for(const testing::MocapClip& clip) {
+  AnalysisScene scene;
+  scene.fps = clip.fps;
+  scene.video_name = "RBDS001 markers";
+  return scene;
+}
+
+#define SKIP_WITHOUT_DATA() \
+  if (!testing::fukuchi_available()) GTEST_SKIP() << "no ../shared/data/fukuchi-rbds001"
+
+TEST(GaitOutputs, EventsAndParametersOfRealRunningMatchTheForcePlate) {
+  SKIP_WITHOUT_DATA();
+  const auto clip = testing::mocap_clip(0, 12);
+  AnalysisScene scene = scene_for(clip);
+  scene.belt_speed_mps = 3.5;
+  auto a = analyze_gait(clip.frames, scene);
+  ASSERT_TRUE(a.is_ok()) << a.status().message();
+  const auto truth =
+      testing::load_force_plate_events(testing::fukuchi_dir() + "/RBDS001runT35_events.csv");
+  const auto m = testing::match_events(truth, a->events, 0.06, 0.05, 11.95);
+  EXPECT_EQ(m.missed, 0);
+  EXPECT_EQ(m.false_events, 0);
+  EXPECT_LT(m.mae_s(), 0.008) << 1e3 * m.mae_s() << " ms";
+  const GaitParameters t = summarize_strides(strides_from_events(truth, 3.5), std::nullopt);
+  EXPECT_NEAR(a->all.contact_time_s.mean / 0.233, 1, 0.05);
+  EXPECT_NEAR(a->all.flight_time_s.mean / 0.116, 1, 0.05);
+  EXPECT_NEAR(a->all.stride_frequency_hz.mean / t.stride_frequency_hz.mean, 1, 0.01);
+  EXPECT_NEAR(a->all.stride_length_m.mean, 3.5 / a->all.stride_frequency_hz.mean, 1e-9);
+  EXPECT_EQ(a->belt_speed_source, BeltSpeedSource::kGiven);
+  EXPECT_TRUE(a->treadmill);
+  std::printf("mocap frames vs force plate: MAE %.2f ms over %zu events\n", 1e3 * m.mae_s(),
+              m.errors_s.size());
+}
+
+TEST(GaitOutputs, BeltSpeedIsEstimatedFromTheStanceFootWithACalibratedScale) {
+  SKIP_WITHOUT_DATA();
+  const auto clip = testing::mocap_clip(0, 12);
+  AnalysisScene scene = scene_for(clip);
+  scene.px_per_m = clip.px_per_m;
+  auto a = analyze_gait(clip.frames, scene);
+  ASSERT_TRUE(a.is_ok()) << a.status().message();
+  EXPECT_EQ(a->belt_speed_source, BeltSpeedSource::kEstimated);
+  EXPECT_EQ(a->scale_source, ScaleSource::kCalibration);
+  EXPECT_NEAR(a->belt_speed_mps, 3.5, 0.1);
+  EXPECT_NEAR(a->all.stride_length_m.mean, a->belt_speed_mps / a->all.stride_frequency_hz.mean,
+              1e-9);
+}
+
+TEST(GaitOutputs, WritesTheContractFilesAndAReport) {
+  SKIP_WITHOUT_DATA();
+  const std::string dir = testing::fresh_test_dir("gait_outputs_ok");
+  const auto clip = testing::mocap_clip(1, 8);
+  AnalysisScene scene = scene_for(clip);
+  scene.belt_speed_mps = 3.5;
+  auto r = write_gait_outputs(clip.frames, scene, dir);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  for (const char* f : {"angles.csv", "events.csv", "summary.json", "report.html"})
+    EXPECT_TRUE(fs::exists(fs::path(dir) / f)) << f;
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_NE(e.path().filename().string()[0], '.') << "left over: " << e.path();
+
+  std::istringstream angles(slurp(fs::path(dir) / "angles.csv"));
+  std::string line;
+  std::getline(angles, line);
+  EXPECT_EQ(line,
+            "frame,time_s,valid,trunk,pelvis,r_thigh,l_thigh,r_shank,l_shank,r_foot,l_foot,"
+            "r_hip,l_hip,r_knee,l_knee,r_ankle,l_ankle");
+  int rows = 0;
+  while (std::getline(angles, line))
+    ++rows;
+  EXPECT_EQ(rows, static_cast<int>(clip.frames.size()));
+
+  const std::string events = slurp(fs::path(dir) / "events.csv");
+  EXPECT_EQ(events.rfind("side,event,frame,time_s\n", 0), 0U);
+  EXPECT_NE(events.find("r,foot_strike,"), std::string::npos);
+  EXPECT_NE(events.find("l,toe_off,"), std::string::npos);
+  EXPECT_EQ(r->events, static_cast<int>(std::count(events.begin(), events.end(), '\n')) - 1);
+
+  const std::string summary = slurp(fs::path(dir) / "summary.json");
+  for (const char* key :
+       {"fps", "frames", "valid_frames", "strides", "stride_frequency_hz", "cadence_spm",
+        "stride_length_m", "contact_time_s", "flight_time_s", "duty_factor", "stride_angle_deg",
+        "belt_speed_mps", "belt_speed_source", "per_side"})
+    EXPECT_NE(summary.find(std::string("\"") + key + "\":"), std::string::npos) << key;
+  EXPECT_NE(summary.find("\"belt_speed_source\": \"given\""), std::string::npos);
+  EXPECT_NE(summary.find("\"r\": {"), std::string::npos);
+  int listed = 0;  // one per_stride entry per complete stride
+  for (auto at = summary.find("\"foot_strike_s\""); at != std::string::npos;
+       at = summary.find("\"foot_strike_s\"", at + 1))
+    ++listed;
+  EXPECT_EQ(listed, static_cast<int>(json_number(summary, "strides")));
+  EXPECT_NE(summary.find("\"l\": {"), std::string::npos);
+  const double f = json_number(summary, "stride_frequency_hz");
+  EXPECT_NEAR(json_number(summary, "cadence_spm"), 120 * f, 0.05);
+  EXPECT_NEAR(json_number(summary, "stride_length_m"), 3.5 / f, 0.001);
+  EXPECT_NEAR(json_number(summary, "duty_factor"), json_number(summary, "contact_time_s") * f,
+              0.001);
+  const double h = 9.80665 * std::pow(json_number(summary, "flight_time_s"), 2) / 8;
+  EXPECT_NEAR(json_number(summary, "stride_angle_deg"),
+              std::atan(4 * h / json_number(summary, "step_length_m")) * 180 / M_PI, 0.01);
+  EXPECT_NEAR(json_number(summary, "contact_time_s"), 0.233, 0.233 * 0.05);
+
+  const std::string html = slurp(fs::path(dir) / "report.html");
+  EXPECT_NE(html.find("<table id=\"parameters\">"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_NE(html.find("<svg xmlns=\"http://www.w3.org/2000/svg\""), std::string::npos);
+  EXPECT_EQ(html.find("http", html.find("<body")), html.find("http://www.w3.org/2000/svg"))
+      << "the report must not load anything";
+  int plots = 0;
+  for (std::size_t at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1))
+    ++plots;
+  EXPECT_EQ(plots, 8);  // 5 segment + 3 joint angle plots
+  EXPECT_NE(html.find("data-side=\"r\""), std::string::npos);
+  EXPECT_NE(html.find("data-side=\"l\""), std::string::npos);
+  char contact[32];
+  std::snprintf(contact, sizeof contact, "%.3f &plusmn;", json_number(summary, "contact_time_s"));
+  EXPECT_NE(html.find(contact), std::string::npos) << contact;
+  // Kept for the headless-browser test (report_screenshot_test.sh).
+  fs::copy_file(fs::path(dir) / "report.html",
+                fs::path(STRIDECAM_TEST_TMP_DIR) / "sample_report.html",
+                fs::copy_options::overwrite_existing);
+}
+
+TEST(GaitOutputs, NoRunnerIsAnErrorAndWritesNothing) {
+  const std::string dir = testing::fresh_test_dir("gait_outputs_empty");
+  std::vector<TrackedFrame> frames(300);
+  AnalysisScene scene;
+  scene.fps = 120;
+  auto r = write_gait_outputs(frames, scene, dir);
+  ASSERT_FALSE(r.is_ok());
+  EXPECT_EQ(r.status().message(), "no runner was found in the video");
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(GaitOutputs, NoCompleteStrideIsAnErrorAndWritesNothing) {
+  SKIP_WITHOUT_DATA();
+  const std::string dir = testing::fresh_test_dir("gait_outputs_no_stride");
+  const auto clip = testing::mocap_clip(0.3, 0.5);  // about one step
+  auto r = write_gait_outputs(clip.frames, scene_for(clip), dir);
+  ASSERT_FALSE(r.is_ok());
+  EXPECT_NE(r.status().message().find("never completes a stride"), std::string::npos)
+      << r.status().message();
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(GaitOutputs, OvergroundRunningReportsNoTreadmillParameters) {
+  SKIP_WITHOUT_DATA();
+  const std::string dir = testing::fresh_test_dir("gait_outputs_overground");
+  const auto clip = testing::mocap_clip(0, 4, 3.5);  // the body crosses the image
+  AnalysisScene scene = scene_for(clip);
+  scene.px_per_m = clip.px_per_m;
+  auto r = write_gait_outputs(clip.frames, scene, dir);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  const std::string summary = slurp(fs::path(dir) / "summary.json");
+  EXPECT_NE(summary.find("\"treadmill\": false"), std::string::npos);
+  EXPECT_NE(summary.find("\"belt_speed_mps\": null"), std::string::npos);
+  EXPECT_NE(summary.find("\"stride_length_m\": null"), std::string::npos);
+  EXPECT_NE(summary.find("\"stride_angle_deg\": null"), std::string::npos);
+  EXPECT_NE(summary.find("not a treadmill"), std::string::npos);
+  EXPECT_GT(json_number(summary, "contact_time_s"), 0.2);  // timing still holds
+}
+
+}  // namespace
+}  // namespace stridecam

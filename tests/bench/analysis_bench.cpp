@@ -1,0 +1,298 @@
+// stridecam-bench analysis: the gait analysis (smoothing, events, stride
+// parameters) against a generated clip's truth (force-plate events of the
+// real RBDS001 trial, exact joint positions and angles).
+//
+// Until the tracker's output is wired in, the input is the clip's TRUTH
+// joints and angles with documented noise: joints +- N(0, joint_noise_px)
+// per coordinate, angles as tests/algo/gait/tracking_noise.hpp (2.5 deg
+// jitter, 2 % gross errors of 10 deg, 1 % dropouts of 1-5 frames). The output
+// says so on its first line.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <string>
+
+#include "algo/gait/series_smoother.hpp"
+#include "app/analyze/gait_analysis.hpp"
+#include "tests/algo/gait/fukuchi_trial.hpp"
+#include "tests/algo/gait/tracking_noise.hpp"
+#include "tests/bench/analysis_bench_io.hpp"
+#include "tests/bench/analysis_bench_tracker.hpp"
+#include "tests/bench/bench_commands.hpp"
+#include "tests/synth/generator.hpp"
+
+namespace stridecam::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BenchOptions {
+  std::string scenario = "nominal";
+  double seconds = 12;
+  double joint_noise_px = 0.5;
+  double angle_noise_deg = 2.5;
+  unsigned seed = 1;
+  bool tracker_input = false;  // --input tracker: segmenter + tracker on the video
+};
+
+struct ScenarioResult {
+  double event_mae_ms = 0;
+  int missed = 0, false_events = 0;
+  double stride_freq_err_pct = 0, contact_err_pct = 0, flight_err_pct = 0;
+  double stride_len_err_pct = 0, stride_len_est_err_pct = 0, stride_len_height_err_pct = 0;
+  double raw_rmse_deg = 0, smoothed_rmse_deg = 0;
+};
+
+Result<fs::path> clip_for(const BenchOptions& o) {
+  const fs::path dir = fs::path(STRIDECAM_BENCH_CACHE_DIR) / "analysis" /
+                       (o.scenario + "-" + std::to_string(static_cast<int>(o.seconds)) + "s" +
+                        (o.tracker_input ? "-y4m" : ""));
+  if (fs::exists(dir / "summary.json") && fs::exists(dir / "joints.csv") &&
+      (!o.tracker_input || fs::exists(dir / "video.y4m")))
+    return dir;
+  auto options = synth::scenario_by_name(o.scenario);
+  if (!options) return options.status();
+  options->seconds = o.seconds;
+  options->write_masks = false;
+  options->format = o.tracker_input ? synth::VideoFormat::kY4m : synth::VideoFormat::kMp4;
+  STRIDECAM_RETURN_IF_ERROR(synth::generate_clip(options.value(), dir));
+  return dir;
+}
+
+std::vector<TrackedFrame> with_tracking_noise(const std::vector<TrackedFrame>& truth,
+                                              const BenchOptions& o) {
+  std::vector<TrackedFrame> out = truth;
+  std::mt19937 rng(o.seed);
+  std::normal_distribution<double> joint(0, o.joint_noise_px);
+  for (TrackedFrame& f : out)
+    for (PixelPoint& p : f.joints_px) {
+      p.x += static_cast<float>(joint(rng));
+      p.y += static_cast<float>(joint(rng));
+    }
+  // Angle noise per channel, with one shared dropout pattern (a lost frame loses all).
+  std::vector<double> values(truth.size()), noisy;
+  std::vector<std::uint8_t> valid;
+  testing::TrackingNoise noise;
+  noise.sigma_deg = o.angle_noise_deg;
+  noise.seed = o.seed;
+  float SegmentAngles::*scalar[2] = {&SegmentAngles::trunk_deg, &SegmentAngles::pelvis_deg};
+  for (int c = 0; c < 8; ++c) {
+    auto ref = [&](TrackedFrame& f) -> float& {
+      if (c < 2) return f.angles.*scalar[c];
+      float* arrays[3] = {f.angles.thigh_deg, f.angles.shank_deg, f.angles.foot_deg};
+      return arrays[(c - 2) / 2][(c - 2) % 2];
+    };
+    for (std::size_t i = 0; i < out.size(); ++i)
+      values[i] = ref(out[i]);
+    noise.seed = o.seed * 100 + static_cast<unsigned>(c);
+    testing::corrupt(values, noise, noisy, valid);
+    for (std::size_t i = 0; i < out.size(); ++i)
+      ref(out[i]) = static_cast<float>(noisy[i]);
+  }
+  std::mt19937 drop_rng(o.seed + 7);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (out[i].valid && u(drop_rng) < 0.01)
+      for (std::size_t k = i; k < std::min(out.size(), i + 3); ++k)
+        out[k].valid = false;
+  return out;
+}
+
+double joint_rmse(const std::vector<TrackedFrame>& truth, const std::vector<SegmentAngles>& est,
+                  const std::vector<std::uint8_t>& est_valid) {
+  double ss = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (!truth[i].valid || !est_valid[i]) continue;
+    const JointAngles t = joint_angles_from(truth[i].angles), e = joint_angles_from(est[i]);
+    for (int s = 0; s < 2; ++s) {
+      for (double d : {t.hip_deg[s] - e.hip_deg[s], t.knee_deg[s] - e.knee_deg[s],
+                       t.ankle_deg[s] - e.ankle_deg[s]}) {
+        ss += d * d;
+        ++n;
+      }
+    }
+  }
+  return std::sqrt(ss / std::max(n, 1));
+}
+
+double pct(double found, double truth) {
+  return 100.0 * std::abs(found - truth) / truth;
+}
+
+Result<ScenarioResult> run_scenario(const BenchOptions& o) {
+  auto dir = clip_for(o);
+  if (!dir) return dir.status();
+  AnalysisTruth truth;
+  STRIDECAM_RETURN_IF_ERROR(load_analysis_truth(dir.value(), &truth));
+  std::vector<TrackedFrame> tracked;
+  if (o.tracker_input) {
+    auto t = track_clip(dir.value(), truth.fps, truth.width, truth.height);
+    if (!t) return t.status();
+    tracked = std::move(t.value());
+    tracked.resize(truth.frames.size());
+  } else {
+    tracked = with_tracking_noise(truth.frames, o);
+  }
+  ScenarioResult r;
+
+  std::vector<SegmentAngles> raw(tracked.size());
+  std::vector<std::uint8_t> raw_valid(tracked.size());
+  for (std::size_t i = 0; i < tracked.size(); ++i) {
+    raw[i] = tracked[i].angles;
+    raw_valid[i] = tracked[i].valid;
+  }
+  r.raw_rmse_deg = joint_rmse(truth.frames, raw, raw_valid);
+
+  AnalysisScene scene;
+  scene.fps = truth.fps;
+  scene.belt_speed_mps = truth.belt_speed_mps;
+  auto given = analyze_gait(tracked, scene);
+  if (!given) return given.status();
+  std::vector<std::uint8_t> tracked_smoothed(tracked.size());
+  for (std::size_t i = 0; i < tracked.size(); ++i)
+    tracked_smoothed[i] = tracked[i].valid && given->angles_valid[i];
+  r.smoothed_rmse_deg = joint_rmse(truth.frames, given->angles, tracked_smoothed);
+
+  const auto m = testing::match_events(truth.events, given->events, 0.06, 0.0,
+                                       static_cast<double>(truth.frames.size()) / truth.fps);
+  r.event_mae_ms = 1e3 * m.mae_s();
+  if (std::getenv("ANALYSIS_BENCH_EVENTS")) {
+    for (const GaitEvent& e : given->events)
+      std::printf("found %c %s %.4f\n", e.side == kRight ? 'r' : 'l',
+                  e.type == GaitEventType::kFootStrike ? "FS" : "TO", e.time_s);
+  }
+  for (const GaitEventType type : {GaitEventType::kFootStrike, GaitEventType::kToeOff}) {
+    std::vector<GaitEvent> t, f;
+    for (const GaitEvent& e : truth.events)
+      if (e.type == type) t.push_back(e);
+    for (const GaitEvent& e : given->events)
+      if (e.type == type) f.push_back(e);
+    const auto one = testing::match_events(t, f, 0.06, 0.0, 1e9);
+    std::printf("  %-11s MAE %5.2f ms, bias %+5.2f ms, missed %d, false %d\n",
+                type == GaitEventType::kFootStrike ? "foot strike" : "toe-off", 1e3 * one.mae_s(),
+                1e3 * one.mean_s(), one.missed, one.false_events);
+  }
+  r.missed = m.missed;
+  r.false_events = m.false_events;
+  r.stride_freq_err_pct =
+      pct(given->all.stride_frequency_hz.mean, truth.summary["stride_frequency_hz"]);
+  r.contact_err_pct = pct(given->all.contact_time_s.mean, truth.summary["contact_time_s"]);
+  r.flight_err_pct = pct(given->all.flight_time_s.mean, truth.summary["flight_time_s"]);
+  r.stride_len_err_pct = pct(given->all.stride_length_m.mean, truth.summary["stride_length_m"]);
+
+  AnalysisScene calibrated;
+  calibrated.fps = truth.fps;
+  calibrated.px_per_m = truth.px_per_m;
+  auto est = analyze_gait(tracked, calibrated);
+  if (!est) return est.status();
+  r.stride_len_est_err_pct = pct(est->all.stride_length_m.mean, truth.summary["stride_length_m"]);
+
+  AnalysisScene by_height;
+  by_height.fps = truth.fps;
+  by_height.subject_height_m = truth.subject_height_m;
+  auto height = analyze_gait(tracked, by_height);
+  if (!height) return height.status();
+  r.stride_len_height_err_pct =
+      pct(height->all.stride_length_m.mean, truth.summary["stride_length_m"]);
+
+  std::printf(
+      "%-15s events %3zu/%3zu  MAE %5.2f ms (bias %+5.2f)  missed %d false %d | "
+      "f %+.2f%%  contact %.2f%%  flight %.2f%%  L(given) %.2f%%  L(calibration, "
+      "%.3f m/s) %.2f%%  L(height, %.3f m/s, %.0f vs %.0f px/m) %.2f%% | joint RMSE raw "
+      "%.2f deg, smoothed %.2f deg | belt %.1f px (truth %.1f)\n",
+      o.scenario.c_str(), m.errors_s.size(), truth.events.size(), r.event_mae_ms, 1e3 * m.mean_s(),
+      r.missed, r.false_events,
+      100 * (given->all.stride_frequency_hz.mean / truth.summary["stride_frequency_hz"] - 1),
+      r.contact_err_pct, r.flight_err_pct, r.stride_len_err_pct, est->belt_speed_mps,
+      r.stride_len_est_err_pct, height->belt_speed_mps, height->px_per_m, truth.px_per_m,
+      r.stride_len_height_err_pct, r.raw_rmse_deg, r.smoothed_rmse_deg, given->belt_line_y_px,
+      truth.belt_line_y_px);
+  return r;
+}
+
+int usage() {
+  std::fprintf(stderr,
+               "usage: stridecam-bench analysis [--scenario NAME|all] [--seconds S] "
+               "[--input truth|tracker] [--joint-noise-px X] [--angle-noise-deg X] [--seed N]\n");
+  return 2;
+}
+
+}  // namespace
+
+int run_analysis_bench(int argc, char** argv) {
+  BenchOptions o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i + 1 >= argc) return usage();
+    const char* v = argv[++i];
+    if (a == "--scenario")
+      o.scenario = v;
+    else if (a == "--seconds")
+      o.seconds = std::atof(v);
+    else if (a == "--joint-noise-px")
+      o.joint_noise_px = std::atof(v);
+    else if (a == "--angle-noise-deg")
+      o.angle_noise_deg = std::atof(v);
+    else if (a == "--input" && (std::strcmp(v, "truth") == 0 || std::strcmp(v, "tracker") == 0))
+      o.tracker_input = std::strcmp(v, "tracker") == 0;
+    else if (a == "--seed")
+      o.seed = static_cast<unsigned>(std::atoi(v));
+    else
+      return usage();
+  }
+  if (o.tracker_input) {
+    std::printf(
+        "input: the generator's video through the segmenter and the tracker (real "
+        "tracking output, no added noise)\n");
+  } else {
+    std::printf(
+        "input: generator TRUTH joints and angles + simulated tracking noise (joints "
+        "N(0, %.2f px), angles %.1f deg jitter, 2%% gross errors, 1%% dropouts); the "
+        "tracker is not in this measurement\n",
+        o.joint_noise_px, o.angle_noise_deg);
+  }
+  std::vector<std::string> names;
+  if (o.scenario == "all") {
+    for (const auto& s : synth::scenarios())
+      names.push_back(s.name);
+  } else {
+    names.push_back(o.scenario);
+  }
+  ScenarioResult worst;
+  int count = 0;
+  double mae_sum = 0;
+  for (const std::string& name : names) {
+    BenchOptions one = o;
+    one.scenario = name;
+    auto r = run_scenario(one);
+    if (!r) {
+      std::fprintf(stderr, "stridecam-bench analysis: %s: %.*s\n", name.c_str(),
+                   static_cast<int>(r.status().message().size()), r.status().message().data());
+      return 1;
+    }
+    ++count;
+    mae_sum += r->event_mae_ms;
+    worst.missed += r->missed;
+    worst.false_events += r->false_events;
+    worst.stride_freq_err_pct = std::max(worst.stride_freq_err_pct, r->stride_freq_err_pct);
+    worst.contact_err_pct = std::max(worst.contact_err_pct, r->contact_err_pct);
+    worst.flight_err_pct = std::max(worst.flight_err_pct, r->flight_err_pct);
+    worst.stride_len_err_pct = std::max(worst.stride_len_err_pct, r->stride_len_err_pct);
+    worst.stride_len_est_err_pct =
+        std::max(worst.stride_len_est_err_pct, r->stride_len_est_err_pct);
+  }
+  if (count > 1) std::printf("(all scenarios: mean MAE, summed counts, worst errors)\n");
+  std::printf(
+      "analysis event_mae_ms=%.2f missed=%d false=%d stride_freq_err_pct=%.2f "
+      "contact_err_pct=%.2f flight_err_pct=%.2f stride_len_err_pct=%.2f "
+      "stride_len_est_err_pct=%.2f\n",
+      mae_sum / count, worst.missed, worst.false_events, worst.stride_freq_err_pct,
+      worst.contact_err_pct, worst.flight_err_pct, worst.stride_len_err_pct,
+      worst.stride_len_est_err_pct);
+  return 0;
+}
+
+}  // namespace stridecam::bench

@@ -1,0 +1,27 @@
+// Truth files of a generated clip, as the analysis benchmark needs them:
+// joints.csv (pixel positions), angles.csv and events.csv (contract formats),
+// summary.json and a few scene.json numbers. Benchmark-side I/O only.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "algo/core/status.hpp"
+#include "algo/gait/gait_events.hpp"
+#include "app/analyze/tracked_frame.hpp"
+
+namespace stridecam::bench {
+
+struct AnalysisTruth {
+  int width = 0, height = 0;
+  double fps = 0, px_per_m = 0, belt_line_y_px = 0, belt_speed_mps = 0, subject_height_m = 0;
+  std::vector<TrackedFrame> frames;  // truth joints and truth segment angles
+  std::vector<GaitEvent> events;
+  std::map<std::string, double> summary;  // the numeric top-level keys of summary.json
+};
+
+Status load_analysis_truth(const std::filesystem::path& clip_dir, AnalysisTruth* truth);
+
+}  // namespace stridecam::bench

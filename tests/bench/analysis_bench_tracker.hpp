@@ -1,0 +1,18 @@
+// The real front end for the analysis benchmark: the clip's video through
+// the segmenter and the tracker, each frame's pose turned into a
+// TrackedFrame (anatomical sides, full-resolution pixels).
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "algo/core/status.hpp"
+#include "app/analyze/tracked_frame.hpp"
+
+namespace stridecam::bench {
+
+// dir holds video.y4m and scene.json (fps, size) from the generator.
+Result<std::vector<TrackedFrame>> track_clip(const std::filesystem::path& dir, double fps,
+                                             int width, int height);
+
+}  // namespace stridecam::bench

@@ -1,0 +1,89 @@
+// stridecam-bench segmentation: our silhouette against the generator's truth
+// and against OpenCV MOG2 on the same frames, per scenario, plus the real
+// outdoor clip (no truth: the check there is the "runner in view from the
+// first frame" report and its --background remedy).
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <opencv2/core/utility.hpp>
+#include <string>
+#include <vector>
+
+#include "tests/bench/bench_commands.hpp"
+#include "tests/bench/segmentation_bench_parts.hpp"
+
+namespace stridecam::bench {
+namespace {
+
+constexpr const char* kUsage =
+    R"(usage: stridecam-bench segmentation [--scenario NAME] [--seconds S]
+                                    [--clip DIR] [--instructions FILE]
+
+Runs our segmenter and OpenCV MOG2 side by side on each scenario (rendered in
+memory by the synthetic generator) and on the real clip, and prints F1/IoU
+against truth, ns/frame and, from FILE (written by callgrind_segmentation.sh),
+instructions/frame (callgrind runs stridecam-bench-segmentation-cg, which
+has no OpenCV videoio: valgrind 3.19 cannot load it).
+  --scenario NAME  one of: nominal low-contrast lighting-drift facing-left 60fps
+                   1080p-wide long-presence real (default: all)
+  --seconds S      clip length for the synthetic scenarios (default per scenario)
+  --clip DIR       a generated clip directory (video.y4m + masks.y4m) instead
+)";
+
+const char* const kAllScenarios[] = {"nominal", "low-contrast", "lighting-drift", "facing-left",
+                                     "60fps",   "1080p-wide",   "long-presence",  "real"};
+
+}  // namespace
+
+int run_segmentation_bench(int argc, char** argv) {
+  std::string only, clip_dir;
+  std::filesystem::path instructions_file =
+      std::filesystem::path(STRIDECAM_BENCH_CACHE_DIR) / "segmentation_instructions.txt";
+  double seconds = 0.0;
+  for (int i = 1; i < argc; ++i) {
+    const bool has_value = i + 1 < argc;
+    if (!std::strcmp(argv[i], "--scenario") && has_value) {
+      only = argv[++i];
+    } else if (!std::strcmp(argv[i], "--seconds") && has_value) {
+      seconds = std::atof(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--clip") && has_value) {
+      clip_dir = argv[++i];
+    } else if (!std::strcmp(argv[i], "--instructions") && has_value) {
+      instructions_file = argv[++i];
+    } else {
+      std::fputs(kUsage, stderr);
+      return std::strcmp(argv[i], "--help") == 0 ? 0 : 2;
+    }
+  }
+  cv::setNumThreads(1);  // one core each: the device gives segmentation one core
+
+  std::vector<ScenarioRow> rows;
+  const auto run_one = [&](const std::string& name) {
+    Result<ScenarioRow> row = name == "real"      ? run_real_clip()
+                              : !clip_dir.empty() ? run_clip_directory(clip_dir)
+                                                  : run_synthetic(name, seconds);
+    if (!row) {
+      std::fprintf(stderr, "stridecam-bench: %s: %.*s\n", name.c_str(),
+                   static_cast<int>(row.status().message().size()), row.status().message().data());
+      return false;
+    }
+    rows.push_back(row.value());
+    return true;
+  };
+  bool ok = true;
+  if (!clip_dir.empty()) {
+    ok = run_one(clip_dir);
+  } else if (!only.empty()) {
+    ok = run_one(only);
+  } else {
+    for (const char* name : kAllScenarios)
+      ok = run_one(name) && ok;
+  }
+  const InstructionCounts instructions = read_instruction_counts(instructions_file);
+  print_table(rows, instructions);
+  return ok ? 0 : 1;
+}
+
+}  // namespace stridecam::bench

@@ -1,0 +1,85 @@
+// stridecam-bench-segmentation-cg: instruction counts for callgrind. Frames
+// come from a y4m clip and are all read before the measured region;
+// callgrind counts only between the client requests (run it with
+// --instr-atstart=no; see callgrind_segmentation.sh). No OpenCV videoio here.
+#include <valgrind/callgrind.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <opencv2/core/utility.hpp>
+#include <string>
+#include <vector>
+
+#include "tests/bench/side_by_side.hpp"
+#include "tests/bench/y4m_luma_reader.hpp"
+
+namespace stridecam::bench {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: stridecam-bench-segmentation-cg ours|mog2 VIDEO.y4m [--frames N]\n"
+    "  learns on the first 1.5 s, warms up to 2 s (the runner's entrance in the\n"
+    "  generator's clips), then measures N frames (default 120)\n";
+
+int measure(const std::string& path, bool mog2, int frames) {
+  Y4mLumaReader reader;
+  if (const Status s = reader.open(path); !s.is_ok()) {
+    std::fprintf(stderr, "stridecam-bench-segmentation-cg: %.*s\n",
+                 static_cast<int>(s.message().size()), s.message().data());
+    return 1;
+  }
+  SegmenterConfig config;
+  config.frame_rate_hz = static_cast<float>(reader.fps());
+  config.learning_s = 1.5F;
+  SideBySide both;
+  if (!both.configure(config, reader.width(), reader.height()).is_ok()) return 1;
+  Segmenter& seg = both.segmenter();
+  const int w = seg.processing_width(), h = seg.processing_height();
+  const int in_w = reader.width(), in_h = reader.height();
+  const int warmup = static_cast<int>(2.0 * reader.fps());
+  LumaDownsampler downsampler;
+  if (!downsampler.configure(in_w, in_h, w, h).is_ok()) return 1;
+  std::vector<std::vector<std::uint8_t>> input, small;
+  for (int i = 0; i < warmup + frames; ++i) {
+    ConstGrayView luma;
+    if (!reader.next(luma).is_ok()) break;
+    auto& in = input.emplace_back(luma.data, luma.data + static_cast<std::size_t>(in_w) * in_h);
+    auto& s = small.emplace_back(static_cast<std::size_t>(w) * h);
+    downsampler.run({in.data(), in_w, in_h, in_w}, {s.data(), w, h, w});
+  }
+  const int total = static_cast<int>(input.size());
+  if (total <= warmup) {
+    std::fprintf(stderr, "stridecam-bench-segmentation-cg: '%s' has only %d frames\n", path.c_str(),
+                 total);
+    return 1;
+  }
+  for (int i = 0; i < total; ++i) {
+    if (i == warmup) CALLGRIND_START_INSTRUMENTATION;
+    const auto k = static_cast<std::size_t>(i);
+    if (mog2) {
+      both.feed_mog2({small[k].data(), w, h, w});
+    } else if (!seg.process({input[k].data(), in_w, in_h, in_w}).is_ok()) {
+      std::fprintf(stderr, "stridecam-bench-segmentation-cg: frame %d failed\n", i);
+      return 1;
+    }
+  }
+  CALLGRIND_STOP_INSTRUMENTATION;
+  std::printf("callgrind_frames=%d size=%dx%d who=%s\n", total - warmup, w, h,
+              mog2 ? "mog2" : "ours");
+  return 0;
+}
+
+}  // namespace
+}  // namespace stridecam::bench
+
+int main(int argc, char** argv) {
+  if (argc < 3 || (std::strcmp(argv[1], "ours") != 0 && std::strcmp(argv[1], "mog2") != 0)) {
+    std::fputs(stridecam::bench::kUsage, stderr);
+    return 2;
+  }
+  int frames = 120;
+  if (argc == 5 && std::strcmp(argv[3], "--frames") == 0) frames = std::atoi(argv[4]);
+  cv::setNumThreads(1);
+  return stridecam::bench::measure(argv[2], std::strcmp(argv[1], "mog2") == 0, frames);
+}

@@ -1,0 +1,49 @@
+// Our segmenter and OpenCV's MOG2 on the same frames: MOG2 gets exactly the
+// luma our segmenter reduced to the processing size (the learning frames
+// included), with its default parameters otherwise.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/video/background_segm.hpp>
+
+#include "algo/segment/segmenter.hpp"
+#include "tests/bench/mask_scores.hpp"
+
+namespace stridecam::bench {
+
+// Per-frame results of one step, for whoever accumulates them.
+struct StepResult {
+  bool scored = false;  // ours was tracking before this frame
+  double ours_ns = 0.0;
+  double mog2_ns = 0.0;
+  std::uint64_t allocations = 0;  // made by our segmenter during this frame
+  double ours_foreground_fraction = 0.0;
+  double mog2_foreground_fraction = 0.0;
+};
+
+class SideBySide {
+ public:
+  Status configure(const SegmenterConfig& config, int width, int height);
+  // One frame through both. Scores into ours/mog2 when the frame has truth
+  // and our segmenter is past learning.
+  Result<StepResult> step(ConstGrayView luma, ConstGrayView truth, MaskScores* ours,
+                          MaskScores* mog2);
+  Segmenter& segmenter() { return segmenter_; }
+  // MOG2 alone on a frame already at the processing size.
+  void feed_mog2(ConstGrayView small);
+
+ private:
+  Segmenter segmenter_;
+  cv::Ptr<cv::BackgroundSubtractorMOG2> mog2_;
+  cv::Mat mog2_foreground_;
+  LumaDownsampler truth_downsampler_;
+  std::vector<std::uint8_t> small_truth_;
+  int width_ = 0, height_ = 0;
+};
+
+// MOG2's foreground value; its shadows (127) are background here.
+inline constexpr std::uint8_t kMog2Foreground = 255;
+
+}  // namespace stridecam::bench

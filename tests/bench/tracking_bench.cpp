@@ -1,0 +1,268 @@
+// stridecam-bench tracking [--scenario NAME] [--input seg|truth] [--frames N]
+//                          [--clips DIR] [--particles P] [--iterations I] [--passes L]
+//                          [--trunk-particles P] [--trunk-iterations I]
+//                          [--prior-px X] [--facing auto|right|left] [--instr-per-frame N]
+//
+// The whole offline pipeline (luma -> segmentation -> registration) on the
+// generator's scenarios, scored against its truth (real Fukuchi kinematics):
+// per segment Pearson r, RMSE and bias; joint-angle RMSE; left/right swap
+// episodes; valid-frame fraction; cost per frame. --input truth feeds the
+// generator's true silhouettes instead of the segmenter's (isolates the
+// tracker). Instructions come from tests/bench/callgrind_tracking.sh, which
+// runs this under callgrind and passes the count back with --instr-per-frame.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <valgrind/callgrind.h>
+
+#include "algo/segment/segmenter.hpp"
+#include "algo/track/tracker.hpp"
+#include "tests/bench/bench_commands.hpp"
+#include "tests/bench/tracking_bench_io.hpp"
+#include "tests/bench/tracking_bench_score.hpp"
+#if !STRIDECAM_TRACKING_BENCH_NO_SYNTH
+#include "tests/synth/generator.hpp"
+#endif
+
+namespace stridecam::bench {
+
+using namespace tracking;  // this benchmark's I/O and scoring helpers
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Options {
+  std::string scenario;  // empty: every scenario with masks
+  bool truth_input = false;
+  int max_frames = 0;
+#ifdef STRIDECAM_BENCH_CACHE_DIR
+  std::filesystem::path clips = std::filesystem::path(STRIDECAM_BENCH_CACHE_DIR) / "tracking";
+#else
+  std::filesystem::path clips = "bench-clips";
+#endif
+  TrackerConfig tracker;
+  long instr_per_frame = 0;
+  bool callgrind = false;  // the script's run: nominal only, no table
+};
+
+}  // namespace
+
+struct Pipeline {
+  Segmenter segmenter;
+  Tracker tracker;
+  std::vector<std::uint8_t> mask_small, luma_small;
+  SilhouetteFrame frame;
+  bool have_frame = false;
+};
+
+namespace {}  // namespace
+
+// The two measured steps, out of line and outside the anonymous namespace so
+// callgrind_tracking.sh can attribute instructions to them by name.
+[[gnu::noinline]] void tracking_segment_step(Pipeline& p, ConstGrayView luma,
+                                             ConstGrayView truth_mask, bool truth_input,
+                                             int factor) {
+  p.have_frame = false;
+  if (truth_input) {
+    const int w = luma.width / factor;
+    const int h = luma.height / factor;
+    GrayView mask{p.mask_small.data(), w, h, w};
+    GrayView small{p.luma_small.data(), w, h, w};
+    reduce_mask(truth_mask, factor, mask);
+    reduce_luma(luma, factor, small);
+    p.frame = {mask, small, {}};
+    p.have_frame = true;
+    return;
+  }
+  Result<SegmentationFrame> r = p.segmenter.process(luma);
+  if (r.is_ok() && r->phase == SegmentationPhase::kTracking) {
+    p.frame = {r->silhouette, r->luma, r->silhouette_bits};
+    p.have_frame = true;
+  }
+}
+
+[[gnu::noinline]] PoseEstimate tracking_register_step(Pipeline& p) {
+  if (!p.have_frame) return {};
+  Result<PoseEstimate> r = p.tracker.track(p.frame);
+  return r.is_ok() ? r.value() : PoseEstimate{};
+}
+
+namespace {
+
+Status ensure_clip(const std::string& name, const std::filesystem::path& dir) {
+  if (std::filesystem::exists(dir / "scene.json") && std::filesystem::exists(dir / "masks.y4m") &&
+      std::filesystem::exists(dir / "video.y4m")) {
+    return Status::ok();
+  }
+#if STRIDECAM_TRACKING_BENCH_NO_SYNTH
+  // The callgrind build links no OpenCV (libhwy's start-up code uses rdtscp,
+  // which valgrind cannot run): clips must be rendered by stridecam-bench first.
+  (void)name;
+  return Status::error(StatusCode::kNotFound, "no clip in %s: run stridecam-bench tracking first",
+                       dir.c_str());
+#else
+  Result<synth::ClipOptions> options = synth::scenario_by_name(name);
+  if (!options) return options.status();
+  options->format = synth::VideoFormat::kY4m;
+  options->write_masks = true;
+  std::fprintf(stderr, "tracking bench: rendering %s ...\n", name.c_str());
+  return synth::generate_clip(options.value(), dir);
+#endif
+}
+
+Status run_scenario(const std::string& name, const Options& o, ScenarioScore* score) {
+  const std::filesystem::path dir = o.clips / name;
+  STRIDECAM_RETURN_IF_ERROR(ensure_clip(name, dir));
+  SceneInfo scene;
+  STRIDECAM_RETURN_IF_ERROR(read_scene_json(dir / "scene.json", &scene));
+  std::vector<AngleRow> truth;
+  STRIDECAM_RETURN_IF_ERROR(read_angles_csv(dir / "angles.csv", &truth));
+  Y4mLumaReader video;
+  Y4mLumaReader masks;
+  STRIDECAM_RETURN_IF_ERROR(video.open(dir / "video.y4m"));
+  STRIDECAM_RETURN_IF_ERROR(masks.open(dir / "masks.y4m"));
+
+  auto pipeline = std::make_unique<Pipeline>();
+  SegmenterConfig seg_config;
+  seg_config.frame_rate_hz = static_cast<float>(scene.fps);
+  seg_config.compute_distance = false;  // the tracker does not use it
+  STRIDECAM_RETURN_IF_ERROR(pipeline->segmenter.configure(seg_config, scene.width, scene.height));
+  const int factor = scene.width / pipeline->segmenter.processing_width();
+  TrackerConfig tc = o.tracker;
+  tc.width_px = o.truth_input ? scene.width / factor : pipeline->segmenter.processing_width();
+  tc.height_px = o.truth_input ? scene.height / factor : pipeline->segmenter.processing_height();
+  tc.fps = static_cast<float>(scene.fps);
+  STRIDECAM_RETURN_IF_ERROR(pipeline->tracker.configure(tc));
+  pipeline->mask_small.assign(static_cast<std::size_t>(tc.width_px * tc.height_px), 0);
+  pipeline->luma_small.assign(pipeline->mask_small.size(), 0);
+
+  score->name = name;
+  ScoreInput input;
+  input.facing_right_truth = scene.facing_right;
+  double seg_ns = 0;
+  double reg_ns = 0;
+  int timed = 0;
+  ConstGrayView luma;
+  ConstGrayView mask;
+  for (std::size_t f = 0; f < truth.size() && video.next(&luma) && masks.next(&mask); ++f) {
+    // Under callgrind: no clock reads (valgrind cannot run the vDSO's rdtscp),
+    // and instructions are counted from the runner's first frame on.
+    if (o.callgrind && static_cast<int>(f) == scene.empty_frames) CALLGRIND_START_INSTRUMENTATION;
+    const auto t0 = o.callgrind ? Clock::time_point{} : Clock::now();
+    tracking_segment_step(*pipeline, luma, mask, o.truth_input, factor);
+    const auto t1 = o.callgrind ? Clock::time_point{} : Clock::now();
+    const PoseEstimate e = tracking_register_step(*pipeline);
+    const auto t2 = o.callgrind ? Clock::time_point{} : Clock::now();
+    if (pipeline->tracker.has_model() && static_cast<int>(f) >= scene.empty_frames) {
+      seg_ns += std::chrono::duration<double, std::nano>(t1 - t0).count();
+      reg_ns += std::chrono::duration<double, std::nano>(t2 - t1).count();
+      ++timed;
+    }
+    input.add(truth[f], e);
+    if (o.max_frames > 0 && static_cast<int>(f) + 1 >= scene.empty_frames + o.max_frames) break;
+  }
+  if (o.callgrind) {
+    CALLGRIND_STOP_INSTRUMENTATION;
+    std::printf("callgrind frames=%d\n", static_cast<int>(input.truth.size()) - scene.empty_frames);
+  }
+  score_scenario(input, score);
+  score->segmentation_ns = timed > 0 ? seg_ns / timed : 0;
+  score->registration_ns = timed > 0 ? reg_ns / timed : 0;
+  score->facing_detected_right = pipeline->tracker.facing() == Facing::kRight;
+  return Status::ok();
+}
+
+bool parse(int argc, char** argv, Options* o) {
+  for (int i = 1; i < argc; ++i) {  // argv[0] is "tracking"
+    const std::string a = argv[i];
+    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
+    if (a == "--callgrind") {
+      o->callgrind = true;
+      continue;
+    }
+    if (a == "--no-continuity-swap") {
+      o->tracker.continuity_swap_check = false;
+      continue;
+    }
+    if (v == nullptr) return false;
+    ++i;
+    if (a == "--scenario")
+      o->scenario = v;
+    else if (a == "--input")
+      o->truth_input = std::strcmp(v, "truth") == 0;
+    else if (a == "--frames")
+      o->max_frames = std::atoi(v);
+    else if (a == "--clips")
+      o->clips = v;
+    else if (a == "--particles")
+      o->tracker.particles = std::atoi(v);
+    else if (a == "--iterations")
+      o->tracker.iterations = std::atoi(v);
+    else if (a == "--trunk-particles")
+      o->tracker.trunk_particles = std::atoi(v);
+    else if (a == "--trunk-iterations")
+      o->tracker.trunk_iterations = std::atoi(v);
+    else if (a == "--passes")
+      o->tracker.leg_passes = std::atoi(v);
+    else if (a == "--overlap")
+      o->tracker.leg_overlap_weight = static_cast<float>(std::atof(v));
+    else if (a == "--prior-px")
+      o->tracker.prior_px = static_cast<float>(std::atof(v));
+    else if (a == "--instr-per-frame")
+      o->instr_per_frame = std::atol(v);
+    else if (a == "--facing") {
+      o->tracker.facing = std::strcmp(v, "right") == 0  ? FacingChoice::kRight
+                          : std::strcmp(v, "left") == 0 ? FacingChoice::kLeft
+                                                        : FacingChoice::kAuto;
+    } else
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int run_tracking_bench(int argc, char** argv) {
+  Options o;
+  if (!parse(argc, argv, &o)) {
+    std::fprintf(stderr,
+                 "usage: stridecam-bench tracking [--scenario NAME] [--input seg|truth] "
+                 "[--frames N] [--clips DIR] [--particles P] [--iterations I] [--passes L] "
+                 "[--trunk-particles P] [--trunk-iterations I] "
+                 "[--prior-px X] [--facing auto|right|left] [--instr-per-frame N]\n");
+    return 2;
+  }
+  std::vector<std::string> names;
+  if (o.callgrind) {
+    names = {o.scenario.empty() ? "nominal" : o.scenario};
+  } else if (!o.scenario.empty()) {
+    names = {o.scenario};
+  } else {
+    names = {"nominal", "low-contrast", "lighting-drift", "facing-left", "60fps", "1080p-wide"};
+  }
+  std::vector<ScenarioScore> scores;
+  for (const std::string& name : names) {
+    ScenarioScore s;
+    const Status status = run_scenario(name, o, &s);
+    if (!status.is_ok()) {
+      std::fprintf(stderr, "tracking bench: %s: %.*s\n", name.c_str(),
+                   static_cast<int>(status.message().size()), status.message().data());
+      return 1;
+    }
+    if (!o.callgrind) print_scenario(s, o.truth_input ? "truth masks" : "segmentation");
+    scores.push_back(s);
+  }
+  if (o.callgrind) return 0;
+  print_final_line(scores, o.instr_per_frame);
+  return 0;
+}
+
+}  // namespace stridecam::bench

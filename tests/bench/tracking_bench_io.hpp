@@ -1,0 +1,64 @@
+// File access for the tracking benchmark: the generator's YUV4MPEG2 files
+// (luma planes only), its angles.csv truth and the few scene.json numbers
+// the benchmark needs. Benchmark-side I/O; nothing here is in algo/.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "algo/core/image_view.hpp"
+#include "algo/core/status.hpp"
+
+namespace stridecam::bench::tracking {
+
+class Y4mLumaReader {
+ public:
+  Y4mLumaReader() = default;
+  Y4mLumaReader(const Y4mLumaReader&) = delete;
+  Y4mLumaReader& operator=(const Y4mLumaReader&) = delete;
+  ~Y4mLumaReader();
+
+  Status open(const std::filesystem::path& file);
+  // Reads the next frame's Y plane; false at the end of the file.
+  bool next(ConstGrayView* luma);
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  std::FILE* file_ = nullptr;
+  int width_ = 0;
+  int height_ = 0;
+  std::size_t chroma_bytes_ = 0;
+  std::vector<std::uint8_t> luma_;
+  std::vector<std::uint8_t> skip_;
+};
+
+// One row of angles.csv: valid flag and the 14 angle columns in file order
+// (trunk, pelvis, r_thigh, l_thigh, r_shank, l_shank, r_foot, l_foot, r_hip,
+// l_hip, r_knee, l_knee, r_ankle, l_ankle).
+struct AngleRow {
+  bool valid = false;
+  float value[14] = {};
+};
+Status read_angles_csv(const std::filesystem::path& file, std::vector<AngleRow>* rows);
+
+struct SceneInfo {
+  double fps = 0;
+  int width = 0;
+  int height = 0;
+  bool facing_right = true;
+  int empty_frames = 0;
+  double pixels_per_metre = 0;
+  double subject_height_m = 0;
+};
+Status read_scene_json(const std::filesystem::path& file, SceneInfo* scene);
+
+// Area-average reduction by an integer factor (luma), and the same for masks
+// (on when at least half of the block is on).
+void reduce_luma(ConstGrayView in, int factor, GrayView out);
+void reduce_mask(ConstGrayView in, int factor, GrayView out);
+
+}  // namespace stridecam::bench::tracking

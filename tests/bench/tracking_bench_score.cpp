@@ -1,0 +1,186 @@
+#include "tests/bench/tracking_bench_score.hpp"
+
+#include "algo/track/contract_angles.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace stridecam::bench::tracking {
+
+namespace {
+
+void fill_row(const SegmentAngles& a, AngleRow* row) {
+  const JointAngles j = joint_angles_from(a);
+  const float v[kColumns] = {a.trunk_deg,         a.pelvis_deg,        a.thigh_deg[kRight],
+                             a.thigh_deg[kLeft],  a.shank_deg[kRight], a.shank_deg[kLeft],
+                             a.foot_deg[kRight],  a.foot_deg[kLeft],   j.hip_deg[kRight],
+                             j.hip_deg[kLeft],    j.knee_deg[kRight],  j.knee_deg[kLeft],
+                             j.ankle_deg[kRight], j.ankle_deg[kLeft]};
+  std::copy(v, v + kColumns, row->value);
+}
+
+}  // namespace
+
+void ScoreInput::add(const AngleRow& t, const PoseEstimate& e) {
+  truth.push_back(t);
+  AngleRow row;
+  row.valid = e.valid;
+  if (e.valid && !e.sides_decided) {
+    undecided.push_back(estimate.size());
+    undecided_mapping.push_back(e.right_is_model_right);
+    undecided_angles.push_back(e.angles);
+  }
+  if (e.valid && e.sides_decided && !undecided.empty()) {
+    for (std::size_t k = 0; k < undecided.size(); ++k) {
+      const SegmentAngles& a = undecided_angles[k];
+      fill_row(undecided_mapping[k] == e.right_is_model_right ? a : with_sides_swapped(a),
+               &estimate[undecided[k]]);
+    }
+    undecided.clear();
+    undecided_mapping.clear();
+    undecided_angles.clear();
+  }
+  if (e.valid) {
+    const SegmentAngles& a = e.angles;
+    const float v[kColumns] = {a.trunk_deg,
+                               a.pelvis_deg,
+                               a.thigh_deg[kRight],
+                               a.thigh_deg[kLeft],
+                               a.shank_deg[kRight],
+                               a.shank_deg[kLeft],
+                               a.foot_deg[kRight],
+                               a.foot_deg[kLeft],
+                               e.joints.hip_deg[kRight],
+                               e.joints.hip_deg[kLeft],
+                               e.joints.knee_deg[kRight],
+                               e.joints.knee_deg[kLeft],
+                               e.joints.ankle_deg[kRight],
+                               e.joints.ankle_deg[kLeft]};
+    std::copy(v, v + kColumns, row.value);
+  }
+  estimate.push_back(row);
+}
+
+namespace {
+
+// A frame is swapped when exchanging the estimate's legs fits the truth
+// clearly better (thigh and shank); crossings, where both fit, do not count.
+bool frame_swapped(const AngleRow& t, const AngleRow& e) {
+  double keep = 0;
+  double swap = 0;
+  for (int c : {2, 4}) {
+    const double er = e.value[c] - t.value[c];
+    const double el = e.value[c + 1] - t.value[c + 1];
+    const double sr = e.value[c] - t.value[c + 1];
+    const double sl = e.value[c + 1] - t.value[c];
+    keep += er * er + el * el;
+    swap += sr * sr + sl * sl;
+  }
+  return keep > 200.0 && swap * 4.0 < keep;
+}
+
+}  // namespace
+
+void score_scenario(const ScoreInput& in, ScenarioScore* s) {
+  s->facing_truth_right = in.facing_right_truth;
+  // STRIDECAM_BENCH_DUMP=FILE writes truth and estimate side by side, for plots.
+  if (const char* dump = std::getenv("STRIDECAM_BENCH_DUMP")) {
+    if (std::FILE* out = std::fopen(dump, "w")) {
+      for (std::size_t f = 0; f < in.truth.size(); ++f) {
+        std::fprintf(out, "%zu,%d,%d", f, in.truth[f].valid, in.estimate[f].valid);
+        for (int c = 0; c < kColumns; ++c) {
+          std::fprintf(out, ",%.2f,%.2f", in.truth[f].value[c], in.estimate[f].value[c]);
+        }
+        std::fprintf(out, "\n");
+      }
+      std::fclose(out);
+    }
+  }
+  std::size_t first_valid = in.estimate.size();
+  for (std::size_t f = 0; f < in.estimate.size(); ++f) {
+    if (in.estimate[f].valid) {
+      first_valid = f;
+      break;
+    }
+  }
+  int truth_valid = 0;
+  int both_valid = 0;
+  bool in_episode = false;
+  double sum_t[kColumns] = {}, sum_e[kColumns] = {}, sum_tt[kColumns] = {}, sum_ee[kColumns] = {},
+         sum_te[kColumns] = {}, sum_d[kColumns] = {}, sum_dd[kColumns] = {};
+  for (std::size_t f = first_valid; f < in.estimate.size(); ++f) {
+    const AngleRow& t = in.truth[f];
+    const AngleRow& e = in.estimate[f];
+    if (!t.valid) continue;
+    ++truth_valid;
+    if (!e.valid) continue;
+    ++both_valid;
+    const bool swapped = frame_swapped(t, e);
+    if (swapped) ++s->swapped_frames;
+    if (swapped && !in_episode) ++s->swap_episodes;
+    in_episode = swapped;
+    for (int c = 0; c < kColumns; ++c) {
+      const double a = t.value[c];
+      const double b = e.value[c];
+      sum_t[c] += a;
+      sum_e[c] += b;
+      sum_tt[c] += a * a;
+      sum_ee[c] += b * b;
+      sum_te[c] += a * b;
+      sum_d[c] += b - a;
+      sum_dd[c] += (b - a) * (b - a);
+    }
+  }
+  s->compared_frames = both_valid;
+  s->valid_pct = truth_valid > 0 ? 100.0 * both_valid / truth_valid : 0;
+  if (both_valid < 2) return;
+  const double n = both_valid;
+  for (int c = 0; c < kColumns; ++c) {
+    const double cov = sum_te[c] / n - (sum_t[c] / n) * (sum_e[c] / n);
+    const double vt = sum_tt[c] / n - (sum_t[c] / n) * (sum_t[c] / n);
+    const double ve = sum_ee[c] / n - (sum_e[c] / n) * (sum_e[c] / n);
+    ColumnScore& k = s->column[c];
+    k.r = vt > 0 && ve > 0 ? cov / std::sqrt(vt * ve) : 0;
+    k.bias_deg = sum_d[c] / n;
+    k.rmse_deg = std::sqrt(sum_dd[c] / n);
+    k.rmse_unbiased_deg = std::sqrt(std::max(0.0, sum_dd[c] / n - k.bias_deg * k.bias_deg));
+  }
+}
+
+void print_scenario(const ScenarioScore& s, const char* input_name) {
+  std::printf("scenario %s (%s): %d frames compared, valid %.1f%%, facing %s (truth %s)\n",
+              s.name.c_str(), input_name, s.compared_frames, s.valid_pct,
+              s.facing_detected_right ? "right" : "left", s.facing_truth_right ? "right" : "left");
+  std::printf("  %-8s %7s %9s %9s %13s\n", "angle", "r", "rmse_deg", "bias_deg", "rmse-bias_deg");
+  for (int c = 0; c < kColumns; ++c) {
+    const ColumnScore& k = s.column[c];
+    std::printf("  %-8s %7.4f %9.2f %9.2f %13.2f\n", kColumnNames[c], k.r, k.rmse_deg, k.bias_deg,
+                k.rmse_unbiased_deg);
+  }
+  std::printf("  swaps: %d episodes (%d frames)\n", s.swap_episodes, s.swapped_frames);
+  std::printf("  cost: segmentation %.0f ns/frame, registration %.0f ns/frame, frame %.0f ns\n",
+              s.segmentation_ns, s.registration_ns, s.segmentation_ns + s.registration_ns);
+}
+
+void print_final_line(const std::vector<ScenarioScore>& scores, long instr_per_frame) {
+  double r_min = 1;
+  double joint_max = 0;
+  int swaps = 0;
+  double valid_min = 100;
+  for (const ScenarioScore& s : scores) {
+    for (int c = 2; c < 8; ++c)
+      r_min = std::min(r_min, s.column[c].r);
+    for (int c = 8; c < kColumns; ++c)
+      joint_max = std::max(joint_max, s.column[c].rmse_deg);
+    swaps += s.swap_episodes;
+    valid_min = std::min(valid_min, s.valid_pct);
+  }
+  std::printf(
+      "tracking r_min=%.4f joint_rmse_max_deg=%.2f swaps=%d valid_pct=%.1f "
+      "instr_per_frame=%ld\n",
+      r_min, joint_max, swaps, valid_min, instr_per_frame);
+}
+
+}  // namespace stridecam::bench::tracking

@@ -1,0 +1,53 @@
+// Scores a tracked clip against the generator's truth.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "algo/track/tracker.hpp"
+#include "tests/bench/tracking_bench_io.hpp"
+
+namespace stridecam::bench::tracking {
+
+inline constexpr int kColumns = 14;  // angles.csv order, trunk .. l_ankle
+inline constexpr const char* kColumnNames[kColumns] = {
+    "trunk",  "pelvis", "r_thigh", "l_thigh", "r_shank", "l_shank", "r_foot",
+    "l_foot", "r_hip",  "l_hip",   "r_knee",  "l_knee",  "r_ankle", "l_ankle"};
+
+struct ScoreInput {
+  bool facing_right_truth = true;
+  std::vector<AngleRow> truth;
+  std::vector<AngleRow> estimate;
+  // Offline, frames tracked before the near leg was known are re-labelled
+  // once it is (what `stridecam analyze` does before writing angles.csv).
+  std::vector<std::size_t> undecided;   // valid frames output before sides_decided
+  std::vector<bool> undecided_mapping;  // their right_is_model_right
+  std::vector<SegmentAngles> undecided_angles;
+  void add(const AngleRow& t, const PoseEstimate& e);
+};
+
+struct ColumnScore {
+  double r = 0;
+  double rmse_deg = 0;
+  double bias_deg = 0;
+  double rmse_unbiased_deg = 0;  // after removing the constant bias
+};
+
+struct ScenarioScore {
+  std::string name;
+  ColumnScore column[kColumns];
+  int compared_frames = 0;
+  int swap_episodes = 0;
+  int swapped_frames = 0;
+  double valid_pct = 0;
+  double segmentation_ns = 0;
+  double registration_ns = 0;
+  bool facing_detected_right = true;
+  bool facing_truth_right = true;
+};
+
+void score_scenario(const ScoreInput& input, ScenarioScore* score);
+void print_scenario(const ScenarioScore& score, const char* input_name);
+void print_final_line(const std::vector<ScenarioScore>& scores, long instr_per_frame);
+
+}  // namespace stridecam::bench::tracking
