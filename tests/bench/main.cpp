@@ -14,8 +14,10 @@ constexpr BenchCommand kCommands[] = {
     {"segmentation",
      "silhouette F1/IoU vs truth and vs OpenCV MOG2, time and instructions per frame",
      stridecam::bench::run_segmentation_bench},
-    {"tracking", "angles r/RMSE/bias vs truth, swaps, valid frames, cost per frame", stridecam::bench::run_tracking_bench},
-    {"analysis", "gait events and stride parameters vs force-plate truth", stridecam::bench::run_analysis_bench},
+    {"tracking", "angles r/RMSE/bias vs truth, swaps, valid frames, cost per frame",
+     stridecam::bench::run_tracking_bench},
+    {"analysis", "gait events and stride parameters vs force-plate truth",
+     stridecam::bench::run_analysis_bench},
 };
 
 void print_usage() {
