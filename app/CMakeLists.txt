@@ -21,13 +21,15 @@ add_library(stridecam_app STATIC
   cli/analyze_command.cpp
   cli/calibrate_command.cpp
   cli/command_table.cpp
+  cli/decode_command.cpp
   cli/devices_command.cpp
   cli/option_parser.cpp
   cli/progress_bar.cpp
+  cli/replay_command.cpp
 )
 target_link_libraries(stridecam_app PUBLIC stridecam_core stridecam_camera stridecam_gpio stridecam_storage
                                            stridecam_gait stridecam_segment stridecam_track stridecam_body
-                                           stridecam_device stridecam_protocol_commands
+                                           stridecam_device stridecam_link
                                            stridecam::opencv_imgproc)
 # Finding checkerboards and Zhang's calibration need OpenCV calib3d/imgcodecs,
 # which only the host (offline) build has; reading a calibration file and

@@ -5,8 +5,10 @@
 // port exactly as `stridecam run` does with the camera: session start, one
 // frame packet per camera frame (as the link budget allows), status once a
 // second, the summary at the end. Until tracking lands the pipeline has no
-// angles, so frames go out marked invalid and no gait events or strides are
-// sent: the stream carries nothing the pipeline did not produce.
+// angles come from the offline pipeline's segmentation and tracking (frames
+// the tracker could not pose go out marked invalid); gait events and strides
+// need the live gait stage, which is not in this version: the stream carries
+// nothing the pipeline did not produce.
 // --capture also writes the exact bytes sent to FILE (or, without --serial,
 // only to FILE, paced as the link would be).
 #include <atomic>
@@ -21,8 +23,11 @@
 #include <string>
 #include <string_view>
 #include <thread>
+#include <vector>
 
+#include "app/analyze/frame_tracking.hpp"
 #include "app/cli/protocol_commands.hpp"
+#include "app/device/link_session_sink.hpp"
 #include "app/protocol/link_streamer.hpp"
 #include "app/protocol/link_writer.hpp"
 #include "drivers/camera/open_video.hpp"
@@ -189,6 +194,19 @@ int run_replay_command(int argc, char** argv) {
                plan.frames_per_batch, plan.frame_bytes_per_s + plan.control_reserve_bytes_per_s,
                plan.capacity_bytes_per_s);
 
+  AnalyzeOptions tracking_options;
+  tracking_options.video_path = o.video;
+  FrameTracking tracking;
+  if (const Status s = tracking.configure(tracking_options, info.width, info.height, info.fps);
+      !s) {
+    print_status("", s);
+    return kExitFailure;
+  }
+  std::vector<TrackedFrame> tracked;
+  if (info.frame_count > 0) tracked.reserve(static_cast<std::size_t>(info.frame_count));
+  std::uint32_t valid_frames = 0;
+  bool tracking_ok = true;
+
   protocol::LinkWriter writer(*streamer, port);
   const Status started = writer.start();
   if (!started.is_ok()) print_status("waiting for the port: ", started);
@@ -221,10 +239,20 @@ int run_replay_command(int argc, char** argv) {
       break;
     }
     if (first_ns < 0) first_ns = frame.timestamp_ns;
-    protocol::FrameSample sample;
-    sample.frame = frames;
-    sample.sensor_time_us = static_cast<std::uint64_t>((frame.timestamp_ns - first_ns) / 1000);
-    sample.valid = false;  // no tracker yet: never invent angles
+    // A clip the tracker cannot use (no empty background to learn) still
+    // streams, every frame marked untracked, as the device would.
+    if (tracking_ok) {
+      if (const Status s = tracking.process(frame.luma, tracked); !s) {
+        print_status("tracking stopped: ", s);
+        tracking_ok = false;
+      }
+    }
+    if (!tracking_ok) tracked.resize(frames + 1U);
+    const TrackedFrame& t = tracked.back();
+    valid_frames += t.valid ? 1U : 0U;
+    const protocol::FrameSample sample = protocol::frame_sample_from(
+        t.angles, frames, static_cast<std::uint64_t>((frame.timestamp_ns - first_ns) / 1000),
+        t.valid);
     if (o.realtime)
       std::this_thread::sleep_until(t0 + std::chrono::microseconds(sample.sensor_time_us));
     streamer->post_frame(sample);
@@ -234,7 +262,7 @@ int run_replay_command(int argc, char** argv) {
 
   stridecam_link_SessionSummary summary = stridecam_link_SessionSummary_init_zero;
   summary.frames = frames;
-  summary.valid_frames = 0;
+  summary.valid_frames = valid_frames;
   streamer->post_summary(summary, last_time_us);
   const bool drained = writer.stop(kDrainTimeoutMs);
   if (capture != nullptr) std::fclose(capture);

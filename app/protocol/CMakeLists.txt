@@ -43,11 +43,4 @@ target_link_libraries(stridecam_protocol PUBLIC stridecam_core stridecam::nanopb
 add_library(stridecam_link STATIC link_writer.cpp)
 target_link_libraries(stridecam_link PUBLIC stridecam_protocol stridecam_serial Threads::Threads)
 
-# `stridecam decode` and `stridecam replay` (app/cli/, declared in
-# app/cli/protocol_commands.hpp), linked into the stridecam binary.
-add_library(stridecam_protocol_commands STATIC
-  ${PROJECT_SOURCE_DIR}/app/cli/decode_command.cpp
-  ${PROJECT_SOURCE_DIR}/app/cli/replay_command.cpp
-)
-target_link_libraries(stridecam_protocol_commands PUBLIC stridecam_link stridecam_camera)
 

@@ -20,7 +20,8 @@ stridecam_add_test(NAME protocol_packet_text_test SOURCES packet_text_test.cpp
 # Real pty pairs at 115200 and 9600 baud, 10 s of 120 fps session each.
 stridecam_add_test(NAME protocol_link_pty_test SOURCES link_pty_test.cpp
                    LIBS stridecam_link stridecam_protocol_test_support util)
-set_tests_properties(protocol_link_pty_test PROPERTIES TIMEOUT 120)
+# Real-time through a pty pair: alone, so other tests' load cannot starve it.
+set_tests_properties(protocol_link_pty_test PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 
 # Writes capture files (every message type; a realistic session) for the
 # interoperability, viewer and fuzz-seed steps.

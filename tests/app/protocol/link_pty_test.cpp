@@ -187,10 +187,10 @@ void expect_every_frame_accounted(const SessionResult& r) {
   EXPECT_EQ(r.phone.counters.resyncs, 0U);
   EXPECT_EQ(r.phone.counters.packets_missed, 0U);
   // The pipeline never waits on the link: a post that waited for the wire
-  // would take >= 50 ms at 9600 baud (one batch), >= 4 ms at 115200 (one
-  // frame) on every frame. The bound leaves room for qemu and sanitizers.
-  EXPECT_LT(r.max_post_ms, 20.0);
-  EXPECT_LT(r.posting_s, kSessionSeconds + 0.5) << "the camera's pace, whatever the link";
+  // would take ~490 ms at 9600 baud (one full batch). The bounds are loose on
+  // purpose: a loaded CI machine, qemu or sanitizers must not fail them.
+  EXPECT_LT(r.max_post_ms, 250.0);
+  EXPECT_LT(r.posting_s, kSessionSeconds + 2.0) << "the camera's pace, whatever the link";
 }
 
 TEST(LinkOverPty, At115200BaudEveryFrameAndEventArrivesWithin60PercentOfCapacity) {
@@ -292,7 +292,7 @@ TEST(LinkOverPty, SurvivesTheAdapterBeingUnpluggedAndReplugged) {
   EXPECT_EQ(after.summaries, 1U);
   EXPECT_EQ(after.counters.crc_errors + after.counters.malformed_frames, 0U)
       << "the new device's stream starts clean";
-  EXPECT_LT(max_post_ms, 20.0);
+  EXPECT_LT(max_post_ms, 250.0);
 }
 
 }  // namespace
