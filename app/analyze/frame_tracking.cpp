@@ -6,8 +6,6 @@
 namespace stridecam {
 namespace {
 
-static_assert(kJointCount == kLandmarkCount, "Joint mirrors algo/body's Landmark order");
-
 // The model's chains become anatomical sides; left/right pairs sit side by side.
 TrackedFrame tracked_from(const PoseEstimate& pose, float scale) {
   TrackedFrame t;

@@ -9,29 +9,16 @@
 #include <optional>
 #include <string>
 
+#include "algo/body/body_model.hpp"
 #include "algo/gait/body_angles.hpp"
 
 namespace stridecam {
 
-// The joints the analysis reads, in the order of algo/body's Landmark enum
-// (so a tracker's landmarks copy over index by index once its model sides are
-// mapped to anatomical ones). Not that enum itself: app/ headers that include
-// both would see two different `Facing`s.
-enum class Joint : int {
-  kNeck = 0,
-  kLumbosacral,
-  kRightHip,
-  kLeftHip,
-  kRightKnee,
-  kLeftKnee,
-  kRightAnkle,
-  kLeftAnkle,
-  kRightHeel,
-  kLeftHeel,
-  kRightToe,
-  kLeftToe,
-};
-inline constexpr int kJointCount = 12;
+// The joints the analysis reads are the body model's landmarks, here with
+// anatomical sides (a tracker's landmarks copy over index by index once its
+// model sides are mapped to anatomical ones).
+using Joint = Landmark;
+inline constexpr int kJointCount = kLandmarkCount;
 
 struct PixelPoint {
   float x = 0, y = 0;
