@@ -12,9 +12,9 @@
 #include "app/device/foreground_count_processor.hpp"
 #include "app/device/libcamera_device_camera.hpp"
 #include "app/device/link_session_sink.hpp"
-#include "app/protocol/link_writer.hpp"
 #include "app/device/session_pipeline.hpp"
 #include "app/device/session_recorder.hpp"
+#include "app/protocol/link_writer.hpp"
 #include "board/board_profile.hpp"
 #include "board/rpi4/board_constants.hpp"
 #include "board/systemd/service_notifier.hpp"
@@ -145,7 +145,8 @@ int run_device_command(int argc, char** argv) {
   // thread drains them into the port, so the camera never waits on the link.
   auto streamer = std::make_unique<protocol::LinkStreamer>();  // ~45 KB, once
   protocol::LinkSessionSink link(*streamer, {.baud = static_cast<std::uint32_t>(c.serial_baud)});
-  drivers::TermiosSerialPort port(c.serial_device.c_str(), static_cast<std::uint32_t>(c.serial_baud));
+  drivers::TermiosSerialPort port(c.serial_device.c_str(),
+                                  static_cast<std::uint32_t>(c.serial_baud));
   protocol::LinkWriter writer(*streamer, port);
   if (Status s = writer.start(); !s) {
     say(s.message());
