@@ -14,13 +14,6 @@ extern char** environ;
 namespace stridecam::testing {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 std::vector<std::string> emulator_prefix() {
   std::vector<std::string> out;
 #if defined(STRIDECAM_TEST_EMULATOR)
@@ -32,6 +25,13 @@ std::vector<std::string> emulator_prefix() {
 }
 
 }  // namespace
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
 
 std::string fresh_test_dir(const std::string& name) {
   const std::filesystem::path dir = std::filesystem::path(STRIDECAM_TEST_TMP_DIR) / name;
@@ -65,8 +65,8 @@ CommandResult run_command(const std::vector<std::string>& argv) {
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
   posix_spawn_file_actions_destroy(&actions);
-  result.out = slurp(out_path);
-  result.err = slurp(err_path);
+  result.out = read_file(out_path);
+  result.err = read_file(err_path);
   std::filesystem::remove_all(base);
   return result;
 }

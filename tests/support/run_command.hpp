@@ -15,6 +15,9 @@ struct CommandResult {
 
 CommandResult run_command(const std::vector<std::string>& argv);
 
+// The whole file as bytes ("" if it cannot be read).
+std::string read_file(const std::string& path);
+
 // A fresh empty directory under the build tree for one test.
 std::string fresh_test_dir(const std::string& name);
 

@@ -24,16 +24,9 @@ extern char** environ;
 namespace stridecam::device {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // The highest frame the child reported for session 2, or -1.
 long last_reported_frame(const std::string& stdout_path) {
-  std::istringstream lines(slurp(stdout_path));
+  std::istringstream lines(stridecam::testing::read_file(stdout_path));
   long last = -1;
   for (std::string line; std::getline(lines, line);) {
     int session = 0;
@@ -78,7 +71,7 @@ TEST(KillDuringSession, EarlierSessionsIntactInterruptedOneRecoveredToItsLastFlu
   ASSERT_EQ(before.size(), 1u);
   std::map<std::string, std::string> first_session;
   for (const auto& f : std::filesystem::directory_iterator(before[0]))
-    first_session[f.path().filename().string()] = slurp(f.path().string());
+    first_session[f.path().filename().string()] = stridecam::testing::read_file(f.path().string());
 
   ::kill(pid, SIGKILL);
   int status = 0;
@@ -90,7 +83,7 @@ TEST(KillDuringSession, EarlierSessionsIntactInterruptedOneRecoveredToItsLastFlu
   ASSERT_TRUE(recovered.is_ok()) << recovered.status().message();
   ASSERT_EQ(recovered->size(), 1u);
   const std::string session2 = recovered->front().dir;
-  const std::string angles = slurp(session2 + "/angles.csv");
+  const std::string angles = stridecam::testing::read_file(session2 + "/angles.csv");
   ASSERT_FALSE(angles.empty());
   EXPECT_EQ(angles.back(), '\n');
   const std::size_t last_row = angles.rfind('\n', angles.size() - 2) + 1;
@@ -102,10 +95,12 @@ TEST(KillDuringSession, EarlierSessionsIntactInterruptedOneRecoveredToItsLastFlu
       last_captured, last_recorded, lost, static_cast<double>(lost) / 100.0);
   EXPECT_LE(lost, 100) << "at most one second lost";
   EXPECT_GE(lost, 0);
-  EXPECT_NE(slurp(session2 + "/summary.json").find("\"recovered\": true"), std::string::npos);
+  EXPECT_NE(stridecam::testing::read_file(session2 + "/summary.json").find("\"recovered\": true"),
+            std::string::npos);
 
   for (const auto& [name, text] : first_session)
-    EXPECT_EQ(slurp(before[0] + "/" + name), text) << name << " of the earlier session changed";
+    EXPECT_EQ(stridecam::testing::read_file(before[0] + "/" + name), text)
+        << name << " of the earlier session changed";
   EXPECT_EQ(store.committed_sessions().size(), 2u);
 }
 
