@@ -5,8 +5,9 @@
 namespace stridecam {
 namespace {
 
-// Body frame: x forward, y up, units of stature, origin on the floor below
-// the hip joint.
+// Body frame: x forward, y up, units of stature, origin on the barefoot floor
+// below the hip joint (Winter's heights); the shoe's sole is kShoeStack lower
+// and stands on the image's floor.
 struct BodyPoint {
   float forward;
   float up;
@@ -23,7 +24,7 @@ class ModelBuilder {
   Point2f to_image(BodyPoint p) const {
     const float sign = spec_.facing == Facing::kRight ? 1.0F : -1.0F;
     return {spec_.floor_below_hip_px.x + sign * p.forward * spec_.stature_px,
-            spec_.floor_below_hip_px.y - p.up * spec_.stature_px};
+            spec_.floor_below_hip_px.y - (p.up + kShoeStack) * spec_.stature_px};
   }
 
   void add_polygon(BodySegment segment, std::initializer_list<BodyPoint> points) {
@@ -53,7 +54,10 @@ class ModelBuilder {
 constexpr float kHipUp = 0.530F;
 constexpr float kKneeUp = 0.285F;
 constexpr float kAnkleUp = 0.039F;
-constexpr float kFootLength = 0.152F;
+// Shod foot: the shoe is longer than Winter's barefoot 0.152 H and its heel
+// counter reaches further behind the ankle.
+constexpr float kShoeLength = 0.158F;
+constexpr float kHeelBehindAnkle = 0.048F;
 constexpr float kShoulderUp = 0.818F;
 constexpr float kNeckUp = 0.870F;  // base of the head, at chin height
 
@@ -68,19 +72,22 @@ void add_leg(ModelBuilder& b, float d, BodySegment thigh, BodySegment shank, Bod
                         {-0.048F * d, kHipUp + 0.030F}});
   // Shank: knee to ankle with the calf bulge behind.
   b.add_polygon(shank, {{0.029F * d, kKneeUp + 0.015F},
-                        {0.019F * d, kAnkleUp + 0.005F},
-                        {-0.017F * d, kAnkleUp + 0.005F},
+                        {0.019F * d, kAnkleUp},
+                        {-0.017F * d, kAnkleUp},
                         {-0.037F * d, kKneeUp - 0.070F},
                         {-0.032F * d, kKneeUp + 0.015F}});
-  // Foot (with shoe): heel behind the ankle, sole on the floor.
-  const float heel = -0.042F;
-  const float toe = heel + kFootLength;
-  b.add_polygon(foot, {{heel, 0.000F},
-                       {toe, 0.000F},
-                       {toe, 0.014F},
-                       {0.030F, 0.050F},
-                       {-0.018F, 0.062F},
-                       {heel, 0.040F}});
+  // Shoe: sole kShoeStack below the barefoot floor, low at the toe, up to
+  // the ankle at the heel.
+  const float heel = -kHeelBehindAnkle;
+  const float toe = heel + kShoeLength;
+  const float sole = -kShoeStack;
+  b.add_polygon(foot, {{heel, sole},
+                       {toe, sole},
+                       {toe, sole + 0.015F},
+                       {0.035F, sole + 0.052F},
+                       {0.0F, sole + 0.064F},
+                       {-0.028F, sole + 0.062F},
+                       {heel, sole + 0.040F}});
 }
 
 }  // namespace
@@ -126,10 +133,10 @@ BodyModel proportional_body_model(const ProportionalModelSpec& spec) {
     b.set_landmark(ankle, {0, kAnkleUp});
   }
   for (const Landmark heel : {Landmark::kRightHeel, Landmark::kLeftHeel}) {
-    b.set_landmark(heel, {-0.042F, 0.0F});
+    b.set_landmark(heel, {-kHeelBehindAnkle, -kShoeStack});
   }
   for (const Landmark toe : {Landmark::kRightToe, Landmark::kLeftToe}) {
-    b.set_landmark(toe, {-0.042F + kFootLength, 0.0F});
+    b.set_landmark(toe, {-kHeelBehindAnkle + kShoeLength, -kShoeStack});
   }
   return b.take();
 }

@@ -4,6 +4,12 @@
 // 0.530 H, knee 0.285 H, ankle 0.039 H, foot length 0.152 H, chin 0.870 H,
 // shoulder 0.818 H); sagittal depths of the segments follow the same figure
 // and de Leva (1996) segment radii, rounded for a lean runner in tights.
+// The runner is shod: the sole line (heel -> toe of the shoe, the contract's
+// foot axis) lies kShoeStack below Winter's barefoot floor, so the ankle
+// centre is 0.060 H above it (a running shoe's ~35 mm heel stack; RBDS001's
+// static trial puts the heel-toe marker line 0.065 H below the ankle), with a
+// shoe 0.158 H long reaching 0.048 H behind the ankle. Without the shoe the
+// fitted foot tilted ~10 degrees to reach the sole.
 // The reference pose is upright: every segment vertical, soles flat.
 #pragma once
 
@@ -11,10 +17,14 @@
 
 namespace stridecam {
 
+inline constexpr float kShoeStack = 0.021F;  // fraction of stature
+// Neck (chin height) above the sole of the shoe.
+inline constexpr float kNeckAboveSole = 0.870F + kShoeStack;
+
 struct ProportionalModelSpec {
   float stature_px = 0;  // standing body height in processing pixels
   Facing facing = Facing::kRight;
-  Point2f floor_below_hip_px{};  // where the reference pose stands
+  Point2f floor_below_hip_px{};  // where the reference pose's soles stand
   int width_px = 0;              // processing resolution
   int height_px = 0;
   // Sagittal depth multipliers (1 = the table): the generator's width fit

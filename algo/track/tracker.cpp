@@ -18,7 +18,9 @@ float abs_f(float x) {
 Status Tracker::configure(const TrackerConfig& config) {
   if (config.fps <= 0 || config.particles < 2 || config.particles > kSwarmMaxParticles ||
       config.acquisition_particles < 2 || config.acquisition_particles > kSwarmMaxParticles ||
-      config.iterations < 0 || config.acquisition_iterations < 0 || config.leg_passes < 1) {
+      config.screening_particles < 2 || config.screening_particles > kSwarmMaxParticles ||
+      config.screening_iterations < 0 || config.iterations < 0 ||
+      config.acquisition_iterations < 0 || config.leg_passes < 1) {
     return Status::error(StatusCode::kInvalidArgument,
                          "tracker: fps must be > 0 and particles 2..%d per stage",
                          kSwarmMaxParticles);

@@ -80,6 +80,7 @@ class Tracker {
   bool silhouette_plausible() const;
   bool generate_model();
   float acquire(BodyPose* pose);
+  float acquire_with(StageBudget budget, BodyPose* pose);
   void track_one_frame(BodyPose* pose);
   void recover_lost_leg(BodyPose* pose);
   SearchWindow window_for(const BodyPose& centre) const;

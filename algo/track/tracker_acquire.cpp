@@ -10,18 +10,22 @@ namespace {
 
 constexpr float kRadPerDeg = 0.017453292519943295F;
 
-// Stature of a model in pixels, from its own landmarks (neck at 0.870 H, the
-// sole at 0): exact for the proportional model, close for a labelled one.
+// Stature of a model in pixels, from its own landmarks (neck kNeckAboveSole
+// above the sole): exact for the proportional model, close for a labelled one.
 float model_stature_px(const BodyModel& model) {
   const float neck_y = landmark(model, Landmark::kNeck).y;
   const float heel_y = landmark(model, Landmark::kRightHeel).y;
   const float dy = heel_y - neck_y;
-  return (dy < 0 ? -dy : dy) / 0.87F;
+  return (dy < 0 ? -dy : dy) / kNeckAboveSole;
 }
 
 }  // namespace
 
 float Tracker::acquire(BodyPose* pose) {
+  return acquire_with({config_.acquisition_particles, config_.acquisition_iterations}, pose);
+}
+
+float Tracker::acquire_with(StageBudget budget, BodyPose* pose) {
   const float stature = model_stature_px(cost_.model());
   const SilhouetteStats& s = cost_.silhouette_stats();
   // Start with the model's feet on the silhouette's lowest row and its trunk
@@ -32,7 +36,6 @@ float Tracker::acquire(BodyPose* pose) {
   start.tx_px = s.centroid_x - pivot.x;
   start.ty_px = static_cast<float>(s.rows.last) - model_bottom;
   *pose = start;
-  const StageBudget budget{config_.acquisition_particles, config_.acquisition_iterations};
   search_.set_prior_px(0.0F);
 
   SearchWindow wide;
@@ -91,6 +94,10 @@ bool Tracker::generate_model() {
   bool have_best = false;
   BodyModel best_model;
   BodyPose best_pose;
+  // Candidates (facing x scale) are screened with a small budget; only the
+  // winner gets the full acquisition, so generation costs about 2.3
+  // acquisitions instead of 7.
+  const StageBudget screening{config_.screening_particles, config_.screening_iterations};
   auto try_model = [&](Facing facing, float scale) {
     ProportionalModelSpec spec;
     spec.stature_px = stature * scale;
@@ -101,7 +108,7 @@ bool Tracker::generate_model() {
     cost_.set_model(proportional_body_model(spec));
     search_.set_model_geometry(cost_.model(), RangeOfMotion{});
     BodyPose pose;
-    const float c = acquire(&pose);
+    const float c = acquire_with(screening, &pose);
     if (!have_best || c < best_cost) {
       have_best = true;
       best_cost = c;
@@ -118,6 +125,8 @@ bool Tracker::generate_model() {
     try_model(facing, scales[k]);
   cost_.set_model(best_model);
   search_.set_model_geometry(cost_.model(), RangeOfMotion{});
+  BodyPose refined;
+  if (acquire(&refined) <= best_cost) best_pose = refined;
   previous_ = best_pose;
   state_ = TrackState::kTracking;
   history_ = 0;

@@ -62,6 +62,10 @@ struct TrackerConfig {
   // One-off budget of model generation and of re-acquisition after a loss.
   int acquisition_particles = 32;
   int acquisition_iterations = 20;
+  // Model generation screens each candidate model (facing x scale) with this
+  // smaller budget, then acquires the best one with the full budget above.
+  int screening_particles = 16;
+  int screening_iterations = 10;
 
   // Validity: a registered frame whose mismatch (fraction of the silhouette
   // area) exceeds the running typical value by `mismatch_rise`, or exceeds

@@ -20,13 +20,15 @@ ProportionalModelSpec spec_for(Facing facing) {
 TEST(ProportionalModel, IsWellFormedAndFollowsWinter) {
   const BodyModel m = proportional_body_model(spec_for(Facing::kRight));
   ASSERT_TRUE(is_well_formed(m));
-  // Joint heights above the floor: hip 0.530 H, knee 0.285 H, ankle 0.039 H.
-  EXPECT_NEAR(170 - landmark(m, Landmark::kRightHip).y, 0.530F * 120, 0.01F);
-  EXPECT_NEAR(170 - landmark(m, Landmark::kLeftKnee).y, 0.285F * 120, 0.01F);
-  EXPECT_NEAR(170 - landmark(m, Landmark::kRightAnkle).y, 0.039F * 120, 0.01F);
-  // Foot length 0.152 H, toe ahead of the heel (facing right = +x).
+  // Joint heights above the barefoot floor: hip 0.530 H, knee 0.285 H, ankle
+  // 0.039 H; the shoe's sole (on the image floor, y = 170) is 0.021 H lower.
+  EXPECT_NEAR(170 - landmark(m, Landmark::kRightHip).y, (0.530F + 0.021F) * 120, 0.01F);
+  EXPECT_NEAR(170 - landmark(m, Landmark::kLeftKnee).y, (0.285F + 0.021F) * 120, 0.01F);
+  EXPECT_NEAR(170 - landmark(m, Landmark::kRightAnkle).y, (0.039F + 0.021F) * 120, 0.01F);
+  EXPECT_NEAR(170 - landmark(m, Landmark::kRightHeel).y, 0.0F, 0.01F);
+  // Shoe length 0.158 H, toe ahead of the heel (facing right = +x).
   const float foot = landmark(m, Landmark::kRightToe).x - landmark(m, Landmark::kRightHeel).x;
-  EXPECT_NEAR(foot, 0.152F * 120, 0.01F);
+  EXPECT_NEAR(foot, 0.158F * 120, 0.01F);
   // Thighs are about 0.245 H long and a sixth of that deep or more.
   EXPECT_GT(polygon_area_px2(m.shapes[index_of(BodySegment::kRightThigh)].polygons[0]),
             0.245F * 120 * 0.06F * 120);

@@ -5,3 +5,5 @@ stridecam_add_test(NAME track_kernels_test
                    LIBS stridecam_track)
 stridecam_add_test(NAME tracker_test SOURCES tracker_test.cpp
                    LIBS stridecam_track stridecam_allocation_guard)
+stridecam_add_test(NAME tracker_mocap_test SOURCES tracker_mocap_test.cpp
+                   LIBS stridecam_track stridecam_synth OFFLINE)

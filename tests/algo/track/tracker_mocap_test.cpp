@@ -1,0 +1,111 @@
+// The tracker against real motion capture: the generator renders the RBDS001
+// treadmill trial (Fukuchi et al. 2017) as a side view, the tracker sees its
+// exact silhouettes (segmentation is scored on its own), and the tracked
+// segment angles are compared with the markers' angles frame by frame. A body
+// model whose shape does not fit a shod runner (the foot tilting to reach the
+// sole, ~10 degrees of bias) or a search that loses a leg fails here.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+#include "algo/track/tracker.hpp"
+#include "tests/synth/clip_renderer.hpp"
+#include "tests/synth/generator.hpp"
+#include "tests/synth/test_support.hpp"
+
+namespace stridecam {
+namespace {
+
+struct Pairs {
+  std::vector<double> tracked, truth;
+};
+
+double pearson(const Pairs& p) {
+  const auto n = static_cast<double>(p.tracked.size());
+  double ma = 0, mb = 0;
+  for (std::size_t i = 0; i < p.tracked.size(); ++i) {
+    ma += p.tracked[i] / n;
+    mb += p.truth[i] / n;
+  }
+  double sab = 0, saa = 0, sbb = 0;
+  for (std::size_t i = 0; i < p.tracked.size(); ++i) {
+    sab += (p.tracked[i] - ma) * (p.truth[i] - mb);
+    saa += (p.tracked[i] - ma) * (p.tracked[i] - ma);
+    sbb += (p.truth[i] - mb) * (p.truth[i] - mb);
+  }
+  return sab / std::sqrt(saa * sbb);
+}
+
+double bias(const Pairs& p) {
+  double sum = 0;
+  for (std::size_t i = 0; i < p.tracked.size(); ++i)
+    sum += p.tracked[i] - p.truth[i];
+  return sum / static_cast<double>(p.tracked.size());
+}
+
+TEST(TrackerOnMotionCapture, LegSegmentsFollowTheMarkers) {
+  synth::testing::require_data();
+  Result<synth::ClipOptions> options = synth::scenario_by_name("nominal");
+  ASSERT_TRUE(options.is_ok());
+  options->seconds = 5.0;  // 2 s empty, then about four strides
+  synth::Motion motion;
+  ASSERT_TRUE(synth::load_prepared_motion(*options, &motion).is_ok());
+  synth::MotionLoop loop;
+  ASSERT_TRUE(loop.configure(&motion).is_ok());
+  synth::ClipRenderer renderer;
+  ASSERT_TRUE(renderer.configure(*options, &motion, &loop).is_ok());
+
+  const int w = options->width / 2, h = options->height / 2;
+  TrackerConfig config;
+  config.width_px = w;
+  config.height_px = h;
+  config.fps = static_cast<float>(options->fps);
+  Tracker tracker;
+  ASSERT_TRUE(tracker.configure(config).is_ok());
+
+  // Segment angles of the contract, anatomical sides: trunk .. l_foot.
+  constexpr int kFirstLegColumn = synth::kRThigh, kLegColumns = 6;
+  Pairs pairs[kLegColumns];
+  cv::Mat gray, small_gray, small_mask;
+  int tracked = 0, running = 0;
+  for (int i = renderer.empty_frames(); i < renderer.frame_count(); ++i) {
+    synth::FrameTruth truth;
+    renderer.render(i, &truth);
+    cv::cvtColor(renderer.frame(), gray, cv::COLOR_BGR2GRAY);
+    cv::resize(gray, small_gray, {w, h}, 0, 0, cv::INTER_AREA);
+    cv::resize(renderer.mask(), small_mask, {w, h}, 0, 0, cv::INTER_AREA);
+    cv::threshold(small_mask, small_mask, 127, 255, cv::THRESH_BINARY);
+    const SilhouetteFrame frame{{small_mask.data, w, h, static_cast<int>(small_mask.step)},
+                                {small_gray.data, w, h, static_cast<int>(small_gray.step)}};
+    Result<PoseEstimate> pose = tracker.track(frame);
+    ASSERT_TRUE(pose.is_ok());
+    ++running;
+    if (!pose->valid || !truth.valid) continue;
+    ++tracked;
+    // Before the near leg is known the sides are a guess, which the offline
+    // analysis relabels afterwards; the live stream marks them invalid.
+    if (!pose->sides_decided) continue;
+    const float* angles[kLegColumns] = {
+        &pose->angles.thigh_deg[kRight], &pose->angles.thigh_deg[kLeft],
+        &pose->angles.shank_deg[kRight], &pose->angles.shank_deg[kLeft],
+        &pose->angles.foot_deg[kRight],  &pose->angles.foot_deg[kLeft]};
+    for (int c = 0; c < kLegColumns; ++c) {
+      pairs[c].tracked.push_back(*angles[c]);
+      pairs[c].truth.push_back(truth.angles[static_cast<std::size_t>(kFirstLegColumn + c)]);
+    }
+  }
+  EXPECT_GE(tracked, running * 99 / 100) << "valid frames once the runner is in view";
+  const char* names[kLegColumns] = {"r_thigh", "l_thigh", "r_shank", "l_shank", "r_foot", "l_foot"};
+  for (int c = 0; c < kLegColumns; ++c) {
+    const double r = pearson(pairs[c]), b = bias(pairs[c]);
+    std::printf("%-8s r %.4f bias %+.2f deg (%zu frames)\n", names[c], r, b,
+                pairs[c].tracked.size());
+    EXPECT_GE(r, 0.98) << names[c];
+    EXPECT_LE(std::abs(b), 4.0) << names[c] << " bias, degrees";
+  }
+}
+
+}  // namespace
+}  // namespace stridecam
