@@ -1,17 +1,26 @@
 #include "algo/track/polygon_raster.hpp"
 
 #include <cmath>
-#include <cstring>
 
 #include "algo/core/check.hpp"
 
 namespace stridecam {
 
-void clear_rows(const BitMaskView& mask, RowRange rows) {
+// A plain word loop, kept from becoming a memset call: the ranges are a few
+// hundred words, where glibc's x86 memset takes `rep stosb`, which callgrind
+// counts per byte (and which has a start-up cost on real cores too).
+[[gnu::optimize("no-tree-loop-distribute-patterns")]] void clear_rows(const BitMaskView& mask,
+                                                                      RowRange rows) {
   if (rows.empty()) return;
-  std::memset(mask.row(rows.first), 0,
-              static_cast<std::size_t>(rows.last - rows.first) *
-                  static_cast<std::size_t>(mask.words_per_row) * sizeof(std::uint64_t));
+  std::uint64_t* words = mask.row(rows.first);
+  const std::size_t count = static_cast<std::size_t>(rows.last - rows.first) *
+                            static_cast<std::size_t>(mask.words_per_row);
+  // Rows are whole 128-bit vectors (BitMaskView), so words come in pairs.
+#pragma GCC unroll 4
+  for (std::size_t i = 0; i < count; i += 2) {
+    words[i] = 0;
+    words[i + 1] = 0;
+  }
 }
 
 namespace {
