@@ -1,6 +1,7 @@
 # Thin: CLI sub-commands, the offline analysis, the session state machine
 # (device/), the protocol (protocol/) and the phone viewer (viewer/).
 add_subdirectory(protocol)
+add_subdirectory(tracking)
 add_subdirectory(device)
 
 add_library(stridecam_app STATIC
@@ -29,7 +30,7 @@ add_library(stridecam_app STATIC
 )
 target_link_libraries(stridecam_app PUBLIC stridecam_core stridecam_camera stridecam_gpio stridecam_storage
                                            stridecam_gait stridecam_segment stridecam_track stridecam_body
-                                           stridecam_device stridecam_link
+                                           stridecam_device stridecam_link stridecam_tracking
                                            stridecam::opencv_imgproc)
 # Finding checkerboards and Zhang's calibration need OpenCV calib3d/imgcodecs,
 # which only the host (offline) build has; reading a calibration file and

@@ -40,7 +40,7 @@ add_subdirectory(drivers)
 add_subdirectory(board)
 add_subdirectory(e2e/viewer)
 add_subdirectory(fuzz)
+add_subdirectory(synth)  # the library everywhere, the tool and its tests offline only
 if(STRIDECAM_OFFLINE_TOOLS)
-  add_subdirectory(synth)
   add_subdirectory(bench)
 endif()

@@ -6,8 +6,11 @@ add_library(stridecam_gait STATIC
   fixed_lag_smoother.cpp
   gait_events.cpp
   live_angle_smoother.cpp
+  live_gait_detector.cpp
+  noise_level.cpp
   series_smoother.cpp
   smoothing_spline.cpp
   stride_parameters.cpp
+  stride_totals.cpp
 )
 target_link_libraries(stridecam_gait PUBLIC stridecam_core Eigen3::Eigen)

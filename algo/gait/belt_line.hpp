@@ -18,4 +18,8 @@ struct BeltLine {
 // where untracked. Empty when there are too few samples to say.
 std::optional<BeltLine> find_belt_line(std::span<const double> lowest_foot_y_px);
 
+// The belt line's y from finite samples, reordering them in place (no
+// allocation: the live detector's rolling level). Needs a non-empty span.
+double belt_line_y_in_place(std::span<double> finite_y_px);
+
 }  // namespace stridecam

@@ -35,6 +35,10 @@ inline constexpr double kContactThresholdNoiseSigmas = 3.0;
 // The ball of the foot at this fraction of the heel-toe sole line (the
 // metatarsal heads; the generator's and RBDS001's feet put them at 0.78-0.85).
 inline constexpr double kBallOfFootFraction = 0.85;
+// The ball of the foot on the heel-toe sole line (image y, either unit).
+inline double ball_of_foot_y(double heel_y, double toe_y) {
+  return heel_y + kBallOfFootFraction * (toe_y - heel_y);
+}
 // Foot points are smoothed lightly before contact detection (bridging short
 // gaps); 20 Hz keeps the landing's corner (12 Hz moved strikes by ~1 ms more).
 inline constexpr double kFootSmoothingCutoffHz = 20.0;

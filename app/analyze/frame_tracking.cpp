@@ -6,74 +6,59 @@
 namespace stridecam {
 namespace {
 
-// The model's chains become anatomical sides; left/right pairs sit side by side.
 TrackedFrame tracked_from(const PoseEstimate& pose, float scale) {
   TrackedFrame t;
   t.valid = true;
   t.angles = pose.angles;
-  for (int i = 0; i < kLandmarkCount; ++i) {
-    const int anatomical =
-        (!pose.right_is_model_right && i >= index_of(Landmark::kRightHip)) ? (i ^ 1) : i;
-    t.joints_px[static_cast<std::size_t>(anatomical)] = {
-        pose.landmarks[static_cast<std::size_t>(i)].x * scale,
-        pose.landmarks[static_cast<std::size_t>(i)].y * scale};
-  }
+  t.joints_px = anatomical_landmarks(pose, scale);
   return t;
 }
 
 void swap_sides(TrackedFrame& t) {
   t.angles = with_sides_swapped(t.angles);
-  for (int i = index_of(Landmark::kRightHip); i + 1 < kJointCount; i += 2) {
-    std::swap(t.joints_px[static_cast<std::size_t>(i)],
-              t.joints_px[static_cast<std::size_t>(i + 1)]);
-  }
+  swap_landmark_sides(t.joints_px);
+}
+
+FacingChoice facing_choice(FacingOption facing) {
+  return facing == FacingOption::kLeft    ? FacingChoice::kLeft
+         : facing == FacingOption::kRight ? FacingChoice::kRight
+                                          : FacingChoice::kAuto;
 }
 
 }  // namespace
 
 Status FrameTracking::configure(const AnalyzeOptions& options, int width_px, int height_px,
                                 double fps) {
-  segmenter_ = std::make_unique<Segmenter>();
-  tracker_ = std::make_unique<Tracker>();
-  SegmenterConfig sc;
-  sc.frame_rate_hz = static_cast<float>(fps);
-  STRIDECAM_RETURN_IF_ERROR(segmenter_->configure(sc, width_px, height_px));
-  TrackerConfig tc;
-  tc.width_px = segmenter_->processing_width();
-  tc.height_px = segmenter_->processing_height();
-  tc.fps = static_cast<float>(fps);
-  tc.facing = options.facing == FacingOption::kLeft    ? FacingChoice::kLeft
-              : options.facing == FacingOption::kRight ? FacingChoice::kRight
-                                                       : FacingChoice::kAuto;
-  if (options.subject_height_m) tc.subject_height_m = static_cast<float>(*options.subject_height_m);
-  STRIDECAM_RETURN_IF_ERROR(tracker_->configure(tc));
-  scale_ = static_cast<float>(width_px) / static_cast<float>(tc.width_px);
-  return Status::ok();
+  TrackingSetup setup;
+  setup.fps = fps;
+  setup.facing = facing_choice(options.facing);
+  if (options.subject_height_m)
+    setup.subject_height_m = static_cast<float>(*options.subject_height_m);
+  return stages_.configure(setup, width_px, height_px);
 }
 
 Status FrameTracking::set_background(ConstGrayView luma) {
-  return segmenter_->set_background(luma);
+  return stages_.set_background(luma);
 }
 
 bool FrameTracking::learned_background() const {
-  return segmenter_->phase() == SegmentationPhase::kTracking;
+  return stages_.segmenter().phase() == SegmentationPhase::kTracking;
 }
 
 Status FrameTracking::process(ConstGrayView luma, std::vector<TrackedFrame>& out) {
-  Result<SegmentationFrame> seg = segmenter_->process(luma);
-  if (!seg) {
-    if (segmenter_->phase() == SegmentationPhase::kNoEmptyBackground) {
+  Result<TrackingStep> step = stages_.process(luma);
+  if (!step) {
+    if (stages_.segmenter().phase() == SegmentationPhase::kNoEmptyBackground) {
       return Status::error(StatusCode::kFailedPrecondition,
                            "the runner is in view from the first frame, so no empty background "
                            "can be learned: give an empty-treadmill image with --background IMAGE");
     }
-    return seg.status();
+    return step.status();
   }
   out.emplace_back();
-  if (seg->phase != SegmentationPhase::kTracking) return Status::ok();
-  Result<PoseEstimate> pose = tracker_->track({seg->silhouette, seg->luma, seg->silhouette_bits});
-  if (!pose || !pose->valid) return Status::ok();
-  out.back() = tracked_from(*pose, scale_);
+  const PoseEstimate* pose = step->pose;
+  if (pose == nullptr) return Status::ok();
+  out.back() = tracked_from(*pose, stages_.scale());
   if (sides_decided_) return Status::ok();
   if (!pose->sides_decided) {
     if (provisional_right_is_model_right_.empty()) provisional_begin_ = out.size() - 1;
@@ -93,9 +78,8 @@ Status FrameTracking::process(ConstGrayView luma, std::vector<TrackedFrame>& out
 }
 
 std::string FrameTracking::model_text() const {
-  if (!tracker_ || !tracker_->has_model()) return {};
   std::string text(kBodyModelTextCapacity, '\0');
-  auto n = format_body_model(tracker_->model(), {text.data(), text.size()});
+  auto n = stages_.format_model({text.data(), text.size()});
   if (!n) return {};
   text.resize(*n);
   return text;

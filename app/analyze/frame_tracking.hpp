@@ -3,16 +3,14 @@
 // Frames tracked before the near leg is known are relabelled once it is.
 #pragma once
 
-#include <memory>
 #include <string>
 #include <vector>
 
 #include "algo/core/image_view.hpp"
 #include "algo/core/status.hpp"
-#include "algo/segment/segmenter.hpp"
-#include "algo/track/tracker.hpp"
 #include "app/analyze/analyze_options.hpp"
 #include "app/analyze/tracked_frame.hpp"
+#include "app/tracking/tracking_stages.hpp"
 
 namespace stridecam {
 
@@ -29,9 +27,7 @@ class FrameTracking {
   std::string model_text() const;
 
  private:
-  std::unique_ptr<Segmenter> segmenter_;
-  std::unique_ptr<Tracker> tracker_;
-  float scale_ = 1;  // input pixels per processing pixel
+  TrackingStages stages_;
   bool sides_decided_ = false;
   std::size_t provisional_begin_ = 0;  // first frame labelled before the sides were known
   std::vector<bool> provisional_right_is_model_right_;

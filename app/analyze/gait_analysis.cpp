@@ -7,6 +7,7 @@
 #include "algo/gait/belt_line.hpp"
 #include "algo/gait/belt_speed.hpp"
 #include "algo/gait/gait_defaults.hpp"
+#include "algo/gait/noise_level.hpp"
 #include "algo/gait/series_smoother.hpp"
 
 namespace stridecam {
@@ -55,19 +56,15 @@ const Joint kAnkle[2] = {Joint::kRightAnkle, Joint::kLeftAnkle};
 // The ball of the foot (metatarsal heads) on the heel-toe sole line: what a
 // forefoot strike lands on and what the foot rolls over before toe-off.
 double ball_y(const TrackedFrame& f, int s) {
-  const double u = kBallOfFootFraction;
-  return f.joint(kHeel[s]).y + u * (f.joint(kToe[s]).y - f.joint(kHeel[s]).y);
+  return ball_of_foot_y(f.joint(kHeel[s]).y, f.joint(kToe[s]).y);
 }
 
-// Robust per-sample noise of a tracked coordinate: the MAD of second
-// differences, which a smooth trajectory keeps near zero (sigma * sqrt(6)).
 double noise_sigma_px(const std::vector<double>& y) {
   std::vector<double> d2;
   for (std::size_t i = 2; i < y.size(); ++i)
     if (std::isfinite(y[i]) && std::isfinite(y[i - 1]) && std::isfinite(y[i - 2]))
       d2.push_back(std::abs(y[i] - 2 * y[i - 1] + y[i - 2]));
-  if (d2.empty()) return 0;
-  return 1.4826 * median(d2) / std::sqrt(6.0);
+  return noise_sigma_from_second_differences(d2);
 }
 
 // Spline-smoothed copy of one coordinate series (NaN where untracked).

@@ -20,9 +20,7 @@ namespace stridecam {
 using Joint = Landmark;
 inline constexpr int kJointCount = kLandmarkCount;
 
-struct PixelPoint {
-  float x = 0, y = 0;
-};
+using PixelPoint = Point2f;  // x, y
 
 struct TrackedFrame {
   bool valid = false;

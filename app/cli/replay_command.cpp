@@ -1,14 +1,13 @@
 // stridecam replay VIDEO --serial PORT [--baud N] [--fps F] [--as-fast-as-possible]
 //                  [--capture FILE]
 //
-// Runs the device's pipeline on a recorded video and streams it on a serial
-// port exactly as `stridecam run` does with the camera: session start, one
-// frame packet per camera frame (as the link budget allows), status once a
-// second, the summary at the end. Until tracking lands the pipeline has no
-// angles come from the offline pipeline's segmentation and tracking (frames
-// the tracker could not pose go out marked invalid); gait events and strides
-// need the live gait stage, which is not in this version: the stream carries
-// nothing the pipeline did not produce.
+// Runs the device's per-frame path on a recorded video and streams it on a
+// serial port exactly as `stridecam run` does with the camera: the same
+// TrackingProcessor (frames before the tracker knows the near leg go out
+// invalid, as live), the same live gait detector and the same LinkSessionSink
+// turning them into session start, frame packets (as the link budget allows),
+// gait events, strides, status once a second and the summary. Only the
+// threads differ: one loop here, so no frame is ever dropped.
 // --capture also writes the exact bytes sent to FILE (or, without --serial,
 // only to FILE, paced as the link would be).
 #include <atomic>
@@ -25,9 +24,11 @@
 #include <thread>
 #include <vector>
 
-#include "app/analyze/frame_tracking.hpp"
+#include "algo/gait/live_gait_detector.hpp"
 #include "app/cli/protocol_commands.hpp"
+#include "app/device/gait_sample.hpp"
 #include "app/device/link_session_sink.hpp"
+#include "app/device/tracking_processor.hpp"
 #include "app/protocol/link_streamer.hpp"
 #include "app/protocol/link_writer.hpp"
 #include "drivers/camera/open_video.hpp"
@@ -194,18 +195,17 @@ int run_replay_command(int argc, char** argv) {
                plan.frames_per_batch, plan.frame_bytes_per_s + plan.control_reserve_bytes_per_s,
                plan.capacity_bytes_per_s);
 
-  AnalyzeOptions tracking_options;
-  tracking_options.video_path = o.video;
-  FrameTracking tracking;
-  if (const Status s = tracking.configure(tracking_options, info.width, info.height, info.fps);
-      !s) {
+  device::TrackingProcessor processor({.fps = info.fps});
+  LiveGaitDetector gait;
+  if (Status s = processor.configure(info.width, info.height); !s) {
     print_status("", s);
     return kExitFailure;
   }
-  std::vector<TrackedFrame> tracked;
-  if (info.frame_count > 0) tracked.reserve(static_cast<std::size_t>(info.frame_count));
-  std::uint32_t valid_frames = 0;
-  bool tracking_ok = true;
+  if (Status s = gait.configure({.fps = info.fps}); !s) {
+    print_status("", s);
+    return kExitFailure;
+  }
+  protocol::LinkSessionSink link(*streamer, {.baud = o.baud, .device_id = "replay"});
 
   protocol::LinkWriter writer(*streamer, port);
   const Status started = writer.start();
@@ -214,20 +214,24 @@ int run_replay_command(int argc, char** argv) {
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
 
-  stridecam_link_SessionStart start = stridecam_link_SessionStart_init_zero;
-  std::snprintf(start.device_id, sizeof start.device_id, "replay");
-  std::snprintf(start.firmware_version, sizeof start.firmware_version, "%s", STRIDECAM_VERSION);
-  start.fps_milli = static_cast<std::uint32_t>(std::lround(info.fps * 1000.0));
-  start.processing_width_px = static_cast<std::uint32_t>(info.width);
-  start.processing_height_px = static_cast<std::uint32_t>(info.height);
-  start.session_id = static_cast<std::uint32_t>(std::time(nullptr));
-  streamer->post_session_start(start);
+  link.on_session_start(
+      {static_cast<std::uint32_t>(std::time(nullptr)), info.width, info.height, info.fps});
+  std::size_t gait_events = 0, strides = 0;
+  auto forward_gait = [&] {
+    for (const GaitEvent& e : gait.events())
+      link.on_gait_event(e);
+    for (const Stride& s : gait.strides())
+      link.on_stride(s);
+    gait_events += gait.events().size();
+    strides += gait.strides().size();
+  };
 
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   Frame frame;
+  device::FrameResult result;
+  device::SessionSummary summary;
   std::int64_t first_ns = -1;
-  std::uint32_t frames = 0;
   std::uint64_t last_time_us = 0;
   int status = kExitOk;
   while (!g_interrupted.load()) {
@@ -239,39 +243,29 @@ int run_replay_command(int argc, char** argv) {
       break;
     }
     if (first_ns < 0) first_ns = frame.timestamp_ns;
-    // A clip the tracker cannot use (no empty background to learn) still
-    // streams, every frame marked untracked, as the device would.
-    if (tracking_ok) {
-      if (const Status s = tracking.process(frame.luma, tracked); !s) {
-        print_status("tracking stopped: ", s);
-        tracking_ok = false;
-      }
-    }
-    if (!tracking_ok) tracked.resize(frames + 1U);
-    const TrackedFrame& t = tracked.back();
-    valid_frames += t.valid ? 1U : 0U;
-    const protocol::FrameSample sample = protocol::frame_sample_from(
-        t.angles, frames, static_cast<std::uint64_t>((frame.timestamp_ns - first_ns) / 1000),
-        t.valid);
-    if (o.realtime)
-      std::this_thread::sleep_until(t0 + std::chrono::microseconds(sample.sensor_time_us));
-    streamer->post_frame(sample);
-    last_time_us = sample.sensor_time_us;
-    ++frames;
+    processor.process(frame, result);
+    last_time_us = static_cast<std::uint64_t>((frame.timestamp_ns - first_ns) / 1000);
+    if (o.realtime) std::this_thread::sleep_until(t0 + std::chrono::microseconds(last_time_us));
+    link.on_frame(result);
+    ++summary.counters.frames_captured;
+    ++summary.counters.frames_processed;
+    summary.counters.valid_frames += result.valid ? 1 : 0;
+    gait.push(device::gait_sample_from(result));
+    forward_gait();
   }
-
-  stridecam_link_SessionSummary summary = stridecam_link_SessionSummary_init_zero;
-  summary.frames = frames;
-  summary.valid_frames = valid_frames;
-  streamer->post_summary(summary, last_time_us);
+  gait.finish();
+  forward_gait();
+  link.on_session_end(summary);
   const bool drained = writer.stop(kDrainTimeoutMs);
   if (capture != nullptr) std::fclose(capture);
 
   const stridecam_link_LinkStatus s = streamer->counters().snapshot(last_time_us);
   std::fprintf(stderr,
-               "stridecam replay: %u frames: %u sent, %u decimated, %u dropped, %u pending; "
-               "%llu bytes sent, %u link overruns, %u disconnects%s\n",
-               s.frames_captured, s.frames_sent, s.frames_decimated, s.frames_dropped,
+               "stridecam replay: %u frames (%llu tracked), %zu gait events, %zu strides: %u sent, "
+               "%u decimated, %u dropped, %u pending; %llu bytes sent, %u link overruns, %u "
+               "disconnects%s\n",
+               s.frames_captured, static_cast<unsigned long long>(summary.counters.valid_frames),
+               gait_events, strides, s.frames_sent, s.frames_decimated, s.frames_dropped,
                s.frames_pending, static_cast<unsigned long long>(s.bytes_sent), s.link_overruns,
                s.link_disconnects, drained ? "" : " (link did not drain in time)");
   return status;

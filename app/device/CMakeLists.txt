@@ -5,7 +5,7 @@ add_library(stridecam_device STATIC
   device_command.cpp
   device_config.cpp
   device_controller.cpp
-  foreground_count_processor.cpp
+  gait_files.cpp
   libcamera_device_camera.cpp
   link_session_sink.cpp
   session_pipeline.cpp
@@ -13,7 +13,8 @@ add_library(stridecam_device STATIC
   session_sink.cpp
   session_state_machine.cpp
   sink_worker.cpp
+  tracking_processor.cpp
 )
 target_link_libraries(stridecam_device PUBLIC stridecam_core stridecam_camera stridecam_gpio
                                               stridecam_storage stridecam_board stridecam_link
-                                              Threads::Threads)
+                                              stridecam_gait stridecam_tracking Threads::Threads)

@@ -9,11 +9,11 @@
 
 #include "app/device/device_config.hpp"
 #include "app/device/device_controller.hpp"
-#include "app/device/foreground_count_processor.hpp"
 #include "app/device/libcamera_device_camera.hpp"
 #include "app/device/link_session_sink.hpp"
 #include "app/device/session_pipeline.hpp"
 #include "app/device/session_recorder.hpp"
+#include "app/device/tracking_processor.hpp"
 #include "app/protocol/link_writer.hpp"
 #include "board/board_profile.hpp"
 #include "board/rpi4/board_constants.hpp"
@@ -153,11 +153,6 @@ int run_device_command(int argc, char** argv) {
     return kExitFailure;
   }
 
-  ForegroundCountSettings processor_settings;
-  processor_settings.background_frames = c.background_frames;
-  processor_settings.model_frames = c.model_frames;
-  ForegroundCountProcessor processor(processor_settings);
-
   // The stream the camera actually configured (the ISP may align the size).
   const VideoInfo& stream = hw.camera->frames().info();
   PipelineSettings pipeline_settings;
@@ -165,6 +160,11 @@ int run_device_command(int argc, char** argv) {
   pipeline_settings.height = stream.height > 0 ? stream.height : c.camera_height;
   pipeline_settings.fps = stream.fps > 0 ? stream.fps : c.camera_fps;
   pipeline_settings.exposure_settle_frames = c.exposure_settle_frames;
+
+  TrackingProcessorSettings processor_settings;
+  processor_settings.fps = pipeline_settings.fps;
+  processor_settings.background_frames = c.background_frames;
+  TrackingProcessor processor(processor_settings);  // sized by pipeline.configure()
   SessionPipeline pipeline(*hw.camera, processor, link,
                            recording ? static_cast<SessionSink&>(recorder) : no_recording,
                            pipeline_settings);

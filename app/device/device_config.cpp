@@ -62,7 +62,7 @@ bool set_key(DeviceConfig& c, std::string_view key, std::string_view v, bool& un
   if (key == "long_press_ms") return parse_int(v, 200, 30000, c.long_press_ms);
   if (key == "serial_device") return c.serial_device = v, true;
   if (key == "serial_baud") return parse_int(v, 9600, 921600, c.serial_baud);
-  if (key == "background_frames") return parse_int(v, 1, 255, c.background_frames);
+  if (key == "background_frames") return parse_int(v, 10, 1200, c.background_frames);
   if (key == "model_frames") return parse_int(v, 1, 10000, c.model_frames);
   if (key == "camera_stall_ms") return parse_int(v, 100, 60000, c.camera_stall_ms);
   unknown_key = true;

@@ -34,9 +34,9 @@ struct DeviceConfig {
   // Serial link to the phone (empty: the board's default; "none": no link).
   std::string serial_device;
   int serial_baud = 115200;
-  // The stand-in processor until the tracker lands.
-  int background_frames = 60;
-  int model_frames = 10;
+  // Tracking: frames the empty-treadmill background is learned from.
+  int background_frames = 120;
+  int model_frames = 10;  // ignored (the tracker generates its model); older files parse
   int camera_stall_ms = 3000;
 };
 

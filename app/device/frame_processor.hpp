@@ -1,6 +1,6 @@
 // Per-frame processing as the device pipeline sees it: segmentation, body
-// model generation and tracking behind one interface, so the real tracker
-// plugs in where the stand-in (ForegroundCountProcessor) is now. configure()
+// model generation and tracking behind one interface (TrackingProcessor on
+// the device; tests also use a cheap stand-in). configure()
 // sizes every buffer once; process() then neither allocates nor throws, and
 // fills a fixed-size result. The processor decides when the background is
 // learned and when the model is ready, through the phase it reports.
@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <span>
 
+#include "algo/body/body_model.hpp"
 #include "algo/core/status.hpp"
 #include "algo/gait/body_angles.hpp"
 #include "drivers/camera/frame_source.hpp"
@@ -19,30 +20,14 @@ namespace stridecam::device {
 
 enum class ProcessingPhase : std::uint8_t { kLearningBackground, kGeneratingModel, kTracking };
 
-enum JointIndex : std::uint8_t {
-  kNeck,
-  kHipCentre,
-  kRightKnee,
-  kLeftKnee,
-  kRightAnkle,
-  kLeftAnkle,
-  kRightToe,
-  kLeftToe,
-  kJointCount
-};
-
-struct PixelPoint {
-  float x_px = 0;
-  float y_px = 0;
-};
-
 struct FrameResult {
   std::uint64_t sequence = 0;     // the camera's frame number
   std::int64_t timestamp_ns = 0;  // sensor time
   ProcessingPhase phase = ProcessingPhase::kLearningBackground;
   bool valid = false;  // angles and joints mean something only when true
   SegmentAngles angles;
-  std::array<PixelPoint, kJointCount> joints_px{};
+  // The body model's landmarks (by Landmark), anatomical sides, input pixels.
+  std::array<Point2f, kLandmarkCount> joints_px{};
   std::uint32_t foreground_px = 0;  // silhouette size, for status and diagnostics
 };
 

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 
+#include "algo/gait/stride_totals.hpp"
 #include "app/device/session_sink.hpp"
 #include "app/protocol/link_streamer.hpp"
 
@@ -26,9 +27,12 @@ class LinkSessionSink final : public device::SessionSink {
   void on_event(const device::DeviceEvent& event) override;
   void on_status(const device::PipelineCounters& counters) override;
   void on_session_end(const device::SessionSummary& summary) override;
+  void on_gait_event(const GaitEvent& event) override;
+  void on_stride(const Stride& stride) override;
 
  private:
   std::uint64_t session_time_us(std::int64_t timestamp_ns) const;
+  double session_time_s(double sensor_time_s) const;
 
   LinkStreamer& streamer_;
   LinkSessionSettings settings_;
@@ -38,11 +42,21 @@ class LinkSessionSink final : public device::SessionSink {
   std::uint32_t frames_ = 0;
   std::uint32_t valid_frames_ = 0;
   std::uint64_t last_time_us_ = 0;
+  std::uint32_t strides_ = 0;
+  StrideTotals stride_totals_;
 };
 
 // Contract order on the wire: trunk, pelvis, r_thigh, l_thigh, r_shank,
 // l_shank, r_foot, l_foot.
 FrameSample frame_sample_from(const SegmentAngles& angles, std::uint32_t frame,
                               std::uint64_t sensor_time_us, bool valid);
+
+// The live gait stage's output as link messages; times and frames already
+// session-relative (seconds, frames). Unknown lengths and angles are 0.
+stridecam_link_GaitEvent gait_event_message(const GaitEvent& event, double session_time_s,
+                                            std::uint32_t frame);
+stridecam_link_StrideParameters stride_message(const Stride& stride, double session_strike_s,
+                                               std::uint32_t stride_index);
+stridecam_link_SideSummary side_summary_message(const StrideMeans& means);
 
 }  // namespace stridecam::protocol

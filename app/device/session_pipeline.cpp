@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "algo/core/check.hpp"
+#include "app/device/gait_sample.hpp"
 
 namespace stridecam::device {
 
@@ -27,6 +28,9 @@ Status SessionPipeline::configure() {
                          "the camera's frame size and rate must be set");
   }
   STRIDECAM_RETURN_IF_ERROR(processor_.configure(settings_.width, settings_.height));
+  LiveGaitOptions gait;
+  gait.fps = settings_.fps;
+  STRIDECAM_RETURN_IF_ERROR(gait_.configure(gait));
   slots_.resize(kFramePoolSize);
   for (Slot& slot : slots_)
     slot.pixels.assign(static_cast<std::size_t>(settings_.width) * settings_.height, 0);
@@ -61,6 +65,7 @@ Status SessionPipeline::start_session() {
   first_timestamp_ns_ = last_timestamp_ns_ = 0;
   last_sequence_ = 0;
   processor_.begin_session();
+  gait_.reset();
 
   STRIDECAM_RETURN_IF_ERROR(camera_.start());
   ++sessions_started_;
@@ -187,6 +192,7 @@ void SessionPipeline::processing_loop() {
     if (!link_->post_frame(result_)) counters_.link_dropped.fetch_add(1, std::memory_order_relaxed);
     if (!storage_->post_frame(result_))
       counters_.storage_dropped.fetch_add(1, std::memory_order_relaxed);
+    feed_gait(result_);
     if (!storage_gave_up_.load(std::memory_order_relaxed) && storage_->sink_gave_up()) {
       storage_gave_up_.store(true, std::memory_order_release);
       record_.kind = SinkRecord::Kind::kEvent;
@@ -203,6 +209,26 @@ void SessionPipeline::processing_loop() {
       record_.counters = counters();
       if (!link_->post(record_)) counters_.records_lost.fetch_add(1, std::memory_order_relaxed);
     }
+  }
+  gait_.finish();
+  post_gait_outputs();
+}
+
+void SessionPipeline::feed_gait(const FrameResult& r) {
+  gait_.push(gait_sample_from(r));
+  post_gait_outputs();
+}
+
+void SessionPipeline::post_gait_outputs() {
+  for (const GaitEvent& event : gait_.events()) {
+    record_.kind = SinkRecord::Kind::kGaitEvent;
+    record_.gait_event = event;
+    post_both(record_);
+  }
+  for (const Stride& stride : gait_.strides()) {
+    record_.kind = SinkRecord::Kind::kStride;
+    record_.stride = stride;
+    post_both(record_);
   }
 }
 

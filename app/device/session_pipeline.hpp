@@ -3,7 +3,8 @@
 //   camera --capture thread--> [frame pool, SPSC] --processing thread--+--> [SPSC] link worker
 //                                                                      +--> [SPSC] storage worker
 //
-// Every buffer (frame pool, queues, results, model text) is allocated in
+// Every buffer (frame pool, queues, results, model text, the live gait
+// detector) is allocated in
 // configure(); a session then runs without allocating. Back-pressure never
 // reaches the camera: with no free frame buffer the frame is dropped and
 // counted, and a sink whose queue is full loses frames, counted per sink.
@@ -17,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "algo/gait/live_gait_detector.hpp"
 #include "app/device/device_camera.hpp"
 #include "app/device/frame_processor.hpp"
 #include "app/device/session_runner.hpp"
@@ -75,6 +77,8 @@ class SessionPipeline final : public SessionRunner {
   void fail(const Status& status, bool camera);
   void post_both(const SinkRecord& record);
   void on_phase_change(ProcessingPhase phase, const FrameResult& result);
+  void feed_gait(const FrameResult& result);
+  void post_gait_outputs();
 
   DeviceCamera& camera_;
   FrameProcessor& processor_;
@@ -89,6 +93,12 @@ class SessionPipeline final : public SessionRunner {
   Counters counters_;
   SinkRecord record_;  // the processing thread's scratch record
   FrameResult result_;
+  // The live gait stage runs here, on the processing thread, not inside the
+  // processor: it needs only what every FrameResult carries (so it works
+  // behind any FrameProcessor and the pipeline tests can drive it with a
+  // scripted one), and its events and strides are control records that the
+  // pipeline posts to both sinks in order with the frames.
+  LiveGaitDetector gait_;
 
   bool configured_ = false;
   bool running_ = false;

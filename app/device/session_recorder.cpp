@@ -1,10 +1,13 @@
 #include "app/device/session_recorder.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <string_view>
 
 #include "app/device/csv_format.hpp"
+#include "app/device/gait_files.hpp"
 
 namespace stridecam::device {
 namespace {
@@ -31,7 +34,9 @@ SessionRecorder::SessionRecorder(const SessionStore& store, const RecorderSettin
     : store_(store),
       settings_(settings),
       angles_(or_posix(std::move(angles_file)), settings.buffer_bytes),
-      events_(or_posix(std::move(events_file)), settings.buffer_bytes / 4) {}
+      events_(or_posix(std::move(events_file)), settings.buffer_bytes / 4),
+      gait_events_(std::make_unique<PosixAppendFile>(), settings.buffer_bytes / 4),
+      strides_(std::make_unique<PosixAppendFile>(), settings.buffer_bytes / 4) {}
 
 void SessionRecorder::note(const Status& status) {
   if (status || !last_error_.is_ok()) return;
@@ -41,8 +46,10 @@ void SessionRecorder::note(const Status& status) {
   gave_up_.store(true, std::memory_order_release);
 }
 
-void SessionRecorder::on_session_start(const SessionStartInfo&) {
+void SessionRecorder::on_session_start(const SessionStartInfo& info) {
   last_error_ = Status::ok();
+  fps_ = info.fps;
+  stride_totals_.clear();
   last_dir_.clear();
   gave_up_.store(false, std::memory_order_release);
   have_first_ = false;
@@ -54,11 +61,14 @@ void SessionRecorder::on_session_start(const SessionStartInfo&) {
   }
   dir_ = dir.value();
   Status s = angles_.open(dir_ + "/angles.csv");
-  if (s) s = events_.open(dir_ + "/events.csv");
+  if (s) s = events_.open(dir_ + "/device_events.csv");
+  if (s) s = gait_events_.open(dir_ + "/events.csv");
+  if (s) s = strides_.open(dir_ + "/strides.csv");
   if (s) s = angles_.append(kAnglesHeader);
   if (s) s = events_.append(kEventsHeader);
-  if (s) s = angles_.flush();
-  if (s) s = events_.flush();
+  if (s) s = gait_events_.append(kGaitEventsHeader);
+  if (s) s = strides_.append(kStridesHeader);
+  if (s) flush_all();
   note(s);
 }
 
@@ -66,9 +76,15 @@ double SessionRecorder::seconds_since_start(std::int64_t timestamp_ns) const {
   return have_first_ ? static_cast<double>(timestamp_ns - first_timestamp_ns_) * 1e-9 : 0.0;
 }
 
+double SessionRecorder::seconds_since_start(double sensor_time_s) const {
+  return have_first_ ? sensor_time_s - static_cast<double>(first_timestamp_ns_) * 1e-9 : 0.0;
+}
+
 void SessionRecorder::flush_all() {
   note(angles_.flush());
   note(events_.flush());
+  note(gait_events_.flush());
+  note(strides_.flush());
 }
 
 void SessionRecorder::on_frame(const FrameResult& r) {
@@ -115,6 +131,20 @@ void SessionRecorder::on_event(const DeviceEvent& e) {
   flush_all();
 }
 
+void SessionRecorder::on_gait_event(const GaitEvent& e) {
+  if (dir_.empty() || gave_up() || !have_first_) return;
+  const double frame = std::floor(e.frame) - static_cast<double>(first_sequence_);
+  note(gait_events_.append(gait_event_row(
+      line_, e, frame > 0 ? static_cast<std::uint64_t>(frame) : 0, seconds_since_start(e.time_s))));
+}
+
+void SessionRecorder::on_stride(const Stride& stride) {
+  if (dir_.empty() || !have_first_) return;
+  stride_totals_.add(stride);  // the summary counts it even when the disk is full
+  if (!gave_up())
+    note(strides_.append(stride_row(line_, stride, seconds_since_start(stride.strike_s))));
+}
+
 void SessionRecorder::on_model(std::string_view model_text) {
   if (dir_.empty() || gave_up()) return;
   note(store_.write_file(dir_, "model.txt", model_text));
@@ -124,6 +154,8 @@ void SessionRecorder::on_session_end(const SessionSummary& summary) {
   if (dir_.empty()) return;
   note(angles_.close());
   note(events_.close());
+  note(gait_events_.close());
+  note(strides_.close());
   const PipelineCounters& c = summary.counters;
   char json[1024];
   std::snprintf(
@@ -133,7 +165,8 @@ void SessionRecorder::on_session_end(const SessionSummary& summary) {
       " \"frames_recorded\": %llu, \"frames_settling\": %llu, \"frames_dropped_full\": %llu,\n"
       " \"camera_dropped\": %llu, \"link_frames_dropped\": %llu, \"storage_frames_dropped\": "
       "%llu,\n"
-      " \"records_lost\": %llu, \"duration_s\": %.3f, \"storage_full\": %s}\n",
+      " \"records_lost\": %llu, \"duration_s\": %.3f, \"storage_full\": %s,\n"
+      " \"fps\": %.3f, \"frames\": %llu, ",
       folder_name(dir_.substr(0, dir_.size() - SessionStore::kPartialSuffix.size())).c_str(),
       session_end_name(summary.end), static_cast<unsigned long long>(c.frames_captured),
       static_cast<unsigned long long>(c.frames_processed),
@@ -146,8 +179,9 @@ void SessionRecorder::on_session_end(const SessionSummary& summary) {
       static_cast<unsigned long long>(c.storage_frames_dropped),
       static_cast<unsigned long long>(c.records_lost),
       static_cast<double>(summary.last_timestamp_ns - summary.first_timestamp_ns) * 1e-9,
-      summary.storage_full || gave_up() ? "true" : "false");
-  auto committed = store_.commit_session(dir_, json);
+      summary.storage_full || gave_up() ? "true" : "false", fps_,
+      static_cast<unsigned long long>(c.frames_processed));
+  auto committed = store_.commit_session(dir_, json + gait_summary_json(stride_totals_) + "}\n");
   if (committed) {
     last_dir_ = committed.value();
   } else {
@@ -171,11 +205,15 @@ std::string recovered_session_summary(const std::string& session_dir) {
   if (const std::size_t comma = last.find(','); comma != std::string::npos)
     duration = last.substr(comma + 1, last.find(',', comma + 1) - comma - 1);
   if (duration.empty()) duration = "0";
+  std::ifstream strides(session_dir + "/strides.csv", std::ios::binary);
+  const std::string stride_rows((std::istreambuf_iterator<char>(strides)),
+                                std::istreambuf_iterator<char>());
   return "{\"session\": \"" +
          folder_name(
              session_dir.substr(0, session_dir.size() - SessionStore::kPartialSuffix.size())) +
          "\", \"end\": \"interrupted\", \"recovered\": true,\n \"frames_recorded\": " +
-         std::to_string(rows) + ", \"duration_s\": " + duration + "}\n";
+         std::to_string(rows) + ", \"duration_s\": " + duration + ",\n " +
+         gait_summary_json(strides_from_csv(stride_rows)) + "}\n";
 }
 
 }  // namespace stridecam::device

@@ -9,6 +9,8 @@
 #include <string_view>
 
 #include "algo/core/status.hpp"
+#include "algo/gait/gait_events.hpp"
+#include "algo/gait/stride_parameters.hpp"
 #include "app/device/frame_processor.hpp"
 
 namespace stridecam::device {
@@ -82,6 +84,12 @@ class SessionSink {
   virtual void on_session_end(const SessionSummary& summary) = 0;
   // The body model text (once per session, when tracking starts).
   virtual void on_model(std::string_view /*model_text*/) {}
+  // The live gait detector's output: an event's time_s / frame and a
+  // stride's strike times are sensor time in seconds and the camera's frame
+  // number (fractional), like FrameResult's timestamp_ns and sequence; each
+  // sink makes them session-relative as it does for frames.
+  virtual void on_gait_event(const GaitEvent& /*event*/) {}
+  virtual void on_stride(const Stride& /*stride*/) {}
   // True once the sink gave up for this session (the recorder on a full
   // disk); read by the pipeline thread, so implementations use an atomic.
   virtual bool gave_up() const { return false; }

@@ -66,6 +66,12 @@ void SinkWorker::dispatch(const SinkRecord& record) {
     case SinkRecord::Kind::kModel:
       sink_.on_model({model_.data(), std::min(record.model_bytes, model_.size())});
       break;
+    case SinkRecord::Kind::kGaitEvent:
+      sink_.on_gait_event(record.gait_event);
+      break;
+    case SinkRecord::Kind::kStride:
+      sink_.on_stride(record.stride);
+      break;
     case SinkRecord::Kind::kEnd:
       sink_.on_session_end(record.summary);
       sessions_finished_.fetch_add(1);

@@ -15,7 +15,16 @@
 namespace stridecam::device {
 
 struct SinkRecord {
-  enum class Kind : std::uint8_t { kStart, kFrame, kEvent, kStatus, kModel, kEnd };
+  enum class Kind : std::uint8_t {
+    kStart,
+    kFrame,
+    kEvent,
+    kStatus,
+    kModel,
+    kGaitEvent,
+    kStride,
+    kEnd
+  };
   Kind kind = Kind::kFrame;
   FrameResult frame;
   DeviceEvent event;
@@ -23,6 +32,8 @@ struct SinkRecord {
   SessionStartInfo start;
   SessionSummary summary;
   std::size_t model_bytes = 0;  // kModel: how much of the shared model text is valid
+  GaitEvent gait_event;
+  Stride stride;
 };
 
 class SinkWorker {

@@ -1,12 +1,19 @@
-# Synthetic side-view treadmill videos with exact truth (issue 3). Host-only:
-# needs OpenCV videoio/imgcodecs. Library for tests/benchmarks + a thin tool.
+# Synthetic side-view treadmill videos with exact truth (issue 3). The library
+# builds everywhere (y4m output needs only OpenCV core/imgproc, so the device
+# tests render their clips under qemu too); mp4 output, contact sheets, the
+# tool and its tests need the host-only OpenCV videoio/imgcodecs.
 add_library(stridecam_synth STATIC
-  angles.cpp body.cpp bvh.cpp clip_renderer.cpp contact_sheet.cpp fukuchi.cpp generator.cpp
+  angles.cpp body.cpp bvh.cpp clip_renderer.cpp fukuchi.cpp generator.cpp
   loop.cpp motion.cpp motion_csv.cpp scenarios.cpp scene.cpp truth_files.cpp upper_body.cpp
   validate.cpp y4m_writer.cpp)
 target_link_libraries(stridecam_synth PUBLIC stridecam_core Eigen3::Eigen stridecam::opencv_core
-  stridecam::opencv_imgproc stridecam::opencv_videoio stridecam::opencv_imgcodecs)
+  stridecam::opencv_imgproc)
 target_compile_definitions(stridecam_synth PRIVATE STRIDECAM_SHARED_DIR="${STRIDECAM_SHARED_DIR}")
+if(NOT STRIDECAM_OFFLINE_TOOLS)
+  return()
+endif()
+target_sources(stridecam_synth PRIVATE contact_sheet.cpp)
+target_link_libraries(stridecam_synth PUBLIC stridecam::opencv_videoio stridecam::opencv_imgcodecs)
 
 add_executable(stridecam-synth main.cpp)
 target_link_libraries(stridecam-synth PRIVATE stridecam_synth)

@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#if defined(STRIDECAM_OFFLINE_TOOLS)
 #include <opencv2/videoio.hpp>
+#endif
 
 #include "tests/synth/clip_renderer.hpp"
 #include "tests/synth/truth_files.hpp"
@@ -84,8 +86,20 @@ Status generate_clip(const ClipOptions& o, const std::filesystem::path& dir, Cli
     ClipRenderer renderer;
     STRIDECAM_RETURN_IF_ERROR(renderer.configure(o, &motion, &loop));
     std::vector<std::string> files;
+#if defined(STRIDECAM_OFFLINE_TOOLS)
     cv::VideoWriter mp4;
+#else
+    // The board's OpenCV has no videoio: y4m only (what the device tests replay).
+    struct {
+      bool isOpened() const { return false; }
+      void write(const cv::Mat&) {}
+      void release() {}
+    } mp4;
+    if (o.format != VideoFormat::kY4m)
+      return Status::error(StatusCode::kUnavailable, "this build writes y4m clips only");
+#endif
     Y4mWriter y4m, masks;
+#if defined(STRIDECAM_OFFLINE_TOOLS)
     if (o.format != VideoFormat::kY4m) {
       mp4.open((dir / "video.mp4").string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), o.fps,
                cv::Size(o.width, o.height), true);
@@ -94,6 +108,7 @@ Status generate_clip(const ClipOptions& o, const std::filesystem::path& dir, Cli
                              (dir / "video.mp4").c_str());
       files.push_back("video.mp4");
     }
+#endif
     if (o.format != VideoFormat::kMp4) {
       STRIDECAM_RETURN_IF_ERROR(y4m.open(dir / "video.y4m", o.width, o.height, o.fps, false));
       files.push_back("video.y4m");

@@ -1,5 +1,6 @@
 # Device mode: state machine, controller, pipeline threads, recorder, faults.
-add_library(stridecam_device_test_support STATIC generated_camera.cpp)
+add_library(stridecam_device_test_support STATIC clip_camera.cpp foreground_count_processor.cpp
+                                                  generated_camera.cpp)
 target_link_libraries(stridecam_device_test_support PUBLIC stridecam_device stridecam_serial)
 
 stridecam_add_test(NAME spsc_queue_test SOURCES spsc_queue_test.cpp LIBS stridecam_device)
@@ -13,6 +14,8 @@ stridecam_add_test(NAME session_pipeline_test SOURCES session_pipeline_test.cpp
                    LIBS stridecam_device_test_support stridecam_allocation_guard)
 stridecam_add_test(NAME device_session_test SOURCES device_session_test.cpp
                    LIBS stridecam_device_test_support)
+stridecam_add_test(NAME device_tracking_e2e_test SOURCES device_tracking_e2e_test.cpp
+                   LIBS stridecam_device_test_support stridecam_allocation_guard stridecam_synth)
 stridecam_add_test(NAME device_soak_test SOURCES device_soak_test.cpp
                    LIBS stridecam_device_test_support stridecam_allocation_guard)
 
@@ -35,6 +38,9 @@ if(CMAKE_CROSSCOMPILING_EMULATOR)
   target_compile_definitions(kill_during_session_test PRIVATE
     STRIDECAM_TEST_EMULATOR="${device_emulator}")
   target_compile_definitions(device_soak_test PRIVATE STRIDECAM_UNDER_EMULATOR=1)
+  target_compile_definitions(device_tracking_e2e_test PRIVATE STRIDECAM_UNDER_EMULATOR=1)
 endif()
+stridecam_add_test(NAME gait_records_test SOURCES gait_records_test.cpp
+                   LIBS stridecam_device stridecam_serial)
 stridecam_add_test(NAME link_session_sink_test SOURCES link_session_sink_test.cpp
                    LIBS stridecam_device)

@@ -10,9 +10,6 @@
 #include <cstdio>
 #include <cstring>
 
-#include "app/device/device_controller.hpp"
-#include "drivers/gpio/fake_button.hpp"
-#include "drivers/gpio/fake_led.hpp"
 #include "tests/app/device/pipeline_rig.hpp"
 
 using namespace stridecam;
@@ -43,18 +40,12 @@ int main(int argc, char** argv) {
   pipeline_settings.exposure_settle_frames = 0;  // angles.csv frame = camera frame
   SessionPipeline pipeline(camera, processor, link, recorder, pipeline_settings);
   if (!pipeline.configure()) return 1;
-  SteadyClock clock;
-  FakeButton button(clock);
-  FakeLed led(clock);
-  NullServiceNotifier notifier;
-  ControllerSettings controller_settings;
-  controller_settings.log_transitions = false;
-  DeviceController controller(clock, button, led, pipeline, notifier, controller_settings);
-  if (!controller.start()) return 1;
-  const std::int64_t t0 = clock.now_ns();
-  button.add_press(t0 + 100 * kMs, 100 * kMs);    // session 1
-  button.add_press(t0 + 1'500 * kMs, 100 * kMs);  // ends it
-  button.add_press(t0 + 2'500 * kMs, 100 * kMs);  // session 2, never stopped
+  ControllerRig rig(pipeline);
+  if (!rig.controller.start()) return 1;
+  const std::int64_t t0 = rig.clock.now_ns();
+  rig.button.add_press(t0 + 100 * kMs, 100 * kMs);    // session 1
+  rig.button.add_press(t0 + 1'500 * kMs, 100 * kMs);  // ends it
+  rig.button.add_press(t0 + 2'500 * kMs, 100 * kMs);  // session 2, never stopped
   std::atomic<bool> quit{false};
-  return controller.run(quit).is_ok() ? 0 : 1;
+  return rig.controller.run(quit).is_ok() ? 0 : 1;
 }

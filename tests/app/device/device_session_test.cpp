@@ -63,7 +63,7 @@ TEST(DeviceSession, CameraLostMidSessionIsSavedAndTheDeviceReturnsToIdle) {
 
   const auto sessions = store.committed_sessions();
   ASSERT_EQ(sessions.size(), 1u) << recorder.last_error().message();
-  const std::string events = slurp(sessions[0] + "/events.csv");
+  const std::string events = slurp(sessions[0] + "/device_events.csv");
   EXPECT_NE(events.find("camera_lost,\"the camera was disconnected\""), std::string::npos)
       << events;
   EXPECT_NE(slurp(sessions[0] + "/summary.json").find("\"end\": \"camera_lost\""),

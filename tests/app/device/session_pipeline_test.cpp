@@ -77,7 +77,7 @@ TEST(SessionPipeline, SteadyStateAllocatesNothingOver1200Frames) {
   const std::string angles = slurp(recorder.last_session_dir() + "/angles.csv");
   EXPECT_EQ(lines_of(angles), recorder.frames_recorded() + 1);
   EXPECT_EQ(angles.substr(0, 20), "frame,time_s,valid,t");
-  EXPECT_NE(slurp(recorder.last_session_dir() + "/events.csv").find("model_ready"),
+  EXPECT_NE(slurp(recorder.last_session_dir() + "/device_events.csv").find("model_ready"),
             std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(recorder.last_session_dir() + "/model.txt"));
   EXPECT_EQ(camera.exposure_locks(), 1);

@@ -25,8 +25,10 @@ class CountingSink : public SessionSink {
   }
   void on_status(const PipelineCounters&) override { ++statuses; }
   void on_session_end(const SessionSummary&) override { ++ends; }
+  void on_gait_event(const GaitEvent&) override { ++gait_events; }
+  void on_stride(const Stride&) override { ++strides; }
 
-  std::atomic<int> starts{0}, ends{0}, events{0}, statuses{0};
+  std::atomic<int> starts{0}, ends{0}, events{0}, statuses{0}, gait_events{0}, strides{0};
   std::atomic<std::uint64_t> frames{0}, valid{0}, last_sequence{0};
   std::atomic<bool> event_seen[16] = {};
 };

@@ -1,7 +1,8 @@
 // `replay` and `decode` as a user runs them: replay streams a real video on a
-// pty exactly as the device would (session start, every frame marked invalid
-// because nothing tracks yet, status, summary; no invented events or
-// strides), and decode reads it back.
+// pty exactly as the device would (session start, frames, status, summary),
+// and decode reads it back. This clip has the runner in view from its first
+// frame, so the device never learns a background: every frame is invalid and
+// no event or stride is invented.
 #include <poll.h>
 #include <pty.h>
 #include <unistd.h>
@@ -96,8 +97,8 @@ TEST(ReplayCommand, StreamsARealVideoOnAPtyAsTheDeviceWould) {
   EXPECT_EQ(start.link_baud, 115200U);
   EXPECT_EQ(start.frame_mode, stridecam_link_FrameMode_FRAME_MODE_FULL_RATE);
   EXPECT_EQ(frames, 47U);
-  EXPECT_EQ(valid, 0U) << "no tracker yet: no invented angles";
-  EXPECT_EQ(events, 0U) << "no tracker yet: no invented events or strides";
+  EXPECT_EQ(valid, 0U) << "no empty background: no invented angles";
+  EXPECT_EQ(events, 0U) << "no empty background: no invented events or strides";
   ASSERT_EQ(summaries, 1U);
   EXPECT_EQ(summary.frames, 47U);
   EXPECT_EQ(summary.valid_frames, 0U);

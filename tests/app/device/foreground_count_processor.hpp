@@ -1,4 +1,6 @@
-// The stand-in FrameProcessor until the tracker lands: real but cheap work.
+// A cheap, deterministic FrameProcessor for the pipeline's own tests (threads,
+// queues, faults, storage), which need the phases but not a runner: real but
+// cheap work. (The device runs TrackingProcessor.)
 // The first `background_frames` frames are averaged into a background; then
 // it counts the pixels differing from it by more than a threshold, waits for a
 // silhouette of at least `min_foreground_px` for `model_frames` frames in a
@@ -11,7 +13,7 @@
 
 #include "app/device/frame_processor.hpp"
 
-namespace stridecam::device {
+namespace stridecam::device::testing {
 
 struct ForegroundCountSettings {
   int background_frames = 30;
@@ -42,4 +44,4 @@ class ForegroundCountProcessor final : public FrameProcessor {
   ProcessingPhase phase_ = ProcessingPhase::kLearningBackground;
 };
 
-}  // namespace stridecam::device
+}  // namespace stridecam::device::testing

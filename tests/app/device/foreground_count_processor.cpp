@@ -1,9 +1,9 @@
-#include "app/device/foreground_count_processor.hpp"
+#include "tests/app/device/foreground_count_processor.hpp"
 
 #include <cstdio>
 #include <cstdlib>
 
-namespace stridecam::device {
+namespace stridecam::device::testing {
 
 Status ForegroundCountProcessor::configure(int width, int height) {
   if (width <= 0 || height <= 0 || settings_.background_frames <= 0 ||
@@ -71,7 +71,7 @@ void ForegroundCountProcessor::process(const Frame& frame, FrameResult& result) 
 std::size_t ForegroundCountProcessor::describe_model(std::span<char> out) const {
   if (phase_ != ProcessingPhase::kTracking || out.empty()) return 0;
   const int n = std::snprintf(out.data(), out.size(),
-                              "# stand-in processor: no body model (tracker not integrated)\n"
+                              "# test processor: no body model\n"
                               "background_frames=%d\ndifference_threshold=%d\n"
                               "min_foreground_px=%u\n",
                               settings_.background_frames, settings_.difference_threshold,
@@ -79,4 +79,4 @@ std::size_t ForegroundCountProcessor::describe_model(std::span<char> out) const 
   return n < 0 ? 0 : std::min(out.size() - 1, static_cast<std::size_t>(n));
 }
 
-}  // namespace stridecam::device
+}  // namespace stridecam::device::testing

@@ -1,0 +1,368 @@
+#include "algo/gait/live_gait_detector.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "algo/gait/belt_line.hpp"
+#include "algo/gait/noise_level.hpp"
+
+namespace stridecam {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t kSecondDifferenceCapacity = 512;
+constexpr std::size_t kLevelCapacity = 1024;
+constexpr std::size_t kFootLengthCapacity = 256;
+constexpr int kMaxTaps = 9;
+
+// Binomial kernel order n (n + 1 taps) has gain cos^n(pi f / fps); the largest
+// even n up to 8 whose half-gain frequency stays at or above the offline foot
+// smoothing's cutoff (at least [1 2 1]).
+int binomial_taps(double fps) {
+  int taps = 3;
+  for (int n = 4; n <= kMaxTaps - 1; n += 2) {
+    const double half_gain_hz = fps / std::numbers::pi * std::acos(std::pow(0.5, 1.0 / n));
+    if (half_gain_hz < kFootSmoothingCutoffHz) break;
+    taps = n + 1;
+  }
+  return taps;
+}
+
+// Time and frame where the clearance crosses the threshold between two samples.
+void crossing(double c0, double t0, double f0, double c1, double t1, double f1, double threshold,
+              double* time_s, double* frame) {
+  const double d = c0 - c1;
+  const double u = d == 0 ? 0.5 : std::clamp((c0 - threshold) / d, 0.0, 1.0);
+  *time_s = t0 + u * (t1 - t0);
+  *frame = f0 + u * (f1 - f0);
+}
+
+}  // namespace
+
+FootPoints foot_points(double heel_x_px, double heel_y_px, double toe_x_px, double toe_y_px) {
+  return {heel_y_px, ball_of_foot_y(heel_y_px, toe_y_px),
+          std::hypot(toe_x_px - heel_x_px, toe_y_px - heel_y_px)};
+}
+
+void LiveGaitDetector::Ring::push(double v) {
+  values_[next_] = v;
+  next_ = (next_ + 1) % values_.size();
+  count_ = std::min(count_ + 1, values_.size());
+}
+
+Status LiveGaitDetector::configure(const LiveGaitOptions& options) {
+  if (!(options.fps > 0) || !(options.min_contact_s > 0) || !(options.min_swing_s > 0) ||
+      !(options.level_window_s > 0) || !(options.statistics_period_s > 0)) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "live gait detection needs a frame rate and positive durations");
+  }
+  options_ = options;
+  taps_ = binomial_taps(options.fps);
+  double sum = 0, sum_sq = 0;
+  for (int i = 0; i < taps_; ++i) {
+    // C(n, i) by the multiplicative formula.
+    double c = 1;
+    for (int k = 1; k <= i; ++k)
+      c = c * (taps_ - k) / k;
+    weights_[static_cast<std::size_t>(i)] = c;
+    sum += c;
+  }
+  for (int i = 0; i < taps_; ++i) {
+    weights_[static_cast<std::size_t>(i)] /= sum;
+    sum_sq += weights_[static_cast<std::size_t>(i)] * weights_[static_cast<std::size_t>(i)];
+  }
+  noise_gain_ = std::sqrt(sum_sq);
+  for (Ring& r : second_differences_)
+    r.allocate(kSecondDifferenceCapacity);
+  heel_levels_.allocate(kLevelCapacity);
+  ball_levels_.allocate(kLevelCapacity);
+  foot_lengths_.allocate(kFootLengthCapacity);
+  scratch_.assign(kLevelCapacity, 0.0);
+  // Both feet go into one level ring: keep the last level_window_s of them.
+  const double per_window = 2.0 * options.level_window_s * options.fps;
+  level_decimation_ = std::max(1, static_cast<int>(std::ceil(per_window / kLevelCapacity)));
+  statistics_period_frames_ =
+      std::max(1, static_cast<int>(std::lround(options.statistics_period_s * options.fps)));
+  warm_up_frames_ = std::max(20, static_cast<int>(std::lround(options.warm_up_s * options.fps)));
+  configured_ = true;
+  reset();
+  return Status::ok();
+}
+
+void LiveGaitDetector::reset() {
+  window_count_ = 0;
+  raw_history_ = 0;
+  for (Ring& r : second_differences_)
+    r.clear();
+  heel_levels_.clear();
+  ball_levels_.clear();
+  foot_lengths_.clear();
+  level_phase_ = 0;
+  frames_since_statistics_ = 0;
+  tracked_frames_ = 0;
+  levels_ready_ = false;
+  heel_level_px_ = ball_level_px_ = threshold_px_ = 0;
+  for (SideState& s : sides_)
+    s = SideState{};
+  recent_stride_count_ = recent_stride_next_ = 0;
+  event_count_ = stride_count_ = 0;
+}
+
+void LiveGaitDetector::push(const LiveGaitSample& sample) {
+  event_count_ = stride_count_ = 0;
+  if (!configured_) return;
+  // Noise from the raw points: second differences of three tracked frames in a row.
+  if (!sample.valid) {
+    raw_history_ = 0;
+  } else {
+    if (raw_history_ >= 2) {
+      for (int side = 0; side < 2; ++side) {
+        const FootPoints& a = sample.feet[side];
+        const FootPoints& b = last_raw_[1].feet[side];
+        const FootPoints& c = last_raw_[0].feet[side];
+        second_differences_[side].push(std::abs(a.heel_y_px - 2 * b.heel_y_px + c.heel_y_px));
+        second_differences_[2 + side].push(std::abs(a.ball_y_px - 2 * b.ball_y_px + c.ball_y_px));
+      }
+    }
+    last_raw_[0] = last_raw_[1];
+    last_raw_[1] = sample;
+    raw_history_ = std::min(raw_history_ + 1, 2);
+  }
+  smooth_and_step(sample);
+}
+
+void LiveGaitDetector::smooth_and_step(const LiveGaitSample& sample) {
+  if (window_count_ == taps_) {
+    std::move(window_.begin() + 1, window_.begin() + taps_, window_.begin());
+    --window_count_;
+  }
+  window_[static_cast<std::size_t>(window_count_++)] = sample;
+  if (window_count_ < taps_) return;
+  const LiveGaitSample& centre = window_[static_cast<std::size_t>(taps_ / 2)];
+  Smoothed s;
+  s.time_s = centre.time_s;
+  s.frame = centre.frame;
+  // A short gap (untracked frames with tracked ones on both sides inside the
+  // kernel) is bridged by the kernel, as the offline spline bridges gaps.
+  bool before = false, after = false;
+  for (int i = 0; i < taps_; ++i) {
+    if (!window_[static_cast<std::size_t>(i)].valid) continue;
+    before = before || i < taps_ / 2;
+    after = after || i > taps_ / 2;
+  }
+  s.valid = centre.valid || (before && after);
+  if (s.valid) {
+    // Untracked neighbours drop out of the kernel, which is renormalised.
+    double weight = 0;
+    for (int i = 0; i < taps_; ++i) {
+      const LiveGaitSample& w = window_[static_cast<std::size_t>(i)];
+      if (!w.valid) continue;
+      const double k = weights_[static_cast<std::size_t>(i)];
+      weight += k;
+      for (int side = 0; side < 2; ++side) {
+        s.heel[side] += k * w.feet[side].heel_y_px;
+        s.ball[side] += k * w.feet[side].ball_y_px;
+      }
+    }
+    for (int side = 0; side < 2; ++side) {
+      s.heel[side] /= weight;
+      s.ball[side] /= weight;
+    }
+  }
+  if (!s.valid) {
+    cut_contacts();
+    return;
+  }
+  learn(s);
+  for (int side = 0; side < 2 && centre.valid; ++side)
+    foot_lengths_.push(centre.feet[side].length_px);
+  if (!levels_ready_) return;
+  for (int side = 0; side < 2; ++side)
+    step_side(side, s);
+}
+
+void LiveGaitDetector::learn(const Smoothed& s) {
+  ++tracked_frames_;
+  if (level_phase_++ % level_decimation_ == 0) {
+    for (int side = 0; side < 2; ++side) {
+      heel_levels_.push(s.heel[side]);
+      ball_levels_.push(s.ball[side]);
+    }
+  }
+  if (++frames_since_statistics_ >= statistics_period_frames_ ||
+      (!levels_ready_ && tracked_frames_ >= warm_up_frames_)) {
+    frames_since_statistics_ = 0;
+    if (tracked_frames_ >= warm_up_frames_) update_statistics();
+  }
+}
+
+void LiveGaitDetector::update_statistics() {
+  auto in_scratch = [&](std::span<const double> values) {
+    std::copy(values.begin(), values.end(), scratch_.begin());
+    return std::span<double>(scratch_.data(), values.size());
+  };
+  double sigma = 0;
+  for (const Ring& r : second_differences_)
+    sigma = std::max(sigma, noise_sigma_from_second_differences(in_scratch(r.values())));
+  heel_level_px_ = belt_line_y_in_place(in_scratch(heel_levels_.values()));
+  ball_level_px_ = belt_line_y_in_place(in_scratch(ball_levels_.values()));
+  const std::span<double> lengths = in_scratch(foot_lengths_.values());
+  const auto middle = lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2);
+  std::nth_element(lengths.begin(), middle, lengths.end());
+  threshold_px_ = std::max(options_.contact_threshold_per_foot_length * *middle,
+                           options_.contact_threshold_noise_sigmas * noise_gain_ * sigma);
+  levels_ready_ = threshold_px_ > 0;
+}
+
+void LiveGaitDetector::step_side(int side, const Smoothed& s) {
+  SideState& st = sides_[side];
+  const double clearance = std::min(heel_level_px_ - s.heel[side], ball_level_px_ - s.ball[side]);
+  const bool on = clearance < threshold_px_;
+  if (!st.have_previous) {
+    // The first sample after a gap (or the warm-up): a contact already under
+    // way has no seen start, so it gives no strike.
+    st.contact_open = on;
+    st.start_seen = st.strike_emitted = st.lift_pending = false;
+    st.start_s = s.time_s;
+  } else if (st.on != on) {
+    double t = 0, f = 0;
+    crossing(st.previous_clearance, st.previous_time_s, st.previous_frame, clearance, s.time_s,
+             s.frame, threshold_px_, &t, &f);
+    if (!on) {
+      st.lift_pending = true;
+      st.lift_s = t;
+      st.lift_frame = f;
+    } else if (st.lift_pending && t - st.lift_s < options_.min_swing_s) {
+      st.lift_pending = false;  // noise inside one stance: the contact goes on
+    } else {
+      if (st.lift_pending) confirm_toe_off(side);  // its swing ended between two samples
+      st.contact_open = true;
+      st.start_seen = true;
+      st.strike_emitted = false;
+      st.start_s = t;
+      st.start_frame = f;
+    }
+  }
+  st.have_previous = true;
+  st.on = on;
+  st.previous_clearance = clearance;
+  st.previous_time_s = s.time_s;
+  st.previous_frame = s.frame;
+  if (st.lift_pending && !on && s.time_s - st.lift_s >= options_.min_swing_s) confirm_toe_off(side);
+  // On the belt for min_contact_s: whatever follows, this contact is kept.
+  if (on && st.contact_open && st.start_seen && !st.strike_emitted &&
+      s.time_s - st.start_s >= options_.min_contact_s) {
+    st.strike_emitted = true;
+    emit_strike(side, st.start_s, st.start_frame);
+  }
+}
+
+void LiveGaitDetector::confirm_toe_off(int side) {
+  SideState& st = sides_[side];
+  st.lift_pending = false;
+  st.contact_open = false;
+  if (st.start_seen) {
+    if (st.lift_s - st.start_s < options_.min_contact_s) return;  // a swinging foot's dip
+    if (!st.strike_emitted) emit_strike(side, st.start_s, st.start_frame);
+    st.strike_emitted = true;
+  }
+  emit_toe_off(side, st.lift_s, st.lift_frame);
+}
+
+void LiveGaitDetector::close_unseen(int side) {
+  SideState& st = sides_[side];
+  // A lift seen before the cut stands (its swing cannot be merged across it);
+  // a contact cut before its end is not judged a dip (as offline).
+  if (st.lift_pending) {
+    confirm_toe_off(side);
+  } else if (st.contact_open && st.start_seen && !st.strike_emitted) {
+    st.strike_emitted = true;
+    emit_strike(side, st.start_s, st.start_frame);
+  }
+  st.contact_open = false;
+}
+
+void LiveGaitDetector::cut_contacts() {
+  for (int side = 0; side < 2; ++side) {
+    SideState& st = sides_[side];
+    close_unseen(side);
+    st.have_previous = false;
+    st.gap_since_strike = true;
+  }
+}
+
+void LiveGaitDetector::finish() {
+  event_count_ = stride_count_ = 0;
+  for (int side = 0; side < 2; ++side)
+    close_unseen(side);
+}
+
+void LiveGaitDetector::emit(int side, GaitEventType type, double time_s, double frame) {
+  if (event_count_ < events_.size())
+    events_[event_count_++] = {static_cast<Side>(side), type, time_s, frame};
+}
+
+void LiveGaitDetector::emit_toe_off(int side, double time_s, double frame) {
+  emit(side, GaitEventType::kToeOff, time_s, frame);
+  SideState& st = sides_[side];
+  if (st.have_strike && time_s > st.strike_s &&
+      (std::isnan(st.first_toe_off_s) || time_s < st.first_toe_off_s))
+    st.first_toe_off_s = time_s;
+}
+
+double LiveGaitDetector::median_recent_stride_s() {
+  std::array<double, 9> sorted = recent_strides_s_;
+  const auto end = sorted.begin() + static_cast<std::ptrdiff_t>(recent_stride_count_);
+  const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(recent_stride_count_ / 2);
+  std::nth_element(sorted.begin(), middle, end);
+  return *middle;
+}
+
+void LiveGaitDetector::emit_strike(int side, double time_s, double frame) {
+  emit(side, GaitEventType::kFootStrike, time_s, frame);
+  SideState& st = sides_[side];
+  const int other = 1 - side;
+  // The stride this strike closes (the definition of strides_from_events).
+  if (st.have_strike && !st.gap_since_strike && st.other_strikes_since_strike == 1 &&
+      std::isfinite(st.first_toe_off_s) && std::isfinite(st.first_other_strike_s) &&
+      st.first_toe_off_s < time_s && st.first_other_strike_s < time_s) {
+    Stride s;
+    s.side = static_cast<Side>(side);
+    s.strike_s = st.strike_s;
+    s.toe_off_s = st.first_toe_off_s;
+    s.other_strike_s = st.first_other_strike_s;
+    s.next_strike_s = time_s;
+    s.stride_time_s = time_s - st.strike_s;
+    s.contact_time_s = s.toe_off_s - s.strike_s;
+    s.flight_time_s = std::max(0.0, s.other_strike_s - s.toe_off_s);
+    s.step_time_s = s.other_strike_s - s.strike_s;
+    if (options_.belt_speed_mps > 0) {
+      s.stride_length_m = options_.belt_speed_mps * s.stride_time_s;
+      s.step_length_m = options_.belt_speed_mps * s.step_time_s;
+      s.stride_angle_deg = stride_angle_deg(s.flight_time_s, s.step_length_m);
+    } else {
+      s.stride_length_m = s.step_length_m = s.stride_angle_deg = kNaN;
+    }
+    const bool spans_gap = recent_stride_count_ >= 3 &&
+                           s.stride_time_s > options_.max_stride_ratio * median_recent_stride_s();
+    recent_strides_s_[recent_stride_next_] = s.stride_time_s;
+    recent_stride_next_ = (recent_stride_next_ + 1) % recent_strides_s_.size();
+    recent_stride_count_ = std::min(recent_stride_count_ + 1, recent_strides_s_.size());
+    if (!spans_gap && stride_count_ < strides_.size()) strides_[stride_count_++] = s;
+  }
+  st.have_strike = true;
+  st.gap_since_strike = false;
+  st.strike_s = time_s;
+  st.first_toe_off_s = kNaN;
+  st.first_other_strike_s = kNaN;
+  st.other_strikes_since_strike = 0;
+  SideState& o = sides_[other];
+  ++o.other_strikes_since_strike;
+  if (o.have_strike && time_s > o.strike_s &&
+      (std::isnan(o.first_other_strike_s) || time_s < o.first_other_strike_s))
+    o.first_other_strike_s = time_s;
+}
+
+}  // namespace stridecam

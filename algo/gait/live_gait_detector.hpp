@@ -1,0 +1,167 @@
+// Gait events and strides while the session runs, one frame at a time: the
+// offline method of app/analyze (find_events + detect_gait_events +
+// strides_from_events) made causal, in fixed memory.
+//
+//   * Foot points (heel and ball of each foot, image y down) are smoothed by a
+//     centred binomial kernel (zero phase like the offline spline; half-gain
+//     near kFootSmoothingCutoffHz), which delays them by `smoothing_delay_frames()`.
+//   * Stance levels (heel, ball) are the belt line (find_belt_line's deepest-
+//     fifth median) of the smoothed points of both feet over the last
+//     `level_window_s`; the contact threshold is max(0.05 foot length, 3 sigma
+//     of the smoothed points' noise), sigma from the MAD of second differences.
+//     All are re-estimated every `statistics_period_s`; nothing is reported
+//     before `warm_up_s` of tracked frames.
+//   * A foot is on the belt while min(heel level - heel, ball level - ball) is
+//     below the threshold; crossings are interpolated in time (sub-frame).
+//     The offline rules hold exactly: a lift shorter than min_swing_s inside a
+//     stance is merged, a dip shorter than min_contact_s is no contact, an
+//     invalid frame cuts a contact (no event is invented across it).
+//
+// A stride (strides_from_events' definition) is dropped when it spans a
+// tracking gap, holds two strikes of the other foot (one of its own was
+// missed: the offline median rule cannot act before a few strides exist), or
+// is longer than max_stride_ratio x the median of the last nine.
+//
+// Latency, bounded: a strike is reported min_contact_s after it (the dip
+// rule needs that long), a toe-off min_swing_s after it (the merge rule),
+// both plus the smoothing delay; a stride with its closing strike.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "algo/core/status.hpp"
+#include "algo/gait/gait_defaults.hpp"
+#include "algo/gait/gait_events.hpp"
+#include "algo/gait/stride_parameters.hpp"
+
+namespace stridecam {
+
+// One foot in one frame, image pixels (y down).
+struct FootPoints {
+  double heel_y_px = 0;
+  double ball_y_px = 0;  // ball_of_foot_y(heel, toe)
+  double length_px = 0;  // heel to toe tip
+};
+FootPoints foot_points(double heel_x_px, double heel_y_px, double toe_x_px, double toe_y_px);
+
+struct LiveGaitSample {
+  double time_s = 0;  // strictly increasing; frames may be missing (dropped)
+  double frame = 0;   // the frame number, carried into the events (fractional)
+  bool valid = false;
+  std::array<FootPoints, 2> feet{};  // [kRight], [kLeft]
+};
+
+struct LiveGaitOptions {
+  double fps = 120;
+  double contact_threshold_per_foot_length = kContactThresholdPerFootLength;
+  double contact_threshold_noise_sigmas = kContactThresholdNoiseSigmas;
+  double min_contact_s = 0.08;
+  double min_swing_s = 0.12;
+  double level_window_s = 5.0;
+  double warm_up_s = 1.0;
+  double statistics_period_s = 0.25;
+  double max_stride_ratio = 1.5;  // a stride this much longer than the recent median spans a gap
+  double belt_speed_mps = 0;      // 0: unknown (lengths and the stride angle NaN)
+};
+
+class LiveGaitDetector {
+ public:
+  static constexpr std::size_t kMaxOutputs = 8;
+
+  // Sizes every buffer; the only place the detector allocates.
+  Status configure(const LiveGaitOptions& options);
+  // A new session (no allocation).
+  void reset();
+  // One frame. The events and strides it confirmed are readable until the next call.
+  void push(const LiveGaitSample& sample);
+  // End of the session: a toe-off still waiting for its swing is confirmed.
+  void finish();
+
+  std::span<const GaitEvent> events() const { return {events_.data(), event_count_}; }
+  std::span<const Stride> strides() const { return {strides_.data(), stride_count_}; }
+
+  int smoothing_delay_frames() const { return taps_ / 2; }
+  bool levels_ready() const { return levels_ready_; }
+  double heel_level_px() const { return heel_level_px_; }
+  double ball_level_px() const { return ball_level_px_; }
+  double contact_threshold_px() const { return threshold_px_; }
+
+ private:
+  struct Smoothed {
+    double time_s = 0, frame = 0;
+    bool valid = false;
+    double heel[2] = {0, 0}, ball[2] = {0, 0};
+  };
+  struct SideState {
+    bool have_previous = false;
+    double previous_clearance = 0, previous_time_s = 0, previous_frame = 0;
+    bool on = false;            // the last sample was on the belt
+    bool contact_open = false;  // on the belt, or lifted for less than min_swing_s
+    bool start_seen = false, strike_emitted = false;
+    double start_s = 0, start_frame = 0;
+    bool lift_pending = false;
+    double lift_s = 0, lift_frame = 0;
+    // The stride that the next strike closes.
+    bool have_strike = false, gap_since_strike = false;
+    double strike_s = 0, first_toe_off_s = 0, first_other_strike_s = 0;
+    int other_strikes_since_strike = 0;  // two: this foot's strike between was missed
+  };
+  class Ring {
+   public:
+    void allocate(std::size_t capacity) { values_.assign(capacity, 0.0); }
+    void clear() { next_ = count_ = 0; }
+    void push(double v);
+    std::size_t size() const { return count_; }
+    std::span<const double> values() const { return {values_.data(), count_}; }
+
+   private:
+    std::vector<double> values_;
+    std::size_t next_ = 0, count_ = 0;
+  };
+
+  void smooth_and_step(const LiveGaitSample& sample);
+  void learn(const Smoothed& s);
+  void update_statistics();
+  void step_side(int side, const Smoothed& s);
+  void cut_contacts();
+  void close_unseen(int side);
+  void confirm_toe_off(int side);
+  void emit_strike(int side, double time_s, double frame);
+  void emit_toe_off(int side, double time_s, double frame);
+  void emit(int side, GaitEventType type, double time_s, double frame);
+  double median_recent_stride_s();
+
+  LiveGaitOptions options_;
+  bool configured_ = false;
+  int taps_ = 1;
+  std::array<double, 9> weights_{};
+  double noise_gain_ = 1;  // sigma of the smoothed points per sigma of the raw ones
+  std::array<LiveGaitSample, 9> window_{};
+  int window_count_ = 0;
+  LiveGaitSample last_raw_[2];  // the two previous raw samples (second differences)
+  int raw_history_ = 0;
+
+  Ring second_differences_[4];  // heel r, heel l, ball r, ball l
+  Ring heel_levels_, ball_levels_, foot_lengths_;
+  std::vector<double> scratch_;
+  int level_decimation_ = 1, level_phase_ = 0;
+  int statistics_period_frames_ = 1, frames_since_statistics_ = 0;
+  std::int64_t tracked_frames_ = 0;
+  int warm_up_frames_ = 1;
+  bool levels_ready_ = false;
+  double heel_level_px_ = 0, ball_level_px_ = 0, threshold_px_ = 0;
+
+  SideState sides_[2];
+  std::array<double, 9> recent_strides_s_{};
+  std::size_t recent_stride_count_ = 0, recent_stride_next_ = 0;
+
+  std::array<GaitEvent, kMaxOutputs> events_{};
+  std::size_t event_count_ = 0;
+  std::array<Stride, kMaxOutputs> strides_{};
+  std::size_t stride_count_ = 0;
+};
+
+}  // namespace stridecam

@@ -1,0 +1,336 @@
+// The live gait detector against the offline one on constructed clearance
+// curves (piecewise linear, so the live detector's zero-phase smoothing
+// leaves every threshold crossing where it is): after the warm-up both must
+// find the same events to the microsecond, and the same strides. Then on the
+// real RBDS001 foot markers against the force plate.
+#include "algo/gait/live_gait_detector.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "tests/algo/gait/fukuchi_trial.hpp"
+#include "tests/support/allocation_guard.hpp"
+
+namespace stridecam {
+namespace {
+
+constexpr double kBeltY = 300;          // image row of the belt
+constexpr double kFootLength = 200;     // px: threshold 0.05 x 200 = 10 px
+constexpr double kThreshold = 10;       // what the offline detector is given
+constexpr double kWarmUpMarginS = 1.6;  // compare after the warm-up and the first stride
+
+// A foot that is on the belt for `contact_s` every `stride_s` and moves
+// linearly (`speed` px/s) off and back; the corners sit 40 ms from the
+// threshold crossings, beyond the smoothing kernel.
+std::vector<double> foot(double fps, double seconds, double phase_s, double stride_s,
+                         double contact_s, double speed) {
+  std::vector<double> c;
+  for (int f = 0; f < static_cast<int>(seconds * fps); ++f) {
+    const double t = std::fmod(f / fps - phase_s + 10 * stride_s, stride_s);
+    c.push_back(t < contact_s ? 0.0 : speed * std::min(stride_s - t, t - contact_s));
+  }
+  return c;
+}
+
+struct LiveRun {
+  std::vector<GaitEvent> events;
+  std::vector<Stride> strides;
+};
+
+// Clearance series -> frames with heel and ball that far above the belt.
+LiveRun run_live(const std::vector<double>& right, const std::vector<double>& left, double fps) {
+  LiveGaitDetector live;
+  LiveGaitOptions o;
+  o.fps = fps;
+  EXPECT_TRUE(live.configure(o).is_ok());
+  LiveRun out;
+  auto collect = [&] {
+    out.events.insert(out.events.end(), live.events().begin(), live.events().end());
+    out.strides.insert(out.strides.end(), live.strides().begin(), live.strides().end());
+  };
+  for (std::size_t i = 0; i < right.size(); ++i) {
+    LiveGaitSample s;
+    s.time_s = static_cast<double>(i) / fps;
+    s.frame = static_cast<double>(i);
+    s.valid = std::isfinite(right[i]) && std::isfinite(left[i]);
+    const double c[2] = {right[i], left[i]};
+    for (int side = 0; side < 2; ++side)
+      s.feet[side] = {kBeltY - c[side], kBeltY - c[side], kFootLength};
+    live.push(s);
+    collect();
+  }
+  live.finish();
+  collect();
+  std::sort(out.events.begin(), out.events.end(),
+            [](const GaitEvent& a, const GaitEvent& b) { return a.time_s < b.time_s; });
+  return out;
+}
+
+// Live == offline for everything after `from_s`.
+void expect_same_as_offline(const std::vector<double>& right, const std::vector<double>& left,
+                            double fps, double from_s, int min_events, int min_strides) {
+  GaitEventOptions o;
+  o.fps = fps;
+  o.contact_threshold = kThreshold;
+  auto offline = detect_gait_events(right, left, o);
+  ASSERT_TRUE(offline.is_ok());
+  std::vector<GaitEvent> expected;
+  for (const GaitEvent& e : offline.value())
+    if (e.time_s >= from_s) expected.push_back(e);
+  const LiveRun live = run_live(right, left, fps);
+  std::vector<GaitEvent> found;
+  for (const GaitEvent& e : live.events)
+    if (e.time_s >= from_s) found.push_back(e);
+  ASSERT_EQ(found.size(), expected.size());
+  EXPECT_GE(static_cast<int>(found.size()), min_events);
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    EXPECT_EQ(found[i].side, expected[i].side) << i;
+    EXPECT_EQ(found[i].type, expected[i].type) << i;
+    EXPECT_NEAR(found[i].time_s, expected[i].time_s, 1e-9) << i;
+    EXPECT_NEAR(found[i].frame, expected[i].frame, 1e-6) << i;
+  }
+  std::vector<Stride> expected_strides;
+  for (const Stride& s : strides_from_events(offline.value(), std::nullopt))
+    if (s.strike_s >= from_s) expected_strides.push_back(s);
+  std::vector<Stride> strides;
+  for (const Stride& s : live.strides)
+    if (s.strike_s >= from_s) strides.push_back(s);
+  ASSERT_EQ(strides.size(), expected_strides.size());
+  EXPECT_GE(static_cast<int>(strides.size()), min_strides);
+  for (std::size_t i = 0; i < strides.size(); ++i) {
+    EXPECT_EQ(strides[i].side, expected_strides[i].side);
+    EXPECT_NEAR(strides[i].strike_s, expected_strides[i].strike_s, 1e-9);
+    EXPECT_NEAR(strides[i].stride_time_s, expected_strides[i].stride_time_s, 1e-9);
+    EXPECT_NEAR(strides[i].contact_time_s, expected_strides[i].contact_time_s, 1e-9);
+    EXPECT_NEAR(strides[i].flight_time_s, expected_strides[i].flight_time_s, 1e-9);
+  }
+}
+
+TEST(LiveGaitDetector, RunningGivesTheExactEventsAndStrides) {
+  const double fps = 120, stride = 0.7, contact = 0.23, v = 250;  // 10 px = 40 ms from contact
+  const double phase = 0.3037;
+  const auto right = foot(fps, 8, phase, stride, contact, v);
+  const auto left = foot(fps, 8, phase + stride / 2, stride, contact, v);
+  const LiveRun live = run_live(right, left, fps);
+  int strikes = 0, offs = 0;
+  for (const GaitEvent& e : live.events) {
+    const double p = e.side == kRight ? phase : phase + stride / 2;
+    const double t = std::fmod(e.time_s - p + 10 * stride, stride);
+    if (e.type == GaitEventType::kFootStrike) {
+      EXPECT_NEAR(stride - t, 0.04, 1e-9) << e.time_s;  // crosses 10 px 40 ms before contact
+      ++strikes;
+    } else {
+      EXPECT_NEAR(t - contact, 0.04, 1e-9) << e.time_s;
+      ++offs;
+    }
+    EXPECT_NEAR(e.frame, e.time_s * fps, 1e-9);
+  }
+  // 8 s, 1 s of warm-up: 10 strikes and toe-offs of each foot at least.
+  EXPECT_GE(strikes, 19);
+  EXPECT_GE(offs, 19);
+  ASSERT_GE(live.strides.size(), 16u);
+  for (const Stride& s : live.strides) {
+    EXPECT_NEAR(s.stride_time_s, stride, 1e-9);
+    EXPECT_NEAR(s.contact_time_s, contact + 0.08, 1e-9);
+    EXPECT_NEAR(s.flight_time_s, stride / 2 - contact - 0.08, 1e-9);
+    EXPECT_NEAR(s.step_time_s, stride / 2, 1e-9);
+    EXPECT_TRUE(std::isnan(s.stride_length_m));
+  }
+  expect_same_as_offline(right, left, fps, kWarmUpMarginS, 38, 16);
+}
+
+TEST(LiveGaitDetector, NothingBeforeTheWarmUpAndLatencyIsBounded) {
+  const double fps = 120, stride = 0.7, contact = 0.23, v = 250;
+  const auto right = foot(fps, 6, 0.1, stride, contact, v);
+  const auto left = foot(fps, 6, 0.1 + stride / 2, stride, contact, v);
+  LiveGaitDetector live;
+  LiveGaitOptions o;
+  o.fps = fps;
+  ASSERT_TRUE(live.configure(o).is_ok());
+  EXPECT_EQ(live.smoothing_delay_frames(), 2);
+  double max_latency_s = 0;
+  for (std::size_t i = 0; i < right.size(); ++i) {
+    LiveGaitSample s;
+    s.time_s = static_cast<double>(i) / fps;
+    s.frame = static_cast<double>(i);
+    s.valid = true;
+    s.feet[kRight] = {kBeltY - right[i], kBeltY - right[i], kFootLength};
+    s.feet[kLeft] = {kBeltY - left[i], kBeltY - left[i], kFootLength};
+    live.push(s);
+    for (const GaitEvent& e : live.events()) {
+      EXPECT_GE(s.time_s, o.warm_up_s);
+      max_latency_s = std::max(max_latency_s, s.time_s - e.time_s);
+    }
+  }
+  EXPECT_TRUE(live.levels_ready());
+  EXPECT_DOUBLE_EQ(live.heel_level_px(), kBeltY);
+  EXPECT_DOUBLE_EQ(live.contact_threshold_px(), kThreshold);
+  // The swing rule's 0.12 s plus the smoothing's two frames, within a frame.
+  EXPECT_LE(max_latency_s, o.min_swing_s + 3.0 / fps);
+  EXPECT_GE(max_latency_s, o.min_swing_s);
+}
+
+// At 60 fps (3-tap kernel): a swinging foot's 72 ms dip to 1 px is no
+// contact, a stance lift of 80 ms above the threshold is merged, and an
+// untracked gap around a strike cuts the contact without inventing events.
+TEST(LiveGaitDetector, DipsLiftsAndGapsFollowTheOfflineRules) {
+  const double fps = 60, stride = 0.7, contact = 0.25, v = 250;
+  auto right = foot(fps, 9, 0.2, stride, contact, v);  // stance 2.3-2.55 s, swing to 3.0 s
+  auto left = foot(fps, 9, 0.2 + stride / 2, stride, contact, v);  // stance 2.65-2.9 s
+  auto at = [&](double t) { return static_cast<std::size_t>(std::lround(t * fps)); };
+  for (std::size_t i = at(2.675); i <= at(2.875); ++i) {
+    const double dt = std::abs(static_cast<double>(i) / fps - 2.775);
+    right[i] = std::min(right[i], 1.0 + v * dt);
+  }
+  for (std::size_t i = at(2.69); i <= at(2.87); ++i) {
+    const double dt = std::abs(static_cast<double>(i) / fps - 2.78);
+    left[i] = std::max(left[i], std::max(0.0, 20.0 - v * dt));
+  }
+  // Both untracked for 0.15 s around the right strike of 4.4 s.
+  for (std::size_t i = at(4.35); i < at(4.5); ++i)
+    right[i] = left[i] = NAN;
+  expect_same_as_offline(right, left, fps, kWarmUpMarginS, 30, 10);
+
+  const LiveRun live = run_live(right, left, fps);
+  for (const GaitEvent& e : live.events) {
+    if (e.side == kRight) {
+      EXPECT_FALSE(e.time_s > 2.7 && e.time_s < 2.85) << "dip: " << e.time_s;
+      EXPECT_FALSE(e.time_s > 4.3 && e.time_s < 4.55) << "gap: " << e.time_s;
+    } else {
+      EXPECT_FALSE(e.time_s > 2.7 && e.time_s < 2.86) << "lift: " << e.time_s;
+    }
+  }
+}
+
+// The tracker misses one stance of the right foot before the median rule has
+// strides to work with: the 1.4 s "stride" over it holds two left strikes
+// and is not reported.
+TEST(LiveGaitDetector, AMissedStrikeGivesNoDoubleStride) {
+  const double fps = 120, stride = 0.7, contact = 0.23, v = 250;
+  auto right = foot(fps, 6, 0.2, stride, contact, v);  // stances from 1.6, 2.3, 3.0 s
+  const auto left = foot(fps, 6, 0.2 + stride / 2, stride, contact, v);
+  for (std::size_t i = 0; i < right.size(); ++i) {
+    const double t = static_cast<double>(i) / fps;
+    if (t > 2.25 && t < 2.6) right[i] = 30;  // the 2.3 s stance is never seen
+  }
+  const LiveRun live = run_live(right, left, fps);
+  int right_strides = 0;
+  for (const Stride& s : live.strides) {
+    EXPECT_NEAR(s.stride_time_s, stride, 1e-9) << s.strike_s;
+    right_strides += s.side == kRight ? 1 : 0;
+  }
+  EXPECT_GE(live.strides.size(), 8u);
+  EXPECT_GE(right_strides, 3);
+}
+
+TEST(LiveGaitDetector, PushNeverAllocates) {
+  const double fps = 120;
+  const auto right = foot(fps, 12, 0.3, 0.7, 0.23, 250);
+  const auto left = foot(fps, 12, 0.65, 0.7, 0.23, 250);
+  LiveGaitDetector live;
+  LiveGaitOptions o;
+  o.fps = fps;
+  ASSERT_TRUE(live.configure(o).is_ok());
+  std::size_t strides = 0;
+  stridecam::testing::AllocationGuard guard;
+  for (std::size_t i = 0; i < right.size(); ++i) {
+    LiveGaitSample s;
+    s.time_s = static_cast<double>(i) / fps;
+    s.frame = static_cast<double>(i);
+    s.valid = i % 97 != 0;
+    s.feet[kRight] = {kBeltY - right[i], kBeltY - right[i], kFootLength};
+    s.feet[kLeft] = {kBeltY - left[i], kBeltY - left[i], kFootLength};
+    live.push(s);
+    strides += live.strides().size();
+  }
+  EXPECT_EQ(guard.allocations(), 0u);
+  EXPECT_GT(strides, 10u);
+}
+
+// RBDS001: heel (Heel.Bottom) and ball (the lower of the MT1/MT5 markers,
+// the metatarsal point nearest the sole) heights as image rows, 150 Hz, frame
+// by frame into the live detector; events vs the force plate. (The MT1/MT5
+// midpoint gives 7.2 ms MAE, MT1 alone 7.7 ms: those sit higher above the sole.)
+TEST(LiveGaitDetector, RealFootMarkersAgainstTheForcePlate) {
+  if (!testing::fukuchi_available()) GTEST_SKIP() << "no ../shared/data/fukuchi-rbds001";
+  const auto markers = testing::load_markers(testing::fukuchi_dir() + "/RBDS001runT35_markers.csv");
+  const auto truth =
+      testing::load_force_plate_events(testing::fukuchi_dir() + "/RBDS001runT35_events.csv");
+  LiveGaitDetector live;
+  LiveGaitOptions o;
+  o.fps = markers.rate_hz;
+  o.belt_speed_mps = 3.5;
+  ASSERT_TRUE(live.configure(o).is_ok());
+  std::vector<GaitEvent> found;
+  std::vector<Stride> strides;
+  double max_latency_s = 0;
+  const std::size_t n = markers.frames();
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < n; ++i) {
+    LiveGaitSample s;
+    s.time_s = static_cast<double>(i) / o.fps;
+    s.frame = static_cast<double>(i);
+    s.valid = true;
+    for (int side = 0; side < 2; ++side) {
+      const std::string p = side == kRight ? "R." : "L.";
+      auto at = [&](const char* m, const char* axis) { return markers.column(p + m + axis)[i]; };
+      // Image rows grow downwards: y = -height (mm as pixels).
+      const double heel_x = at("Heel.Bottom", "_X"), heel_y = -at("Heel.Bottom", "_Y");
+      const double ball_x = 0.5 * (at("MT1", "_X") + at("MT5", "_X"));
+      const double ball_y = std::max(-at("MT1", "_Y"), -at("MT5", "_Y"));
+      const double length = std::hypot(ball_x - heel_x, ball_y - heel_y) / kBallOfFootFraction;
+      s.feet[side] = {heel_y, ball_y, length};
+      s.valid = s.valid && std::isfinite(heel_y) && std::isfinite(ball_y);
+    }
+    live.push(s);
+    for (const GaitEvent& e : live.events()) {
+      found.push_back(e);
+      max_latency_s = std::max(max_latency_s, s.time_s - e.time_s);
+    }
+    strides.insert(strides.end(), live.strides().begin(), live.strides().end());
+  }
+  const double elapsed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::sort(found.begin(), found.end(),
+            [](const GaitEvent& a, const GaitEvent& b) { return a.time_s < b.time_s; });
+  // The first 1.5 s are the warm-up (levels learnt from 1 s of frames).
+  const auto m = testing::match_events(truth, found, 0.06, 1.5, 29.9);
+  const auto fs = testing::match_events(
+      [&] {
+        std::vector<GaitEvent> v;
+        for (const auto& e : truth)
+          if (e.type == GaitEventType::kFootStrike) v.push_back(e);
+        return v;
+      }(),
+      found, 0.06, 1.5, 29.9);
+  const auto truth_params = summarize_strides(strides_from_events(truth, 3.5), std::nullopt);
+  const auto live_params = summarize_strides(strides, std::nullopt);
+  std::printf(
+      "RBDS001 live: %zu events matched, MAE %.2f ms, bias %+.2f ms (strikes MAE %.2f ms), "
+      "missed %d, false %d; threshold %.1f mm; max latency %.0f ms; %zu strides, %.4f Hz vs "
+      "%.4f Hz, contact %.4f vs %.4f s, flight %.4f vs %.4f s; %.2f us/frame\n",
+      m.errors_s.size(), 1e3 * m.mae_s(), 1e3 * m.mean_s(), 1e3 * fs.mae_s(), m.missed,
+      m.false_events, live.contact_threshold_px(), 1e3 * max_latency_s, strides.size(),
+      live_params.stride_frequency_hz.mean, truth_params.stride_frequency_hz.mean,
+      live_params.contact_time_s.mean, truth_params.contact_time_s.mean,
+      live_params.flight_time_s.mean, truth_params.flight_time_s.mean,
+      1e6 * elapsed_s / static_cast<double>(n));
+  EXPECT_EQ(m.missed, 0);
+  EXPECT_EQ(m.false_events, 0);
+  EXPECT_GE(m.errors_s.size(), 150u);
+  // Offline (fukuchi_events_test, three markers, 10 mm): 3.5 ms. Live: 5.7 ms.
+  EXPECT_LT(m.mae_s(), 0.008) << "MAE " << 1e3 * m.mae_s() << " ms";
+  EXPECT_LE(max_latency_s, o.min_swing_s + 4.0 / o.fps);
+  EXPECT_GE(static_cast<int>(strides.size()), truth_params.strides - 4);
+  EXPECT_NEAR(live_params.stride_frequency_hz.mean / truth_params.stride_frequency_hz.mean, 1.0,
+              0.003);
+  EXPECT_NEAR(live_params.contact_time_s.mean / truth_params.contact_time_s.mean, 1.0, 0.05);
+  EXPECT_NEAR(live_params.flight_time_s.mean / truth_params.flight_time_s.mean, 1.0, 0.1);
+}
+
+}  // namespace
+}  // namespace stridecam
