@@ -3,10 +3,12 @@ add_library(stridecam_segment STATIC
   background_model_kernels.cpp
   bit_morphology.cpp
   blob_labeller.cpp
+  cue_kernels.cpp
   distance_transform.cpp
   luma_downsampler.cpp
   mask_kernels.cpp
   segmenter.cpp
+  segmenter_cues.cpp
   segmenter_stages.cpp
 )
 target_link_libraries(stridecam_segment PUBLIC stridecam_core stridecam_image)

@@ -126,8 +126,8 @@ void BackgroundModel::set_input_gain(float gain) {
 }
 
 void BackgroundModel::classify_and_update(const std::uint8_t* luma, const std::uint8_t* gate,
-                                          std::uint8_t* foreground, int shadow_row_begin,
-                                          int shadow_row_end) {
+                                          std::uint8_t* foreground, std::uint8_t* contrast,
+                                          int shadow_row_begin, int shadow_row_end) {
   const int y0 = std::clamp(shadow_row_begin, 0, height_);
   const int y1 = std::clamp(shadow_row_end, y0, height_);
   const std::size_t bands[4] = {0, static_cast<std::size_t>(y0) * width_,
@@ -139,7 +139,7 @@ void BackgroundModel::classify_and_update(const std::uint8_t* luma, const std::u
     const MixtureRun part{all.mean0 + from, all.limit0 + from, all.mean1 + from, all.limit1 + from,
                           all.weight1 + from};
     classify_and_update_neon(luma + from, gate + from, part, count, params_, b == 1,
-                             foreground + from);
+                             foreground + from, contrast + from);
   }
 }
 

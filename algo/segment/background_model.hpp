@@ -65,15 +65,18 @@ struct MixtureRun {
 
 // Classifies `count` pixels (0xFF = foreground, 0 = background or shadow) and
 // updates their mixtures as their gate allows. `shadows` enables the
-// luma-ratio shadow test. The vector path handles any count (a scalar tail
-// finishes it); both give bit-identical results.
+// luma-ratio shadow test. `contrast` gets each pixel's distance from the
+// dominant component, min(255, |luma - mean0|) in half-luma steps (before
+// the update). The vector path handles any count (a scalar tail finishes
+// it); both give bit-identical results.
 void classify_and_update_scalar(const std::uint8_t* luma, const std::uint8_t* gate,
                                 const MixtureRun& model, std::size_t count,
-                                const MixtureParams& params, bool shadows,
-                                std::uint8_t* foreground);
+                                const MixtureParams& params, bool shadows, std::uint8_t* foreground,
+                                std::uint8_t* contrast);
 void classify_and_update_neon(const std::uint8_t* luma, const std::uint8_t* gate,
                               const MixtureRun& model, std::size_t count,
-                              const MixtureParams& params, bool shadows, std::uint8_t* foreground);
+                              const MixtureParams& params, bool shadows, std::uint8_t* foreground,
+                              std::uint8_t* contrast);
 
 class BackgroundModel {
  public:
@@ -88,10 +91,12 @@ class BackgroundModel {
   // The remedy when no empty frames exist: one known background image.
   void learn_from_single_image(ConstGrayView luma);
 
-  // Dense planes (stride == width): luma, gate and foreground. The shadow
-  // test runs on rows [shadow_row_begin, shadow_row_end) only.
+  // Dense planes (stride == width): luma, gate, foreground and contrast (see
+  // classify_and_update_neon). The shadow test runs on rows
+  // [shadow_row_begin, shadow_row_end) only.
   void classify_and_update(const std::uint8_t* luma, const std::uint8_t* gate,
-                           std::uint8_t* foreground, int shadow_row_begin, int shadow_row_end);
+                           std::uint8_t* foreground, std::uint8_t* contrast, int shadow_row_begin,
+                           int shadow_row_end);
   // The brightness gain the next classification applies to the input (0.5..2).
   void set_input_gain(float gain);
   const MixtureParams& params() const { return params_; }

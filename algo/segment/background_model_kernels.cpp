@@ -28,7 +28,8 @@ inline std::int16_t input_value(std::uint8_t luma, std::int16_t gain_half_q15) {
 
 template <bool kShadows>
 void scalar_path(const std::uint8_t* luma, const std::uint8_t* gate, const MixtureRun& model,
-                 std::size_t count, const MixtureParams& p, std::uint8_t* foreground) {
+                 std::size_t count, const MixtureParams& p, std::uint8_t* foreground,
+                 std::uint8_t* contrast) {
   for (std::size_t i = 0; i < count; ++i) {
     const std::int16_t value = input_value(luma[i], p.gain_half_q15);
     std::int16_t m0 = model.mean0[i], l0 = model.limit0[i];
@@ -41,6 +42,7 @@ void scalar_path(const std::uint8_t* luma, const std::uint8_t* gate, const Mixtu
     const bool shadow = kShadows && !background && value >= rdmulh(m0, p.shadow_min_q15) &&
                         value <= rdmulh(m0, p.shadow_max_q15);
     foreground[i] = (background || shadow) ? 0 : 0xFF;
+    contrast[i] = static_cast<std::uint8_t>(std::min(255, d0 >> 6));
 
     const bool allowed = gate[i] > kGateIfBackground || (gate[i] > 0 && background);
     if (!allowed) continue;
@@ -77,7 +79,8 @@ void scalar_path(const std::uint8_t* luma, const std::uint8_t* gate, const Mixtu
 
 template <bool kShadows>
 void vector_path(const std::uint8_t* luma, const std::uint8_t* gate, const MixtureRun& model,
-                 std::size_t count, const MixtureParams& p, std::uint8_t* foreground) {
+                 std::size_t count, const MixtureParams& p, std::uint8_t* foreground,
+                 std::uint8_t* contrast) {
   const int16x8_t rate = vdupq_n_s16(p.rate_q15), weight_rate = vdupq_n_s16(p.weight_rate_q15);
   const int16x8_t limit_min = vdupq_n_s16(p.limit_min_q7), limit_max = vdupq_n_s16(p.limit_max_q7);
   const int16x8_t limit_new = vdupq_n_s16(p.limit_new_q7),
@@ -109,6 +112,7 @@ void vector_path(const std::uint8_t* luma, const std::uint8_t* gate, const Mixtu
       not_foreground = vorrq_u16(background, shadow);
     }
     vst1_u8(foreground + i, vmovn_u16(vmvnq_u16(not_foreground)));
+    vst1_u8(contrast + i, vqshrn_n_u16(vreinterpretq_u16_s16(d0), 6));
 
     const uint16x8_t allowed =
         vorrq_u16(vcgtq_s16(g, if_background), vandq_u16(vcgtq_s16(g, zero), background));
@@ -140,7 +144,7 @@ void vector_path(const std::uint8_t* luma, const std::uint8_t* gate, const Mixtu
   if (i < count) {
     const MixtureRun tail{model.mean0 + i, model.limit0 + i, model.mean1 + i, model.limit1 + i,
                           model.weight1 + i};
-    scalar_path<kShadows>(luma + i, gate + i, tail, count - i, p, foreground + i);
+    scalar_path<kShadows>(luma + i, gate + i, tail, count - i, p, foreground + i, contrast + i);
   }
 }
 
@@ -148,22 +152,23 @@ void vector_path(const std::uint8_t* luma, const std::uint8_t* gate, const Mixtu
 
 void classify_and_update_scalar(const std::uint8_t* luma, const std::uint8_t* gate,
                                 const MixtureRun& model, std::size_t count,
-                                const MixtureParams& params, bool shadows,
-                                std::uint8_t* foreground) {
+                                const MixtureParams& params, bool shadows, std::uint8_t* foreground,
+                                std::uint8_t* contrast) {
   if (shadows) {
-    scalar_path<true>(luma, gate, model, count, params, foreground);
+    scalar_path<true>(luma, gate, model, count, params, foreground, contrast);
   } else {
-    scalar_path<false>(luma, gate, model, count, params, foreground);
+    scalar_path<false>(luma, gate, model, count, params, foreground, contrast);
   }
 }
 
 void classify_and_update_neon(const std::uint8_t* luma, const std::uint8_t* gate,
                               const MixtureRun& model, std::size_t count,
-                              const MixtureParams& params, bool shadows, std::uint8_t* foreground) {
+                              const MixtureParams& params, bool shadows, std::uint8_t* foreground,
+                              std::uint8_t* contrast) {
   if (shadows) {
-    vector_path<true>(luma, gate, model, count, params, foreground);
+    vector_path<true>(luma, gate, model, count, params, foreground, contrast);
   } else {
-    vector_path<false>(luma, gate, model, count, params, foreground);
+    vector_path<false>(luma, gate, model, count, params, foreground, contrast);
   }
 }
 

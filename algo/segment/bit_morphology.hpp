@@ -12,6 +12,10 @@ namespace stridecam {
 void dilate_square(const BitMaskView& mask, const BitMaskView& scratch, int radius_px);
 void erode_square(const BitMaskView& mask, const BitMaskView& scratch, int radius_px);
 
+// dst = the pixels with at least `min_count` set pixels among the nine of
+// their 3x3 neighbourhood in src (5 = majority). src and dst differ.
+void count_filter_3x3(const BitMaskView& src, const BitMaskView& dst, int min_count);
+
 // Copies src into dst (same size).
 void copy_bits(const BitMaskView& src, const BitMaskView& dst);
 

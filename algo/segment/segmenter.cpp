@@ -53,8 +53,9 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
   words_per_row_ = BitMaskView::words_per_row_for(width_);
   const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   smooth_rows_.assign(static_cast<std::size_t>(width_), 0);
+  frame_edges_.assign(static_cast<std::size_t>(width_), 0);
   for (auto* p : {&luma_, &model_input_, &previous_luma_, &raw_, &silhouette_, &sobel_, &edges_,
-                  &distance_px_}) {
+                  &distance_px_, &contrast_, &background_luma_, &background_edges_}) {
     p->assign(pixels, 0);
   }
   gate_.assign(pixels, kGateOpen);
@@ -112,6 +113,8 @@ Status Segmenter::set_background(ConstGrayView luma) {
   reduce(luma);
   model_.learn_from_single_image(plane(model_input_));
   take_brightness_reference();
+  refresh_background_edges(0, height_);
+  calibrate_texture_threshold(false);  // one image says nothing about noise
   std::fill(gate_.begin(), gate_.end(), kGateOpen);
   runner_found_ = false;
   frames_since_runner_ = 1 << 20;
@@ -180,6 +183,8 @@ void Segmenter::learn(ConstGrayView small) {
   }
   model_.finish_learning();
   take_brightness_reference();
+  refresh_background_edges(0, height_);
+  calibrate_texture_threshold(true);  // model_input_ still holds the last learning frame
   phase_ = SegmentationPhase::kTracking;
 }
 

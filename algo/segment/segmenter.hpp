@@ -86,6 +86,10 @@ class Segmenter {
   void reduce(ConstGrayView luma);
   void learn(ConstGrayView small);
   void track();
+  void clean_up();
+  void add_cues();
+  void refresh_background_edges(int first_row, int rows);
+  void calibrate_texture_threshold(bool from_noise);
   void select_runner(const PixelBox& search);
   void fill_holes();
   void derive_maps();
@@ -121,6 +125,12 @@ class Segmenter {
   std::vector<std::uint8_t> reference_;
   std::vector<std::uint8_t> model_input_;  // the reduced luma, smoothed: what the model sees
   std::vector<std::uint8_t> smooth_rows_;
+  // Extra cues: each pixel's distance from the background (half-luma steps),
+  // the background as luma and its Sobel response (refreshed a few rows a
+  // frame as the model adapts), and one row of the frame's Sobel response.
+  std::vector<std::uint8_t> contrast_, background_luma_, background_edges_, frame_edges_;
+  int edge_refresh_row_ = 0;
+  std::uint8_t texture_min_drop_ = 5;
   float gain_ = 1.0F;
 
   // Learning and presence detection.

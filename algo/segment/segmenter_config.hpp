@@ -39,11 +39,13 @@ struct SegmenterConfig {
   // The model sees the reduced luma smoothed by a 3x3 binomial: noise drops
   // to 0.375 of itself, so a grey shirt a few levels off a grey wall shows.
   bool smooth_input = true;
-  int smoothing_shrink_px = 1;  // the silhouette is eroded by this much to undo the spread
 
   // Mixture model (two Gaussians per pixel on luma).
-  float match_sigmas = 2.5F;     // a pixel matches a component within this many sigmas
-  float min_sigma_luma = 0.8F;   // floor (after smoothing): camera noise, compression
+  float match_sigmas = 2.5F;  // a pixel matches a component within this many sigmas
+  // Floor (after smoothing): camera noise, compression. With 2.5 sigmas it
+  // makes a 2-level difference foreground: the few background pixels that
+  // pass are single specks, which the neighbourhood vote removes.
+  float min_sigma_luma = 0.8F;
   float max_sigma_luma = 15.0F;  // ceiling: keeps a busy pixel from matching everything
   float new_component_sigma_luma = 10.0F;
   float new_component_weight = 0.05F;
@@ -71,11 +73,36 @@ struct SegmenterConfig {
   bool shadows_only_near_feet = true;
   float shadow_band_above_fraction = 0.03F;
   float shadow_band_below_fraction = 0.10F;
+  // The upper ratio takes in the shadow's soft rim, which is only a few
+  // levels darker than the belt.
   float shadow_ratio_min = 0.55F;
-  float shadow_ratio_max = 0.90F;
+  float shadow_ratio_max = 0.95F;
 
-  // Clean-up on the bit-packed mask, radii of square structuring elements.
-  int open_radius_px = 1;
+  // Texture: where the learned background has grain or edges (a gradient
+  // response) well above 1.5 times the frame's, something plain covers it, such as a grey
+  // shirt in front of a grey wall whose luma alone matches. Tested near the
+  // runner only (its last box grown by texture_margin_px) and outside
+  // the shadow band, since a shadow dims texture too.
+  // The drop needed is at least texture_min_drop, and at least the drop that
+  // noise alone gives more than texture_noise_fraction of the pixels of the
+  // last learning frame (so a noisy camera does not see texture everywhere).
+  bool texture_cue = true;
+  int texture_min_drop = 2;  // luma steps of |dx| + |dy| (central differences), >= 1
+  float texture_noise_fraction = 0.10F;
+  int texture_margin_px = 4;
+  // Smoothing and partly covered edge pixels spread a contrasty runner by a
+  // pixel: a foreground pixel that differs from the background by less than
+  // half as much as the most different pixel of its 3x3 neighbourhood is
+  // such a fringe and is dropped. Unlike an erosion, this leaves faint
+  // regions (where there is no fringe) whole.
+  bool reject_fringe = true;
+
+  // Clean-up on the bit-packed mask: a pixel is kept when at least
+  // min_neighbours_set of its 3x3 neighbourhood (itself included) are
+  // foreground (5 = majority: removes specks, fills one-pixel gaps, keeps
+  // straight edges), then a closing by a square of this radius joins the
+  // pieces a faint part breaks into.
+  int min_neighbours_set = 5;
   int close_radius_px = 1;
   // Holes enclosed by the runner up to this fraction of the runner's area are filled.
   float max_hole_fraction = 0.05F;

@@ -50,20 +50,11 @@ void Segmenter::estimate_brightness() {
 }
 
 void Segmenter::track() {
-  model_.classify_and_update(model_input_.data(), gate_.data(), raw_.data(), shadow_row_begin_,
-                             shadow_row_end_);
+  model_.classify_and_update(model_input_.data(), gate_.data(), raw_.data(), contrast_.data(),
+                             shadow_row_begin_, shadow_row_end_);
+  add_cues();
   if (config_.compensate_brightness) estimate_brightness();
-  const BitMaskView raw = bits(raw_bits_), clean = bits(clean_bits_), scratch = bits(scratch_bits_);
-  for (int y = 0; y < height_; ++y) {
-    pack_mask_row_neon(raw_.data() + std::ptrdiff_t{y} * width_, width_, raw.row(y),
-                       words_per_row_);
-  }
-  copy_bits(raw, clean);
-  erode_square(clean, scratch, config_.open_radius_px);
-  dilate_square(clean, scratch, config_.open_radius_px + config_.close_radius_px);
-  // Smoothing spreads the runner by about a pixel: take it back.
-  erode_square(clean, scratch,
-               config_.close_radius_px + (config_.smooth_input ? config_.smoothing_shrink_px : 0));
+  clean_up();
 
   search_box_ = configured_roi_;
   if (config_.auto_roi && frames_since_runner_ <= kAutoRoiMemoryFrames) {
@@ -80,6 +71,17 @@ void Segmenter::track() {
   }
   derive_maps();
   prepare_gate();
+}
+
+void Segmenter::clean_up() {
+  const BitMaskView raw = bits(raw_bits_), clean = bits(clean_bits_), scratch = bits(scratch_bits_);
+  for (int y = 0; y < height_; ++y) {
+    pack_mask_row_neon(raw_.data() + std::ptrdiff_t{y} * width_, width_, raw.row(y),
+                       words_per_row_);
+  }
+  count_filter_3x3(raw, clean, config_.min_neighbours_set);
+  dilate_square(clean, scratch, config_.close_radius_px);
+  erode_square(clean, scratch, config_.close_radius_px);
 }
 
 void Segmenter::track_runner_zone() {

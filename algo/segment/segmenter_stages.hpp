@@ -11,5 +11,8 @@ inline constexpr float kBrightnessSmoothing = 0.2F;
 // The distance map covers the runner's box grown by this much (and is 255
 // beyond): the pose search never strays further from the silhouette.
 inline constexpr int kDistanceMarginPx = 16;
+// The background's edge map is recomputed this many rows a frame (all of a
+// 180-row frame in 30 frames: quick beside the model's adaptation).
+inline constexpr int kBackgroundEdgeRowsPerFrame = 6;
 
 }  // namespace stridecam::segmenter_detail

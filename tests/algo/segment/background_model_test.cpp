@@ -17,6 +17,7 @@ class BackgroundModelTest : public ::testing::Test {
     frame_.assign(kW * kH, 100);
     gate_.assign(kW * kH, kGateOpen);
     fg_.assign(kW * kH, 0);
+    contrast_.assign(kW * kH, 0);
   }
   void learn_constant(int value, int frames, int noise = 0) {
     std::mt19937 rng(3);
@@ -31,7 +32,8 @@ class BackgroundModelTest : public ::testing::Test {
   }
   void step(int value) {
     std::fill(frame_.begin(), frame_.end(), static_cast<std::uint8_t>(value));
-    model_.classify_and_update(frame_.data(), gate_.data(), fg_.data(), shadow_rows_ ? 0 : kH, kH);
+    model_.classify_and_update(frame_.data(), gate_.data(), fg_.data(), contrast_.data(),
+                               shadow_rows_ ? 0 : kH, kH);
   }
   int foreground_count() const {
     int n = 0;
@@ -42,7 +44,7 @@ class BackgroundModelTest : public ::testing::Test {
 
   SegmenterConfig config_;
   BackgroundModel model_;
-  std::vector<std::uint8_t> frame_, gate_, fg_;
+  std::vector<std::uint8_t> frame_, gate_, fg_, contrast_;
   bool shadow_rows_ = false;  // run the shadow test on every row
 };
 

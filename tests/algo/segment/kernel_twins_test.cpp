@@ -10,6 +10,7 @@
 
 #include "algo/image/bit_mask.hpp"
 #include "algo/segment/background_model.hpp"
+#include "algo/segment/cue_kernels.hpp"
 #include "algo/segment/distance_transform.hpp"
 #include "algo/segment/luma_downsampler.hpp"
 #include "algo/segment/mask_kernels.hpp"
@@ -26,6 +27,27 @@ std::vector<std::uint8_t> random_bytes(std::mt19937& rng, int n, int density_per
     b = density_percent < 0 ? static_cast<std::uint8_t>(byte(rng))
                             : (pct(rng) < density_percent ? 0xFF : 0);
   return v;
+}
+
+using RowKernel = void (*)(const std::uint8_t*, const std::uint8_t*, const std::uint8_t*, int,
+                           std::uint8_t*);
+
+// A kernel of three input rows against its scalar twin on random rows. With
+// `in_place` the output row starts as a random mask that the kernel edits;
+// otherwise the two outputs start different, so an unwritten byte shows.
+void expect_row_twins(std::uint32_t seed, RowKernel scalar, RowKernel vector, bool in_place) {
+  std::mt19937 rng(seed);
+  for (int n : kLengths) {
+    for (int density : {50, -1}) {
+      const auto a = random_bytes(rng, n, density), r = random_bytes(rng, n, density),
+                 b = random_bytes(rng, n, density);
+      std::vector<std::uint8_t> s(a.size(), 1), v(a.size(), 2);
+      if (in_place) s = v = random_bytes(rng, n, 70);
+      scalar(a.data(), r.data(), b.data(), n, s.data());
+      vector(a.data(), r.data(), b.data(), n, v.data());
+      ASSERT_EQ(s, v) << "n=" << n;
+    }
+  }
 }
 
 struct Mixture {
@@ -69,11 +91,13 @@ TEST(SegmentKernels, MixtureUpdateVectorEqualsScalar) {
           params.gain_half_q15 = static_cast<std::int16_t>(std::lround(gain * 16384.0F));
           Mixture scalar = random_mixture(rng, luma), vector = scalar;
           std::vector<std::uint8_t> fg_scalar(luma.size()), fg_vector(luma.size());
+          std::vector<std::uint8_t> contrast_scalar(luma.size()), contrast_vector(luma.size());
           classify_and_update_scalar(luma.data(), gate.data(), scalar.run(), luma.size(), params,
-                                     shadows, fg_scalar.data());
+                                     shadows, fg_scalar.data(), contrast_scalar.data());
           classify_and_update_neon(luma.data(), gate.data(), vector.run(), luma.size(), params,
-                                   shadows, fg_vector.data());
+                                   shadows, fg_vector.data(), contrast_vector.data());
           ASSERT_EQ(fg_scalar, fg_vector) << "n=" << n << " time=" << time_s;
+          ASSERT_EQ(contrast_scalar, contrast_vector) << "n=" << n << " time=" << time_s;
           ASSERT_TRUE(scalar == vector) << "n=" << n << " time=" << time_s;
         }
       }
@@ -140,17 +164,7 @@ TEST(SegmentKernels, UnpackVectorEqualsScalarAndInvertsPack) {
 }
 
 TEST(SegmentKernels, SobelVectorEqualsScalar) {
-  std::mt19937 rng(5);
-  for (int n : kLengths) {
-    for (int density : {50, -1}) {
-      const auto a = random_bytes(rng, n, density), r = random_bytes(rng, n, density),
-                 b = random_bytes(rng, n, density);
-      std::vector<std::uint8_t> s(a.size(), 1), v(a.size(), 2);
-      sobel_row_scalar(a.data(), r.data(), b.data(), n, s.data());
-      sobel_row_neon(a.data(), r.data(), b.data(), n, v.data());
-      ASSERT_EQ(s, v) << "n=" << n;
-    }
-  }
+  expect_row_twins(5, sobel_row_scalar, sobel_row_neon, false);
 }
 
 TEST(SegmentKernels, SobelFindsAVerticalStepOnBothSides) {
@@ -172,6 +186,71 @@ TEST(SegmentKernels, AndVectorEqualsScalar) {
     and_bytes_neon(a.data(), b.data(), n, v.data());
     ASSERT_EQ(s, v);
     ASSERT_EQ(s, v);
+  }
+}
+
+TEST(SegmentKernels, FringeRejectionVectorEqualsScalar) {
+  expect_row_twins(10, reject_fringe_row_scalar, reject_fringe_row_neon, true);
+}
+
+TEST(SegmentKernels, FringeRejectionDropsTheSpreadOfAStepOnly) {
+  // A smoothed step of 40 half-levels: 0, 10, 30, 40, 40 (the fringe carries a quarter).
+  const std::vector<std::uint8_t> contrast = {0, 0, 10, 30, 40, 40, 40, 40};
+  std::vector<std::uint8_t> fg = {0, 0, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};
+  reject_fringe_row_neon(contrast.data(), contrast.data(), contrast.data(), 8, fg.data());
+  EXPECT_EQ(fg, (std::vector<std::uint8_t>{0, 0, 0, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF}));
+  // A faint region with no fringe keeps every pixel.
+  const std::vector<std::uint8_t> faint = {0, 5, 6, 4, 7, 5, 6, 0};
+  std::vector<std::uint8_t> all(8, 0xFF);
+  reject_fringe_row_neon(faint.data(), faint.data(), faint.data(), 8, all.data());
+  EXPECT_EQ(all, std::vector<std::uint8_t>(8, 0xFF));
+}
+
+TEST(SegmentKernels, GradientVectorEqualsScalar) {
+  expect_row_twins(13, gradient_row_scalar, gradient_row_neon, false);
+  const std::uint8_t above[4] = {0, 10, 0, 0}, row[4] = {3, 0, 9, 0}, below[4] = {0, 4, 0, 0};
+  std::uint8_t out[4];
+  gradient_row_neon(above, row, below, 4, out);
+  EXPECT_EQ(out[1], 6 + 6);  // |9 - 3| + |4 - 10|
+  EXPECT_EQ(out[0], 0);
+  EXPECT_EQ(out[3], 0);
+}
+
+TEST(SegmentKernels, TextureCueVectorEqualsScalar) {
+  std::mt19937 rng(11);
+  for (int n : kLengths) {
+    for (const int drop : {1, 5, 200}) {
+      const auto min_drop = static_cast<std::uint8_t>(drop);
+      const auto background = random_bytes(rng, n, -1), edges = random_bytes(rng, n, -1);
+      const auto fg = random_bytes(rng, n, 30);
+      auto s = fg, v = fg;
+      texture_cue_row_scalar(background.data(), edges.data(), n, min_drop, s.data());
+      texture_cue_row_neon(background.data(), edges.data(), n, min_drop, v.data());
+      ASSERT_EQ(s, v) << "n=" << n;
+    }
+  }
+  // Grain of 12 that the frame shows as 4 is covered (12 - 1.5 * 4 = 6 >= 5);
+  // shown as 6 it is not (12 - 9 = 3).
+  const std::uint8_t background[2] = {12, 12}, edges[2] = {4, 6};
+  std::uint8_t fg[2] = {0, 0};
+  texture_cue_row_neon(background, edges, 2, 5, fg);
+  EXPECT_EQ(fg[0], 0xFF);
+  EXPECT_EQ(fg[1], 0);
+}
+
+TEST(SegmentKernels, MeanToLumaVectorEqualsScalar) {
+  std::mt19937 rng(12);
+  std::uniform_int_distribution<int> q7(0, 32767);
+  for (int n : kLengths) {
+    std::vector<std::int16_t> mean(static_cast<std::size_t>(n));
+    for (auto& m : mean)
+      m = static_cast<std::int16_t>(q7(rng));
+    mean[0] = 32767;  // rounds past 255: clamped
+    std::vector<std::uint8_t> s(mean.size()), v(mean.size());
+    mean_to_luma_row_scalar(mean.data(), n, s.data());
+    mean_to_luma_row_neon(mean.data(), n, v.data());
+    ASSERT_EQ(s, v) << "n=" << n;
+    ASSERT_EQ(s[0], 255);
   }
 }
 

@@ -2,6 +2,7 @@
 // small hand-made masks whose answers are known.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -65,6 +66,49 @@ TEST(BitMorphology, OpeningRemovesSpecksAndKeepsBodies) {
   dilate_square(m.view, scratch.view, 1);
   EXPECT_EQ(m.count(), 400);
   EXPECT_FALSE(m.view.get(50, 20));
+}
+
+TEST(BitMorphology, CountFilterMatchesACountOfTheNeighbourhood) {
+  std::mt19937 rng(5);
+  for (const int width : {7, 64, 130, 320}) {
+    Mask src(width, 9), dst(width, 9);
+    for (int y = 0; y < 9; ++y)
+      for (int x = 0; x < width; ++x)
+        src.view.set(x, y, rng() % 100 < 55);
+    for (int min_count = 0; min_count <= 10; ++min_count) {
+      count_filter_3x3(src.view, dst.view, min_count);
+      for (int y = 0; y < 9; ++y)
+        for (int x = 0; x < width; ++x) {
+          int n = 0;  // pixels outside the mask count as clear
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const int u = x + dx, v = y + dy;
+              n += u >= 0 && u < width && v >= 0 && v < 9 && src.view.get(u, v);
+            }
+          ASSERT_EQ(dst.view.get(x, y), n >= min_count)
+              << "x=" << x << " y=" << y << " width=" << width << " min_count=" << min_count;
+        }
+      for (int w = 0; w < dst.view.words_per_row; ++w) {  // padding stays clear
+        const int valid = std::clamp(width - w * 64, 0, 64);
+        if (valid < 64) {
+          ASSERT_EQ(valid == 0 ? dst.view.row(0)[w] : dst.view.row(0)[w] >> valid, 0U);
+        }
+      }
+    }
+  }
+}
+
+TEST(BitMorphology, MajorityRemovesSpecksFillsGapsAndKeepsEdges) {
+  Mask m(100, 40), out(100, 40);
+  m.rect(10, 10, 30, 30);
+  m.rect(20, 20, 21, 21, false);  // a one-pixel gap
+  m.rect(50, 20, 51, 21);         // one noisy pixel
+  count_filter_3x3(m.view, out.view, 5);
+  EXPECT_TRUE(out.view.get(20, 20));
+  EXPECT_FALSE(out.view.get(50, 20));
+  EXPECT_TRUE(out.view.get(10, 15));   // straight edges stay
+  EXPECT_FALSE(out.view.get(10, 10));  // corners round off
+  EXPECT_EQ(out.count(), 400 - 4);
 }
 
 TEST(BlobLabeller, SeparatesBlobsAndJoinsDiagonals) {

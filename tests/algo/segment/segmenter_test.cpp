@@ -94,6 +94,32 @@ TEST(Segmenter, FollowsSlowLightingWithoutLosingTheRunner) {
   EXPECT_GT(last, 0.90);
 }
 
+// Mean F1 over frames 10..39 of a runner in front of a grey wall of its own
+// luma: only the wall's grain, which the runner hides, gives most of it away.
+double grey_on_grey_f1(const SegmenterConfig& config) {
+  SceneRun run(160, 120);
+  run.scene.use_grey_wall(120.0F, 4.0F);
+  run.options.runner_luma = 120;
+  run.options.noise_sigma = 1.0F;
+  if (!run.seg.configure(config, 160, 120).is_ok()) return 0.0;
+  run.learn();
+  double sum = 0.0;
+  for (int t = 0; t < 40; ++t) {
+    auto r = run.step(t);
+    if (!r.is_ok()) return 0.0;
+    if (t >= 10) sum += f1_score(r->silhouette, run.scene.truth()) / 30;
+  }
+  return sum;
+}
+
+TEST(Segmenter, FindsARunnerWhoseLumaMatchesTheBackground) {
+  SegmenterConfig without = test_config();
+  without.texture_cue = false;
+  const double f1 = grey_on_grey_f1(test_config()), f1_luma_only = grey_on_grey_f1(without);
+  EXPECT_GT(f1, 0.78) << "luma only: " << f1_luma_only;  // measured 0.84 (luma only 0.39)
+  EXPECT_GT(f1, f1_luma_only + 0.3);
+}
+
 TEST(Segmenter, ShadowsAreNotPartOfTheSilhouette) {
   SegmenterConfig with = test_config(), without = test_config();
   without.suppress_shadows = false;

@@ -42,6 +42,20 @@ class SyntheticScene {
     truth_.resize(texture_.size());
   }
 
+  // Replaces the background with a grey wall of `luma`: faint blotches
+  // (+-4) and a fixed fine grain (sigma `grain`), like paint under a camera.
+  // A runner of the same luma differs from it only by the grain it hides.
+  void use_grey_wall(float luma, float grain) {
+    std::normal_distribution<float> fine(0.0F, grain);
+    for (int y = 0; y < height_; ++y)
+      for (int x = 0; x < width_; ++x)
+        texture_[static_cast<std::size_t>(y * width_ + x)] =
+            luma +
+            4.0F * std::sin(static_cast<float>(x) * 0.15F + 1.0F) *
+                std::cos(static_cast<float>(y) * 0.11F) +
+            fine(rng_);
+  }
+
   // Renders one frame; returns the luma view (valid until the next call).
   GrayView render(const SceneOptions& o) {
     std::normal_distribution<float> noise(0.0F, o.noise_sigma);

@@ -1,0 +1,117 @@
+#include "algo/segment/cue_kernels.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "algo/core/neon.hpp"
+
+namespace stridecam {
+
+void reject_fringe_row_scalar(const std::uint8_t* above, const std::uint8_t* row,
+                              const std::uint8_t* below, int width, std::uint8_t* foreground) {
+  for (int x = 1; x + 1 < width; ++x) {
+    int largest = 0;
+    for (int dx = -1; dx <= 1; ++dx)
+      largest = std::max({largest, int{above[x + dx]}, int{row[x + dx]}, int{below[x + dx]}});
+    if (2 * row[x] < largest) foreground[x] = 0;
+  }
+}
+
+namespace {
+
+// The fringe test for the 16 pixels from x (x >= 1, x + 17 <= width).
+inline void reject_fringe_16(const std::uint8_t* above, const std::uint8_t* row,
+                             const std::uint8_t* below, int x, std::uint8_t* foreground) {
+  const uint8x16_t fg = vld1q_u8(foreground + x);
+  const uint64x2_t any = vreinterpretq_u64_u8(fg);
+  if ((vgetq_lane_u64(any, 0) | vgetq_lane_u64(any, 1)) == 0) return;  // most of a frame
+  const uint8x16_t left =
+      vmaxq_u8(vmaxq_u8(vld1q_u8(above + x - 1), vld1q_u8(row + x - 1)), vld1q_u8(below + x - 1));
+  const uint8x16_t centre = vld1q_u8(row + x);
+  const uint8x16_t middle = vmaxq_u8(vmaxq_u8(vld1q_u8(above + x), centre), vld1q_u8(below + x));
+  const uint8x16_t right =
+      vmaxq_u8(vmaxq_u8(vld1q_u8(above + x + 1), vld1q_u8(row + x + 1)), vld1q_u8(below + x + 1));
+  const uint8x16_t largest = vmaxq_u8(vmaxq_u8(left, middle), right);
+  // 2c < largest <=> c < ceil(largest / 2), without overflowing a byte.
+  const uint8x16_t fringe = vcltq_u8(centre, vrhaddq_u8(largest, vdupq_n_u8(0)));
+  vst1q_u8(foreground + x, vbicq_u8(fg, fringe));
+}
+
+}  // namespace
+
+void reject_fringe_row_neon(const std::uint8_t* above, const std::uint8_t* row,
+                            const std::uint8_t* below, int width, std::uint8_t* foreground) {
+  if (width < 18) {
+    reject_fringe_row_scalar(above, row, below, width, foreground);
+    return;
+  }
+  // Reads reach x + 16, so stop 17 short of the row's end; the last pixels
+  // are one more block that overlaps the previous (clearing is idempotent).
+  int x = 1;
+  for (; x + 17 <= width; x += 16)
+    reject_fringe_16(above, row, below, x, foreground);
+  if (x + 1 < width) reject_fringe_16(above, row, below, width - 17, foreground);
+}
+
+void gradient_row_scalar(const std::uint8_t* above, const std::uint8_t* row,
+                         const std::uint8_t* below, int width, std::uint8_t* out) {
+  if (width <= 0) return;
+  out[0] = 0;
+  for (int x = 1; x + 1 < width; ++x)
+    out[x] = static_cast<std::uint8_t>(
+        std::min(255, std::abs(row[x + 1] - row[x - 1]) + std::abs(below[x] - above[x])));
+  if (width > 1) out[width - 1] = 0;
+}
+
+void gradient_row_neon(const std::uint8_t* above, const std::uint8_t* row,
+                       const std::uint8_t* below, int width, std::uint8_t* out) {
+  if (width < 18) {
+    gradient_row_scalar(above, row, below, width, out);
+    return;
+  }
+  const auto block = [&](int x) {
+    const uint8x16_t across = vabdq_u8(vld1q_u8(row + x + 1), vld1q_u8(row + x - 1));
+    const uint8x16_t down = vabdq_u8(vld1q_u8(below + x), vld1q_u8(above + x));
+    vst1q_u8(out + x, vqaddq_u8(across, down));
+  };
+  int x = 1;
+  for (; x + 17 <= width; x += 16)
+    block(x);
+  if (x + 1 < width) block(width - 17);  // the last pixels again, overlapping
+  out[0] = 0;
+  out[width - 1] = 0;
+}
+
+void texture_cue_row_scalar(const std::uint8_t* background_edges, const std::uint8_t* edges,
+                            int count, std::uint8_t min_drop, std::uint8_t* foreground) {
+  for (int i = 0; i < count; ++i)
+    if (std::max(0, background_edges[i] - std::min(255, edges[i] + edges[i] / 2)) >= min_drop)
+      foreground[i] = 0xFF;
+}
+
+void texture_cue_row_neon(const std::uint8_t* background_edges, const std::uint8_t* edges,
+                          int count, std::uint8_t min_drop, std::uint8_t* foreground) {
+  const uint8x16_t threshold = vdupq_n_u8(min_drop);
+  int i = 0;
+  for (; i + 16 <= count; i += 16) {
+    const uint8x16_t edge = vld1q_u8(edges + i);
+    const uint8x16_t drop =
+        vqsubq_u8(vld1q_u8(background_edges + i), vqaddq_u8(edge, vshrq_n_u8(edge, 1)));
+    vst1q_u8(foreground + i, vorrq_u8(vld1q_u8(foreground + i), vcgeq_u8(drop, threshold)));
+  }
+  texture_cue_row_scalar(background_edges + i, edges + i, count - i, min_drop, foreground + i);
+}
+
+void mean_to_luma_row_scalar(const std::int16_t* mean_q7, int count, std::uint8_t* luma) {
+  for (int i = 0; i < count; ++i)
+    luma[i] = static_cast<std::uint8_t>(std::clamp((mean_q7[i] + 64) >> 7, 0, 255));
+}
+
+void mean_to_luma_row_neon(const std::int16_t* mean_q7, int count, std::uint8_t* luma) {
+  int i = 0;
+  for (; i + 8 <= count; i += 8)
+    vst1_u8(luma + i, vqrshrun_n_s16(vld1q_s16(mean_q7 + i), 7));
+  mean_to_luma_row_scalar(mean_q7 + i, count - i, luma + i);
+}
+
+}  // namespace stridecam

@@ -1,0 +1,44 @@
+// Per-row kernels of the segmenter's extra foreground cues, NEON paths with
+// scalar twins that tests hold equal. Contrast bytes are |luma - background|
+// in half-luma steps (saturated at 255), as classify_and_update writes them.
+#pragma once
+
+#include <cstdint>
+
+namespace stridecam {
+
+// The fringe test of row y: a foreground byte of `foreground` is cleared when
+// twice its contrast is below the largest contrast of its 3x3 neighbourhood
+// (rows above/row/below). Smoothing and partial coverage spread a contrasty
+// runner by a pixel that carries about a quarter of the step; its inner
+// neighbour carries three quarters, so this takes the spread back without an
+// erosion. The first and last columns are left as they are.
+void reject_fringe_row_scalar(const std::uint8_t* above, const std::uint8_t* row,
+                              const std::uint8_t* below, int width, std::uint8_t* foreground);
+void reject_fringe_row_neon(const std::uint8_t* above, const std::uint8_t* row,
+                            const std::uint8_t* below, int width, std::uint8_t* foreground);
+
+// A cheap edge response of row y for the texture test (the input is already
+// smoothed): min(255, |row[x+1] - row[x-1]| + |below[x] - above[x]|); the
+// first and last columns are 0.
+void gradient_row_scalar(const std::uint8_t* above, const std::uint8_t* row,
+                         const std::uint8_t* below, int width, std::uint8_t* out);
+void gradient_row_neon(const std::uint8_t* above, const std::uint8_t* row,
+                       const std::uint8_t* below, int width, std::uint8_t* out);
+
+// The texture test: a pixel becomes foreground (0xFF) where the background's
+// edge response exceeds 1.5 times the current one (edges + edges / 2,
+// saturated) by at least `min_drop`: something plain covers the wall's grain.
+// The factor keeps a frame up to a third darker than the background (light
+// the brightness gain has not caught up with yet) from looking covered.
+// Other bytes stay as they are.
+void texture_cue_row_scalar(const std::uint8_t* background_edges, const std::uint8_t* edges,
+                            int count, std::uint8_t min_drop, std::uint8_t* foreground);
+void texture_cue_row_neon(const std::uint8_t* background_edges, const std::uint8_t* edges,
+                          int count, std::uint8_t min_drop, std::uint8_t* foreground);
+
+// Q7 means to rounded 8-bit luma: (mean + 64) >> 7, clamped to 0..255.
+void mean_to_luma_row_scalar(const std::int16_t* mean_q7, int count, std::uint8_t* luma);
+void mean_to_luma_row_neon(const std::int16_t* mean_q7, int count, std::uint8_t* luma);
+
+}  // namespace stridecam
