@@ -231,9 +231,12 @@ TEST(DeviceTracking, PressLearnTrackPressStreamsAndStoresTheStrides) {
   EXPECT_EQ(phone.summaries, 1u);
   EXPECT_GT(c.valid_frames, c.frames_processed / 2);
   // Strides are lost to the tracker deciding sides (frames before are
-  // invalid) and the gait detector's 1 s warm-up: about three. A swap or a
-  // lost foot costs a stride more; an invented one would exceed the truth.
-  EXPECT_GE(phone.strides, truth_strides - 6);
+  // invalid) and the gait detector's 1 s warm-up: about three. A left/right
+  // swap episode on the segmenter's silhouettes (issue 5: not yet zero; this
+  // clip has one of ~0.5 s) costs four: the strides around it have two
+  // strikes of one foot and are dropped, never reported wrong. An invented
+  // stride would exceed the truth.
+  EXPECT_GE(phone.strides, truth_strides - 7);
   EXPECT_LE(phone.strides, truth_strides + 1);
   EXPECT_NEAR(phone_hz / truth_hz, 1.0, 0.05);
   EXPECT_GE(phone.gait_events, 2 * phone.strides);
