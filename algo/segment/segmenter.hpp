@@ -88,6 +88,7 @@ class Segmenter {
   void track();
   void clean_up();
   void add_cues();
+  void keep_cue_outside_dark_shadow(int y, int x_begin, int count);
   void refresh_background_edges(int first_row, int rows);
   void calibrate_texture_threshold(bool from_noise);
   void select_runner(const PixelBox& search);
@@ -129,6 +130,7 @@ class Segmenter {
   // the background as luma and its Sobel response (refreshed a few rows a
   // frame as the model adapts), and one row of the frame's Sobel response.
   std::vector<std::uint8_t> contrast_, background_luma_, background_edges_, frame_edges_;
+  std::vector<std::uint8_t> cue_row_;  // the texture cue of one shadow-band row
   int edge_refresh_row_ = 0;
   std::uint8_t texture_min_drop_ = 5;
   float gain_ = 1.0F;

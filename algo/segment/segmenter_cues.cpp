@@ -61,6 +61,26 @@ void Segmenter::calibrate_texture_threshold(bool from_noise) {
   texture_min_drop_ = static_cast<std::uint8_t>(std::min(threshold, 255));
 }
 
+// In the band where shadows fall a dark shadow also hides the floor's
+// texture, so there the texture cue only counts pixels at least
+// kMaxShadowDarkeningPct of the background's luma: a shadow lighter than
+// that keeps enough texture not to trigger the cue (its factor is 1.5), and
+// the near shoe on the belt, as light as the wall behind it and only seen by
+// its texture, is kept (tracking bench, segmenter silhouettes: r_min over the
+// scenarios 0.74 -> 0.86, nominal near-foot r 0.81 -> 0.97; skipping the band
+// entirely was the previous design; requiring "not darker" lost the shoe).
+void Segmenter::keep_cue_outside_dark_shadow(int y, int x_begin, int count) {
+  constexpr int kMaxShadowDarkeningPct = 67;  // luma >= 67 % of the background's
+  const std::ptrdiff_t row = std::ptrdiff_t{y} * width_ + x_begin;
+  const std::uint8_t* input = model_input_.data() + row;
+  const std::uint8_t* background = background_luma_.data() + row;
+  std::uint8_t* raw = raw_.data() + row;
+  for (int i = 0; i < count; ++i)
+    if (cue_row_[static_cast<std::size_t>(i)] != 0 &&
+        100 * input[i] >= kMaxShadowDarkeningPct * background[i])
+      raw[i] = 0xFF;
+}
+
 void Segmenter::add_cues() {
   if (config_.reject_fringe) {
     for (int y = 1; y + 1 < height_; ++y) {
@@ -81,12 +101,15 @@ void Segmenter::add_cues() {
   // Edges on columns [x0 - 1, x1 + 1): its outputs x0 .. x1 - 1 are whole.
   const int x0 = near.x0 - 1, n = near.width() + 2;
   for (int y = near.y0; y < near.y1; ++y) {
-    if (y >= shadow_row_begin_ && y < shadow_row_end_) continue;
     const std::ptrdiff_t row = std::ptrdiff_t{y} * width_;
     const std::uint8_t* input = model_input_.data() + row + x0;
     gradient_row_neon(input - width_, input, input + width_, n, frame_edges_.data() + x0);
+    const bool shadow_band = y >= shadow_row_begin_ && y < shadow_row_end_;
+    std::uint8_t* out = shadow_band ? cue_row_.data() : raw_.data() + row + near.x0;
+    if (shadow_band) std::fill_n(out, near.width(), std::uint8_t{0});
     texture_cue_row_neon(background_edges_.data() + row + near.x0, frame_edges_.data() + near.x0,
-                         near.width(), texture_min_drop_, raw_.data() + row + near.x0);
+                         near.width(), texture_min_drop_, out);
+    if (shadow_band) keep_cue_outside_dark_shadow(y, near.x0, near.width());
   }
 }
 

@@ -138,8 +138,12 @@ TEST(Segmenter, ShadowsAreNotPartOfTheSilhouette) {
     }
     (suppress ? f1_with : f1_without) = sum;
   }
-  EXPECT_GT(f1_with, 0.92) << "without suppression: " << f1_without;
-  EXPECT_GT(f1_with, f1_without + 0.05);
+  // Measured 0.917 with suppression, 0.868 without. The texture cue also
+  // runs in the shadow band (for a light shoe on the belt, see
+  // Segmenter::keep_cue_outside_dark_shadow) and admits a few pixels of the
+  // shadow's rim here: 0.93 before it.
+  EXPECT_GT(f1_with, 0.91) << "without suppression: " << f1_without;
+  EXPECT_GT(f1_with, f1_without + 0.04);
 }
 
 TEST(Segmenter, ReportsARunnerPresentFromTheFirstFrameAndAcceptsABackgroundImage) {

@@ -293,11 +293,14 @@ TEST(DeviceTracking, LiveTrackingAllocatesNothingOver1200Frames) {
   SessionStore store(stridecam::testing::fresh_test_dir("device_tracking_allocations"));
   ASSERT_TRUE(store.prepare().is_ok());
   SessionRecorder recorder(store, {});
-  SessionPipeline pipeline(camera, processor, link, recorder, pipeline_settings_for(video));
+  ObservedSink storage(recorder);
+  SessionPipeline pipeline(camera, processor, link, storage, pipeline_settings_for(video));
   ASSERT_TRUE(pipeline.configure().is_ok());
   ASSERT_TRUE(pipeline.start_session().is_ok());
-  // Into steady state: tracking with decided sides and the first strides out.
-  ASSERT_TRUE(wait_for([&] { return link.strides.load() >= 2; }, 240'000));
+  // Into steady state: tracking with decided sides and the first strides out,
+  // and the recorder past its one-off work (files opened, model written).
+  ASSERT_TRUE(
+      wait_for([&] { return link.strides.load() >= 2 && storage.models.load() == 1; }, 240'000));
   std::uint64_t allocations = 0, frames = 0, valid = 0;
   const int strides_before = link.strides.load();
   {

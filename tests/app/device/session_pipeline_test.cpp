@@ -50,11 +50,16 @@ TEST(SessionPipeline, SteadyStateAllocatesNothingOver1200Frames) {
   SessionStore store(fresh_test_dir("pipeline_allocations"));
   ASSERT_TRUE(store.prepare().is_ok());
   SessionRecorder recorder(store, {});
-  SessionPipeline pipeline(camera, processor, link, recorder, pipeline_settings_for(cam_settings));
+  ObservedSink storage(recorder);
+  SessionPipeline pipeline(camera, processor, link, storage, pipeline_settings_for(cam_settings));
   ASSERT_TRUE(pipeline.configure().is_ok());
   ASSERT_TRUE(pipeline.start_session().is_ok());
   ASSERT_TRUE(wait_for([&] { return pipeline.progress().frames_processed >= 200; }));
   ASSERT_EQ(pipeline.progress().phase, ProcessingPhase::kTracking);
+  // The recorder opens its files and writes the model once per session, on
+  // its own thread: on a loaded machine that can lag the processing thread,
+  // so the steady state starts once it has done so.
+  ASSERT_TRUE(wait_for([&] { return storage.models.load() == 1 && storage.frames.load() >= 200; }));
   std::uint64_t allocations = 0, frames = 0;
   {
     stridecam::testing::AllocationGuard guard;

@@ -33,6 +33,36 @@ class CountingSink : public SessionSink {
   std::atomic<bool> event_seen[16] = {};
 };
 
+// Forwards everything to another sink (the recorder) and counts what went
+// through, so a test can wait until the sink's thread has handled the
+// session's one-off records (files opened, the model written) before it
+// measures the steady state.
+class ObservedSink final : public SessionSink {
+ public:
+  explicit ObservedSink(SessionSink& inner) : inner_(inner) {}
+  void on_session_start(const SessionStartInfo& i) override { inner_.on_session_start(i); }
+  void on_frame(const FrameResult& r) override {
+    inner_.on_frame(r);
+    ++frames;
+  }
+  void on_event(const DeviceEvent& e) override { inner_.on_event(e); }
+  void on_status(const PipelineCounters& c) override { inner_.on_status(c); }
+  void on_session_end(const SessionSummary& s) override { inner_.on_session_end(s); }
+  void on_model(std::string_view text) override {
+    inner_.on_model(text);
+    ++models;
+  }
+  void on_gait_event(const GaitEvent& e) override { inner_.on_gait_event(e); }
+  void on_stride(const Stride& s) override { inner_.on_stride(s); }
+  bool gave_up() const override { return inner_.gave_up(); }
+
+  std::atomic<int> models{0};
+  std::atomic<std::uint64_t> frames{0};
+
+ private:
+  SessionSink& inner_;
+};
+
 // Blocks in on_frame until release(): the link is wedged.
 class BlockingSink final : public CountingSink {
  public:
