@@ -40,6 +40,9 @@ if(CMAKE_CROSSCOMPILING_EMULATOR)
   target_compile_definitions(device_soak_test PRIVATE STRIDECAM_UNDER_EMULATOR=1)
   target_compile_definitions(device_tracking_e2e_test PRIVATE STRIDECAM_UNDER_EMULATOR=1)
 endif()
+if(STRIDECAM_SANITIZE)  # a Debug build with ASan tracks ~5 frames/s
+  target_compile_definitions(device_tracking_e2e_test PRIVATE STRIDECAM_SANITIZER_BUILD=1)
+endif()
 stridecam_add_test(NAME gait_records_test SOURCES gait_records_test.cpp
                    LIBS stridecam_device stridecam_serial)
 stridecam_add_test(NAME link_session_sink_test SOURCES link_session_sink_test.cpp

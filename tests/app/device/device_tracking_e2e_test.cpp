@@ -45,7 +45,9 @@ using namespace stridecam::device::testing;
 using Clock = std::chrono::steady_clock;
 constexpr std::int64_t kMs = 1'000'000;
 
-#if defined(STRIDECAM_UNDER_EMULATOR)
+#if defined(STRIDECAM_SANITIZER_BUILD)
+constexpr double kPace = 0.06;  // the clip's 60 fps as 3.6 fps: -O0 + ASan tracks ~5
+#elif defined(STRIDECAM_UNDER_EMULATOR)
 constexpr double kPace = 0.25;
 #else
 constexpr double kPace = 1.0;
@@ -231,11 +233,12 @@ TEST(DeviceTracking, PressLearnTrackPressStreamsAndStoresTheStrides) {
   EXPECT_EQ(phone.summaries, 1u);
   EXPECT_GT(c.valid_frames, c.frames_processed / 2);
   // Strides are lost to the tracker deciding sides (frames before are
-  // invalid) and the gait detector's 1 s warm-up: about three. A left/right
-  // swap episode on the segmenter's silhouettes (issue 5: not yet zero; this
-  // clip has one of ~0.5 s) costs four: the strides around it have two
-  // strikes of one foot and are dropped, never reported wrong. An invented
-  // stride would exceed the truth.
+  // invalid) and the gait detector's 1 s warm-up: about three (23 of 26
+  // measured). The bound allows one short left/right swap episode on top
+  // (seen on this clip before the near shoe was segmented on the belt): it
+  // costs four, as the strides around it have two strikes of one foot and
+  // are dropped, never reported wrong. An invented stride would exceed the
+  // truth.
   EXPECT_GE(phone.strides, truth_strides - 7);
   EXPECT_LE(phone.strides, truth_strides + 1);
   EXPECT_NEAR(phone_hz / truth_hz, 1.0, 0.05);
@@ -282,6 +285,11 @@ TEST(DeviceTracking, PressLearnTrackPressStreamsAndStoresTheStrides) {
 }
 
 TEST(DeviceTracking, LiveTrackingAllocatesNothingOver1200Frames) {
+#if defined(STRIDECAM_SANITIZER_BUILD)
+  // ASan owns malloc (the guard counts operator new only) and tracks ~5
+  // frames/s: the host and arm64 builds measure this.
+  GTEST_SKIP() << "allocation counting is measured by the non-sanitizer builds";
+#endif
   ASSERT_TRUE(clip().status.is_ok()) << clip().status.message();
   // The running part of the clip over and over: a tracker that loses the
   // runner at each jump and finds it again must not allocate either.
