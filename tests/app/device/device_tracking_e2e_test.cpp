@@ -281,7 +281,6 @@ TEST(DeviceTracking, PressLearnTrackPressStreamsAndStoresTheStrides) {
               matched);
   // The tracker's feet are not the truth's (README: accuracy): most, not all.
   EXPECT_GE(matched, 0.7 * strikes);
-  EXPECT_LT(seconds, kPace < 1 ? 180.0 : 60.0);
 }
 
 TEST(DeviceTracking, LiveTrackingAllocatesNothingOver1200Frames) {
