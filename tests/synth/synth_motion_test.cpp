@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "tests/support/pearson.hpp"
 #include "tests/synth/angles.hpp"
 #include "tests/synth/loop.hpp"
 #include "tests/synth/motion.hpp"
@@ -11,18 +12,6 @@
 
 namespace stridecam::synth {
 namespace {
-
-double corr(const std::vector<double>& a, const std::vector<double>& b) {
-  double ma = 0, mb = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    ma += a[i], mb += b[i];
-  ma /= static_cast<double>(a.size()), mb /= static_cast<double>(b.size());
-  double sab = 0, saa = 0, sbb = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    sab += (a[i] - ma) * (b[i] - mb), saa += (a[i] - ma) * (a[i] - ma),
-        sbb += (b[i] - mb) * (b[i] - mb);
-  return sab / std::sqrt(saa * sbb);
-}
 
 Motion fukuchi() {
   testing::require_data();
@@ -98,8 +87,8 @@ TEST(SynthMotion, ArmsSwingInCounterPhaseToTheLegs) {
     r_thigh.push_back(a[kRThigh]);
     trunk.push_back(a[kTrunk]);
   }
-  EXPECT_LT(corr(r_arm, r_thigh), -0.8);
-  EXPECT_GT(corr(l_arm, r_thigh), 0.8);
+  EXPECT_LT(stridecam::testing::pearson_r(r_arm, r_thigh), -0.8);
+  EXPECT_GT(stridecam::testing::pearson_r(l_arm, r_thigh), 0.8);
   const auto [lo, hi] = std::minmax_element(trunk.begin(), trunk.end());
   EXPECT_GT(*lo, 3.0);  // a forward lean that oscillates a little
   EXPECT_LT(*hi, 11.0);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "tests/support/pearson.hpp"
 #include "tests/synth/test_support.hpp"
 
 namespace stridecam::synth {
@@ -157,13 +158,7 @@ TEST(SynthValidation, ClipAnglesReproduceTheKneeCycle) {
       mean[i] += ((1 - w) * std::stod(angles[a][knee]) + w * std::stod(angles[a + 1][knee])) /
                  static_cast<double>(strikes.size() - 1);
     }
-  double mx = 0, my = 0, sxy = 0, sxx = 0, syy = 0;
-  for (int i = 0; i < 101; ++i)
-    mx += mean[i] / 101, my += ref[i] / 101;
-  for (int i = 0; i < 101; ++i)
-    sxy += (mean[i] - mx) * (ref[i] - my), sxx += (mean[i] - mx) * (mean[i] - mx),
-        syy += (ref[i] - my) * (ref[i] - my);
-  EXPECT_GE(sxy / std::sqrt(sxx * syy), 0.95);
+  EXPECT_GE(stridecam::testing::pearson_r(mean, ref), 0.95);
   EXPECT_NEAR(*std::max_element(mean.begin(), mean.end()),
               *std::max_element(ref.begin(), ref.end()), 8.0);
 }

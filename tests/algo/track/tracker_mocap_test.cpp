@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "algo/track/tracker.hpp"
+#include "tests/support/pearson.hpp"
 #include "tests/synth/clip_renderer.hpp"
 #include "tests/synth/generator.hpp"
 #include "tests/synth/test_support.hpp"
@@ -21,22 +22,6 @@ namespace {
 struct Pairs {
   std::vector<double> tracked, truth;
 };
-
-double pearson(const Pairs& p) {
-  const auto n = static_cast<double>(p.tracked.size());
-  double ma = 0, mb = 0;
-  for (std::size_t i = 0; i < p.tracked.size(); ++i) {
-    ma += p.tracked[i] / n;
-    mb += p.truth[i] / n;
-  }
-  double sab = 0, saa = 0, sbb = 0;
-  for (std::size_t i = 0; i < p.tracked.size(); ++i) {
-    sab += (p.tracked[i] - ma) * (p.truth[i] - mb);
-    saa += (p.tracked[i] - ma) * (p.tracked[i] - ma);
-    sbb += (p.truth[i] - mb) * (p.truth[i] - mb);
-  }
-  return sab / std::sqrt(saa * sbb);
-}
 
 double bias(const Pairs& p) {
   double sum = 0;
@@ -99,7 +84,8 @@ TEST(TrackerOnMotionCapture, LegSegmentsFollowTheMarkers) {
   EXPECT_GE(tracked, running * 99 / 100) << "valid frames once the runner is in view";
   const char* names[kLegColumns] = {"r_thigh", "l_thigh", "r_shank", "l_shank", "r_foot", "l_foot"};
   for (int c = 0; c < kLegColumns; ++c) {
-    const double r = pearson(pairs[c]), b = bias(pairs[c]);
+    const double r = stridecam::testing::pearson_r(pairs[c].tracked, pairs[c].truth);
+    const double b = bias(pairs[c]);
     std::printf("%-8s r %.4f bias %+.2f deg (%zu frames)\n", names[c], r, b,
                 pairs[c].tracked.size());
     EXPECT_GE(r, 0.98) << names[c];
