@@ -7,31 +7,58 @@
 
 namespace stridecam {
 
-void reject_fringe_row_scalar(const std::uint8_t* above, const std::uint8_t* row,
-                              const std::uint8_t* below, int width, std::uint8_t* foreground) {
+void brighter_row_scalar(const std::uint8_t* luma, const std::uint8_t* background, int count,
+                         std::uint8_t* out) {
+  for (int i = 0; i < count; ++i)
+    out[i] = luma[i] > background[i] ? 0xFF : 0;
+}
+
+void brighter_row_neon(const std::uint8_t* luma, const std::uint8_t* background, int count,
+                       std::uint8_t* out) {
+  int i = 0;
+  for (; i + 16 <= count; i += 16)
+    vst1q_u8(out + i, vcgtq_u8(vld1q_u8(luma + i), vld1q_u8(background + i)));
+  brighter_row_scalar(luma + i, background + i, count - i, out + i);
+}
+
+void reject_fringe_row_scalar(ThreeRows contrast, ThreeRows brighter, int width,
+                              std::uint8_t* foreground) {
+  const std::uint8_t* c[3] = {contrast.above, contrast.row, contrast.below};
+  const std::uint8_t* b[3] = {brighter.above, brighter.row, brighter.below};
   for (int x = 1; x + 1 < width; ++x) {
     int largest = 0;
-    for (int dx = -1; dx <= 1; ++dx)
-      largest = std::max({largest, int{above[x + dx]}, int{row[x + dx]}, int{below[x + dx]}});
-    if (2 * row[x] < largest) foreground[x] = 0;
+    for (int r = 0; r < 3; ++r) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (b[r][x + dx] == brighter.row[x]) largest = std::max(largest, int{c[r][x + dx]});
+      }
+    }
+    if (2 * contrast.row[x] < largest) foreground[x] = 0;
   }
 }
 
 namespace {
 
+// Contrast of one neighbour, 0 where it lies on the other side of the background.
+inline uint8x16_t same_side_contrast(const std::uint8_t* contrast, const std::uint8_t* brighter,
+                                     int x, uint8x16_t centre_brighter) {
+  return vandq_u8(vld1q_u8(contrast + x), vceqq_u8(vld1q_u8(brighter + x), centre_brighter));
+}
+
 // The fringe test for the 16 pixels from x (x >= 1, x + 17 <= width).
-inline void reject_fringe_16(const std::uint8_t* above, const std::uint8_t* row,
-                             const std::uint8_t* below, int x, std::uint8_t* foreground) {
+inline void reject_fringe_16(ThreeRows contrast, ThreeRows brighter, int x,
+                             std::uint8_t* foreground) {
   const uint8x16_t fg = vld1q_u8(foreground + x);
   const uint64x2_t any = vreinterpretq_u64_u8(fg);
   if ((vgetq_lane_u64(any, 0) | vgetq_lane_u64(any, 1)) == 0) return;  // most of a frame
-  const uint8x16_t left =
-      vmaxq_u8(vmaxq_u8(vld1q_u8(above + x - 1), vld1q_u8(row + x - 1)), vld1q_u8(below + x - 1));
-  const uint8x16_t centre = vld1q_u8(row + x);
-  const uint8x16_t middle = vmaxq_u8(vmaxq_u8(vld1q_u8(above + x), centre), vld1q_u8(below + x));
-  const uint8x16_t right =
-      vmaxq_u8(vmaxq_u8(vld1q_u8(above + x + 1), vld1q_u8(row + x + 1)), vld1q_u8(below + x + 1));
-  const uint8x16_t largest = vmaxq_u8(vmaxq_u8(left, middle), right);
+  const uint8x16_t side = vld1q_u8(brighter.row + x);
+  const std::uint8_t* c[3] = {contrast.above, contrast.row, contrast.below};
+  const std::uint8_t* b[3] = {brighter.above, brighter.row, brighter.below};
+  uint8x16_t largest = vdupq_n_u8(0);
+  for (int r = 0; r < 3; ++r) {
+    for (int dx = -1; dx <= 1; ++dx)
+      largest = vmaxq_u8(largest, same_side_contrast(c[r], b[r], x + dx, side));
+  }
+  const uint8x16_t centre = vld1q_u8(contrast.row + x);
   // 2c < largest <=> c < ceil(largest / 2), without overflowing a byte.
   const uint8x16_t fringe = vcltq_u8(centre, vrhaddq_u8(largest, vdupq_n_u8(0)));
   vst1q_u8(foreground + x, vbicq_u8(fg, fringe));
@@ -39,18 +66,18 @@ inline void reject_fringe_16(const std::uint8_t* above, const std::uint8_t* row,
 
 }  // namespace
 
-void reject_fringe_row_neon(const std::uint8_t* above, const std::uint8_t* row,
-                            const std::uint8_t* below, int width, std::uint8_t* foreground) {
+void reject_fringe_row_neon(ThreeRows contrast, ThreeRows brighter, int width,
+                            std::uint8_t* foreground) {
   if (width < 18) {
-    reject_fringe_row_scalar(above, row, below, width, foreground);
+    reject_fringe_row_scalar(contrast, brighter, width, foreground);
     return;
   }
   // Reads reach x + 16, so stop 17 short of the row's end; the last pixels
   // are one more block that overlaps the previous (clearing is idempotent).
   int x = 1;
   for (; x + 17 <= width; x += 16)
-    reject_fringe_16(above, row, below, x, foreground);
-  if (x + 1 < width) reject_fringe_16(above, row, below, width - 17, foreground);
+    reject_fringe_16(contrast, brighter, x, foreground);
+  if (x + 1 < width) reject_fringe_16(contrast, brighter, width - 17, foreground);
 }
 
 void gradient_row_scalar(const std::uint8_t* above, const std::uint8_t* row,

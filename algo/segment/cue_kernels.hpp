@@ -7,16 +7,33 @@
 
 namespace stridecam {
 
+// Three vertically adjacent rows of a plane, for the 3x3 kernels.
+struct ThreeRows {
+  const std::uint8_t* above;
+  const std::uint8_t* row;
+  const std::uint8_t* below;
+};
+
+// Where the frame is brighter than the background: 0xFF, else 0.
+void brighter_row_scalar(const std::uint8_t* luma, const std::uint8_t* background, int count,
+                         std::uint8_t* out);
+void brighter_row_neon(const std::uint8_t* luma, const std::uint8_t* background, int count,
+                       std::uint8_t* out);
+
 // The fringe test of row y: a foreground byte of `foreground` is cleared when
 // twice its contrast is below the largest contrast of its 3x3 neighbourhood
-// (rows above/row/below). Smoothing and partial coverage spread a contrasty
-// runner by a pixel that carries about a quarter of the step; its inner
-// neighbour carries three quarters, so this takes the spread back without an
-// erosion. The first and last columns are left as they are.
-void reject_fringe_row_scalar(const std::uint8_t* above, const std::uint8_t* row,
-                              const std::uint8_t* below, int width, std::uint8_t* foreground);
-void reject_fringe_row_neon(const std::uint8_t* above, const std::uint8_t* row,
-                            const std::uint8_t* below, int width, std::uint8_t* foreground);
+// among the neighbours on the same side of the background (both brighter or
+// both not). Smoothing and partial coverage spread a contrasty runner by a
+// pixel that carries about a quarter of the step; its inner neighbour
+// carries three quarters, so this takes the spread back without an erosion.
+// A blend lies between the runner and the background, so a pixel brighter
+// than the background beside a darker one is no fringe of it: a white shoe's
+// upper beside its dark sole, only a little lighter than the wall, stays.
+// The first and last columns are left as they are.
+void reject_fringe_row_scalar(ThreeRows contrast, ThreeRows brighter, int width,
+                              std::uint8_t* foreground);
+void reject_fringe_row_neon(ThreeRows contrast, ThreeRows brighter, int width,
+                            std::uint8_t* foreground);
 
 // A cheap edge response of row y for the texture test (the input is already
 // smoothed): min(255, |row[x+1] - row[x-1]| + |below[x] - above[x]|); the

@@ -130,7 +130,8 @@ class Segmenter {
   // the background as luma and its Sobel response (refreshed a few rows a
   // frame as the model adapts), and one row of the frame's Sobel response.
   std::vector<std::uint8_t> contrast_, background_luma_, background_edges_, frame_edges_;
-  std::vector<std::uint8_t> cue_row_;  // the texture cue of one shadow-band row
+  std::vector<std::uint8_t> brighter_;  // 0xFF where the frame is brighter than the background
+  std::vector<std::uint8_t> cue_row_;   // the texture cue of one shadow-band row
   int edge_refresh_row_ = 0;
   std::uint8_t texture_min_drop_ = 5;
   float gain_ = 1.0F;

@@ -83,9 +83,15 @@ void Segmenter::keep_cue_outside_dark_shadow(int y, int x_begin, int count) {
 
 void Segmenter::add_cues() {
   if (config_.reject_fringe) {
+    for (int y = 0; y < height_; ++y) {
+      const std::ptrdiff_t at = std::ptrdiff_t{y} * width_;
+      brighter_row_neon(model_input_.data() + at, background_luma_.data() + at, width_,
+                        brighter_.data() + at);
+    }
     for (int y = 1; y + 1 < height_; ++y) {
-      const std::uint8_t* row = contrast_.data() + std::ptrdiff_t{y} * width_;
-      reject_fringe_row_neon(row - width_, row, row + width_, width_,
+      const std::uint8_t* c = contrast_.data() + std::ptrdiff_t{y} * width_;
+      const std::uint8_t* b = brighter_.data() + std::ptrdiff_t{y} * width_;
+      reject_fringe_row_neon({c - width_, c, c + width_}, {b - width_, b, b + width_}, width_,
                              raw_.data() + std::ptrdiff_t{y} * width_);
     }
   }

@@ -7,6 +7,7 @@ add_library(stridecam_track STATIC
   pose_search.cpp
   tracker.cpp
   tracker_acquire.cpp
+  tracker_calibrate.cpp
   union_mismatch.cpp
 )
 target_link_libraries(stridecam_track PUBLIC stridecam_body stridecam_image stridecam_core)

@@ -30,6 +30,20 @@ SegmentTransforms segment_transforms(const BodyModel& model, Point2f trunk_pivot
   return t;
 }
 
+void chain_transforms(const BodyModel& model, const Rigid2& parent, const BodyPose& pose,
+                      const BodySegment (&chain)[3], Rigid2 (&out)[3]) {
+  const Rigid2* up = &parent;
+  for (int k = 0; k < 3; ++k) {
+    Rigid2& r = out[k];
+    sin_cos(pose.rotation_rad[index_of(chain[k])], &r.s, &r.c);
+    const Point2f pivot = landmark(model, pivot_landmark(chain[k]));
+    const Point2f moved_pivot = up->apply(pivot);
+    r.tx = moved_pivot.x - (r.c * pivot.x - r.s * pivot.y);
+    r.ty = moved_pivot.y - (r.s * pivot.x + r.c * pivot.y);
+    up = &r;
+  }
+}
+
 std::array<Point2f, kLandmarkCount> posed_landmarks(const BodyModel& model,
                                                     const SegmentTransforms& transforms) {
   std::array<Point2f, kLandmarkCount> out;

@@ -32,6 +32,11 @@ using SegmentTransforms = std::array<Rigid2, kBodySegmentCount>;
 SegmentTransforms segment_transforms(const BodyModel& model, Point2f trunk_pivot,
                                      const BodyPose& pose);
 
+// The transforms of one leg chain's segments (proximal first), given its
+// parent's (the pelvis's) transform: the leg stage moves only these.
+void chain_transforms(const BodyModel& model, const Rigid2& parent, const BodyPose& pose,
+                      const BodySegment (&chain)[3], Rigid2 (&out)[3]);
+
 // Landmarks of the posed model, in image pixels.
 std::array<Point2f, kLandmarkCount> posed_landmarks(const BodyModel& model,
                                                     const SegmentTransforms& transforms);

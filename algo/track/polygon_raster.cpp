@@ -1,6 +1,8 @@
 #include "algo/track/polygon_raster.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <utility>
 
 #include "algo/core/check.hpp"
 
@@ -45,16 +47,38 @@ struct ChainWalker {
     const float dy = v[b].y - v[a].y;
     slope = dy > 0 ? (v[b].x - v[a].x) / dy : 0.0F;
   }
-  // x of this side at row centre yc (v[top].y <= yc < v[bottom].y).
-  float x_at(float yc) {
+  // Moves to the side's edge that spans row centre yc.
+  void advance_to(float yc) {
     while (v[b].y <= yc && b != bottom) {
       a = b;
       b = next(b);
       update();
     }
-    return v[a].x + (yc - v[a].y) * slope;
   }
+  // y where the current edge ends (the walk moves on at the first row
+  // centre at or below it); the bottom edge never ends.
+  float end_y(float beyond) const { return b == bottom ? beyond : v[b].y; }
+  float x_at(float yc) const { return v[a].x + (yc - v[a].y) * slope; }
 };
+
+constexpr int kFixedBits = 16;
+constexpr std::int64_t kFixedHalf = std::int64_t{1} << (kFixedBits - 1);
+// Slopes of edges flatter than this span at most one row of a band, where
+// the step is never used; the clamp keeps the conversion in range.
+constexpr float kMaxSlope = 65536.0F;
+
+std::int64_t to_fixed(float x) {
+  const float c = x < -kMaxSlope ? -kMaxSlope : (x > kMaxSlope ? kMaxSlope : x);
+  return static_cast<std::int64_t>(c * static_cast<float>(std::int64_t{1} << kFixedBits));
+}
+
+// The first row whose centre y + 0.5 is at or below `y` (y >= 0), exactly as
+// the comparison `y <= row + 0.5` decides it.
+int first_row_at_or_below(float y) {
+  int r = static_cast<int>(y + 0.5F);
+  if (r > 0 && static_cast<float>(r - 1) + 0.5F >= y) --r;
+  return r;
+}
 
 }  // namespace
 
@@ -83,21 +107,40 @@ void PolygonRasterizer::draw(const ConvexPolygon& polygon, const Rigid2& transfo
   ChainWalker right{v, polygon.count, -1, bottom, 0, 0};
   left.start(top);
   right.start(top);
-  const float width_f = static_cast<float>(mask.width);
-  for (int y = row_first; y < row_last; ++y) {
-    const float yc = static_cast<float>(y) + 0.5F;
-    const float xa = left.x_at(yc);
-    const float xb = right.x_at(yc);
-    float xl = xa < xb ? xa : xb;
-    float xr = xa < xb ? xb : xa;
-    // Pixels whose centre x + 0.5 lies in [xl, xr).
-    if (xl < 0.0F) xl = 0.0F;
-    if (xr > width_f) xr = width_f;
-    if (xl >= xr) continue;
-    const int x_first = static_cast<int>(xl + 0.5F);
-    const int x_last = static_cast<int>(xr + 0.5F) - 1;
-    if (x_first > x_last) continue;
-    set_bit_span(mask.row(y), x_first, x_last);
+  const std::int64_t width_fixed = std::int64_t{mask.width} << kFixedBits;
+  const float beyond = height_f + 1.0F;
+  // Bands of rows between vertices: inside one, both sides are one edge each.
+  for (int y = row_first; y < row_last;) {
+    const float yc0 = static_cast<float>(y) + 0.5F;
+    left.advance_to(yc0);
+    right.advance_to(yc0);
+    const float l_end = left.end_y(beyond);
+    const float r_end = right.end_y(beyond);
+    const float band_end_y = l_end < r_end ? l_end : r_end;
+    int band_end = band_end_y >= beyond ? row_last : first_row_at_or_below(band_end_y);
+    if (band_end > row_last) band_end = row_last;
+    if (band_end <= y) band_end = y + 1;
+    // Inside a band the sides are straight: step their x per row in 16.16
+    // fixed point (exact adds, the same on every ISA) from the exact x at
+    // the band's first row centre.
+    std::int64_t xa = to_fixed(left.x_at(yc0));
+    std::int64_t xb = to_fixed(right.x_at(yc0));
+    std::int64_t da = to_fixed(left.slope);
+    std::int64_t db = to_fixed(right.slope);
+    if (xa > xb || (xa == xb && da > db)) {  // which side is left holds for the band
+      std::swap(xa, xb);
+      std::swap(da, db);
+    }
+    for (; y < band_end; ++y, xa += da, xb += db) {
+      // Pixels whose centre x + 0.5 lies in [xl, xr).
+      const std::int64_t xl = xa < 0 ? 0 : xa;
+      const std::int64_t xr = xb > width_fixed ? width_fixed : xb;
+      if (xl >= xr) continue;
+      const int x_first = static_cast<int>((xl + kFixedHalf) >> kFixedBits);
+      const int x_last = static_cast<int>((xr + kFixedHalf) >> kFixedBits) - 1;
+      if (x_first > x_last) continue;
+      set_bit_span(mask.row(y), x_first, x_last);
+    }
   }
   drawn->include(row_first, row_last);
 }

@@ -104,7 +104,19 @@ std::uint32_t PoseCost::full_mismatch(const BodyPose& pose) {
   const std::size_t words = static_cast<std::size_t>(rows.last - rows.first) *
                             static_cast<std::size_t>(moving_.words_per_row);
   return static_cast<std::uint32_t>(
-      mismatch_count(moving_.row(rows.first), silhouette_.row(rows.first), words));
+             mismatch_count(moving_.row(rows.first), silhouette_.row(rows.first), words)) +
+         below_floor_cost(moving_, moving_drawn_);
+}
+
+std::uint32_t PoseCost::below_floor_cost(const BitMaskView& mask, RowRange drawn) const {
+  if (floor_weight_ == 0 || floor_row_ < 0 || drawn.empty()) return 0;
+  std::uint32_t count = 0;
+  for (int y = drawn.first > floor_row_ + 1 ? drawn.first : floor_row_ + 1; y < drawn.last; ++y) {
+    const std::uint64_t* m = mask.row(y);
+    for (int w = 0; w < mask.words_per_row; ++w)
+      count += static_cast<std::uint32_t>(std::popcount(m[w]));
+  }
+  return count * floor_weight_;
 }
 
 std::uint32_t PoseCost::uncovered_from_row(int first_row) const {
@@ -123,6 +135,7 @@ void PoseCost::begin_leg_stage(const BodyPose& pose, int chain) {
   STRIDECAM_CHECK(chain == 0 || chain == 1);
   leg_chain_ = chain;
   const SegmentTransforms t = segment_transforms(model_, trunk_pivot_, pose);
+  leg_parent_ = t[static_cast<std::size_t>(parent_segment(kLegChain[chain][0]))];
   const PolygonRasterizer raster;
   clear_rows(base_, base_drawn_);
   base_drawn_ = {};
@@ -136,6 +149,7 @@ void PoseCost::begin_leg_stage(const BodyPose& pose, int chain) {
   for (const BodySegment s : kLegChain[1 - chain]) {
     raster.draw_segment(model_.shapes[index_of(s)], t[index_of(s)], other_leg_, &other_drawn_);
   }
+  base_below_floor_ = below_floor_cost(base_, base_drawn_);
   const auto wpr = static_cast<std::size_t>(base_.words_per_row);
   base_row_prefix_[0] = 0;
   for (int y = 0; y < height_; ++y) {
@@ -145,21 +159,24 @@ void PoseCost::begin_leg_stage(const BodyPose& pose, int chain) {
 }
 
 std::uint32_t PoseCost::leg_mismatch(const BodyPose& pose) {
-  const SegmentTransforms t = segment_transforms(model_, trunk_pivot_, pose);
+  Rigid2 t[3];
+  chain_transforms(model_, leg_parent_, pose, kLegChain[leg_chain_], t);
   const PolygonRasterizer raster;
   clear_rows(moving_, moving_drawn_);
   moving_drawn_ = {};
-  for (const BodySegment s : kLegChain[leg_chain_]) {
-    raster.draw_segment(model_.shapes[index_of(s)], t[index_of(s)], moving_, &moving_drawn_);
+  for (int k = 0; k < 3; ++k) {
+    raster.draw_segment(model_.shapes[index_of(kLegChain[leg_chain_][k])], t[k], moving_,
+                        &moving_drawn_);
   }
-  const std::uint32_t total = base_row_prefix_[height_];
+  const std::uint32_t total = base_row_prefix_[height_] + base_below_floor_;
   if (moving_drawn_.empty()) return total;
   const RowRange r = moving_drawn_;
   const std::size_t words =
       static_cast<std::size_t>(r.last - r.first) * static_cast<std::size_t>(moving_.words_per_row);
   const auto inside = static_cast<std::uint32_t>(union_mismatch_count(
       base_.row(r.first), moving_.row(r.first), silhouette_.row(r.first), words));
-  return total - (base_row_prefix_[r.last] - base_row_prefix_[r.first]) + inside;
+  return total - (base_row_prefix_[r.last] - base_row_prefix_[r.first]) + inside +
+         below_floor_cost(moving_, r);
 }
 
 std::uint32_t PoseCost::leg_overlap() const {

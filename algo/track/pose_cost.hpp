@@ -49,7 +49,15 @@ class PoseCost {
   const BodyModel& model() const { return model_; }
   Point2f trunk_pivot() const { return trunk_pivot_; }
 
-  // Whole-body mismatch (every segment drawn per call).
+  // The floor: model pixels in rows below `row` cost `weight` extra each (a
+  // foot cannot go through the belt, even where the silhouette lost the
+  // shoe). A negative row or weight 0: no floor.
+  void set_floor(int row, std::uint32_t weight) {
+    floor_row_ = row;
+    floor_weight_ = weight;
+  }
+
+  // Whole-body mismatch (every segment drawn per call), plus the floor's cost.
   std::uint32_t full_mismatch(const BodyPose& pose);
 
   // Silhouette pixels the pose drawn by the last full_mismatch() leaves
@@ -73,6 +81,8 @@ class PoseCost {
 
  private:
   void update_stats();
+  // Set bits of `mask` in the rows of `drawn` below the floor, times the weight.
+  std::uint32_t below_floor_cost(const BitMaskView& mask, RowRange drawn) const;
 
   int width_ = 0;
   int height_ = 0;
@@ -85,6 +95,10 @@ class PoseCost {
   RowRange base_drawn_;
   RowRange moving_drawn_;
   int leg_chain_ = 0;
+  Rigid2 leg_parent_;  // the moving leg's parent (pelvis) transform in this leg stage
+  int floor_row_ = -1;
+  std::uint32_t floor_weight_ = 0;
+  std::uint32_t base_below_floor_ = 0;
   SilhouetteStats stats_;
 };
 

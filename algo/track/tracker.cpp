@@ -27,6 +27,18 @@ Status Tracker::configure(const TrackerConfig& config) {
   }
   STRIDECAM_RETURN_IF_ERROR(cost_.configure(config.width_px, config.height_px));
   STRIDECAM_RETURN_IF_ERROR(identity_.configure(config.width_px, config.height_px));
+  if (config.calibration_frames < 0 || config.calibration_interval_frames < 1 ||
+      (config.calibration_frames > 0 &&
+       (config.calibration_particles < 2 || config.calibration_particles > kSwarmMaxParticles ||
+        config.calibration_iterations < 0))) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "tracker: calibration needs frames >= 0, an interval >= 1 and 2..%d "
+                         "particles",
+                         kSwarmMaxParticles);
+  }
+  const std::size_t words = BitMaskView::words_for(config.width_px, config.height_px);
+  kept_words_.assign(words * static_cast<std::size_t>(config.calibration_frames + 1), 0);
+  kept_poses_.assign(static_cast<std::size_t>(config.calibration_frames), BodyPose{});
   config_ = config;
   configured_ = true;
   model_given_ = false;
@@ -55,11 +67,31 @@ void Tracker::reset() {
   reference_area_px_ = 0;
   typical_mismatch_ = -1;
   typical_deficit_px_ = -1;
+  floor_row_ = -1;
   have_last_angles_ = false;
+  calibrated_ = false;
+  kept_ = 0;
+  tracked_since_model_ = 0;
   identity_.reset();
   search_.reseed(config_.seed);
   search_.set_rotation_limit(config_.rotation_limit_deg * kRadPerDeg);
   search_.set_overlap_weight(config_.leg_overlap_weight);
+}
+
+void Tracker::update_floor() {
+  const SilhouetteStats& s = cost_.silhouette_stats();
+  if (s.area_px > 0 && !s.rows.empty()) {
+    const auto bottom = static_cast<float>(s.rows.last - 1);
+    const float released = floor_row_ - config_.floor_release_px_per_s / config_.fps;
+    floor_row_ = bottom > released ? bottom : released;
+  }
+  apply_floor();
+}
+
+void Tracker::apply_floor() {
+  const int row = floor_row_ < 0 ? -1 : static_cast<int>(floor_row_ + 0.5F);
+  cost_.set_floor(row,
+                  config_.floor_weight > 0 ? static_cast<std::uint32_t>(config_.floor_weight) : 0U);
 }
 
 bool Tracker::silhouette_plausible() const {
@@ -87,7 +119,12 @@ SearchWindow Tracker::window_for(const BodyPose& centre) const {
                                : 0.0F;
   w.translation_px = config_.translation_window_px * rate + gain * t_speed;
   w.trunk_rad = config_.trunk_window_deg * kRadPerDeg * rate + gain * speed(0);
-  w.pelvis_rad = config_.pelvis_window_deg * kRadPerDeg * rate + gain * speed(1);
+  // The pelvis is searched relative to the trunk: widen by its relative speed.
+  const float pelvis_speed =
+      moving ? abs_f((previous_.rotation_rad[1] - previous_.rotation_rad[0]) -
+                     (before_previous_.rotation_rad[1] - before_previous_.rotation_rad[0]))
+             : 0.0F;
+  w.pelvis_rad = config_.pelvis_window_deg * kRadPerDeg * rate + gain * pelvis_speed;
   const float leg_deg[3] = {config_.thigh_window_deg, config_.shank_window_deg,
                             config_.foot_window_deg};
   for (int k = 0; k < 3; ++k) {
@@ -215,6 +252,7 @@ Result<PoseEstimate> Tracker::track(const SilhouetteFrame& frame) {
   }
   const std::int64_t index = frame_index_++;
   const SilhouetteStats& stats = cost_.silhouette_stats();
+  update_floor();
   BodyPose pose;
   bool registered = false;
   if (!silhouette_plausible()) {
@@ -255,6 +293,10 @@ Result<PoseEstimate> Tracker::track(const SilhouetteFrame& frame) {
   if (reference_area_px_ <= 0) reference_area_px_ = static_cast<float>(stats.area_px);
   typical_mismatch_ =
       typical_mismatch_ < 0 ? fraction : typical_mismatch_ + 0.05F * (fraction - typical_mismatch_);
+  if (!model_given_ && !calibrated_ && config_.calibration_frames > 0) {
+    keep_for_calibration(pose);
+    if (kept_ == config_.calibration_frames) calibrate_stature(&pose);
+  }
   before_previous_ = previous_;
   previous_ = pose;
   if (history_ < 2) ++history_;

@@ -18,8 +18,10 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "algo/body/body_model.hpp"
+#include "algo/body/proportional_model.hpp"
 #include "algo/core/image_view.hpp"
 #include "algo/core/status.hpp"
 #include "algo/gait/body_angles.hpp"
@@ -75,9 +77,15 @@ class Tracker {
   Facing facing() const { return cost_.model().facing; }
   const TrackerConfig& config() const { return config_; }
   int lost_leg_recoveries() const { return recoveries_; }
+  // The generated model's stature in processing pixels (after calibration,
+  // the fitted one); 0 for a given model.
+  float generated_stature_px() const { return model_given_ ? 0.0F : model_spec_.stature_px; }
+  bool calibrated() const { return calibrated_; }
 
  private:
   bool silhouette_plausible() const;
+  void update_floor();
+  void apply_floor();
   bool generate_model();
   float acquire(BodyPose* pose);
   float acquire_with(StageBudget budget, BodyPose* pose);
@@ -87,6 +95,10 @@ class Tracker {
   BodyPose predicted_pose() const;
   PoseEstimate make_estimate(const BodyPose& pose, bool valid, float mismatch_fraction);
   float model_area_px() const;
+  void keep_for_calibration(const BodyPose& pose);
+  void calibrate_stature(BodyPose* pose);
+  float calibration_mismatch(const ProportionalModelSpec& spec, const BodyModel& tracked_with);
+  void refine(StageBudget budget, BodyPose* pose);
 
   TrackerConfig config_;
   bool configured_ = false;
@@ -101,10 +113,18 @@ class Tracker {
   std::int64_t frame_index_ = 0;
   std::int64_t lost_since_ = 0;
   float reference_area_px_ = 0;
+  float floor_row_ = -1;           // the floor's row (see TrackerConfig::floor_weight)
   float typical_mismatch_ = -1;    // running mean over valid frames; < 0 before the first
   float typical_deficit_px_ = -1;  // running mean of uncovered leg pixels
   int recoveries_ = 0;
   SegmentAngles last_angles_;
+  // Scale calibration over the first stride (tracker_calibrate.cpp).
+  ProportionalModelSpec model_spec_;
+  bool calibrated_ = false;
+  int kept_ = 0;                           // frames kept for calibration
+  std::int64_t tracked_since_model_ = 0;   // tracked frames since generation
+  std::vector<std::uint64_t> kept_words_;  // kept silhouettes, then the current one
+  std::vector<BodyPose> kept_poses_;
   bool have_last_angles_ = false;
 };
 

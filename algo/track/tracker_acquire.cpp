@@ -37,6 +37,9 @@ float Tracker::acquire_with(StageBudget budget, BodyPose* pose) {
   start.ty_px = static_cast<float>(s.rows.last) - model_bottom;
   *pose = start;
   search_.set_prior_px(0.0F);
+  // No floor here: the first stage poses a straight-legged model, taller
+  // than a running silhouette, and the floor would push its trunk up.
+  cost_.set_floor(-1, 0);
 
   SearchWindow wide;
   wide.translation_px = 0.12F * stature;
@@ -72,6 +75,7 @@ float Tracker::acquire_with(StageBudget budget, BodyPose* pose) {
     const BodyPose c = *pose;
     search_.search_leg(chain, c, fine, budget, pose);
   }
+  apply_floor();
   return static_cast<float>(cost_.full_mismatch(*pose));
 }
 
@@ -93,6 +97,7 @@ bool Tracker::generate_model() {
   float best_cost = 0;
   bool have_best = false;
   BodyModel best_model;
+  ProportionalModelSpec best_spec;
   BodyPose best_pose;
   // Candidates (facing x scale) are screened with a small budget; only the
   // winner gets the full acquisition, so generation costs about 2.3
@@ -113,6 +118,7 @@ bool Tracker::generate_model() {
       have_best = true;
       best_cost = c;
       best_model = cost_.model();
+      best_spec = spec;
       best_pose = pose;
     }
   };
@@ -124,6 +130,7 @@ bool Tracker::generate_model() {
   for (int k = 1; k < scale_count; ++k)
     try_model(facing, scales[k]);
   cost_.set_model(best_model);
+  model_spec_ = best_spec;
   search_.set_model_geometry(cost_.model(), RangeOfMotion{});
   BodyPose refined;
   if (acquire(&refined) <= best_cost) best_pose = refined;

@@ -31,14 +31,19 @@ struct TrackerConfig {
   std::uint64_t seed = 1;
 
   // Temporal prior: cost pixels for a deviation of one window half-width
-  // (on top of the window around the prediction). Measured on the nominal
-  // clip (truth masks): 0 gave r_min 0.86 / 1 swap, 0.5-3 gave 2-5 swaps.
-  float prior_px = 0.0F;
+  // (on top of the window around the prediction). Measured over the six
+  // scenarios on segmenter silhouettes, seeds 1-9: 0 gave swap episodes in
+  // 2 of 5 runs, 1 in 1 of 9 (r_min 0.938-0.976), 2 in 1 of 9, 5 in 1 of 4.
+  float prior_px = 1.0F;
   // Search half-widths per frame at 120 fps (scaled by 120 / fps), widened by
   // `velocity_window_gain` x the predicted per-frame change.
   float translation_window_px = 2.5F;
   float trunk_window_deg = 2.5F;
-  float pelvis_window_deg = 2.0F;  // relative to the trunk
+  // The pelvis relative to the trunk. A silhouette shows no pelvic landmark:
+  // searched at 2 degrees a frame, the pelvis angle measured 8.3 degrees RMSE
+  // after its bias (r -0.1, noise; truth sd 2.2) on the nominal clip; held at
+  // the tilt the acquisition found, 2.75 degrees, with the legs unchanged.
+  float pelvis_window_deg = 0.0F;
   float thigh_window_deg = 5.0F;
   float shank_window_deg = 7.0F;
   float foot_window_deg = 9.0F;
@@ -49,6 +54,14 @@ struct TrackerConfig {
   bool continuity_swap_check = true;
   // Absolute rotation bounds from the reference pose (running range of motion).
   float rotation_limit_deg = 120.0F;
+
+  // The floor: the lowest silhouette row of recent frames (it follows a
+  // lower one at once and lets go of it at `floor_release_px_per_s`). Each
+  // model pixel below it costs `floor_weight` on top of its mismatch, so a
+  // stance foot whose shoe the segmentation lost stays on the belt instead
+  // of tipping into it.
+  int floor_weight = 2;
+  float floor_release_px_per_s = 2.0F;
 
   // Cost per pixel where the two legs overlap (see PoseSearch).
   float leg_overlap_weight = 0.0F;  // measured: 0.3 and 0.6 raised swaps 1 -> 9 (nominal)
@@ -66,6 +79,19 @@ struct TrackerConfig {
   // smaller budget, then acquires the best one with the full budget above.
   int screening_particles = 16;
   int screening_iterations = 10;
+
+  // The runner's scale, fitted over many frames: model generation picks it
+  // from one silhouette, which an arm or a stride can make look a few percent
+  // taller or shorter. After generation, every `calibration_interval_frames`
+  // (at 120 fps) a tracked silhouette and its pose are kept; once
+  // `calibration_frames` are kept (about one stride) the stature is fitted
+  // to all of them at once, each candidate re-posing every kept frame with a
+  // small search (`calibration_particles` x (`calibration_iterations` + 1)
+  // per stage). 0 frames: off.
+  int calibration_frames = 8;
+  int calibration_interval_frames = 10;
+  int calibration_particles = 8;
+  int calibration_iterations = 4;
 
   // Validity: a registered frame whose mismatch (fraction of the silhouette
   // area) exceeds the running typical value by `mismatch_rise`, or exceeds

@@ -1,7 +1,9 @@
 // stridecam-bench tracking [--scenario NAME] [--input seg|truth] [--frames N]
 //                          [--clips DIR] [--particles P] [--iterations I] [--passes L]
 //                          [--trunk-particles P] [--trunk-iterations I]
-//                          [--prior-px X] [--facing auto|right|left] [--instr-per-frame N]
+//                          [--prior-px X] [--floor-weight W] [--pelvis-window D]
+//                          [--calibration-frames N] [--seed S]
+//                          [--facing auto|right|left] [--instr-per-frame N]
 //
 // The whole offline pipeline (luma -> segmentation -> registration) on the
 // generator's scenarios, scored against its truth (real Fukuchi kinematics):
@@ -177,6 +179,7 @@ Status run_scenario(const std::string& name, const Options& o, ScenarioScore* sc
   score->segmentation_ns = timed > 0 ? seg_ns / timed : 0;
   score->registration_ns = timed > 0 ? reg_ns / timed : 0;
   score->facing_detected_right = pipeline->tracker.facing() == Facing::kRight;
+  score->model_stature_px = pipeline->tracker.generated_stature_px();
   return Status::ok();
 }
 
@@ -216,6 +219,14 @@ bool parse(int argc, char** argv, Options* o) {
       o->tracker.leg_overlap_weight = static_cast<float>(std::atof(v));
     else if (a == "--prior-px")
       o->tracker.prior_px = static_cast<float>(std::atof(v));
+    else if (a == "--floor-weight")
+      o->tracker.floor_weight = std::atoi(v);
+    else if (a == "--pelvis-window")
+      o->tracker.pelvis_window_deg = static_cast<float>(std::atof(v));
+    else if (a == "--calibration-frames")
+      o->tracker.calibration_frames = std::atoi(v);
+    else if (a == "--seed")
+      o->tracker.seed = static_cast<std::uint64_t>(std::atoll(v));
     else if (a == "--instr-per-frame")
       o->instr_per_frame = std::atol(v);
     else if (a == "--facing") {
@@ -237,7 +248,8 @@ int run_tracking_bench(int argc, char** argv) {
                  "usage: stridecam-bench tracking [--scenario NAME] [--input seg|truth] "
                  "[--frames N] [--clips DIR] [--particles P] [--iterations I] [--passes L] "
                  "[--trunk-particles P] [--trunk-iterations I] "
-                 "[--prior-px X] [--facing auto|right|left] [--instr-per-frame N]\n");
+                 "[--prior-px X] [--floor-weight W] [--pelvis-window D] [--calibration-frames N] "
+                 "[--seed S] [--facing auto|right|left] [--instr-per-frame N]\n");
     return 2;
   }
   std::vector<std::string> names;

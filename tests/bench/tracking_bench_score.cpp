@@ -150,9 +150,12 @@ void score_scenario(const ScoreInput& in, ScenarioScore* s) {
 }
 
 void print_scenario(const ScenarioScore& s, const char* input_name) {
-  std::printf("scenario %s (%s): %d frames compared, valid %.1f%%, facing %s (truth %s)\n",
-              s.name.c_str(), input_name, s.compared_frames, s.valid_pct,
-              s.facing_detected_right ? "right" : "left", s.facing_truth_right ? "right" : "left");
+  std::printf(
+      "scenario %s (%s): %d frames compared, valid %.1f%%, facing %s (truth %s), model stature "
+      "%.1f px\n",
+      s.name.c_str(), input_name, s.compared_frames, s.valid_pct,
+      s.facing_detected_right ? "right" : "left", s.facing_truth_right ? "right" : "left",
+      s.model_stature_px);
   std::printf("  %-8s %7s %9s %9s %13s\n", "angle", "r", "rmse_deg", "bias_deg", "rmse-bias_deg");
   for (int c = 0; c < kColumns; ++c) {
     const ColumnScore& k = s.column[c];

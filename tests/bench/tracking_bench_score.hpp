@@ -44,6 +44,7 @@ struct ScenarioScore {
   double registration_ns = 0;
   bool facing_detected_right = true;
   bool facing_truth_right = true;
+  double model_stature_px = 0;  // the generated model's (after calibration)
 };
 
 void score_scenario(const ScoreInput& input, ScenarioScore* score);

@@ -189,21 +189,74 @@ TEST(SegmentKernels, AndVectorEqualsScalar) {
   }
 }
 
+TEST(SegmentKernels, BrighterVectorEqualsScalar) {
+  std::mt19937 rng(11);
+  for (int n : kLengths) {
+    const auto luma = random_bytes(rng, n, -1), background = random_bytes(rng, n, -1);
+    std::vector<std::uint8_t> s(luma.size(), 1), v(luma.size(), 2);
+    brighter_row_scalar(luma.data(), background.data(), n, s.data());
+    brighter_row_neon(luma.data(), background.data(), n, v.data());
+    ASSERT_EQ(s, v) << "n=" << n;
+    for (std::size_t i = 0; i < luma.size(); ++i)
+      ASSERT_EQ(s[i], luma[i] > background[i] ? 0xFF : 0);
+  }
+}
+
 TEST(SegmentKernels, FringeRejectionVectorEqualsScalar) {
-  expect_row_twins(10, reject_fringe_row_scalar, reject_fringe_row_neon, true);
+  std::mt19937 rng(10);
+  for (int n : kLengths) {
+    for (int density : {50, -1}) {
+      std::vector<std::uint8_t> c[3], b[3];
+      for (int r = 0; r < 3; ++r) {
+        c[r] = random_bytes(rng, n, density);
+        b[r] = random_bytes(rng, n, 50);
+      }
+      std::vector<std::uint8_t> s = random_bytes(rng, n, 70);
+      std::vector<std::uint8_t> v = s;
+      const ThreeRows contrast{c[0].data(), c[1].data(), c[2].data()};
+      const ThreeRows brighter{b[0].data(), b[1].data(), b[2].data()};
+      reject_fringe_row_scalar(contrast, brighter, n, s.data());
+      reject_fringe_row_neon(contrast, brighter, n, v.data());
+      ASSERT_EQ(s, v) << "n=" << n;
+    }
+  }
 }
 
 TEST(SegmentKernels, FringeRejectionDropsTheSpreadOfAStepOnly) {
   // A smoothed step of 40 half-levels: 0, 10, 30, 40, 40 (the fringe carries a quarter).
   const std::vector<std::uint8_t> contrast = {0, 0, 10, 30, 40, 40, 40, 40};
-  std::vector<std::uint8_t> fg = {0, 0, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};
-  reject_fringe_row_neon(contrast.data(), contrast.data(), contrast.data(), 8, fg.data());
-  EXPECT_EQ(fg, (std::vector<std::uint8_t>{0, 0, 0, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF}));
+  const std::vector<std::uint8_t> darker(8, 0), brighter(8, 0xFF);
+  for (const auto* side : {&darker, &brighter}) {
+    std::vector<std::uint8_t> fg = {0, 0, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};
+    const ThreeRows c{contrast.data(), contrast.data(), contrast.data()};
+    const ThreeRows b{side->data(), side->data(), side->data()};
+    reject_fringe_row_neon(c, b, 8, fg.data());
+    EXPECT_EQ(fg, (std::vector<std::uint8_t>{0, 0, 0, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF}));
+  }
   // A faint region with no fringe keeps every pixel.
   const std::vector<std::uint8_t> faint = {0, 5, 6, 4, 7, 5, 6, 0};
   std::vector<std::uint8_t> all(8, 0xFF);
-  reject_fringe_row_neon(faint.data(), faint.data(), faint.data(), 8, all.data());
+  const ThreeRows f{faint.data(), faint.data(), faint.data()};
+  const ThreeRows d{darker.data(), darker.data(), darker.data()};
+  reject_fringe_row_neon(f, d, 8, all.data());
   EXPECT_EQ(all, std::vector<std::uint8_t>(8, 0xFF));
+}
+
+TEST(SegmentKernels, FringeRejectionKeepsALightPartBesideADarkOne) {
+  // A white shoe's upper (a little brighter than the wall: contrast 12)
+  // beside its dark sole (much darker: contrast 130) is no fringe of the sole.
+  const std::vector<std::uint8_t> contrast = {0, 130, 130, 12, 12, 12, 0, 0};
+  const std::vector<std::uint8_t> side = {0, 0, 0, 0xFF, 0xFF, 0xFF, 0, 0};
+  std::vector<std::uint8_t> fg = {0, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0, 0};
+  const ThreeRows c{contrast.data(), contrast.data(), contrast.data()};
+  const ThreeRows b{side.data(), side.data(), side.data()};
+  reject_fringe_row_neon(c, b, 8, fg.data());
+  EXPECT_EQ(fg, (std::vector<std::uint8_t>{0, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0, 0}));
+  // The same upper darker than the wall is the sole's fringe where it touches it.
+  const std::vector<std::uint8_t> dark(8, 0);
+  std::vector<std::uint8_t> fg2 = {0, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0, 0};
+  reject_fringe_row_neon(c, {dark.data(), dark.data(), dark.data()}, 8, fg2.data());
+  EXPECT_EQ(fg2, (std::vector<std::uint8_t>{0, 0xFF, 0xFF, 0, 0xFF, 0xFF, 0, 0}));
 }
 
 TEST(SegmentKernels, GradientVectorEqualsScalar) {

@@ -309,6 +309,59 @@ TEST(PoseCost, PackedAndBytesSilhouettesGiveTheSameCost) {
   EXPECT_GT(a.full_mismatch(off), 50U);
 }
 
+// Generation picks the scale from one frame and coarse steps; with a
+// stature known 6 % short it can only reach 3 % short (its steps are +-3 %).
+// The calibration over the first stride brings it back within 2 %.
+TEST(Tracker, CalibratesAMisjudgedStature) {
+  Renderer renderer(truth_model(Facing::kRight));
+  TrackerConfig config = config_for(FacingChoice::kRight);
+  config.subject_height_m = 1.0F;
+  config.pixels_per_metre = 118.0F * 0.94F;
+  Tracker tracker;
+  ASSERT_TRUE(tracker.configure(config).is_ok());
+  track_cycle(tracker, renderer, Facing::kRight, 1);
+  const float generated = tracker.generated_stature_px();
+  EXPECT_GT(std::abs(generated - 118.0F), 0.025F * 118.0F);
+  EXPECT_FALSE(tracker.calibrated());
+  const Errors e = track_cycle(tracker, renderer, Facing::kRight, 100);
+  ASSERT_TRUE(tracker.calibrated());
+  EXPECT_LT(std::abs(tracker.generated_stature_px() - 118.0F), 0.02F * 118.0F) << generated;
+  EXPECT_EQ(e.valid, 100);
+
+  config.calibration_frames = 0;  // off: the generated scale stays
+  ASSERT_TRUE(tracker.configure(config).is_ok());
+  track_cycle(tracker, renderer, Facing::kRight, 100);
+  EXPECT_FALSE(tracker.calibrated());
+  EXPECT_EQ(tracker.generated_stature_px(), generated);
+}
+
+TEST(PoseCost, FloorCostsEveryModelPixelBelowIt) {
+  Renderer renderer(truth_model(Facing::kRight));
+  const BodyPose pose = cycle_pose(0.3F, Facing::kRight);
+  PoseCost cost;
+  ASSERT_TRUE(cost.configure(kWidth, kHeight).is_ok());
+  cost.set_model(truth_model(Facing::kRight));
+  cost.set_silhouette(renderer.render(pose));
+  const int bottom = cost.silhouette_stats().rows.last - 1;
+  cost.set_floor(bottom, 2);
+  EXPECT_EQ(cost.full_mismatch(pose), 0U);  // nothing below the silhouette's lowest row
+  // A floor three rows higher: the model's pixels in those rows cost 1 + 2 each.
+  cost.set_floor(bottom - 3, 2);
+  const std::uint32_t with_floor = cost.full_mismatch(pose);
+  cost.set_floor(-1, 0);
+  EXPECT_EQ(cost.full_mismatch(pose), 0U);
+  EXPECT_GT(with_floor, 0U);
+  EXPECT_EQ(with_floor % 2, 0U);
+  // The leg stage gives the same whole-image cost, floor included.
+  cost.set_floor(bottom - 3, 2);
+  BodyPose moved = pose;
+  moved.rotation_rad[index_of(BodySegment::kRightFoot)] += 0.3F;
+  cost.begin_leg_stage(pose, 0);
+  EXPECT_EQ(cost.leg_mismatch(pose), with_floor);
+  EXPECT_EQ(cost.leg_mismatch(moved), cost.full_mismatch(moved));
+  EXPECT_GT(cost.full_mismatch(moved), with_floor);
+}
+
 TEST(Tracker, RejectsWrongSizes) {
   Tracker tracker;
   std::vector<std::uint8_t> small(100, 0);
