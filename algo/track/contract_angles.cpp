@@ -48,8 +48,10 @@ SegmentAngles contract_segment_angles(const std::array<Point2f, kLandmarkCount>&
         down_angle_deg(axis_between(at(hips[model_side]), at(knees[model_side]), sign));
     a.shank_deg[side] =
         down_angle_deg(axis_between(at(knees[model_side]), at(ankles[model_side]), sign));
-    a.foot_deg[side] =
+    // A foot reads (-90, 270]: flat +90, toe raised beyond 180 stays continuous.
+    const float foot =
         down_angle_deg(axis_between(at(heels[model_side]), at(toes[model_side]), sign));
+    a.foot_deg[side] = foot <= -90.0F ? foot + 360.0F : foot;
   }
   return a;
 }
@@ -62,14 +64,6 @@ SegmentAngles with_sides_swapped(const SegmentAngles& a) {
     s.foot_deg[side] = a.foot_deg[1 - side];
   }
   return s;
-}
-
-float unwrap_near_deg(float angle_deg, float reference_deg) {
-  while (angle_deg - reference_deg > 180.0F)
-    angle_deg -= 360.0F;
-  while (angle_deg - reference_deg <= -180.0F)
-    angle_deg += 360.0F;
-  return angle_deg;
 }
 
 }  // namespace stridecam

@@ -19,8 +19,4 @@ SegmentAngles contract_segment_angles(const std::array<Point2f, kLandmarkCount>&
 // frames output before the near leg was known (PoseEstimate::sides_decided).
 SegmentAngles with_sides_swapped(const SegmentAngles& angles);
 
-// `angle` moved by whole turns to lie within 180 degrees of `reference`, so
-// series stay continuous.
-float unwrap_near_deg(float angle_deg, float reference_deg);
-
 }  // namespace stridecam

@@ -68,7 +68,6 @@ void Tracker::reset() {
   typical_mismatch_ = -1;
   typical_deficit_px_ = -1;
   floor_row_ = -1;
-  have_last_angles_ = false;
   calibrated_ = false;
   kept_ = 0;
   tracked_since_model_ = 0;
@@ -220,17 +219,6 @@ PoseEstimate Tracker::make_estimate(const BodyPose& pose, bool valid, float mism
   e.right_is_model_right = (identity_.near_chain() == 0) == (facing == Facing::kRight);
   e.sides_decided = identity_.decided();
   e.angles = contract_segment_angles(e.landmarks, facing, e.right_is_model_right);
-  if (have_last_angles_) {
-    e.angles.trunk_deg = unwrap_near_deg(e.angles.trunk_deg, last_angles_.trunk_deg);
-    e.angles.pelvis_deg = unwrap_near_deg(e.angles.pelvis_deg, last_angles_.pelvis_deg);
-    for (int s = 0; s < 2; ++s) {
-      e.angles.thigh_deg[s] = unwrap_near_deg(e.angles.thigh_deg[s], last_angles_.thigh_deg[s]);
-      e.angles.shank_deg[s] = unwrap_near_deg(e.angles.shank_deg[s], last_angles_.shank_deg[s]);
-      e.angles.foot_deg[s] = unwrap_near_deg(e.angles.foot_deg[s], last_angles_.foot_deg[s]);
-    }
-  }
-  last_angles_ = e.angles;
-  have_last_angles_ = true;
   e.joints = joint_angles_from(e.angles);
   return e;
 }

@@ -117,7 +117,6 @@ class Tracker {
   float typical_mismatch_ = -1;    // running mean over valid frames; < 0 before the first
   float typical_deficit_px_ = -1;  // running mean of uncovered leg pixels
   int recoveries_ = 0;
-  SegmentAngles last_angles_;
   // Scale calibration over the first stride (tracker_calibrate.cpp).
   ProportionalModelSpec model_spec_;
   bool calibrated_ = false;
@@ -125,7 +124,6 @@ class Tracker {
   std::int64_t tracked_since_model_ = 0;   // tracked frames since generation
   std::vector<std::uint64_t> kept_words_;  // kept silhouettes, then the current one
   std::vector<BodyPose> kept_poses_;
-  bool have_last_angles_ = false;
 };
 
 }  // namespace stridecam

@@ -59,10 +59,19 @@ TEST(ContractAngles, SwappedSidesExchangeTheLegs) {
   EXPECT_NEAR(a.thigh_deg[kRight], 0, 1e-3);
 }
 
-TEST(ContractAngles, UnwrapKeepsSeriesContinuous) {
-  EXPECT_FLOAT_EQ(unwrap_near_deg(-179, 179), 181);
-  EXPECT_FLOAT_EQ(unwrap_near_deg(10, 0), 10);
-  EXPECT_FLOAT_EQ(unwrap_near_deg(350, 0), -10);
+// Each angle has one value per orientation, whatever came before (a series
+// unwrapped from an earlier, wrong pose kept a 360-degree offset for good):
+// segments in (-180, 180], the foot in (-90, 270].
+TEST(ContractAngles, FootReadsFromMinus90To270) {
+  std::array<Point2f, kLandmarkCount> p = sample_pose();
+  const Point2f heel = p[index_of(Landmark::kRightHeel)];
+  auto foot_towards = [&](float dx, float dy) {
+    p[index_of(Landmark::kRightToe)] = {heel.x + dx, heel.y + dy};
+    return contract_segment_angles(p, Facing::kRight, true).foot_deg[kRight];
+  };
+  EXPECT_NEAR(foot_towards(10, 0), 90, 1e-3);      // flat, toe ahead
+  EXPECT_NEAR(foot_towards(-10, -1), 264.3, 0.1);  // toe raised past vertical, behind
+  EXPECT_NEAR(foot_towards(-10, 1), -84.3, 0.1);   // toe down, behind the heel
 }
 
 }  // namespace
