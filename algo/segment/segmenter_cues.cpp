@@ -61,24 +61,30 @@ void Segmenter::calibrate_texture_threshold(bool from_noise) {
   texture_min_drop_ = static_cast<std::uint8_t>(std::min(threshold, 255));
 }
 
-// In the band where shadows fall a dark shadow also hides the floor's
-// texture, so there the texture cue only counts pixels at least
-// kMaxShadowDarkeningPct of the background's luma: a shadow lighter than
-// that keeps enough texture not to trigger the cue (its factor is 1.5), and
-// the near shoe on the belt, as light as the wall behind it and only seen by
-// its texture, is kept (tracking bench, segmenter silhouettes: r_min over the
-// scenarios 0.74 -> 0.86, nominal near-foot r 0.81 -> 0.97; skipping the band
-// entirely was the previous design; requiring "not darker" lost the shoe).
+// In the band where shadows fall a shadow also dims the floor's texture, by
+// the same ratio as its luma. There the texture cue compares the frame's
+// edges with the background's scaled by that ratio: a shadow (texture and
+// luma dimmed alike) is no cue, while the near shoe on the belt, as light as
+// the wall behind it and only seen by its texture, still is. The previous
+// rule (the cue wherever luma >= 67 % of the background's) let the belt
+// under a stance foot, shadowed to ~70 %, join the silhouette two rows below
+// the sole, which dropped the floor and tipped the foot ~8 degrees.
 void Segmenter::keep_cue_outside_dark_shadow(int y, int x_begin, int count) {
-  constexpr int kMaxShadowDarkeningPct = 67;  // luma >= 67 % of the background's
   const std::ptrdiff_t row = std::ptrdiff_t{y} * width_ + x_begin;
   const std::uint8_t* input = model_input_.data() + row;
   const std::uint8_t* background = background_luma_.data() + row;
+  const std::uint8_t* background_edges = background_edges_.data() + row;
+  const std::uint8_t* edges = frame_edges_.data() + x_begin;
   std::uint8_t* raw = raw_.data() + row;
-  for (int i = 0; i < count; ++i)
-    if (cue_row_[static_cast<std::size_t>(i)] != 0 &&
-        100 * input[i] >= kMaxShadowDarkeningPct * background[i])
-      raw[i] = 0xFF;
+  for (int i = 0; i < count; ++i) {
+    if (cue_row_[static_cast<std::size_t>(i)] == 0) continue;
+    if (input[i] < background[i]) {
+      // Background edges dimmed like the luma: bg_edges * input / bg.
+      const int dimmed = background[i] > 0 ? background_edges[i] * input[i] / background[i] : 0;
+      if (dimmed - (edges[i] + edges[i] / 2) < texture_min_drop_) continue;
+    }
+    raw[i] = 0xFF;
+  }
 }
 
 void Segmenter::add_cues() {
