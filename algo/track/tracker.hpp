@@ -98,7 +98,9 @@ class Tracker {
   void keep_for_calibration(const BodyPose& pose);
   void calibrate_stature(BodyPose* pose);
   float calibration_mismatch(const ProportionalModelSpec& spec, const BodyModel& tracked_with);
-  void refine(StageBudget budget, BodyPose* pose);
+  // A trunk stage then one stage per leg, each around the pose it is given.
+  void refine(const SearchWindow& window, StageBudget budget, BodyPose* pose);
+  static SearchWindow calibration_window();
 
   TrackerConfig config_;
   bool configured_ = false;

@@ -21,6 +21,15 @@ float model_stature_px(const BodyModel& model) {
 
 }  // namespace
 
+void Tracker::refine(const SearchWindow& window, StageBudget budget, BodyPose* pose) {
+  const BodyPose centre = *pose;
+  search_.search_trunk(centre, window, budget, pose);
+  for (int chain = 0; chain < 2; ++chain) {
+    const BodyPose c = *pose;
+    search_.search_leg(chain, c, window, budget, pose);
+  }
+}
+
 float Tracker::acquire(BodyPose* pose) {
   return acquire_with({config_.acquisition_particles, config_.acquisition_iterations}, pose);
 }
@@ -69,12 +78,7 @@ float Tracker::acquire_with(StageBudget budget, BodyPose* pose) {
   fine.trunk_rad = 4 * kRadPerDeg;
   fine.pelvis_rad = 4 * kRadPerDeg;
   fine.leg_rad = {8 * kRadPerDeg, 10 * kRadPerDeg, 12 * kRadPerDeg};
-  const BodyPose centre = *pose;
-  search_.search_trunk(centre, fine, budget, pose);
-  for (int chain = 0; chain < 2; ++chain) {
-    const BodyPose c = *pose;
-    search_.search_leg(chain, c, fine, budget, pose);
-  }
+  refine(fine, budget, pose);
   apply_floor();
   return static_cast<float>(cost_.full_mismatch(*pose));
 }

@@ -37,18 +37,13 @@ void Tracker::keep_for_calibration(const BodyPose& pose) {
   ++kept_;
 }
 
-void Tracker::refine(StageBudget budget, BodyPose* pose) {
+SearchWindow Tracker::calibration_window() {
   SearchWindow w;
   w.translation_px = 4.0F;
   w.trunk_rad = 3.0F * kRadPerDeg;
   w.pelvis_rad = 0.0F;
   w.leg_rad = {6.0F * kRadPerDeg, 8.0F * kRadPerDeg, 10.0F * kRadPerDeg};
-  const BodyPose centre = *pose;
-  search_.search_trunk(centre, w, budget, pose);
-  for (int chain = 0; chain < 2; ++chain) {
-    const BodyPose c = *pose;
-    search_.search_leg(chain, c, w, budget, pose);
-  }
+  return w;
 }
 
 float Tracker::calibration_mismatch(const ProportionalModelSpec& spec,
@@ -69,7 +64,7 @@ float Tracker::calibration_mismatch(const ProportionalModelSpec& spec,
     BodyPose p = kept_poses_[static_cast<std::size_t>(k)];
     p.tx_px += old_pivot.x - new_pivot.x;
     p.ty_px += old_pivot.y - new_pivot.y;
-    refine(budget, &p);
+    refine(calibration_window(), budget, &p);
     total += static_cast<float>(cost_.full_mismatch(p));
   }
   return total;
@@ -117,7 +112,7 @@ void Tracker::calibrate_stature(BodyPose* pose) {
     p->tx_px += shift.x;
     p->ty_px += shift.y;
   }
-  refine({config_.particles, config_.iterations}, pose);
+  refine(calibration_window(), {config_.particles, config_.iterations}, pose);
   search_.set_prior_px(config_.prior_px);
 }
 
