@@ -200,7 +200,7 @@ TEST(Tracker, SteadyStateTrackingDoesNotAllocate) {
   Tracker tracker;
   ASSERT_TRUE(tracker.configure(config_for(FacingChoice::kRight)).is_ok());
   std::vector<std::vector<std::uint8_t>> frames;
-  for (int f = 0; f < 60; ++f) {
+  for (int f = 0; f < 120; ++f) {
     const ConstGrayView v =
         renderer.render(cycle_pose(static_cast<float>(f) * 1.4F / 120, Facing::kRight));
     frames.emplace_back(v.data, v.data + kWidth * kHeight);
@@ -208,12 +208,13 @@ TEST(Tracker, SteadyStateTrackingDoesNotAllocate) {
   ASSERT_TRUE(tracker.track({{frames[0].data(), kWidth, kHeight, kWidth}, {}})->valid);
   testing::AllocationGuard guard;
   int valid = 0;
-  for (int f = 1; f < 60; ++f) {
+  for (int f = 1; f < 120; ++f) {
     Result<PoseEstimate> r = tracker.track({{frames[f].data(), kWidth, kHeight, kWidth}, {}});
     valid += r.is_ok() && r->valid ? 1 : 0;
   }
   EXPECT_EQ(guard.allocations(), 0U);
-  EXPECT_EQ(valid, 59);
+  EXPECT_EQ(valid, 119);
+  EXPECT_TRUE(tracker.calibrated());  // the scale calibration ran inside the guard too
 }
 
 TEST(Tracker, SameSeedSameAngles) {
