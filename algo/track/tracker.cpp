@@ -119,10 +119,10 @@ SearchWindow Tracker::window_for(const BodyPose& centre) const {
   w.translation_px = config_.translation_window_px * rate + gain * t_speed;
   w.trunk_rad = config_.trunk_window_deg * kRadPerDeg * rate + gain * speed(0);
   // The pelvis is searched relative to the trunk: widen by its relative speed.
-  const float pelvis_speed =
-      moving ? abs_f((previous_.rotation_rad[1] - previous_.rotation_rad[0]) -
-                     (before_previous_.rotation_rad[1] - before_previous_.rotation_rad[0]))
-             : 0.0F;
+  const int trunk = index_of(BodySegment::kTrunk);
+  const int pelvis = index_of(BodySegment::kPelvis);
+  auto tilt = [&](const BodyPose& p) { return p.rotation_rad[pelvis] - p.rotation_rad[trunk]; };
+  const float pelvis_speed = moving ? abs_f(tilt(previous_) - tilt(before_previous_)) : 0.0F;
   w.pelvis_rad = config_.pelvis_window_deg * kRadPerDeg * rate + gain * pelvis_speed;
   const float leg_deg[3] = {config_.thigh_window_deg, config_.shank_window_deg,
                             config_.foot_window_deg};
