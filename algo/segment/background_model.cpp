@@ -33,6 +33,7 @@ MixtureParams MixtureParams::from(const SegmenterConfig& c) {
   p.weight_background_q15 = to_q(std::clamp(c.secondary_background_weight, 0.0F, 1.0F), kQ15);
   p.shadow_min_q15 = to_q(std::clamp(c.shadow_ratio_min, 0.0F, 1.0F), kQ15);
   p.shadow_max_q15 = to_q(std::clamp(c.shadow_ratio_max, 0.0F, 1.0F), kQ15);
+  p.shadow_rim_min_q15 = to_q(std::clamp(c.shadow_rim_ratio_min, 0.0F, 1.0F), kQ15);
   return p;
 }
 
@@ -127,19 +128,23 @@ void BackgroundModel::set_input_gain(float gain) {
 
 void BackgroundModel::classify_and_update(const std::uint8_t* luma, const std::uint8_t* gate,
                                           std::uint8_t* foreground, std::uint8_t* contrast,
-                                          int shadow_row_begin, int shadow_row_end) {
-  const int y0 = std::clamp(shadow_row_begin, 0, height_);
-  const int y1 = std::clamp(shadow_row_end, y0, height_);
-  const std::size_t bands[4] = {0, static_cast<std::size_t>(y0) * width_,
+                                          ShadowRows shadow) {
+  const int y1 = std::clamp(shadow.end, 0, height_);
+  const int y0 = std::clamp(shadow.begin, 0, y1);
+  const int rim = std::clamp(shadow.rim_begin, 0, y0);
+  const std::size_t bands[5] = {0, static_cast<std::size_t>(rim) * width_,
+                                static_cast<std::size_t>(y0) * width_,
                                 static_cast<std::size_t>(y1) * width_, mean0_.size()};
+  MixtureParams rim_params = params_;
+  rim_params.shadow_min_q15 = std::max(params_.shadow_min_q15, params_.shadow_rim_min_q15);
   MixtureRun all = run();
-  for (int b = 0; b < 3; ++b) {
+  for (int b = 0; b < 4; ++b) {
     const std::size_t from = bands[b], count = bands[b + 1] - bands[b];
     if (count == 0) continue;
     const MixtureRun part{all.mean0 + from, all.limit0 + from, all.mean1 + from, all.limit1 + from,
                           all.weight1 + from};
-    classify_and_update_neon(luma + from, gate + from, part, count, params_, b == 1,
-                             foreground + from, contrast + from);
+    classify_and_update_neon(luma + from, gate + from, part, count, b == 1 ? rim_params : params_,
+                             b == 1 || b == 2, foreground + from, contrast + from);
   }
 }
 

@@ -47,11 +47,21 @@ struct MixtureParams {
   std::int16_t weight_background_q15 = 9830;
   std::int16_t shadow_min_q15 = 18022;  // ratio
   std::int16_t shadow_max_q15 = 29491;
-  std::int16_t gain_half_q15 = 16384;  // brightness gain applied to the input, / 2
+  std::int16_t shadow_rim_min_q15 = 27853;  // the rim rows' minimum ratio (ShadowRows)
+  std::int16_t gain_half_q15 = 16384;       // brightness gain applied to the input, / 2
 
   static MixtureParams from(const SegmenterConfig& config);
   // The Q15 rate whose time constant is `frames` (at least 1 frame).
   static std::int16_t rate_for_frames(float frames);
+};
+
+// Where the luma-ratio shadow test runs: rows [begin, end) with the full
+// ratio range, and the rim rows [rim_begin, begin) above them with the
+// rim's minimum ratio.
+struct ShadowRows {
+  int rim_begin = 0;
+  int begin = 0;
+  int end = 0;
 };
 
 // Pointers into the model planes for one run of pixels.
@@ -92,11 +102,9 @@ class BackgroundModel {
   void learn_from_single_image(ConstGrayView luma);
 
   // Dense planes (stride == width): luma, gate, foreground and contrast (see
-  // classify_and_update_neon). The shadow test runs on rows
-  // [shadow_row_begin, shadow_row_end) only.
+  // classify_and_update_neon). The shadow test runs on `shadow` rows only.
   void classify_and_update(const std::uint8_t* luma, const std::uint8_t* gate,
-                           std::uint8_t* foreground, std::uint8_t* contrast, int shadow_row_begin,
-                           int shadow_row_end);
+                           std::uint8_t* foreground, std::uint8_t* contrast, ShadowRows shadow);
   // The brightness gain the next classification applies to the input (0.5..2).
   void set_input_gain(float gain);
   const MixtureParams& params() const { return params_; }

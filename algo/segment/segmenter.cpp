@@ -201,7 +201,7 @@ void Segmenter::clear_outputs() {
   runner_area_px_ = 0;
   runner_box_ = {};
   search_box_ = configured_roi_;
-  shadow_row_begin_ = shadow_row_end_ = 0;
+  shadow_rim_begin_ = shadow_row_begin_ = shadow_row_end_ = 0;
 }
 
 SegmentationFrame Segmenter::make_frame() {

@@ -146,7 +146,8 @@ class Segmenter {
   PixelBox runner_box_, search_box_;
   PixelBox drawn_box_, gated_box_;  // where last frame's maps and gate differ from the defaults
   int frames_since_runner_ = 1 << 20;
-  int shadow_row_begin_ = 0, shadow_row_end_ = 0;  // where the shadow test runs next frame
+  int shadow_rim_begin_ = 0;  // where the shadow test runs next frame (ShadowRows)
+  int shadow_row_begin_ = 0, shadow_row_end_ = 0;
   struct {
     float x0, y0, x1, y1;
   } zone_{};  // the held runner box (see track_runner_zone)

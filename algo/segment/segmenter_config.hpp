@@ -77,6 +77,13 @@ struct SegmenterConfig {
   // levels darker than the belt.
   float shadow_ratio_min = 0.55F;
   float shadow_ratio_max = 0.95F;
+  // Just above the band, where the deck meets the wall, only the shadow's
+  // soft rim falls: the rows shadow_rim_above_fraction of the runner's height
+  // above the band take a pixel for shadow only from shadow_rim_ratio_min up.
+  // A darker pixel there is the shoe's sole, which the full band's range
+  // would erase with its shadow.
+  float shadow_rim_above_fraction = 0.03F;
+  float shadow_rim_ratio_min = 0.85F;
 
   // Texture: where the learned background has grain or edges (a gradient
   // response) well above 1.5 times the frame's, something plain covers it, such as a grey

@@ -51,7 +51,7 @@ void Segmenter::estimate_brightness() {
 
 void Segmenter::track() {
   model_.classify_and_update(model_input_.data(), gate_.data(), raw_.data(), contrast_.data(),
-                             shadow_row_begin_, shadow_row_end_);
+                             {shadow_rim_begin_, shadow_row_begin_, shadow_row_end_});
   add_cues();
   if (config_.compensate_brightness) estimate_brightness();
   clean_up();
@@ -200,7 +200,7 @@ void Segmenter::prepare_gate() {
                 static_cast<std::size_t>(gated_box_.width()));
   }
   gated_box_ = {};
-  shadow_row_begin_ = shadow_row_end_ = 0;
+  shadow_rim_begin_ = shadow_row_begin_ = shadow_row_end_ = 0;
   if (!runner_found_) return;
   // Near the runner the model learns only what already looks like background...
   const int frozen_px = std::max(0, config_.frozen_margin_px);
@@ -229,6 +229,8 @@ void Segmenter::prepare_gate() {
     const int below = static_cast<int>(config_.shadow_band_below_fraction * tall);
     shadow_row_begin_ = config_.shadows_only_near_feet ? zone.y1 - above : 0;
     shadow_row_end_ = config_.shadows_only_near_feet ? zone.y1 + below : height_;
+    const int rim = static_cast<int>(config_.shadow_rim_above_fraction * tall);
+    shadow_rim_begin_ = config_.shadows_only_near_feet ? shadow_row_begin_ - rim : 0;
   }
 }
 

@@ -33,7 +33,7 @@ class BackgroundModelTest : public ::testing::Test {
   void step(int value) {
     std::fill(frame_.begin(), frame_.end(), static_cast<std::uint8_t>(value));
     model_.classify_and_update(frame_.data(), gate_.data(), fg_.data(), contrast_.data(),
-                               shadow_rows_ ? 0 : kH, kH);
+                               shadow_rows_ ? ShadowRows{0, 0, kH} : ShadowRows{kH, kH, kH});
   }
   int foreground_count() const {
     int n = 0;
@@ -69,6 +69,26 @@ TEST_F(BackgroundModelTest, BrighterObjectIsForegroundAndDarkerByAShadowRatioIsN
   learn_constant(100, 10);
   step(30);  // ratio 0.3: too dark for a shadow, an object
   EXPECT_EQ(foreground_count(), kW * kH);
+}
+
+TEST_F(BackgroundModelTest, RimRowsTakeOnlyTheSoftShadowForShadow) {
+  config_.shadow_rim_ratio_min = 0.85F;
+  ASSERT_TRUE(model_.configure(config_, kW, kH).is_ok());
+  // Rows 0-1: no test, 2-3: the rim, 4-7: the band.
+  const auto foreground_rows = [&](int value) {
+    learn_constant(100, 10);
+    std::fill(frame_.begin(), frame_.end(), static_cast<std::uint8_t>(value));
+    model_.classify_and_update(frame_.data(), gate_.data(), fg_.data(), contrast_.data(),
+                               ShadowRows{2, 4, kH});
+    std::vector<int> rows;
+    for (int y = 0; y < kH; ++y)
+      if (fg_[static_cast<std::size_t>(y * kW)] != 0) rows.push_back(y);
+    return rows;
+  };
+  EXPECT_EQ(foreground_rows(90), (std::vector<int>{0, 1}));  // a soft rim: shadow from row 2
+  // A sole 0.6 as bright as the wall: an object in the rim, a shadow in the band.
+  EXPECT_EQ(foreground_rows(60), (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(foreground_rows(30), (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7}));
 }
 
 TEST_F(BackgroundModelTest, AFrozenGateNeverAbsorbsAStationaryObject) {
@@ -128,6 +148,7 @@ TEST(MixtureParams, ConvertsUnitsToFixedPoint) {
   const MixtureParams p = MixtureParams::from(c);
   EXPECT_EQ(p.limit_min_q7, 5 * 128);  // 2.5 sigma of 2 luma
   EXPECT_EQ(p.shadow_min_q15, 16384);
+  EXPECT_EQ(MixtureParams::from(SegmenterConfig{}).shadow_rim_min_q15, 27853);  // 0.85
 }
 
 }  // namespace
