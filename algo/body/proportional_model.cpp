@@ -141,4 +141,11 @@ BodyModel proportional_body_model(const ProportionalModelSpec& spec) {
   return b.take();
 }
 
+float model_stature_px(const BodyModel& model) {
+  const float neck_y = landmark(model, Landmark::kNeck).y;
+  const float heel_y = landmark(model, Landmark::kRightHeel).y;
+  const float dy = heel_y - neck_y;
+  return (dy < 0 ? -dy : dy) / kNeckAboveSole;
+}
+
 }  // namespace stridecam

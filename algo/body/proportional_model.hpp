@@ -35,6 +35,10 @@ struct ProportionalModelSpec {
 
 BodyModel proportional_body_model(const ProportionalModelSpec& spec);
 
+// Stature of a model in pixels, from its own landmarks (neck kNeckAboveSole
+// above the sole): exact for the proportional model, close for a labelled one.
+float model_stature_px(const BodyModel& model);
+
 // Standing height / height of a running silhouette's bounding box, for a first
 // guess of the stature from one frame (measured on Fukuchi running trials:
 // head top to lowest sole over a stride is 0.93 .. 0.99 of stature).

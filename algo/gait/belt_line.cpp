@@ -7,6 +7,8 @@
 namespace stridecam {
 namespace {
 
+constexpr std::size_t kMinBeltSamples = 20;
+
 // The deepest 20 %: inside stance for stance fractions down to ~25 %.
 std::size_t deepest_fifth_begin(std::size_t n) {
   return n * 8 / 10;
@@ -19,7 +21,7 @@ std::optional<BeltLine> find_belt_line(std::span<const double> lowest_foot_y_px)
   y.reserve(lowest_foot_y_px.size());
   for (double v : lowest_foot_y_px)
     if (std::isfinite(v)) y.push_back(v);
-  if (y.size() < 20) return std::nullopt;
+  if (y.size() < kMinBeltSamples) return std::nullopt;
   std::sort(y.begin(), y.end());
   const std::size_t begin = deepest_fifth_begin(y.size());
   const std::span<const double> stance(y.data() + begin, y.size() - begin);
@@ -27,6 +29,24 @@ std::optional<BeltLine> find_belt_line(std::span<const double> lowest_foot_y_px)
   belt.y_px = stance[stance.size() / 2];
   belt.spread_px = stance[stance.size() * 9 / 10] - stance[stance.size() / 10];
   return belt;
+}
+
+std::vector<double> rolling_belt_line(std::span<const double> right_y_px,
+                                      std::span<const double> left_y_px, std::size_t half_window,
+                                      double fallback) {
+  const std::size_t n = std::min(right_y_px.size(), left_y_px.size());
+  std::vector<double> level(n, fallback), window;
+  window.reserve(2 * (2 * half_window + 1));
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t a = i > half_window ? i - half_window : 0;
+    const std::size_t b = std::min(n, i + half_window + 1);
+    window.clear();
+    for (const std::span<const double> y : {right_y_px, left_y_px})
+      for (std::size_t j = a; j < b; ++j)
+        if (std::isfinite(y[j])) window.push_back(y[j]);
+    if (window.size() >= kMinBeltSamples) level[i] = belt_line_y_in_place(window);
+  }
+  return level;
 }
 
 double belt_line_y_in_place(std::span<double> y) {

@@ -4,8 +4,10 @@
 // Image convention: y grows downwards (pixels).
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <span>
+#include <vector>
 
 namespace stridecam {
 
@@ -17,6 +19,13 @@ struct BeltLine {
 // lowest_foot_y_px: per frame and foot, the largest y of heel and toe; NaN
 // where untracked. Empty when there are too few samples to say.
 std::optional<BeltLine> find_belt_line(std::span<const double> lowest_foot_y_px);
+
+// Per frame, the belt line of both feet's samples within +-half_window
+// frames, so a level that drifts (light changing how much of the sole the
+// segmentation keeps) is followed; `fallback` where there are too few.
+std::vector<double> rolling_belt_line(std::span<const double> right_y_px,
+                                      std::span<const double> left_y_px, std::size_t half_window,
+                                      double fallback);
 
 // The belt line's y from finite samples, reordering them in place (no
 // allocation: the live detector's rolling level). Needs a non-empty span.

@@ -32,6 +32,18 @@ inline constexpr double kContactThresholdPerFootLength = 0.05;
 // of second differences, scaled by the smoothing), so tracking jitter does
 // not chop one stance into several.
 inline constexpr double kContactThresholdNoiseSigmas = 3.0;
+// A contact ends once the clearance exceeds the threshold plus this many
+// sigmas of the smoothed foot points' noise (a Schmitt trigger): the
+// segmenter's silhouettes lift a stance foot's sole by a processing pixel now
+// and then, which split one stance into several and ended contacts early.
+// On RBDS001's markers the noise is 0.03 px and the margin all but vanishes
+// (gait_outputs_test: MAE 7.3 ms, flight within 5 %). Each point's stance
+// level is the belt line of the kStanceLevelHalfWindowS before and after
+// (about 1.4 strides each way), so a level that drifts with the light is
+// followed. Measured with stridecam-bench analysis --input tracker, tracker
+// seeds 1-5 (README "Gait events").
+inline constexpr double kContactLeaveNoiseSigmas = 3.0;
+inline constexpr double kStanceLevelHalfWindowS = 1.0;
 // The ball of the foot at this fraction of the heel-toe sole line (the
 // metatarsal heads; the generator's and RBDS001's feet put them at 0.78-0.85).
 inline constexpr double kBallOfFootFraction = 0.85;

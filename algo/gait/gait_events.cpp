@@ -23,6 +23,7 @@ double crossing(std::span<const double> c, std::size_t a, double threshold) {
 std::vector<ContactInterval> find_contacts(std::span<const double> c, const GaitEventOptions& o) {
   std::vector<ContactInterval> runs;
   const std::size_t n = c.size();
+  const double leave = std::max(o.contact_threshold, o.leave_threshold);
   std::size_t i = 0;
   while (i < n) {
     if (!on_belt(c[i], o.contact_threshold)) {
@@ -30,14 +31,14 @@ std::vector<ContactInterval> find_contacts(std::span<const double> c, const Gait
       continue;
     }
     std::size_t j = i;
-    while (j + 1 < n && on_belt(c[j + 1], o.contact_threshold))
+    while (j + 1 < n && on_belt(c[j + 1], leave))
       ++j;
     ContactInterval run;
     run.start_seen = i > 0 && std::isfinite(c[i - 1]);
     run.end_seen = j + 1 < n && std::isfinite(c[j + 1]);
     run.start_frame =
         run.start_seen ? crossing(c, i - 1, o.contact_threshold) : static_cast<double>(i);
-    run.end_frame = run.end_seen ? crossing(c, j, o.contact_threshold) : static_cast<double>(j);
+    run.end_frame = run.end_seen ? crossing(c, j, leave) : static_cast<double>(j);
     runs.push_back(run);
     i = j + 1;
   }

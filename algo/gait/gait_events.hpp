@@ -1,7 +1,8 @@
 // Foot strike and toe-off per side from the foot's clearance above the belt:
-// a foot is on the belt while its lowest sole point is within a threshold of
-// it. Times are interpolated between frames where the clearance crosses the
-// threshold, so they are sub-frame. An event needs a tracked frame on both
+// a foot lands when its lowest sole point comes within a threshold of it, and
+// leaves when it rises beyond that threshold plus a margin for noise. Times
+// are interpolated between the frames where the clearance crosses them, so
+// they are sub-frame. An event needs a tracked frame on both
 // sides of its crossing: contacts cut by the clip's ends or a tracking gap
 // give no invented event.
 #pragma once
@@ -28,6 +29,10 @@ struct GaitEventOptions {
   double fps = 120;
   // Clearance (same unit as the series) below which the foot is on the belt.
   double contact_threshold = 0;
+  // A contact lasts until the clearance exceeds this (the contact threshold
+  // if lower): a margin above the threshold for the noise of the clearance, so
+  // a stance foot that noise lifts for a moment stays on the belt.
+  double leave_threshold = 0;
   // A constant shift of strikes/toe-offs, seconds, for a threshold crossing
   // that leads or lags the force-plate event (measured, see README).
   double foot_strike_offset_s = 0;

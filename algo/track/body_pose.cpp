@@ -23,6 +23,10 @@ SegmentTransforms segment_transforms(const BodyModel& model, Point2f trunk_pivot
     } else {
       pivot = landmark(model, pivot_landmark(segment));
       moved_pivot = t[parent].apply(pivot);
+      if (const int chain = foot_chain(segment); chain >= 0) {
+        moved_pivot.x += pose.ankle_slack_px[chain].x;
+        moved_pivot.y += pose.ankle_slack_px[chain].y;
+      }
     }
     r.tx = moved_pivot.x - (r.c * pivot.x - r.s * pivot.y);
     r.ty = moved_pivot.y - (r.s * pivot.x + r.c * pivot.y);
@@ -37,7 +41,11 @@ void chain_transforms(const BodyModel& model, const Rigid2& parent, const BodyPo
     Rigid2& r = out[k];
     sin_cos(pose.rotation_rad[index_of(chain[k])], &r.s, &r.c);
     const Point2f pivot = landmark(model, pivot_landmark(chain[k]));
-    const Point2f moved_pivot = up->apply(pivot);
+    Point2f moved_pivot = up->apply(pivot);
+    if (const int foot = foot_chain(chain[k]); foot >= 0) {
+      moved_pivot.x += pose.ankle_slack_px[foot].x;
+      moved_pivot.y += pose.ankle_slack_px[foot].y;
+    }
     r.tx = moved_pivot.x - (r.c * pivot.x - r.s * pivot.y);
     r.ty = moved_pivot.y - (r.s * pivot.x + r.c * pivot.y);
     up = &r;
@@ -64,6 +72,7 @@ BodyPose with_legs_swapped(const BodyPose& pose) {
     out.rotation_rad[index_of(r)] = pose.rotation_rad[index_of(l)];
     out.rotation_rad[index_of(l)] = pose.rotation_rad[index_of(r)];
   }
+  out.ankle_slack_px = {pose.ankle_slack_px[1], pose.ankle_slack_px[0]};
   return out;
 }
 

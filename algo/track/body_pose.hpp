@@ -15,7 +15,14 @@ struct BodyPose {
   float tx_px = 0;
   float ty_px = 0;
   std::array<float, kBodySegmentCount> rotation_rad{};
+  // Per leg chain: how far the foot's joint sits from the shank's ankle.
+  std::array<Point2f, 2> ankle_slack_px{};
 };
+
+// The leg chain a foot belongs to, or -1 for any other segment.
+inline int foot_chain(BodySegment segment) {
+  return segment == BodySegment::kRightFoot ? 0 : (segment == BodySegment::kLeftFoot ? 1 : -1);
+}
 
 // p' = [c -s; s c] p + (tx, ty)
 struct Rigid2 {

@@ -131,9 +131,11 @@ std::uint32_t PoseCost::uncovered_from_row(int first_row) const {
   return count;
 }
 
-void PoseCost::begin_leg_stage(const BodyPose& pose, int chain) {
+void PoseCost::begin_leg_stage(const BodyPose& pose, int chain, int first_moving) {
   STRIDECAM_CHECK(chain == 0 || chain == 1);
+  STRIDECAM_CHECK(first_moving >= 0 && first_moving < 3);
   leg_chain_ = chain;
+  first_moving_ = first_moving;
   const SegmentTransforms t = segment_transforms(model_, trunk_pivot_, pose);
   leg_parent_ = t[static_cast<std::size_t>(parent_segment(kLegChain[chain][0]))];
   const PolygonRasterizer raster;
@@ -141,7 +143,10 @@ void PoseCost::begin_leg_stage(const BodyPose& pose, int chain) {
   base_drawn_ = {};
   for (int i = 0; i < kBodySegmentCount; ++i) {
     const auto s = static_cast<BodySegment>(i);
-    if (s == kLegChain[chain][0] || s == kLegChain[chain][1] || s == kLegChain[chain][2]) continue;
+    bool moving = false;
+    for (int k = first_moving; k < 3; ++k)
+      moving = moving || s == kLegChain[chain][k];
+    if (moving) continue;
     raster.draw_segment(model_.shapes[i], t[i], base_, &base_drawn_);
   }
   clear_rows(other_leg_, other_drawn_);
@@ -164,7 +169,7 @@ std::uint32_t PoseCost::leg_mismatch(const BodyPose& pose) {
   const PolygonRasterizer raster;
   clear_rows(moving_, moving_drawn_);
   moving_drawn_ = {};
-  for (int k = 0; k < 3; ++k) {
+  for (int k = first_moving_; k < 3; ++k) {
     raster.draw_segment(model_.shapes[index_of(kLegChain[leg_chain_][k])], t[k], moving_,
                         &moving_drawn_);
   }

@@ -64,10 +64,11 @@ class PoseCost {
   // uncovered in rows [first_row, height): a leg the search has lost.
   std::uint32_t uncovered_from_row(int first_row) const;
 
-  // Leg stage: draws everything except leg `chain` at `pose` into the base once;
-  // leg_mismatch() then draws only that leg (with the pose's other parameters
-  // unchanged from begin_leg_stage()).
-  void begin_leg_stage(const BodyPose& pose, int chain);
+  // Leg stage: draws everything except leg `chain` (from its segment
+  // `first_moving` on: 0 the whole leg, 2 the foot alone) at `pose` into the
+  // base once; leg_mismatch() then draws only those segments (with the
+  // pose's other parameters unchanged from begin_leg_stage()).
+  void begin_leg_stage(const BodyPose& pose, int chain, int first_moving = 0);
   std::uint32_t leg_mismatch(const BodyPose& pose);
   // Pixels the leg drawn by the last leg_mismatch() shares with the other leg.
   std::uint32_t leg_overlap() const;
@@ -95,6 +96,7 @@ class PoseCost {
   RowRange base_drawn_;
   RowRange moving_drawn_;
   int leg_chain_ = 0;
+  int first_moving_ = 0;
   Rigid2 leg_parent_;  // the moving leg's parent (pelvis) transform in this leg stage
   int floor_row_ = -1;
   std::uint32_t floor_weight_ = 0;

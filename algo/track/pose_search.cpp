@@ -172,4 +172,56 @@ float PoseSearch::search_leg(int chain, const BodyPose& centre, const SearchWind
   return r.best_cost;
 }
 
+// The foot's rotation relative to the shank and its joint's slack: where the
+// shoe sits against the shank's ankle. A model of published proportions puts
+// the ankle a few pixels off the runner's (on the nominal clip the tracked
+// ankle sat 2.6 px low in stance); a rigid joint then tilts the shoe to fit
+// (toe up by ~8 degrees in early stance). Only the foot is drawn per
+// evaluation, so this stage costs about a third of a leg stage.
+float PoseSearch::search_foot(int chain, const BodyPose& centre, const SearchWindow& window,
+                              StageBudget budget, BodyPose* pose) {
+  const int shank = index_of(kLegChain[chain][1]);
+  const int foot = index_of(kLegChain[chain][2]);
+  cost_.begin_leg_stage(*pose, chain, 2);
+  auto to_vars = [&](const BodyPose& p, float* v) {
+    v[0] = p.rotation_rad[foot] - p.rotation_rad[shank];
+    v[1] = p.ankle_slack_px[chain].x;
+    v[2] = p.ankle_slack_px[chain].y;
+  };
+  float c[3];
+  float start[3];
+  to_vars(centre, c);
+  to_vars(*pose, start);
+  const float w[3] = {window.leg_rad[2], window.ankle_slack_px, window.ankle_slack_px};
+  SwarmProblem problem;
+  problem.dims = 3;
+  intersect(c[0], w[0], leg_lower_[chain][2], leg_upper_[chain][2], &problem.lower[0],
+            &problem.upper[0]);
+  for (int k = 1; k < 3; ++k) {
+    intersect(c[k], w[k], -ankle_slack_limit_px_, ankle_slack_limit_px_, &problem.lower[k],
+              &problem.upper[k]);
+  }
+  problem.seed_count = 2;
+  for (int k = 0; k < 3; ++k) {
+    problem.seeds[0][k] = start[k];
+    problem.seeds[1][k] = c[k];
+  }
+  BodyPose trial = *pose;
+  auto apply = [&](const float* x, BodyPose* p) {
+    p->rotation_rad[foot] = p->rotation_rad[shank] + x[0];
+    p->ankle_slack_px[chain] = {x[1], x[2]};
+  };
+  auto cost = [&](const float* x) {
+    apply(x, &trial);
+    float prior = 0;
+    for (int k = 0; k < 3; ++k)
+      prior += prior_term(x[k], c[k], w[k]);
+    ++evaluations_;
+    return static_cast<float>(cost_.leg_mismatch(trial)) + prior_px_ * prior;
+  };
+  const SwarmResult r = swarm_.minimize(problem, budget.particles, budget.iterations, rng_, cost);
+  apply(r.best.data(), pose);
+  return r.best_cost;
+}
+
 }  // namespace stridecam

@@ -3,7 +3,7 @@
 // rest of the body fixed), each a particle swarm over a box around a centre
 // pose with a quadratic pull towards that centre (the temporal prior).
 // Searching the chain stage by stage spends the budget on 3-4 dimensions at a
-// time instead of 10.
+// time instead of 10. A foot stage per leg then places the shoe.
 #pragma once
 
 #include <array>
@@ -21,6 +21,7 @@ struct SearchWindow {
   float trunk_rad = 0;
   float pelvis_rad = 0;            // of the pelvis relative to the trunk
   std::array<float, 3> leg_rad{};  // thigh, shank, foot
+  float ankle_slack_px = 0;        // of the foot's joint, each axis (search_foot)
 };
 
 // Anatomical range of motion in running (contract angles, degrees): the leg
@@ -53,6 +54,8 @@ class PoseSearch {
   // Cost per pixel a moving leg shares with the other leg: keeps one chain
   // from latching onto the other leg where they cross.
   void set_overlap_weight(float weight) { overlap_weight_ = weight; }
+  // How far (each axis) the foot's joint may sit from the shank's ankle.
+  void set_ankle_slack_limit(float px) { ankle_slack_limit_px_ = px; }
 
   // Each stage returns the best cost (mismatch pixels + prior) and updates
   // `pose` in place; `centre` is the prior's centre and the box's centre.
@@ -60,6 +63,11 @@ class PoseSearch {
                      BodyPose* pose);
   float search_leg(int chain, const BodyPose& centre, const SearchWindow& window,
                    StageBudget budget, BodyPose* pose);
+
+  // The foot alone: its rotation and its joint's slack (BodyPose::ankle_slack_px),
+  // the rest of the body fixed.
+  float search_foot(int chain, const BodyPose& centre, const SearchWindow& window,
+                    StageBudget budget, BodyPose* pose);
 
   int evaluations() const { return evaluations_; }
   void reset_evaluations() { evaluations_ = 0; }
@@ -80,6 +88,7 @@ class PoseSearch {
   float leg_upper_[2][3] = {};
   float prior_px_ = 0;
   float overlap_weight_ = 0;
+  float ankle_slack_limit_px_ = 0;
   int evaluations_ = 0;
 };
 

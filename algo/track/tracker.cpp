@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "algo/body/proportional_model.hpp"
 #include "algo/track/contract_angles.hpp"
 
 namespace stridecam {
@@ -20,9 +21,14 @@ Status Tracker::configure(const TrackerConfig& config) {
       config.acquisition_particles < 2 || config.acquisition_particles > kSwarmMaxParticles ||
       config.screening_particles < 2 || config.screening_particles > kSwarmMaxParticles ||
       config.screening_iterations < 0 || config.iterations < 0 ||
-      config.acquisition_iterations < 0 || config.leg_passes < 1) {
+      config.acquisition_iterations < 0 || config.leg_passes < 1 ||
+      (config.foot_particles != 0 &&
+       (config.foot_particles < 2 || config.foot_particles > kSwarmMaxParticles)) ||
+      config.foot_iterations < 0 || !(config.ankle_slack_fraction >= 0) ||
+      !(config.ankle_slack_window_fraction >= 0)) {
     return Status::error(StatusCode::kInvalidArgument,
-                         "tracker: fps must be > 0 and particles 2..%d per stage",
+                         "tracker: fps must be > 0, particles 2..%d per stage (0 for no foot "
+                         "stage) and the ankle slack >= 0",
                          kSwarmMaxParticles);
   }
   STRIDECAM_RETURN_IF_ERROR(cost_.configure(config.width_px, config.height_px));
@@ -133,6 +139,7 @@ SearchWindow Tracker::window_for(const BodyPose& centre) const {
     w.leg_rad[k] = leg_deg[k] * kRadPerDeg * rate + gain * s;
   }
   (void)centre;
+  w.ankle_slack_px = config_.ankle_slack_window_fraction * model_stature_px(cost_.model()) * rate;
   return w;
 }
 
@@ -158,6 +165,13 @@ void Tracker::track_one_frame(BodyPose* pose) {
   for (int pass = 0; pass < config_.leg_passes; ++pass) {
     for (int chain = 0; chain < 2; ++chain)
       search_.search_leg(chain, centre, window, budget, pose);
+  }
+  if (config_.foot_particles > 0) {
+    search_.set_ankle_slack_limit(config_.ankle_slack_fraction * model_stature_px(cost_.model()));
+    for (int chain = 0; chain < 2; ++chain) {
+      search_.search_foot(chain, centre, window, {config_.foot_particles, config_.foot_iterations},
+                          pose);
+    }
   }
   recover_lost_leg(pose);
   if (config_.continuity_swap_check && history_ >= 2 &&

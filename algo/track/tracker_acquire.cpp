@@ -10,15 +10,6 @@ namespace {
 
 constexpr float kRadPerDeg = 0.017453292519943295F;
 
-// Stature of a model in pixels, from its own landmarks (neck kNeckAboveSole
-// above the sole): exact for the proportional model, close for a labelled one.
-float model_stature_px(const BodyModel& model) {
-  const float neck_y = landmark(model, Landmark::kNeck).y;
-  const float heel_y = landmark(model, Landmark::kRightHeel).y;
-  const float dy = heel_y - neck_y;
-  return (dy < 0 ? -dy : dy) / kNeckAboveSole;
-}
-
 }  // namespace
 
 void Tracker::refine(const SearchWindow& window, StageBudget budget, BodyPose* pose) {

@@ -1,7 +1,7 @@
 // Everything the tracker can be told. Budgets are per stage: a frame runs
-// one trunk stage and `leg_passes` x 2 leg stages, each `particles` x
-// (`iterations` + 1) cost evaluations (the trunk stage has its own budget):
-// 8 x 5 + 2 x 10 x 7 = 180 by default.
+// one trunk stage, `leg_passes` x 2 leg stages and 2 foot stages, each
+// particles x (iterations + 1) cost evaluations: 8 x 5 + 2 x 9 x 7 + 2 x 6 x 5
+// = 226 by default (a foot evaluation draws only the foot: ~1/3 of a leg's).
 #pragma once
 
 #include <cstdint>
@@ -21,13 +21,26 @@ struct TrackerConfig {
   float pixels_per_metre = 0.0F;  // at the processing resolution
 
   // Per-frame budget (the default fits the 120 fps instruction budget).
-  int particles = 10;
+  int particles = 9;  // 10 before the foot stage; 9 keeps the frame within 6 M instructions
   int iterations = 6;
   // The trunk stage draws the whole body per evaluation (~2x a leg
   // evaluation) and moves least between frames: a smaller swarm.
   int trunk_particles = 8;
   int trunk_iterations = 4;
   int leg_passes = 1;  // 2 measured no better on nominal (r_min 0.954 vs 0.949) at 1.7x the cost
+  // The foot stage, after the leg stages: the shoe's rotation and its joint's
+  // slack against the shank's ankle (each axis within +-ankle_slack_fraction
+  // of the stature, moving at most ankle_slack_window_fraction per frame at
+  // 120 fps; 3 px and 0.5 px at 110 px). A rigid ankle of published
+  // proportions tilted the nominal stance foot toe-up. Measured on the six
+  // scenarios (segmenter silhouettes): nominal feet r 0.984-0.989 -> 0.991-0.994
+  // and ankle RMSE 10.2-10.9 -> 5.9-6.6 deg, the lowest thigh/shank/foot r of
+  // any scenario 0.958-0.972 -> 0.982-0.986 (seeds 1-5; before: seeds 1-3
+  // for the nominal figures). A window of 0.05 px a frame gained little.
+  int foot_particles = 6;
+  int foot_iterations = 4;
+  float ankle_slack_fraction = 0.027F;
+  float ankle_slack_window_fraction = 0.0045F;
   std::uint64_t seed = 1;
 
   // Temporal prior: cost pixels for a deviation of one window half-width

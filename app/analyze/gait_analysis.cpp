@@ -154,16 +154,23 @@ Status find_events(std::span<const TrackedFrame> frames, double fps, GaitAnalysi
       sigma * std::sqrt(std::min(1.0, 2.0 * kFootSmoothingCutoffHz / fps * 0.8330));
   out.contact_threshold_px = std::max(kContactThresholdPerFootLength * out.foot_length_px,
                                       kContactThresholdNoiseSigmas * smoothed_sigma);
+  // Clearances from each point's stance level over the surrounding stride or so.
+  const auto half_window = static_cast<std::size_t>(std::lround(kStanceLevelHalfWindowS * fps));
+  const std::vector<double> heel_at =
+      rolling_belt_line(heel[0], heel[1], half_window, heel_level->y_px);
+  const std::vector<double> ball_at =
+      rolling_belt_line(ball[0], ball[1], half_window, ball_level->y_px);
   std::vector<double> clearance[2];
   for (int s = 0; s < 2; ++s) {
     clearance[s].assign(n, kNaN);
     for (std::size_t i = 0; i < n; ++i)
       if (std::isfinite(heel[s][i]))
-        clearance[s][i] = std::min(heel_level->y_px - heel[s][i], ball_level->y_px - ball[s][i]);
+        clearance[s][i] = std::min(heel_at[i] - heel[s][i], ball_at[i] - ball[s][i]);
   }
   GaitEventOptions o;
   o.fps = fps;
   o.contact_threshold = out.contact_threshold_px;
+  o.leave_threshold = out.contact_threshold_px + kContactLeaveNoiseSigmas * smoothed_sigma;
   auto events = detect_gait_events(clearance[0], clearance[1], o);
   if (!events) return events.status();
   out.events = std::move(events.value());

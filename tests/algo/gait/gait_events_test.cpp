@@ -106,6 +106,77 @@ TEST(GaitEvents, RejectsAMissingThreshold) {
   EXPECT_FALSE(detect_gait_events(c, std::vector<double>(9, 1.0), o).is_ok());
 }
 
+TEST(GaitEvents, AStanceLiftedBetweenThresholdAndLeaveThresholdStaysOneContact) {
+  const double fps = 120, stride = 0.7, contact = 0.23, v = 500;
+  auto right = foot(fps, 5, 0.3037, stride, contact, v);
+  const auto left = foot(fps, 5, 0.6537, stride, contact, v);
+  // Lift every right stance to 14 mm (above the 10 mm threshold) for 20
+  // frames in its middle: 2 s of contact, then the wobble, then the rest.
+  int lifted = 0;
+  for (std::size_t f = 1; f + 1 < right.size(); ++f) {
+    const double t = std::fmod(static_cast<double>(f) / fps - 0.3037 + 10 * stride, stride);
+    if (t > 0.05 && t < 0.05 + 20 / fps) {
+      right[f] = 14;
+      ++lifted;
+    }
+  }
+  ASSERT_GT(lifted, 100);
+  GaitEventOptions o = opts(fps);
+  o.min_swing_s = 0.01;  // no merging: only the leave threshold can keep the stance whole
+  o.min_contact_s = 0.02;
+  const auto split = find_contacts(right, o);
+  o.leave_threshold = 15;
+  const auto whole = find_contacts(right, o);
+  EXPECT_GT(split.size(), whole.size() + 4);
+  std::size_t seen = 0;
+  for (const ContactInterval& c : whole) {
+    if (!c.start_seen || !c.end_seen) continue;
+    ++seen;
+    // Lifts off where the clearance rises through 15 mm: 30 ms after contact ends.
+    EXPECT_NEAR((c.end_frame - c.start_frame) / fps, contact + 0.020 + 0.030, 1.5 / fps);
+  }
+  EXPECT_GE(seen, 6U);
+  // A leave threshold below the contact threshold changes nothing.
+  o.leave_threshold = 5;
+  o.min_swing_s = 0.12;
+  o.min_contact_s = 0.08;
+  const auto a = detect_gait_events(right, left, o);
+  o.leave_threshold = 0;
+  const auto b = detect_gait_events(right, left, o);
+  ASSERT_TRUE(a.is_ok() && b.is_ok());
+  ASSERT_EQ(a->size(), b->size());
+  for (std::size_t i = 0; i < a->size(); ++i)
+    EXPECT_DOUBLE_EQ((*a)[i].time_s, (*b)[i].time_s);
+}
+
+TEST(BeltLine, RollingLevelFollowsADriftingBelt) {
+  // Both feet; the belt's apparent row drifts by 6 px over 10 s (light).
+  const double fps = 120;
+  std::vector<double> y[2];
+  for (int side = 0; side < 2; ++side) {
+    const auto c = foot(fps, 10, side * 0.35, 0.7, 0.23, 800);
+    for (std::size_t f = 0; f < c.size(); ++f) {
+      const double belt = 300.0 + 6.0 * static_cast<double>(f) / static_cast<double>(c.size());
+      y[side].push_back(belt - std::min(c[f], 120.0));
+    }
+  }
+  y[0][500] = NAN;
+  const auto level = rolling_belt_line(y[0], y[1], 120, -1.0);
+  ASSERT_EQ(level.size(), y[0].size());
+  for (const std::size_t f : {150U, 600U, 1050U}) {
+    const double belt = 300.0 + 6.0 * static_cast<double>(f) / static_cast<double>(level.size());
+    EXPECT_NEAR(level[f], belt, 0.5) << f;
+  }
+  const auto global = find_belt_line(y[0]);
+  ASSERT_TRUE(global.has_value());
+  EXPECT_GT(std::abs(global->y_px - 300.3), 2.0);  // one level for the clip misses by ~3 px
+  // Too few samples in the window: the fallback.
+  const std::vector<double> sparse(50, NAN);
+  const auto none = rolling_belt_line(sparse, sparse, 10, 42.0);
+  for (double v : none)
+    EXPECT_EQ(v, 42.0);
+}
+
 TEST(BeltLine, FoundFromNoisyFeetWithinANoiseSigma) {
   std::mt19937 rng(2);
   std::normal_distribution<double> noise(0, 1.5);

@@ -3,6 +3,7 @@ stridecam_add_test(NAME track_kernels_test
                            swarm_optimizer_test.cpp contract_angles_test.cpp
                            leg_identity_test.cpp
                    LIBS stridecam_track)
+stridecam_add_test(NAME ankle_slack_test SOURCES ankle_slack_test.cpp LIBS stridecam_track)
 stridecam_add_test(NAME tracker_test SOURCES tracker_test.cpp
                    LIBS stridecam_track stridecam_allocation_guard)
 stridecam_add_test(NAME tracker_mocap_test SOURCES tracker_mocap_test.cpp
