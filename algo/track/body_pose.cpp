@@ -5,6 +5,16 @@
 #include "algo/track/fast_trig.hpp"
 
 namespace stridecam {
+namespace {
+
+// A foot's joint, placed by its parent, moved by its chain's slack.
+Point2f with_ankle_slack(Point2f joint, BodySegment segment, const BodyPose& pose) {
+  const int chain = foot_chain(segment);
+  if (chain < 0) return joint;
+  return {joint.x + pose.ankle_slack_px[chain].x, joint.y + pose.ankle_slack_px[chain].y};
+}
+
+}  // namespace
 
 SegmentTransforms segment_transforms(const BodyModel& model, Point2f trunk_pivot,
                                      const BodyPose& pose) {
@@ -22,11 +32,7 @@ SegmentTransforms segment_transforms(const BodyModel& model, Point2f trunk_pivot
       moved_pivot = {trunk_pivot.x + pose.tx_px, trunk_pivot.y + pose.ty_px};
     } else {
       pivot = landmark(model, pivot_landmark(segment));
-      moved_pivot = t[parent].apply(pivot);
-      if (const int chain = foot_chain(segment); chain >= 0) {
-        moved_pivot.x += pose.ankle_slack_px[chain].x;
-        moved_pivot.y += pose.ankle_slack_px[chain].y;
-      }
+      moved_pivot = with_ankle_slack(t[parent].apply(pivot), segment, pose);
     }
     r.tx = moved_pivot.x - (r.c * pivot.x - r.s * pivot.y);
     r.ty = moved_pivot.y - (r.s * pivot.x + r.c * pivot.y);
@@ -41,11 +47,7 @@ void chain_transforms(const BodyModel& model, const Rigid2& parent, const BodyPo
     Rigid2& r = out[k];
     sin_cos(pose.rotation_rad[index_of(chain[k])], &r.s, &r.c);
     const Point2f pivot = landmark(model, pivot_landmark(chain[k]));
-    Point2f moved_pivot = up->apply(pivot);
-    if (const int foot = foot_chain(chain[k]); foot >= 0) {
-      moved_pivot.x += pose.ankle_slack_px[foot].x;
-      moved_pivot.y += pose.ankle_slack_px[foot].y;
-    }
+    const Point2f moved_pivot = with_ankle_slack(up->apply(pivot), chain[k], pose);
     r.tx = moved_pivot.x - (r.c * pivot.x - r.s * pivot.y);
     r.ty = moved_pivot.y - (r.s * pivot.x + r.c * pivot.y);
     up = &r;
