@@ -48,8 +48,8 @@ FootPoints foot_points(double heel_x_px, double heel_y_px, double toe_x_px, doub
 
 void LiveGaitDetector::Ring::push(double v) {
   values_[next_] = v;
-  next_ = (next_ + 1) % values_.size();
-  count_ = std::min(count_ + 1, values_.size());
+  next_ = (next_ + 1) % limit_;
+  count_ = std::min(count_ + 1, limit_);
 }
 
 Status LiveGaitDetector::configure(const LiveGaitOptions& options) {
@@ -83,6 +83,9 @@ Status LiveGaitDetector::configure(const LiveGaitOptions& options) {
   // Both feet go into one level ring: keep the last level_window_s of them.
   const double per_window = 2.0 * options.level_window_s * options.fps;
   level_decimation_ = std::max(1, static_cast<int>(std::ceil(per_window / kLevelCapacity)));
+  const auto kept = static_cast<std::size_t>(std::ceil(per_window / level_decimation_));
+  heel_levels_.limit_to(kept);
+  ball_levels_.limit_to(kept);
   statistics_period_frames_ =
       std::max(1, static_cast<int>(std::lround(options.statistics_period_s * options.fps)));
   warm_up_frames_ = std::max(20, static_cast<int>(std::lround(options.warm_up_s * options.fps)));
@@ -103,7 +106,7 @@ void LiveGaitDetector::reset() {
   frames_since_statistics_ = 0;
   tracked_frames_ = 0;
   levels_ready_ = false;
-  heel_level_px_ = ball_level_px_ = threshold_px_ = 0;
+  heel_level_px_ = ball_level_px_ = threshold_px_ = leave_threshold_px_ = 0;
   for (SideState& s : sides_)
     s = SideState{};
   recent_stride_count_ = recent_stride_next_ = 0;
@@ -213,13 +216,19 @@ void LiveGaitDetector::update_statistics() {
   std::nth_element(lengths.begin(), middle, lengths.end());
   threshold_px_ = std::max(options_.contact_threshold_per_foot_length * *middle,
                            options_.contact_threshold_noise_sigmas * noise_gain_ * sigma);
+  leave_threshold_px_ =
+      threshold_px_ + std::max(0.0, options_.contact_leave_noise_sigmas) * noise_gain_ * sigma;
   levels_ready_ = threshold_px_ > 0;
 }
 
 void LiveGaitDetector::step_side(int side, const Smoothed& s) {
   SideState& st = sides_[side];
   const double clearance = std::min(heel_level_px_ - s.heel[side], ball_level_px_ - s.ball[side]);
-  const bool on = clearance < threshold_px_;
+  // A Schmitt trigger: on the belt below the contact threshold, off it only
+  // beyond the leave threshold.
+  const bool was_on = st.have_previous && st.on;
+  const double limit = was_on ? leave_threshold_px_ : threshold_px_;
+  const bool on = clearance < limit;
   if (!st.have_previous) {
     // The first sample after a gap (or the warm-up): a contact already under
     // way has no seen start, so it gives no strike.
@@ -229,7 +238,7 @@ void LiveGaitDetector::step_side(int side, const Smoothed& s) {
   } else if (st.on != on) {
     double t = 0, f = 0;
     crossing(st.previous_clearance, st.previous_time_s, st.previous_frame, clearance, s.time_s,
-             s.frame, threshold_px_, &t, &f);
+             s.frame, limit, &t, &f);
     if (!on) {
       st.lift_pending = true;
       st.lift_s = t;

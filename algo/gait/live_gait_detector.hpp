@@ -8,11 +8,14 @@
 //   * Stance levels (heel, ball) are the belt line (find_belt_line's deepest-
 //     fifth median) of the smoothed points of both feet over the last
 //     `level_window_s`; the contact threshold is max(0.05 foot length, 3 sigma
-//     of the smoothed points' noise), sigma from the MAD of second differences.
+//     of the smoothed points' noise), sigma from the MAD of second differences;
+//     the leave threshold is that plus 3 sigma more (kContactLeaveNoiseSigmas).
 //     All are re-estimated every `statistics_period_s`; nothing is reported
 //     before `warm_up_s` of tracked frames.
-//   * A foot is on the belt while min(heel level - heel, ball level - ball) is
-//     below the threshold; crossings are interpolated in time (sub-frame).
+//   * A foot lands when min(heel level - heel, ball level - ball) falls below
+//     the contact threshold and stays on the belt until it rises beyond the
+//     leave threshold (the offline Schmitt trigger); crossings are
+//     interpolated in time (sub-frame).
 //     The offline rules hold exactly: a lift shorter than min_swing_s inside a
 //     stance is merged, a dip shorter than min_contact_s is no contact, an
 //     invalid frame cuts a contact (no event is invented across it).
@@ -27,6 +30,7 @@
 // both plus the smoothing delay; a stride with its closing strike.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <span>
@@ -58,9 +62,10 @@ struct LiveGaitOptions {
   double fps = 120;
   double contact_threshold_per_foot_length = kContactThresholdPerFootLength;
   double contact_threshold_noise_sigmas = kContactThresholdNoiseSigmas;
+  double contact_leave_noise_sigmas = kContactLeaveNoiseSigmas;
   double min_contact_s = 0.08;
   double min_swing_s = 0.12;
-  double level_window_s = 5.0;
+  double level_window_s = 2.0;
   double warm_up_s = 1.0;
   double statistics_period_s = 0.25;
   double max_stride_ratio = 1.5;  // a stride this much longer than the recent median spans a gap
@@ -88,6 +93,7 @@ class LiveGaitDetector {
   double heel_level_px() const { return heel_level_px_; }
   double ball_level_px() const { return ball_level_px_; }
   double contact_threshold_px() const { return threshold_px_; }
+  double leave_threshold_px() const { return leave_threshold_px_; }
 
  private:
   struct Smoothed {
@@ -111,7 +117,15 @@ class LiveGaitDetector {
   };
   class Ring {
    public:
-    void allocate(std::size_t capacity) { values_.assign(capacity, 0.0); }
+    void allocate(std::size_t capacity) {
+      values_.assign(capacity, 0.0);
+      limit_ = capacity;
+    }
+    // Keep only the newest `limit` values (at most the capacity); clears.
+    void limit_to(std::size_t limit) {
+      limit_ = std::clamp<std::size_t>(limit, 1, values_.size());
+      clear();
+    }
     void clear() { next_ = count_ = 0; }
     void push(double v);
     std::size_t size() const { return count_; }
@@ -119,7 +133,7 @@ class LiveGaitDetector {
 
    private:
     std::vector<double> values_;
-    std::size_t next_ = 0, count_ = 0;
+    std::size_t limit_ = 0, next_ = 0, count_ = 0;
   };
 
   void smooth_and_step(const LiveGaitSample& sample);
@@ -152,7 +166,7 @@ class LiveGaitDetector {
   std::int64_t tracked_frames_ = 0;
   int warm_up_frames_ = 1;
   bool levels_ready_ = false;
-  double heel_level_px_ = 0, ball_level_px_ = 0, threshold_px_ = 0;
+  double heel_level_px_ = 0, ball_level_px_ = 0, threshold_px_ = 0, leave_threshold_px_ = 0;
 
   SideState sides_[2];
   std::array<double, 9> recent_strides_s_{};

@@ -2,11 +2,13 @@
 // parameters) against a generated clip's truth (force-plate events of the
 // real RBDS001 trial, exact joint positions and angles).
 //
-// Until the tracker's output is wired in, the input is the clip's TRUTH
-// joints and angles with documented noise: joints +- N(0, joint_noise_px)
-// per coordinate, angles as tests/algo/gait/tracking_noise.hpp (2.5 deg
-// jitter, 2 % gross errors of 10 deg, 1 % dropouts of 1-5 frames). The output
-// says so on its first line.
+// The input is either the clip's video through the segmenter and the tracker
+// (--input tracker) or the clip's TRUTH joints and angles with documented
+// noise: joints +- N(0, joint_noise_px) per coordinate, angles as
+// tests/algo/gait/tracking_noise.hpp (2.5 deg jitter, 2 % gross errors of
+// 10 deg, 1 % dropouts of 1-5 frames). The output says which on its first
+// line. Per scenario, a `live` line scores the device's live detector on the
+// same frames.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +21,7 @@
 #include "tests/algo/gait/fukuchi_trial.hpp"
 #include "tests/algo/gait/tracking_noise.hpp"
 #include "tests/bench/analysis_bench_io.hpp"
+#include "tests/bench/analysis_bench_live.hpp"
 #include "tests/bench/analysis_bench_tracker.hpp"
 #include "tests/bench/bench_commands.hpp"
 #include "tests/synth/generator.hpp"
@@ -175,6 +178,13 @@ Result<ScenarioResult> run_scenario(const BenchOptions& o) {
                 type == GaitEventType::kFootStrike ? "foot strike" : "toe-off", 1e3 * one.mae_s(),
                 1e3 * one.mean_s(), one.missed, one.false_events);
   }
+  const LiveEventsScore live = score_live_events(
+      tracked, truth.fps, truth.events, static_cast<double>(truth.frames.size()) / truth.fps);
+  std::printf(
+      "  live        MAE %5.2f ms (strikes %+5.2f, toe-offs %+5.2f ms bias), missed %d, "
+      "false %d, from %.2f s (the device's detector)\n",
+      1e3 * live.all.mae_s(), 1e3 * live.strikes.mean_s(), 1e3 * live.toe_offs.mean_s(),
+      live.all.missed, live.all.false_events, live.from_s);
   r.missed = m.missed;
   r.false_events = m.false_events;
   r.stride_freq_err_pct =

@@ -41,12 +41,11 @@ struct LiveRun {
   std::vector<Stride> strides;
 };
 
-// Clearance series -> frames with heel and ball that far above the belt.
-LiveRun run_live(const std::vector<double>& right, const std::vector<double>& left, double fps) {
-  LiveGaitDetector live;
-  LiveGaitOptions o;
-  o.fps = fps;
-  EXPECT_TRUE(live.configure(o).is_ok());
+// Clearance series -> frames with heel and ball that far above the belt,
+// plus `zigzag_px` of alternating noise (+, -, +, ...: all at the Nyquist
+// frequency, which the binomial kernel removes exactly).
+LiveRun run_live(LiveGaitDetector& live, const std::vector<double>& right,
+                 const std::vector<double>& left, double fps, double zigzag_px = 0) {
   LiveRun out;
   auto collect = [&] {
     out.events.insert(out.events.end(), live.events().begin(), live.events().end());
@@ -58,8 +57,9 @@ LiveRun run_live(const std::vector<double>& right, const std::vector<double>& le
     s.frame = static_cast<double>(i);
     s.valid = std::isfinite(right[i]) && std::isfinite(left[i]);
     const double c[2] = {right[i], left[i]};
+    const double noise = i % 2 == 0 ? zigzag_px : -zigzag_px;
     for (int side = 0; side < 2; ++side)
-      s.feet[side] = {kBeltY - c[side], kBeltY - c[side], kFootLength};
+      s.feet[side] = {kBeltY - c[side] + noise, kBeltY - c[side] + noise, kFootLength};
     live.push(s);
     collect();
   }
@@ -70,6 +70,32 @@ LiveRun run_live(const std::vector<double>& right, const std::vector<double>& le
   return out;
 }
 
+LiveRun run_live(const std::vector<double>& right, const std::vector<double>& left, double fps) {
+  LiveGaitDetector live;
+  LiveGaitOptions o;
+  o.fps = fps;
+  EXPECT_TRUE(live.configure(o).is_ok());
+  return run_live(live, right, left, fps);
+}
+
+std::vector<GaitEvent> from_time(const std::vector<GaitEvent>& events, double from_s) {
+  std::vector<GaitEvent> out;
+  for (const GaitEvent& e : events)
+    if (e.time_s >= from_s) out.push_back(e);
+  return out;
+}
+
+void expect_same_events(const std::vector<GaitEvent>& found,
+                        const std::vector<GaitEvent>& expected) {
+  ASSERT_EQ(found.size(), expected.size());
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    EXPECT_EQ(found[i].side, expected[i].side) << i;
+    EXPECT_EQ(found[i].type, expected[i].type) << i;
+    EXPECT_NEAR(found[i].time_s, expected[i].time_s, 1e-9) << i;
+    EXPECT_NEAR(found[i].frame, expected[i].frame, 1e-6) << i;
+  }
+}
+
 // Live == offline for everything after `from_s`.
 void expect_same_as_offline(const std::vector<double>& right, const std::vector<double>& left,
                             double fps, double from_s, int min_events, int min_strides) {
@@ -78,21 +104,11 @@ void expect_same_as_offline(const std::vector<double>& right, const std::vector<
   o.contact_threshold = kThreshold;
   auto offline = detect_gait_events(right, left, o);
   ASSERT_TRUE(offline.is_ok());
-  std::vector<GaitEvent> expected;
-  for (const GaitEvent& e : offline.value())
-    if (e.time_s >= from_s) expected.push_back(e);
+  const std::vector<GaitEvent> expected = from_time(offline.value(), from_s);
   const LiveRun live = run_live(right, left, fps);
-  std::vector<GaitEvent> found;
-  for (const GaitEvent& e : live.events)
-    if (e.time_s >= from_s) found.push_back(e);
-  ASSERT_EQ(found.size(), expected.size());
+  const std::vector<GaitEvent> found = from_time(live.events, from_s);
+  expect_same_events(found, expected);
   EXPECT_GE(static_cast<int>(found.size()), min_events);
-  for (std::size_t i = 0; i < found.size(); ++i) {
-    EXPECT_EQ(found[i].side, expected[i].side) << i;
-    EXPECT_EQ(found[i].type, expected[i].type) << i;
-    EXPECT_NEAR(found[i].time_s, expected[i].time_s, 1e-9) << i;
-    EXPECT_NEAR(found[i].frame, expected[i].frame, 1e-6) << i;
-  }
   std::vector<Stride> expected_strides;
   for (const Stride& s : strides_from_events(offline.value(), std::nullopt))
     if (s.strike_s >= from_s) expected_strides.push_back(s);
@@ -202,6 +218,86 @@ TEST(LiveGaitDetector, DipsLiftsAndGapsFollowTheOfflineRules) {
       EXPECT_FALSE(e.time_s > 4.3 && e.time_s < 4.55) << "gap: " << e.time_s;
     } else {
       EXPECT_FALSE(e.time_s > 2.7 && e.time_s < 2.86) << "lift: " << e.time_s;
+    }
+  }
+}
+
+// Tracked feet are noisy: a stance foot that rises between the contact and
+// the leave threshold (here for 0.16 s, longer than the swing rule merges)
+// stays on the belt, as offline with the same two thresholds; with the
+// contact threshold alone the stance would split in two.
+TEST(LiveGaitDetector, AStanceStaysOnTheBeltBelowTheLeaveThreshold) {
+  const double fps = 120, stride = 0.7, contact = 0.36, v = 250;
+  auto right = foot(fps, 8, 0.2, stride, contact, v);
+  const auto left = foot(fps, 8, 0.2 + stride / 2, stride, contact, v);
+  const double zigzag = 1.0;  // sigma 2.42 px: leave = 10 + 3 x 0.44 x 2.42 = 13.2 px
+  LiveGaitDetector live;
+  LiveGaitOptions o;
+  o.fps = fps;
+  ASSERT_TRUE(live.configure(o).is_ok());
+  // In every right stance (from 0.2 + k x 0.7 s): up to 11.6 px from 0.10 to 0.28 s.
+  const double bump = 11.6;
+  for (std::size_t i = 0; i < right.size(); ++i) {
+    const double t = std::fmod(static_cast<double>(i) / fps - 0.2 + 10 * stride, stride);
+    const double up = std::min({1.0, (t - 0.10) / 0.03, (0.31 - t) / 0.03});
+    if (up > 0) right[i] = std::max(right[i], bump * up);
+  }
+  const LiveRun run = run_live(live, right, left, fps, zigzag);
+  EXPECT_DOUBLE_EQ(live.contact_threshold_px(), kThreshold);
+  ASSERT_GT(live.leave_threshold_px(), bump);
+  ASSERT_LT(live.leave_threshold_px(), bump + 3);
+
+  GaitEventOptions offline;
+  offline.fps = fps;
+  offline.contact_threshold = kThreshold;
+  offline.leave_threshold = live.leave_threshold_px();
+  auto with_leave = detect_gait_events(right, left, offline);
+  ASSERT_TRUE(with_leave.is_ok());
+  const std::vector<GaitEvent> found = from_time(run.events, kWarmUpMarginS);
+  expect_same_events(found, from_time(with_leave.value(), kWarmUpMarginS));
+  EXPECT_GE(found.size(), 30u);
+  for (const GaitEvent& e : found) {
+    const double t = std::fmod(e.time_s - (e.side == kRight ? 0.2 : 0.55) + 10 * stride, stride);
+    // The foot leaves at the leave threshold, rising at v.
+    if (e.type == GaitEventType::kToeOff) {
+      EXPECT_NEAR(t, contact + live.leave_threshold_px() / v, 1e-9) << e.time_s;
+    }
+  }
+  offline.leave_threshold = 0;
+  auto without = detect_gait_events(right, left, offline);
+  ASSERT_TRUE(without.is_ok());
+  EXPECT_GE(from_time(without.value(), kWarmUpMarginS).size(), found.size() + 8);
+}
+
+// The stance levels are those of the last level_window_s only: after the
+// camera is knocked 10 px up, the levels follow within the window.
+TEST(LiveGaitDetector, TheLevelsForgetWhatIsOlderThanTheirWindow) {
+  const double fps = 120, stride = 0.7, contact = 0.23, v = 250;
+  const auto right = foot(fps, 9, 0.2, stride, contact, v);
+  const auto left = foot(fps, 9, 0.2 + stride / 2, stride, contact, v);
+  LiveGaitDetector live;
+  LiveGaitOptions o;
+  o.fps = fps;
+  o.level_window_s = 2.0;
+  ASSERT_TRUE(live.configure(o).is_ok());
+  for (std::size_t i = 0; i < right.size(); ++i) {
+    const double t = static_cast<double>(i) / fps;
+    const double belt = t < 5.0 ? kBeltY : kBeltY - 10;
+    LiveGaitSample s;
+    s.time_s = t;
+    s.frame = static_cast<double>(i);
+    s.valid = true;
+    s.feet[kRight] = {belt - right[i], belt - right[i], kFootLength};
+    s.feet[kLeft] = {belt - left[i], belt - left[i], kFootLength};
+    live.push(s);
+    if (std::abs(t - 4.9) < 0.5 / fps) {
+      EXPECT_DOUBLE_EQ(live.heel_level_px(), kBeltY);
+    }
+    // A window and a statistics period after the step only the new level is
+    // left (a window of 4 s would still hold 1.8 s of the old one).
+    if (std::abs(t - 7.5) < 0.5 / fps) {
+      EXPECT_DOUBLE_EQ(live.heel_level_px(), kBeltY - 10);
+      EXPECT_DOUBLE_EQ(live.ball_level_px(), kBeltY - 10);
     }
   }
 }
