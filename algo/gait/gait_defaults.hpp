@@ -54,5 +54,14 @@ inline double ball_of_foot_y(double heel_y, double toe_y) {
 // Foot points are smoothed lightly before contact detection (bridging short
 // gaps); 20 Hz keeps the landing's corner (12 Hz moved strikes by ~1 ms more).
 inline constexpr double kFootSmoothingCutoffHz = 20.0;
+// ... but at most a fifth of the frame rate (0.4 x Nyquist): at 60 fps 20 Hz
+// is two thirds of Nyquist and passes 75 % of the tracked points' noise,
+// which widened the thresholds and lengthened every contact. 12 Hz there took
+// the 60 fps clip's event MAE from 13.6-16.3 ms to 9.1-11.8 ms and the quick
+// clip's from 8.1-11.9 to 7.5-11.9 ms (stridecam-bench analysis --input
+// tracker, tracker seeds 1-5); from 100 fps up nothing changes.
+inline double foot_smoothing_cutoff_hz(double fps) {
+  return std::min(kFootSmoothingCutoffHz, fps / 5.0);
+}
 
 }  // namespace stridecam

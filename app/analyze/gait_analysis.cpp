@@ -131,9 +131,10 @@ Status find_events(std::span<const TrackedFrame> frames, double fps, GaitAnalysi
   double sigma = 0;
   for (int s = 0; s < 2; ++s)
     sigma = std::max({sigma, noise_sigma_px(heel[s]), noise_sigma_px(ball[s])});
+  const double foot_cutoff_hz = foot_smoothing_cutoff_hz(fps);
   for (int s = 0; s < 2; ++s) {
-    heel[s] = smooth_foot_points(heel[s], fps, kFootSmoothingCutoffHz);
-    ball[s] = smooth_foot_points(ball[s], fps, kFootSmoothingCutoffHz);
+    heel[s] = smooth_foot_points(heel[s], fps, foot_cutoff_hz);
+    ball[s] = smooth_foot_points(ball[s], fps, foot_cutoff_hz);
   }
   std::vector<double> all_heel, all_ball;
   for (int s = 0; s < 2; ++s) {
@@ -151,7 +152,7 @@ Status find_events(std::span<const TrackedFrame> frames, double fps, GaitAnalysi
   out.leg_length_px = median(leg_len);
   // The spline's gain 1 / (1 + (f/fc)^4) leaves this much white-noise variance.
   const double smoothed_sigma =
-      sigma * std::sqrt(std::min(1.0, 2.0 * kFootSmoothingCutoffHz / fps * 0.8330));
+      sigma * std::sqrt(std::min(1.0, 2.0 * foot_cutoff_hz / fps * 0.8330));
   out.contact_threshold_px = std::max(kContactThresholdPerFootLength * out.foot_length_px,
                                       kContactThresholdNoiseSigmas * smoothed_sigma);
   // Clearances from each point's stance level over the surrounding stride or so.
