@@ -129,6 +129,51 @@ void texture_cue_row_neon(const std::uint8_t* background_edges, const std::uint8
   texture_cue_row_scalar(background_edges + i, edges + i, count - i, min_drop, foreground + i);
 }
 
+namespace {
+
+using GradientRow = void (*)(const std::uint8_t*, const std::uint8_t*, const std::uint8_t*, int,
+                             std::uint8_t*);
+using TextureCueRow = void (*)(const std::uint8_t*, const std::uint8_t*, int, std::uint8_t,
+                               std::uint8_t*);
+
+void two_sided_texture_cue_row_with(GradientRow gradient, TextureCueRow cue, ThreeRows luma,
+                                    ThreeRows background, int count, std::uint8_t min_drop,
+                                    std::uint8_t* scratch, std::uint8_t* foreground) {
+  if (count <= 0) return;
+  const int n = count + 2;  // one column beyond each end
+  const auto size = static_cast<std::size_t>(count);
+  std::uint8_t* edges = scratch;
+  std::uint8_t* background_edges = edges + n;
+  std::uint8_t* down = background_edges + n;
+  std::uint8_t* up = down + count;
+  std::fill_n(down, size, std::uint8_t{0});
+  std::fill_n(up, size, std::uint8_t{0});
+  gradient(luma.row - 1, luma.row - 1, luma.below - 1, n, edges);
+  gradient(background.row - 1, background.row - 1, background.below - 1, n, background_edges);
+  cue(background_edges + 1, edges + 1, count, min_drop, down);
+  gradient(luma.above - 1, luma.row - 1, luma.row - 1, n, edges);
+  gradient(background.above - 1, background.row - 1, background.row - 1, n, background_edges);
+  cue(background_edges + 1, edges + 1, count, min_drop, up);
+  for (std::size_t i = 0; i < size; ++i)
+    foreground[i] |= static_cast<std::uint8_t>(down[i] & up[i]);
+}
+
+}  // namespace
+
+void two_sided_texture_cue_row_scalar(ThreeRows luma, ThreeRows background, int count,
+                                      std::uint8_t min_drop, std::uint8_t* scratch,
+                                      std::uint8_t* foreground) {
+  two_sided_texture_cue_row_with(gradient_row_scalar, texture_cue_row_scalar, luma, background,
+                                 count, min_drop, scratch, foreground);
+}
+
+void two_sided_texture_cue_row_neon(ThreeRows luma, ThreeRows background, int count,
+                                    std::uint8_t min_drop, std::uint8_t* scratch,
+                                    std::uint8_t* foreground) {
+  two_sided_texture_cue_row_with(gradient_row_neon, texture_cue_row_neon, luma, background, count,
+                                 min_drop, scratch, foreground);
+}
+
 void mean_to_luma_row_scalar(const std::int16_t* mean_q7, int count, std::uint8_t* luma) {
   for (int i = 0; i < count; ++i)
     luma[i] = static_cast<std::uint8_t>(std::clamp((mean_q7[i] + 64) >> 7, 0, 255));

@@ -54,6 +54,22 @@ void texture_cue_row_scalar(const std::uint8_t* background_edges, const std::uin
 void texture_cue_row_neon(const std::uint8_t* background_edges, const std::uint8_t* edges,
                           int count, std::uint8_t min_drop, std::uint8_t* foreground);
 
+// The texture test with the vertical term taken on one side of the pixel at a
+// time, |below - row| and then |row - above| (the across-row term alike): a
+// pixel becomes foreground only where the texture drops both ways. The
+// central difference of gradient_row reads the rows around a pixel, not the
+// pixel, so the row just below a plain, dark sole over a horizontal edge of
+// the background (the deck's) "loses" its edge to the sole; one side then
+// keeps it. Built from the two kernels above (the twins from their twins).
+// The rows point at the first output column and are read one column beyond
+// each end; `scratch` holds 4 x count + 4 bytes. Other bytes stay as they are.
+void two_sided_texture_cue_row_scalar(ThreeRows luma, ThreeRows background, int count,
+                                      std::uint8_t min_drop, std::uint8_t* scratch,
+                                      std::uint8_t* foreground);
+void two_sided_texture_cue_row_neon(ThreeRows luma, ThreeRows background, int count,
+                                    std::uint8_t min_drop, std::uint8_t* scratch,
+                                    std::uint8_t* foreground);
+
 // Q7 means to rounded 8-bit luma: (mean + 64) >> 7, clamped to 0..255.
 void mean_to_luma_row_scalar(const std::int16_t* mean_q7, int count, std::uint8_t* luma);
 void mean_to_luma_row_neon(const std::int16_t* mean_q7, int count, std::uint8_t* luma);

@@ -55,6 +55,7 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
   smooth_rows_.assign(static_cast<std::size_t>(width_), 0);
   frame_edges_.assign(static_cast<std::size_t>(width_), 0);
   cue_row_.assign(static_cast<std::size_t>(width_), 0);
+  rim_scratch_.assign(4 * static_cast<std::size_t>(width_) + 4, 0);
   for (auto* p : {&luma_, &model_input_, &previous_luma_, &raw_, &silhouette_, &sobel_, &edges_,
                   &distance_px_, &contrast_, &background_luma_, &background_edges_, &brighter_}) {
     p->assign(pixels, 0);

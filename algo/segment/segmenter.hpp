@@ -89,6 +89,7 @@ class Segmenter {
   void clean_up();
   void add_cues();
   void keep_cue_outside_dark_shadow(int y, int x_begin, int count);
+  void add_two_sided_texture_cue(int y, const PixelBox& near);
   void refresh_background_edges(int first_row, int rows);
   void calibrate_texture_threshold(bool from_noise);
   void select_runner(const PixelBox& search);
@@ -130,8 +131,9 @@ class Segmenter {
   // the background as luma and its Sobel response (refreshed a few rows a
   // frame as the model adapts), and one row of the frame's Sobel response.
   std::vector<std::uint8_t> contrast_, background_luma_, background_edges_, frame_edges_;
-  std::vector<std::uint8_t> brighter_;  // 0xFF where the frame is brighter than the background
-  std::vector<std::uint8_t> cue_row_;   // the texture cue of one shadow-band row
+  std::vector<std::uint8_t> brighter_;     // 0xFF where the frame is brighter than the background
+  std::vector<std::uint8_t> cue_row_;      // the texture cue of one shadow-band row
+  std::vector<std::uint8_t> rim_scratch_;  // two_sided_texture_cue_row_neon scratch, one row
   int edge_refresh_row_ = 0;
   std::uint8_t texture_min_drop_ = 5;
   float gain_ = 1.0F;

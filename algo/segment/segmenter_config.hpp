@@ -81,7 +81,9 @@ struct SegmenterConfig {
   // soft rim falls: the rows shadow_rim_above_fraction of the runner's height
   // above the band take a pixel for shadow only from shadow_rim_ratio_min up.
   // A darker pixel there is the shoe's sole, which the full band's range
-  // would erase with its shadow.
+  // would erase with its shadow. The texture cue is two-sided in these rows
+  // (two_sided_texture_cue_row_neon): a landing sole must not pull the deck's edge
+  // below it into the silhouette.
   float shadow_rim_above_fraction = 0.03F;
   float shadow_rim_ratio_min = 0.85F;
 

@@ -87,6 +87,21 @@ void Segmenter::keep_cue_outside_dark_shadow(int y, int x_begin, int count) {
   }
 }
 
+// In the rim rows above the shadow band, where the soles meet the floor, the
+// texture cue is two-sided (two_sided_texture_cue_row_neon): with the central
+// difference the row just below a landing foot's sole joined the silhouette
+// over the deck's edge, and the foot touched down a row early (near-foot
+// strikes ~16 ms early on the nominal clip).
+void Segmenter::add_two_sided_texture_cue(int y, const PixelBox& near) {
+  const std::ptrdiff_t at = std::ptrdiff_t{y} * width_ + near.x0;
+  const std::uint8_t* input = model_input_.data() + at;
+  const std::uint8_t* background = background_luma_.data() + at;
+  two_sided_texture_cue_row_neon({input - width_, input, input + width_},
+                                 {background - width_, background, background + width_},
+                                 near.width(), texture_min_drop_, rim_scratch_.data(),
+                                 raw_.data() + at);
+}
+
 void Segmenter::add_cues() {
   if (config_.reject_fringe) {
     for (int y = 0; y < height_; ++y) {
@@ -113,6 +128,10 @@ void Segmenter::add_cues() {
   // Edges on columns [x0 - 1, x1 + 1): its outputs x0 .. x1 - 1 are whole.
   const int x0 = near.x0 - 1, n = near.width() + 2;
   for (int y = near.y0; y < near.y1; ++y) {
+    if (y >= shadow_rim_begin_ && y < shadow_row_begin_) {
+      add_two_sided_texture_cue(y, near);
+      continue;
+    }
     const std::ptrdiff_t row = std::ptrdiff_t{y} * width_;
     const std::uint8_t* input = model_input_.data() + row + x0;
     gradient_row_neon(input - width_, input, input + width_, n, frame_edges_.data() + x0);

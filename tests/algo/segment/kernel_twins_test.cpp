@@ -269,6 +269,60 @@ TEST(SegmentKernels, GradientVectorEqualsScalar) {
   EXPECT_EQ(out[3], 0);
 }
 
+// The row just below a dark sole, over the deck's edge (wall 190 above it,
+// deck 105 below): the central difference reads the sole and the deck and
+// calls the uncovered wall pixel plain; the two-sided test keeps it
+// background. A plain shoe over a textured ramp is a cue both ways.
+TEST(SegmentKernels, TwoSidedTextureCueIgnoresAnEdgeBesideThePixel) {
+  constexpr int kCount = 8;
+  auto row_of = [](std::uint8_t v) { return std::vector<std::uint8_t>(kCount + 2, v); };
+  const auto wall = row_of(190), deck = row_of(105), sole = row_of(77), shaded_deck = row_of(100);
+  std::vector<std::uint8_t> scratch(4 * kCount + 4), central_edges(kCount + 2),
+      background_edges(kCount + 2);
+  const std::uint8_t min_drop = 5;
+
+  gradient_row_neon(sole.data(), wall.data(), shaded_deck.data(), kCount + 2, central_edges.data());
+  gradient_row_neon(wall.data(), wall.data(), deck.data(), kCount + 2, background_edges.data());
+  std::vector<std::uint8_t> central(kCount, 0);
+  texture_cue_row_neon(background_edges.data() + 1, central_edges.data() + 1, kCount, min_drop,
+                       central.data());
+  EXPECT_EQ(central, std::vector<std::uint8_t>(kCount, 0xFF));  // the artifact
+  std::vector<std::uint8_t> two_sided(kCount, 0);
+  two_sided_texture_cue_row_neon({sole.data() + 1, wall.data() + 1, shaded_deck.data() + 1},
+                                 {wall.data() + 1, wall.data() + 1, deck.data() + 1}, kCount,
+                                 min_drop, scratch.data(), two_sided.data());
+  EXPECT_EQ(two_sided, std::vector<std::uint8_t>(kCount, 0));
+
+  const auto ramp_above = row_of(100), ramp = row_of(140), ramp_below = row_of(180),
+             shoe = row_of(120);
+  std::vector<std::uint8_t> covered(kCount, 0);
+  covered[3] = 0x7F;  // bytes already set are kept (OR)
+  two_sided_texture_cue_row_neon({shoe.data() + 1, shoe.data() + 1, shoe.data() + 1},
+                                 {ramp_above.data() + 1, ramp.data() + 1, ramp_below.data() + 1},
+                                 kCount, min_drop, scratch.data(), covered.data());
+  EXPECT_EQ(covered, std::vector<std::uint8_t>(kCount, 0xFF));
+}
+
+TEST(SegmentKernels, TwoSidedTextureCueVectorEqualsScalar) {
+  std::mt19937 rng(13);
+  for (int n : kLengths) {
+    for (const int drop : {1, 5, 60}) {
+      std::vector<std::vector<std::uint8_t>> rows;
+      for (int r = 0; r < 6; ++r)
+        rows.push_back(random_bytes(rng, n + 2, -1));
+      const auto fg = random_bytes(rng, n, 30);
+      auto s = fg, v = fg;
+      std::vector<std::uint8_t> scratch(4 * static_cast<std::size_t>(n) + 4);
+      const ThreeRows luma{rows[0].data() + 1, rows[1].data() + 1, rows[2].data() + 1};
+      const ThreeRows background{rows[3].data() + 1, rows[4].data() + 1, rows[5].data() + 1};
+      const auto min_drop = static_cast<std::uint8_t>(drop);
+      two_sided_texture_cue_row_scalar(luma, background, n, min_drop, scratch.data(), s.data());
+      two_sided_texture_cue_row_neon(luma, background, n, min_drop, scratch.data(), v.data());
+      EXPECT_EQ(s, v) << "n=" << n << " drop=" << drop;
+    }
+  }
+}
+
 TEST(SegmentKernels, TextureCueVectorEqualsScalar) {
   std::mt19937 rng(11);
   for (int n : kLengths) {
