@@ -272,14 +272,14 @@ TEST(LiveGaitDetector, AStanceStaysOnTheBeltBelowTheLeaveThreshold) {
 // The stance levels are those of the last level_window_s only: after the
 // camera is knocked 10 px up, the levels follow within the window.
 TEST(LiveGaitDetector, TheLevelsForgetWhatIsOlderThanTheirWindow) {
-  const double fps = 120, stride = 0.7, contact = 0.23, v = 250;
-  const auto right = foot(fps, 9, 0.2, stride, contact, v);
-  const auto left = foot(fps, 9, 0.2 + stride / 2, stride, contact, v);
-  LiveGaitDetector live;
+  const double fps = 120;
   LiveGaitOptions o;
   o.fps = fps;
   o.level_window_s = 2.0;
+  LiveGaitDetector live;
   ASSERT_TRUE(live.configure(o).is_ok());
+  const auto right = foot(fps, 9, 0.2, 0.7, 0.23, 250);
+  const auto left = foot(fps, 9, 0.55, 0.7, 0.23, 250);
   for (std::size_t i = 0; i < right.size(); ++i) {
     const double t = static_cast<double>(i) / fps;
     const double belt = t < 5.0 ? kBeltY : kBeltY - 10;
