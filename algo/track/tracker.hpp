@@ -89,6 +89,8 @@ class Tracker {
   bool generate_model();
   float acquire(BodyPose* pose);
   float acquire_with(StageBudget budget, BodyPose* pose);
+  // The medium and fine stages of an acquisition, around *pose.
+  float settle(StageBudget budget, BodyPose* pose);
   void track_one_frame(BodyPose* pose);
   void recover_lost_leg(BodyPose* pose);
   SearchWindow window_for(const BodyPose& centre) const;

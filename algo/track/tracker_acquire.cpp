@@ -1,5 +1,6 @@
 // Model generation and (re-)acquisition: a wide staged search with no prior,
 // run once when the runner first appears and again after a loss.
+#include <algorithm>
 #include <cmath>
 
 #include "algo/body/proportional_model.hpp"
@@ -9,6 +10,10 @@ namespace stridecam {
 namespace {
 
 constexpr float kRadPerDeg = 0.017453292519943295F;
+// Facing costs closer than this fraction of the lower one are screened again
+// (a true facing's margin over the mirrored model: 13-65 % on the six
+// scenarios, tracker seeds 1-5).
+constexpr float kFacingRecheckMargin = 0.2F;
 
 }  // namespace
 
@@ -51,7 +56,13 @@ float Tracker::acquire_with(StageBudget budget, BodyPose* pose) {
   const BodyPose wide_centre = *pose;
   search_.search_leg(0, wide_centre, wide, budget, pose);
   search_.search_leg(1, wide_centre, wide, budget, pose);
+  return settle(budget, pose);
+}
 
+float Tracker::settle(StageBudget budget, BodyPose* pose) {
+  const float stature = model_stature_px(cost_.model());
+  search_.set_prior_px(0.0F);
+  cost_.set_floor(-1, 0);
   SearchWindow medium;
   medium.translation_px = 0.03F * stature;
   medium.trunk_rad = 8 * kRadPerDeg;
@@ -95,20 +106,31 @@ bool Tracker::generate_model() {
   ProportionalModelSpec best_spec;
   BodyPose best_pose;
   // Candidates (facing x scale) are screened with a small budget; only the
-  // winner gets the full acquisition, so generation costs about 2.3
-  // acquisitions instead of 7.
+  // winner gets the full budget. Each facing is screened from scratch (a wide
+  // search); the other scales start from the winning facing's pose, moved to
+  // keep the trunk's place, and skip the wide stage, so scales differ by
+  // their fit rather than by their luck (as in the stature calibration).
   const StageBudget screening{config_.screening_particles, config_.screening_iterations};
-  auto try_model = [&](Facing facing, float scale) {
+  auto try_model = [&](Facing facing, float scale, const BodyPose* from) -> float {
     ProportionalModelSpec spec;
     spec.stature_px = stature * scale;
     spec.facing = facing;
     spec.floor_below_hip_px = {s.centroid_x, static_cast<float>(s.rows.last)};
     spec.width_px = config_.width_px;
     spec.height_px = config_.height_px;
+    const Point2f old_pivot = cost_.trunk_pivot();
     cost_.set_model(proportional_body_model(spec));
     search_.set_model_geometry(cost_.model(), RangeOfMotion{});
     BodyPose pose;
-    const float c = acquire_with(screening, &pose);
+    float c;
+    if (from) {
+      pose = *from;
+      pose.tx_px += old_pivot.x - cost_.trunk_pivot().x;
+      pose.ty_px += old_pivot.y - cost_.trunk_pivot().y;
+      c = settle(screening, &pose);
+    } else {
+      c = acquire_with(screening, &pose);
+    }
     if (!have_best || c < best_cost) {
       have_best = true;
       best_cost = c;
@@ -116,19 +138,35 @@ bool Tracker::generate_model() {
       best_spec = spec;
       best_pose = pose;
     }
+    return c;
   };
   // Facing first at the first scale (a mirrored model must bend its knees
   // forwards to fit, which the range of motion forbids), then the scales.
+  float facing_cost[2] = {0, 0};
   for (int f = 0; f < facing_count; ++f)
-    try_model(facings[f], scales[0]);
-  const Facing facing = best_model.facing;
-  for (int k = 1; k < scale_count; ++k)
-    try_model(facing, scales[k]);
+    facing_cost[f] = try_model(facings[f], scales[0], nullptr);
+  // A screening swarm now and then misses the pose: on one low-contrast clip
+  // the true facing scored 1136 (its other seeds 864-905) and the mirrored
+  // model's 1079 won. A close call is screened once more; each facing keeps
+  // its better fit.
+  if (facing_count == 2 && std::abs(facing_cost[0] - facing_cost[1]) <
+                               kFacingRecheckMargin * std::min(facing_cost[0], facing_cost[1])) {
+    for (int f = 0; f < facing_count; ++f)
+      try_model(facings[f], scales[0], nullptr);
+  }
+  const BodyModel facing_model = best_model;
+  const BodyPose facing_pose = best_pose;
+  for (int k = 1; k < scale_count; ++k) {
+    cost_.set_model(facing_model);  // the start pose is relative to its pivot
+    try_model(facing_model.facing, scales[k], &facing_pose);
+  }
   cost_.set_model(best_model);
   model_spec_ = best_spec;
   search_.set_model_geometry(cost_.model(), RangeOfMotion{});
-  BodyPose refined;
-  if (acquire(&refined) <= best_cost) best_pose = refined;
+  BodyPose refined = best_pose;
+  if (settle({config_.acquisition_particles, config_.acquisition_iterations}, &refined) <=
+      best_cost)
+    best_pose = refined;
   previous_ = best_pose;
   state_ = TrackState::kTracking;
   history_ = 0;

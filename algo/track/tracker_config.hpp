@@ -89,7 +89,8 @@ struct TrackerConfig {
   int acquisition_particles = 32;
   int acquisition_iterations = 20;
   // Model generation screens each candidate model (facing x scale) with this
-  // smaller budget, then acquires the best one with the full budget above.
+  // smaller budget, then searches the best one again with the full budget
+  // above (medium and fine stages, from its screened pose).
   int screening_particles = 16;
   int screening_iterations = 10;
 
