@@ -122,8 +122,10 @@ void BackgroundModel::learn_from_single_image(ConstGrayView luma) {
   learned_frames_ = 1;
 }
 
-void BackgroundModel::set_input_gain(float gain) {
+void BackgroundModel::set_input_transform(float gain, float offset) {
   params_.gain_half_q15 = to_q(std::clamp(gain, 0.5F, 1.99F) / 2.0F, kQ15);
+  params_.offset_q7 =
+      static_cast<std::int16_t>(std::lround(std::clamp(offset, -64.0F, 64.0F) * 128.0F));
 }
 
 void BackgroundModel::classify_and_update(const std::uint8_t* luma, const std::uint8_t* gate,

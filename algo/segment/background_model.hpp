@@ -49,6 +49,7 @@ struct MixtureParams {
   std::int16_t shadow_max_q15 = 29491;
   std::int16_t shadow_rim_min_q15 = 27853;  // the rim rows' minimum ratio (ShadowRows)
   std::int16_t gain_half_q15 = 16384;       // brightness gain applied to the input, / 2
+  std::int16_t offset_q7 = 0;               // ... then this offset (Q7 luma)
 
   static MixtureParams from(const SegmenterConfig& config);
   // The Q15 rate whose time constant is `frames` (at least 1 frame).
@@ -105,8 +106,9 @@ class BackgroundModel {
   // classify_and_update_neon). The shadow test runs on `shadow` rows only.
   void classify_and_update(const std::uint8_t* luma, const std::uint8_t* gate,
                            std::uint8_t* foreground, std::uint8_t* contrast, ShadowRows shadow);
-  // The brightness gain the next classification applies to the input (0.5..2).
-  void set_input_gain(float gain);
+  // The brightness transform the next classification applies to the input:
+  // gain (0.5..2) x luma + offset (luma levels, +-64).
+  void set_input_transform(float gain, float offset);
   const MixtureParams& params() const { return params_; }
 
   int width() const { return width_; }

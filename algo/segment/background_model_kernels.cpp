@@ -21,9 +21,11 @@ inline std::int16_t limit_target(std::int16_t distance, std::int16_t spread_gain
   return static_cast<std::int16_t>(std::min<int>(rdmulh(distance, spread_gain_q15), 4095) << 3);
 }
 
-inline std::int16_t input_value(std::uint8_t luma, std::int16_t gain_half_q15) {
-  const std::int16_t half = rdmulh(luma << 7, gain_half_q15);
-  return static_cast<std::int16_t>(std::min<int>(half, 16383) << 1);
+// gain x luma + offset in Q7, at least 0 (the gain's product saturates first).
+inline std::int16_t input_value(std::uint8_t luma, const MixtureParams& p) {
+  const std::int16_t half = rdmulh(luma << 7, p.gain_half_q15);
+  const int value = (std::min<int>(half, 16383) << 1) + p.offset_q7;
+  return static_cast<std::int16_t>(std::clamp(value, 0, 32767));
 }
 
 template <bool kShadows>
@@ -31,7 +33,7 @@ void scalar_path(const std::uint8_t* luma, const std::uint8_t* gate, const Mixtu
                  std::size_t count, const MixtureParams& p, std::uint8_t* foreground,
                  std::uint8_t* contrast) {
   for (std::size_t i = 0; i < count; ++i) {
-    const std::int16_t value = input_value(luma[i], p.gain_half_q15);
+    const std::int16_t value = input_value(luma[i], p);
     std::int16_t m0 = model.mean0[i], l0 = model.limit0[i];
     std::int16_t m1 = model.mean1[i], l1 = model.limit1[i], w1 = model.weight1[i];
     const auto d0 = static_cast<std::int16_t>(std::abs(value - m0));
@@ -89,14 +91,15 @@ void vector_path(const std::uint8_t* luma, const std::uint8_t* gate, const Mixtu
   const int16x8_t weight_bg = vdupq_n_s16(p.weight_background_q15);
   const int16x8_t shadow_min = vdupq_n_s16(p.shadow_min_q15),
                   shadow_max = vdupq_n_s16(p.shadow_max_q15);
-  const int16x8_t gain = vdupq_n_s16(p.gain_half_q15);
+  const int16x8_t gain = vdupq_n_s16(p.gain_half_q15), offset = vdupq_n_s16(p.offset_q7);
   const int16x8_t half_cap = vdupq_n_s16(16383), target_cap = vdupq_n_s16(4095);
   const int16x8_t full = vdupq_n_s16(32767), half = vdupq_n_s16(16384);
   const int16x8_t zero = vdupq_n_s16(0), if_background = vdupq_n_s16(kGateIfBackground);
   std::size_t i = 0;
   for (; i + 8 <= count; i += 8) {
     const int16x8_t raw = vreinterpretq_s16_u16(vshll_n_u8(vld1_u8(luma + i), 7));
-    const int16x8_t value = vshlq_n_s16(vminq_s16(vqrdmulhq_s16(raw, gain), half_cap), 1);
+    const int16x8_t value = vmaxq_s16(
+        vqaddq_s16(vshlq_n_s16(vminq_s16(vqrdmulhq_s16(raw, gain), half_cap), 1), offset), zero);
     const int16x8_t m0 = vld1q_s16(model.mean0 + i), l0 = vld1q_s16(model.limit0 + i);
     const int16x8_t m1 = vld1q_s16(model.mean1 + i), l1 = vld1q_s16(model.limit1 + i);
     const int16x8_t w1 = vld1q_s16(model.weight1 + i);

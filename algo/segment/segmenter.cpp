@@ -214,6 +214,7 @@ SegmentationFrame Segmenter::make_frame() {
   f.runner_box = f.runner_found ? runner_box_ : PixelBox{};
   f.search_box = search_box_;
   f.brightness_gain = gain_;
+  f.brightness_offset = offset_;
   f.luma = plane(luma_);
   f.raw_foreground = plane(raw_);
   f.silhouette = plane(silhouette_);

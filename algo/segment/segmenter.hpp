@@ -42,9 +42,12 @@ struct SegmentationFrame {
   std::int64_t frame_index = 0;  // counts process() calls that succeeded
   bool runner_found = false;
   int runner_area_px = 0;
-  PixelBox runner_box;           // bounding box of the silhouette
-  PixelBox search_box;           // where blobs were searched (the region of interest)
-  float brightness_gain = 1.0F;  // applied to the input to match the learned background
+  PixelBox runner_box;  // bounding box of the silhouette
+  PixelBox search_box;  // where blobs were searched (the region of interest)
+  // The brightness transform that matched the input to the learned
+  // background: gain x luma + offset (luma levels).
+  float brightness_gain = 1.0F;
+  float brightness_offset = 0.0F;
   ConstGrayView luma;            // the reduced input
   ConstGrayView raw_foreground;  // the model's classification before clean-up (0/255)
   ConstGrayView silhouette;      // 0/255
@@ -136,7 +139,9 @@ class Segmenter {
   std::vector<std::uint8_t> rim_scratch_;  // two_sided_texture_cue_row_neon scratch, one row
   int edge_refresh_row_ = 0;
   std::uint8_t texture_min_drop_ = 5;
+  // The brightness transform: gain_ x input + offset_ (luma levels).
   float gain_ = 1.0F;
+  float offset_ = 0.0F;
 
   // Learning and presence detection.
   int learning_seen_ = 0;

@@ -14,7 +14,8 @@ using namespace segmenter_detail;  // NOLINT(google-build-using-namespace)
 
 void Segmenter::take_brightness_reference() {
   gain_ = 1.0F;
-  model_.set_input_gain(gain_);
+  offset_ = 0.0F;
+  model_.set_input_transform(gain_, offset_);
   const auto mean = model_.mean0();
   std::size_t k = 0;
   for (int y = 0; y < height_; y += kBrightnessGridStep)
@@ -23,30 +24,61 @@ void Segmenter::take_brightness_reference() {
           std::clamp((mean[static_cast<std::size_t>(y) * width_ + x] + 64) >> 7, 0, 255));
 }
 
+// Background pixels that may teach the model and still look like the learned
+// background (within 25 %) after the current transform are fitted to it by
+// least squares: reference = a x value + b. A camera's luma is not
+// proportional to the light: video levels start at 16 and a sensor has a
+// black level, so a change of exposure or light moves dark and bright pixels
+// by different ratios. With the gain alone (the ratio of the sums) the
+// generator's lighting-drift clip left the dark belt under the runner, which
+// the model may not learn, 3 % brighter than its mean at 18 % less light,
+// and the belt joined the silhouette ahead of the feet. Where the visible
+// background spans too few levels to tell an offset from a gain, only the
+// gain moves.
 void Segmenter::estimate_brightness() {
-  // Background pixels that may teach the model and still look like the
-  // learned background (within 25 %) after the current gain: their mean
-  // ratio to it is the scene's remaining gain.
-  float now = 0.0F, then = 0.0F;
-  int count = 0;
-  std::size_t k = 0;
-  for (int y = 0; y < height_; y += kBrightnessGridStep) {
-    const std::size_t row = static_cast<std::size_t>(y) * width_;
-    for (int x = 0; x < width_; x += kBrightnessGridStep, ++k) {
-      if ((x / kBrightnessGridStep + y / kBrightnessGridStep) % 2 != 0) continue;  // checkerboard
-      const std::size_t i = row + static_cast<std::size_t>(x);
-      const float ref = reference_[k], value = gain_ * model_input_[i];
-      if (raw_[i] != 0 || gate_[i] != kGateOpen || ref < 16.0F || model_input_[i] >= 250) continue;
-      if (4.0F * std::fabs(value - ref) > ref) continue;
-      now += value;
-      then += ref;
+  // Integer sums of the input x and the reference r on the checkerboard of
+  // the brightness grid; the current transform's value is gain_ x + offset_.
+  std::int64_t count = 0, sum_x = 0, sum_r = 0, sum_rr = 0, sum_xr = 0;
+  const int grid_width = (width_ + kBrightnessGridStep - 1) / kBrightnessGridStep;
+  for (int gy = 0; gy * kBrightnessGridStep < height_; ++gy) {
+    const std::size_t row = static_cast<std::size_t>(gy * kBrightnessGridStep) * width_;
+    for (int gx = gy & 1; gx < grid_width; gx += 2) {
+      const std::size_t i = row + static_cast<std::size_t>(gx * kBrightnessGridStep);
+      const int r = reference_[static_cast<std::size_t>(gy * grid_width + gx)];
+      const int x = model_input_[i];
+      if (raw_[i] != 0 || gate_[i] != kGateOpen || r < 16 || x >= 250) continue;
+      const float value = gain_ * static_cast<float>(x) + offset_;
+      if (4.0F * std::fabs(value - static_cast<float>(r)) > static_cast<float>(r)) continue;
       ++count;
+      sum_x += x;
+      sum_r += r;
+      sum_rr += r * r;
+      sum_xr += x * r;
     }
   }
   if (count < 64) return;  // too little visible background to tell
-  const float ratio = now / then;
-  gain_ = std::clamp(gain_ / (1.0F + kBrightnessSmoothing * (ratio - 1.0F)), 0.5F, 1.99F);
-  model_.set_input_gain(gain_);
+  const auto n = static_cast<double>(count), r_sum = static_cast<double>(sum_r);
+  const double sum_v = gain_ * static_cast<double>(sum_x) + offset_ * n;
+  const double sum_vr = gain_ * static_cast<double>(sum_xr) + offset_ * r_sum;
+  // value = c x reference + d, fitted on the reference (the learned means,
+  // nearly noiseless: fitted the other way, the frame's noise would bias the
+  // gain low), then inverted.
+  const double mean_r = r_sum / n, var_r = static_cast<double>(sum_rr) / n - mean_r * mean_r;
+  double a = r_sum / sum_v, b = 0;  // the gain alone
+  if (var_r >= kBrightnessMinSpread * kBrightnessMinSpread) {
+    const double c = (sum_vr / n - mean_r * (sum_v / n)) / var_r;
+    if (c > 0.25) {
+      a = 1.0 / c;
+      b = mean_r - a * (sum_v / n);
+    }
+  }
+  // The transform after this frame's fit, approached at kBrightnessSmoothing.
+  const double gain = a * gain_, offset = a * offset_ + b;
+  gain_ =
+      std::clamp(gain_ + kBrightnessSmoothing * (static_cast<float>(gain) - gain_), 0.5F, 1.99F);
+  offset_ = std::clamp(offset_ + kBrightnessSmoothing * (static_cast<float>(offset) - offset_),
+                       -kBrightnessMaxOffset, kBrightnessMaxOffset);
+  model_.set_input_transform(gain_, offset_);
 }
 
 void Segmenter::track() {

@@ -8,6 +8,10 @@ inline constexpr int kAutoRoiMemoryFrames = 15;
 // Brightness is sampled on every 4th row and column and followed smoothly.
 inline constexpr int kBrightnessGridStep = 4;
 inline constexpr float kBrightnessSmoothing = 0.2F;
+// The brightness fit takes an offset only when the visible background's luma
+// spreads by at least this standard deviation, and keeps it within +-max.
+inline constexpr float kBrightnessMinSpread = 12.0F;
+inline constexpr float kBrightnessMaxOffset = 48.0F;
 // The distance map covers the runner's box grown by this much (and is 255
 // beyond): the pose search never strays further from the silhouette.
 inline constexpr int kDistanceMarginPx = 16;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "algo/image/bit_mask.hpp"
@@ -76,8 +77,12 @@ Mixture random_mixture(std::mt19937& rng, const std::vector<std::uint8_t>& luma)
 TEST(SegmentKernels, MixtureUpdateVectorEqualsScalar) {
   std::mt19937 rng(1);
   const std::uint8_t gates[] = {kGateFrozen, kGateIfBackground, kGateOpen};
+  // Brightness transforms (gain, offset in luma levels): the offset both
+  // pushes dark pixels below 0 and a saturated gain's product past the cap.
+  const std::pair<float, float> transforms[] = {
+      {0.6F, 20.0F}, {1.0F, 0.0F}, {1.7F, 30.0F}, {1.2F, -64.0F}};
   for (const float time_s : {0.01F, 0.5F, 4.0F, 60.0F}) {
-    for (const float gain : {0.6F, 1.0F, 1.7F}) {
+    for (const auto& [gain, offset] : transforms) {
       for (const bool shadows : {false, true}) {
         for (int n : kLengths) {
           const auto luma = random_bytes(rng, n, -1);
@@ -89,6 +94,7 @@ TEST(SegmentKernels, MixtureUpdateVectorEqualsScalar) {
           config.absorption_time_s = 4.0F * time_s;
           MixtureParams params = MixtureParams::from(config);
           params.gain_half_q15 = static_cast<std::int16_t>(std::lround(gain * 16384.0F));
+          params.offset_q7 = static_cast<std::int16_t>(std::lround(offset * 128.0F));
           Mixture scalar = random_mixture(rng, luma), vector = scalar;
           std::vector<std::uint8_t> fg_scalar(luma.size()), fg_vector(luma.size());
           std::vector<std::uint8_t> contrast_scalar(luma.size()), contrast_vector(luma.size());

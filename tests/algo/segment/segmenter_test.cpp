@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "tests/algo/segment/synthetic_scene.hpp"
@@ -92,6 +94,26 @@ TEST(Segmenter, FollowsSlowLightingWithoutLosingTheRunner) {
     if (t >= 2300) last += f1_score(r->silhouette, run.scene.truth()) / 100;
   }
   EXPECT_GT(last, 0.90);
+}
+
+// Light that drops by a fifth in one second while the runner stays, in video
+// levels (black at 16): every level above 16 scales, so dark and bright
+// pixels change by different ratios. The background under and around the
+// runner may not learn; the brightness fit must map them all back.
+TEST(Segmenter, FollowsLightInVideoLevelsAroundARunnerWhoStays) {
+  SceneRun run(160, 120);
+  run.options.black_level = 16.0F;
+  ASSERT_TRUE(run.seg.configure(test_config(), 160, 120).is_ok());
+  run.learn();
+  double last = 0.0;
+  for (int t = 0; t < 360; ++t) {
+    run.options.gain = 1.0F - 0.2F * static_cast<float>(std::min(t, 120)) / 120.0F;
+    auto r = run.step(t);
+    ASSERT_TRUE(r.is_ok());
+    if (t >= 260) last += f1_score(r->silhouette, run.scene.truth()) / 100;
+  }
+  std::printf("F1 over the last 100 frames: %.4f\n", last);
+  EXPECT_GT(last, 0.85);  // measured 0.91 (0.99 in steady light); with the gain alone 0.11
 }
 
 // Mean F1 over frames 10..39 of a runner in front of a grey wall of its own

@@ -22,7 +22,8 @@ struct SceneOptions {
   bool runner_visible = false;
   float runner_x = 160.0F;     // body centre
   float leg_phase_rad = 0.0F;  // legs swing with this phase
-  float gain = 1.0F;           // whole-scene brightness
+  float gain = 1.0F;           // whole-scene brightness, of the levels above:
+  float black_level = 0.0F;    // (video luma starts at 16, a sensor has a black level)
   bool shadow = false;         // the runner's shadow on the floor
 };
 
@@ -74,7 +75,7 @@ class SyntheticScene {
           v = static_cast<float>(o.runner_luma);
           truth_[i] = 255;
         }
-        v = v * o.gain + noise(rng_);
+        v = o.black_level + (v - o.black_level) * o.gain + noise(rng_);
         frame_[i] = static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
       }
     }
