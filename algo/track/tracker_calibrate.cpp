@@ -1,5 +1,5 @@
 // Scale calibration. Model generation picks the stature from one silhouette
-// (five candidate scales, a small search each), and one frame can mislead it:
+// (four candidate scales, a small search each), and one frame can mislead it:
 // on the facing-left clip it chose a model 5 % too tall, whose ankles then
 // sat inside the shoes and tilted both feet ~15 degrees. After generation a
 // stride of tracked frames is kept, and the stature is fitted to all of them
@@ -17,8 +17,9 @@ namespace {
 constexpr float kRadPerDeg = 0.017453292519943295F;
 
 // Candidate statures, relative to the generated one: a coarse pass, then a
-// fine pass around the best.
-constexpr float kCoarseSteps[] = {-0.06F, -0.03F, 0.03F, 0.06F};
+// fine pass around the best. Steps of 6 % were never chosen once the scales
+// were screened from one pose (six scenarios, tracker seeds 1-5).
+constexpr float kCoarseSteps[] = {-0.03F, 0.03F};
 constexpr float kFineSteps[] = {-0.015F, 0.015F};
 
 }  // namespace
