@@ -10,9 +10,9 @@ namespace stridecam {
 namespace {
 
 constexpr float kRadPerDeg = 0.017453292519943295F;
-// Facing costs closer than this fraction of the lower one are screened again
-// (a true facing's margin over the mirrored model: 13-65 % on the six
-// scenarios, tracker seeds 1-5).
+// Facing costs closer than this fraction of the lower one are screened again.
+// First screenings on the six scenarios, tracker seeds 1-5: the true facing
+// won by 5-77 % in 28 of 30, and lost by 2-3 % in the other two.
 constexpr float kFacingRecheckMargin = 0.2F;
 
 }  // namespace
