@@ -25,8 +25,9 @@ void Segmenter::take_brightness_reference() {
 }
 
 // Background pixels that may teach the model and still look like the learned
-// background (within 25 %) after the current transform are fitted to it by
-// least squares: reference = a x value + b. A camera's luma is not
+// background (within 25 %) after the current transform give a least-squares
+// line between the two, and the transform becomes the one that maps the
+// frame onto the reference (reference = a x value + b). A camera's luma is not
 // proportional to the light: video levels start at 16 and a sensor has a
 // black level, so a change of exposure or light moves dark and bright pixels
 // by different ratios. With the gain alone (the ratio of the sums) the
