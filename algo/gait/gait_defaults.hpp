@@ -44,6 +44,15 @@ inline constexpr double kContactThresholdNoiseSigmas = 3.0;
 // seeds 1-5 (README "Gait events").
 inline constexpr double kContactLeaveNoiseSigmas = 3.0;
 inline constexpr double kStanceLevelHalfWindowS = 1.0;
+// A toe-off is timed where the clearance rises through this fraction of the
+// foot length (or the contact threshold, if higher), not where it passes the
+// leave threshold: that threshold's noise margin grows with the tracked
+// points' noise, which put toe-offs 8.5 ms late at 60 fps and 7.3 ms early at
+// 240 fps. 0.08 is 0.6 px above nominal's leave threshold; on the RBDS001
+// markers event MAE 7.3 -> 6.7 ms (0.085 shortened their flight by 5.6 %);
+// through the tracker (seeds 1-5) scenarios with flight > 8 % off 13 -> 10
+// of 45 (README "Gait events").
+inline constexpr double kToeOffClearancePerFootLength = 0.08;
 // The ball of the foot at this fraction of the heel-toe sole line (the
 // metatarsal heads; the generator's and RBDS001's feet put them at 0.78-0.85).
 inline constexpr double kBallOfFootFraction = 0.85;

@@ -18,6 +18,27 @@ double crossing(std::span<const double> c, std::size_t a, double threshold) {
   return static_cast<double>(a) + u;
 }
 
+// The toe-off of the contact [first, j] (c[j + 1] >= leave): where the
+// clearance rises through `level` for the last time before the leave
+// crossing, or for the first time after it (unless the foot is back on the
+// belt first, or min_swing_s has passed: as the live detector).
+double toe_off_frame(std::span<const double> c, std::size_t first, std::size_t j, double leave,
+                     const GaitEventOptions& o) {
+  const double level = o.toe_off_threshold;
+  if (level <= 0 || level == leave) return crossing(c, j, leave);
+  std::size_t k = j;
+  if (level < leave) {
+    while (k > first && !(c[k] < level))
+      --k;
+    return c[k] < level ? crossing(c, k, level) : crossing(c, j, leave);
+  }
+  const double last = static_cast<double>(j) + o.min_swing_s * o.fps;
+  while (k + 2 < c.size() && std::isfinite(c[k + 2]) && c[k + 1] < level &&
+         c[k + 1] >= o.contact_threshold && static_cast<double>(k + 1) < last)
+    ++k;
+  return c[k + 1] >= level ? crossing(c, k, level) : crossing(c, j, leave);
+}
+
 }  // namespace
 
 std::vector<ContactInterval> find_contacts(std::span<const double> c, const GaitEventOptions& o) {
@@ -38,7 +59,8 @@ std::vector<ContactInterval> find_contacts(std::span<const double> c, const Gait
     run.end_seen = j + 1 < n && std::isfinite(c[j + 1]);
     run.start_frame =
         run.start_seen ? crossing(c, i - 1, o.contact_threshold) : static_cast<double>(i);
-    run.end_frame = run.end_seen ? crossing(c, j, leave) : static_cast<double>(j);
+    run.lift_frame = run.end_seen ? crossing(c, j, leave) : static_cast<double>(j);
+    run.end_frame = run.end_seen ? toe_off_frame(c, i, j, leave, o) : run.lift_frame;
     runs.push_back(run);
     i = j + 1;
   }
@@ -46,15 +68,16 @@ std::vector<ContactInterval> find_contacts(std::span<const double> c, const Gait
   std::vector<ContactInterval> merged;
   for (const ContactInterval& r : runs) {
     if (!merged.empty() && merged.back().end_seen && r.start_seen &&
-        (r.start_frame - merged.back().end_frame) / o.fps < o.min_swing_s) {
+        (r.start_frame - merged.back().lift_frame) / o.fps < o.min_swing_s) {
       merged.back().end_frame = r.end_frame;
+      merged.back().lift_frame = r.lift_frame;
       merged.back().end_seen = r.end_seen;
     } else {
       merged.push_back(r);
     }
   }
   std::erase_if(merged, [&](const ContactInterval& r) {
-    return r.start_seen && r.end_seen && (r.end_frame - r.start_frame) / o.fps < o.min_contact_s;
+    return r.start_seen && r.end_seen && (r.lift_frame - r.start_frame) / o.fps < o.min_contact_s;
   });
   return merged;
 }

@@ -33,6 +33,11 @@ struct GaitEventOptions {
   // if lower): a margin above the threshold for the noise of the clearance, so
   // a stance foot that noise lifts for a moment stays on the belt.
   double leave_threshold = 0;
+  // A toe-off is timed where the clearance rises through this (the leave
+  // threshold if 0), before or after the leave crossing that decides it: the
+  // leave threshold's noise margin would otherwise time it later the noisier
+  // the clearance (60 fps toe-offs +8.5 ms, 240 fps -7.3 ms).
+  double toe_off_threshold = 0;
   // A constant shift of strikes/toe-offs, seconds, for a threshold crossing
   // that leads or lags the force-plate event (measured, see README).
   double foot_strike_offset_s = 0;
@@ -50,7 +55,8 @@ Result<std::vector<GaitEvent>> detect_gait_events(std::span<const double> right_
 // Contact intervals [strike, toe-off] in fractional frames for one side,
 // including those cut by the clip's ends (for belt-speed estimation).
 struct ContactInterval {
-  double start_frame = 0, end_frame = 0;
+  double start_frame = 0, end_frame = 0;      // strike, toe-off
+  double lift_frame = 0;                      // the leave crossing, which judges dips and merges
   bool start_seen = false, end_seen = false;  // crossing observed, not cut off
 };
 std::vector<ContactInterval> find_contacts(std::span<const double> clearance,

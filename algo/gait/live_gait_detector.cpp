@@ -107,6 +107,7 @@ void LiveGaitDetector::reset() {
   tracked_frames_ = 0;
   levels_ready_ = false;
   heel_level_px_ = ball_level_px_ = threshold_px_ = leave_threshold_px_ = 0;
+  toe_off_threshold_px_ = 0;
   for (SideState& s : sides_)
     s = SideState{};
   recent_stride_count_ = recent_stride_next_ = 0;
@@ -218,6 +219,8 @@ void LiveGaitDetector::update_statistics() {
                            options_.contact_threshold_noise_sigmas * noise_gain_ * sigma);
   leave_threshold_px_ =
       threshold_px_ + std::max(0.0, options_.contact_leave_noise_sigmas) * noise_gain_ * sigma;
+  toe_off_threshold_px_ =
+      std::max(threshold_px_, options_.toe_off_clearance_per_foot_length * *middle);
   levels_ready_ = threshold_px_ > 0;
 }
 
@@ -229,11 +232,25 @@ void LiveGaitDetector::step_side(int side, const Smoothed& s) {
   const bool was_on = st.have_previous && st.on;
   const double limit = was_on ? leave_threshold_px_ : threshold_px_;
   const bool on = clearance < limit;
+  const double rise_level = toe_off_threshold_px_;
+  if (st.have_previous && (st.previous_clearance < rise_level) != (clearance < rise_level)) {
+    st.risen = clearance >= rise_level;
+    if (st.risen) {
+      crossing(st.previous_clearance, st.previous_time_s, st.previous_frame, clearance, s.time_s,
+               s.frame, rise_level, &st.rise_s, &st.rise_frame);
+      // A lift decided below this level is timed by this rise (as offline).
+      if (st.lift_pending && !st.toe_off_timed && rise_level > leave_threshold_px_) {
+        st.toe_off_timed = true;
+        st.toe_off_s = st.rise_s;
+        st.toe_off_frame = st.rise_frame;
+      }
+    }
+  }
   if (!st.have_previous) {
     // The first sample after a gap (or the warm-up): a contact already under
     // way has no seen start, so it gives no strike.
     st.contact_open = on;
-    st.start_seen = st.strike_emitted = st.lift_pending = false;
+    st.start_seen = st.strike_emitted = st.lift_pending = st.risen = false;
     st.start_s = s.time_s;
   } else if (st.on != on) {
     double t = 0, f = 0;
@@ -243,6 +260,13 @@ void LiveGaitDetector::step_side(int side, const Smoothed& s) {
       st.lift_pending = true;
       st.lift_s = t;
       st.lift_frame = f;
+      // Timed where the clearance rose through the toe-off threshold: last
+      // before this leave crossing, or (a higher threshold) first after it.
+      const bool timed_by_rise =
+          st.risen && (rise_level <= leave_threshold_px_ || clearance >= rise_level);
+      st.toe_off_timed = timed_by_rise;
+      st.toe_off_s = timed_by_rise ? st.rise_s : t;
+      st.toe_off_frame = timed_by_rise ? st.rise_frame : f;
     } else if (st.lift_pending && t - st.lift_s < options_.min_swing_s) {
       st.lift_pending = false;  // noise inside one stance: the contact goes on
     } else {
@@ -277,7 +301,7 @@ void LiveGaitDetector::confirm_toe_off(int side) {
     if (!st.strike_emitted) emit_strike(side, st.start_s, st.start_frame);
     st.strike_emitted = true;
   }
-  emit_toe_off(side, st.lift_s, st.lift_frame);
+  emit_toe_off(side, st.toe_off_s, st.toe_off_frame);
 }
 
 void LiveGaitDetector::close_unseen(int side) {

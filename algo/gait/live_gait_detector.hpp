@@ -63,6 +63,7 @@ struct LiveGaitOptions {
   double contact_threshold_per_foot_length = kContactThresholdPerFootLength;
   double contact_threshold_noise_sigmas = kContactThresholdNoiseSigmas;
   double contact_leave_noise_sigmas = kContactLeaveNoiseSigmas;
+  double toe_off_clearance_per_foot_length = kToeOffClearancePerFootLength;
   double min_contact_s = 0.08;
   double min_swing_s = 0.12;
   double level_window_s = 2.0;
@@ -94,6 +95,7 @@ class LiveGaitDetector {
   double ball_level_px() const { return ball_level_px_; }
   double contact_threshold_px() const { return threshold_px_; }
   double leave_threshold_px() const { return leave_threshold_px_; }
+  double toe_off_threshold_px() const { return toe_off_threshold_px_; }
 
  private:
   struct Smoothed {
@@ -110,6 +112,11 @@ class LiveGaitDetector {
     double start_s = 0, start_frame = 0;
     bool lift_pending = false;
     double lift_s = 0, lift_frame = 0;
+    bool toe_off_timed = false;  // the pending lift's toe-off is a rise's, not the leave's
+    double toe_off_s = 0, toe_off_frame = 0;
+    // The last rise through the toe-off threshold (which times the toe-off).
+    bool risen = false;
+    double rise_s = 0, rise_frame = 0;
     // The stride that the next strike closes.
     bool have_strike = false, gap_since_strike = false;
     double strike_s = 0, first_toe_off_s = 0, first_other_strike_s = 0;
@@ -167,6 +174,7 @@ class LiveGaitDetector {
   int warm_up_frames_ = 1;
   bool levels_ready_ = false;
   double heel_level_px_ = 0, ball_level_px_ = 0, threshold_px_ = 0, leave_threshold_px_ = 0;
+  double toe_off_threshold_px_ = 0;
 
   SideState sides_[2];
   std::array<double, 9> recent_strides_s_{};

@@ -172,6 +172,8 @@ Status find_events(std::span<const TrackedFrame> frames, double fps, GaitAnalysi
   o.fps = fps;
   o.contact_threshold = out.contact_threshold_px;
   o.leave_threshold = out.contact_threshold_px + kContactLeaveNoiseSigmas * smoothed_sigma;
+  o.toe_off_threshold =
+      std::max(out.contact_threshold_px, kToeOffClearancePerFootLength * out.foot_length_px);
   auto events = detect_gait_events(clearance[0], clearance[1], o);
   if (!events) return events.status();
   out.events = std::move(events.value());

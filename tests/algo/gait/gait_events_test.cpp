@@ -136,6 +136,24 @@ TEST(GaitEvents, AStanceLiftedBetweenThresholdAndLeaveThresholdStaysOneContact) 
     EXPECT_NEAR((c.end_frame - c.start_frame) / fps, contact + 0.020 + 0.030, 1.5 / fps);
   }
   EXPECT_GE(seen, 6U);
+  // Timed at a toe-off threshold, the lift no longer depends on the leave
+  // threshold: 12 mm is 24 ms after contact ends, 18 mm (above a leave
+  // threshold of 15) 36 ms; the wobble's rises through 12 mm are not it.
+  for (const double toe_off : {12.0, 18.0}) {
+    for (const double leave : {15.0, 17.0}) {
+      o.leave_threshold = leave;
+      o.toe_off_threshold = toe_off;
+      std::size_t timed = 0;
+      for (const ContactInterval& c : find_contacts(right, o)) {
+        if (!c.start_seen || !c.end_seen) continue;
+        ++timed;
+        EXPECT_NEAR((c.end_frame - c.start_frame) / fps, contact + 0.020 + toe_off / v, 1e-6)
+            << toe_off << " " << leave;
+      }
+      EXPECT_GE(timed, 6U);
+    }
+  }
+  o.toe_off_threshold = 0;
   // A leave threshold below the contact threshold changes nothing.
   o.leave_threshold = 5;
   o.min_swing_s = 0.12;

@@ -102,6 +102,7 @@ void expect_same_as_offline(const std::vector<double>& right, const std::vector<
   GaitEventOptions o;
   o.fps = fps;
   o.contact_threshold = kThreshold;
+  o.toe_off_threshold = kToeOffClearancePerFootLength * kFootLength;
   auto offline = detect_gait_events(right, left, o);
   ASSERT_TRUE(offline.is_ok());
   const std::vector<GaitEvent> expected = from_time(offline.value(), from_s);
@@ -132,6 +133,7 @@ TEST(LiveGaitDetector, RunningGivesTheExactEventsAndStrides) {
   const auto right = foot(fps, 8, phase, stride, contact, v);
   const auto left = foot(fps, 8, phase + stride / 2, stride, contact, v);
   const LiveRun live = run_live(right, left, fps);
+  const double lift_s = kToeOffClearancePerFootLength * kFootLength / v;  // 16 px: 64 ms
   int strikes = 0, offs = 0;
   for (const GaitEvent& e : live.events) {
     const double p = e.side == kRight ? phase : phase + stride / 2;
@@ -140,7 +142,7 @@ TEST(LiveGaitDetector, RunningGivesTheExactEventsAndStrides) {
       EXPECT_NEAR(stride - t, 0.04, 1e-9) << e.time_s;  // crosses 10 px 40 ms before contact
       ++strikes;
     } else {
-      EXPECT_NEAR(t - contact, 0.04, 1e-9) << e.time_s;
+      EXPECT_NEAR(t - contact, lift_s, 1e-9) << e.time_s;  // rises through the toe-off threshold
       ++offs;
     }
     EXPECT_NEAR(e.frame, e.time_s * fps, 1e-9);
@@ -151,8 +153,8 @@ TEST(LiveGaitDetector, RunningGivesTheExactEventsAndStrides) {
   ASSERT_GE(live.strides.size(), 16u);
   for (const Stride& s : live.strides) {
     EXPECT_NEAR(s.stride_time_s, stride, 1e-9);
-    EXPECT_NEAR(s.contact_time_s, contact + 0.08, 1e-9);
-    EXPECT_NEAR(s.flight_time_s, stride / 2 - contact - 0.08, 1e-9);
+    EXPECT_NEAR(s.contact_time_s, contact + 0.04 + lift_s, 1e-9);
+    EXPECT_NEAR(s.flight_time_s, stride / 2 - contact - 0.04 - lift_s, 1e-9);
     EXPECT_NEAR(s.step_time_s, stride / 2, 1e-9);
     EXPECT_TRUE(std::isnan(s.stride_length_m));
   }
@@ -185,9 +187,11 @@ TEST(LiveGaitDetector, NothingBeforeTheWarmUpAndLatencyIsBounded) {
   EXPECT_TRUE(live.levels_ready());
   EXPECT_DOUBLE_EQ(live.heel_level_px(), kBeltY);
   EXPECT_DOUBLE_EQ(live.contact_threshold_px(), kThreshold);
-  // The swing rule's 0.12 s plus the smoothing's two frames, within a frame.
+  // The swing rule's 0.12 s plus the smoothing's two frames, within a frame,
+  // from the leave crossing; the toe-off is timed up to (16 - 10) px / v later.
   EXPECT_LE(max_latency_s, o.min_swing_s + 3.0 / fps);
-  EXPECT_GE(max_latency_s, o.min_swing_s);
+  EXPECT_GE(max_latency_s,
+            o.min_swing_s - (kToeOffClearancePerFootLength * kFootLength - kThreshold) / v);
 }
 
 // At 60 fps (3-tap kernel): a swinging foot's 72 ms dip to 1 px is no
@@ -226,15 +230,13 @@ TEST(LiveGaitDetector, DipsLiftsAndGapsFollowTheOfflineRules) {
 // the leave threshold (here for 0.16 s, longer than the swing rule merges)
 // stays on the belt, as offline with the same two thresholds; with the
 // contact threshold alone the stance would split in two.
+// The toe-off is timed where the foot rises through the toe-off threshold,
+// above the leave threshold (the default, 16 px) or below it (12 px).
 TEST(LiveGaitDetector, AStanceStaysOnTheBeltBelowTheLeaveThreshold) {
   const double fps = 120, stride = 0.7, contact = 0.36, v = 250;
   auto right = foot(fps, 8, 0.2, stride, contact, v);
   const auto left = foot(fps, 8, 0.2 + stride / 2, stride, contact, v);
   const double zigzag = 1.0;  // sigma 2.42 px: leave = 10 + 3 x 0.44 x 2.42 = 13.2 px
-  LiveGaitDetector live;
-  LiveGaitOptions o;
-  o.fps = fps;
-  ASSERT_TRUE(live.configure(o).is_ok());
   // In every right stance (from 0.2 + k x 0.7 s): up to 11.6 px from 0.10 to 0.28 s.
   const double bump = 11.6;
   for (std::size_t i = 0; i < right.size(); ++i) {
@@ -242,31 +244,46 @@ TEST(LiveGaitDetector, AStanceStaysOnTheBeltBelowTheLeaveThreshold) {
     const double up = std::min({1.0, (t - 0.10) / 0.03, (0.31 - t) / 0.03});
     if (up > 0) right[i] = std::max(right[i], bump * up);
   }
-  const LiveRun run = run_live(live, right, left, fps, zigzag);
-  EXPECT_DOUBLE_EQ(live.contact_threshold_px(), kThreshold);
-  ASSERT_GT(live.leave_threshold_px(), bump);
-  ASSERT_LT(live.leave_threshold_px(), bump + 3);
+  for (const double toe_off_per_foot : {kToeOffClearancePerFootLength, 0.06}) {
+    LiveGaitDetector live;
+    LiveGaitOptions o;
+    o.fps = fps;
+    o.toe_off_clearance_per_foot_length = toe_off_per_foot;
+    ASSERT_TRUE(live.configure(o).is_ok());
+    const LiveRun run = run_live(live, right, left, fps, zigzag);
+    EXPECT_DOUBLE_EQ(live.contact_threshold_px(), kThreshold);
+    ASSERT_GT(live.leave_threshold_px(), bump);
+    ASSERT_LT(live.leave_threshold_px(), bump + 3);
+    EXPECT_DOUBLE_EQ(live.toe_off_threshold_px(), toe_off_per_foot * kFootLength);
 
-  GaitEventOptions offline;
-  offline.fps = fps;
-  offline.contact_threshold = kThreshold;
-  offline.leave_threshold = live.leave_threshold_px();
-  auto with_leave = detect_gait_events(right, left, offline);
-  ASSERT_TRUE(with_leave.is_ok());
-  const std::vector<GaitEvent> found = from_time(run.events, kWarmUpMarginS);
-  expect_same_events(found, from_time(with_leave.value(), kWarmUpMarginS));
-  EXPECT_GE(found.size(), 30u);
-  for (const GaitEvent& e : found) {
-    const double t = std::fmod(e.time_s - (e.side == kRight ? 0.2 : 0.55) + 10 * stride, stride);
-    // The foot leaves at the leave threshold, rising at v.
-    if (e.type == GaitEventType::kToeOff) {
-      EXPECT_NEAR(t, contact + live.leave_threshold_px() / v, 1e-9) << e.time_s;
+    GaitEventOptions offline;
+    offline.fps = fps;
+    offline.contact_threshold = kThreshold;
+    offline.leave_threshold = live.leave_threshold_px();
+    offline.toe_off_threshold = live.toe_off_threshold_px();
+    auto with_leave = detect_gait_events(right, left, offline);
+    ASSERT_TRUE(with_leave.is_ok());
+    // Up to the clip's last stride: its end cuts the live detector's
+    // smoothing window before the last lift reaches the toe-off threshold.
+    const auto until = [](std::vector<GaitEvent> events) {
+      std::erase_if(events, [](const GaitEvent& e) { return e.time_s > 7.9; });
+      return events;
+    };
+    const std::vector<GaitEvent> found = until(from_time(run.events, kWarmUpMarginS));
+    expect_same_events(found, until(from_time(with_leave.value(), kWarmUpMarginS)));
+    EXPECT_GE(found.size(), 30u);
+    for (const GaitEvent& e : found) {
+      const double t = std::fmod(e.time_s - (e.side == kRight ? 0.2 : 0.55) + 10 * stride, stride);
+      // The foot leaves at the toe-off threshold, rising at v.
+      if (e.type == GaitEventType::kToeOff) {
+        EXPECT_NEAR(t, contact + live.toe_off_threshold_px() / v, 1e-9) << e.time_s;
+      }
     }
+    offline.leave_threshold = 0;
+    auto without = detect_gait_events(right, left, offline);
+    ASSERT_TRUE(without.is_ok());
+    EXPECT_GE(from_time(without.value(), kWarmUpMarginS).size(), found.size() + 8);
   }
-  offline.leave_threshold = 0;
-  auto without = detect_gait_events(right, left, offline);
-  ASSERT_TRUE(without.is_ok());
-  EXPECT_GE(from_time(without.value(), kWarmUpMarginS).size(), found.size() + 8);
 }
 
 // The stance levels are those of the last level_window_s only: after the

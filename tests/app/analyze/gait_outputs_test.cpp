@@ -146,9 +146,14 @@ TEST(GaitOutputs, WritesTheContractFilesAndAReport) {
   EXPECT_EQ(plots, 8);  // 5 segment + 3 joint angle plots
   EXPECT_NE(html.find("data-side=\"r\""), std::string::npos);
   EXPECT_NE(html.find("data-side=\"l\""), std::string::npos);
-  char contact[32];
-  std::snprintf(contact, sizeof contact, "%.3f &plusmn;", json_number(summary, "contact_time_s"));
-  EXPECT_NE(html.find(contact), std::string::npos) << contact;
+  // The table's 3 decimals of the mean the summary gives to 4 (either way
+  // of a 5 in the fourth).
+  const double mean_contact = json_number(summary, "contact_time_s");
+  char low[32], high[32];
+  std::snprintf(low, sizeof low, "%.3f &plusmn;", mean_contact - 0.00005);
+  std::snprintf(high, sizeof high, "%.3f &plusmn;", mean_contact + 0.00005);
+  EXPECT_TRUE(html.find(low) != std::string::npos || html.find(high) != std::string::npos)
+      << low << " / " << high;
   // Kept for the headless-browser test (report_screenshot_test.sh).
   fs::copy_file(fs::path(dir) / "report.html",
                 fs::path(STRIDECAM_TEST_TMP_DIR) / "sample_report.html",
