@@ -14,11 +14,11 @@ add_library(stridecam_app STATIC
   analyze/gait_analysis.cpp
   analyze/gait_outputs.cpp
   analyze/overlay_video.cpp
+  analyze/tracked_undistortion.cpp
   analyze/report_html.cpp
   analyze/summary_json.cpp
   analyze/svg_plot.cpp
   calibrate/camera_calibration.cpp
-  calibrate/frame_undistorter.cpp
   cli/analyze_command.cpp
   cli/calibrate_command.cpp
   cli/command_table.cpp

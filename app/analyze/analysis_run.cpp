@@ -1,12 +1,13 @@
 #include "app/analyze/analysis_run.hpp"
 
+#include <algorithm>
 #include <optional>
 #include <vector>
 
 #include "app/analyze/frame_tracking.hpp"
 #include "app/analyze/gait_outputs.hpp"
+#include "app/analyze/tracked_undistortion.hpp"
 #include "app/calibrate/camera_calibration.hpp"
-#include "app/calibrate/frame_undistorter.hpp"
 #include "drivers/camera/open_video.hpp"
 #include "drivers/storage/atomic_file.hpp"
 #if defined(STRIDECAM_OFFLINE_TOOLS)
@@ -102,13 +103,8 @@ Result<AnalysisReport> analyse_once(
     STRIDECAM_RETURN_IF_ERROR(
         tracking.set_background({background->data(), info.width, info.height, info.width}));
   }
-  FrameUndistorter undistorter;
-  std::vector<std::uint8_t> undistorted;
-  if (calibration) {
-    STRIDECAM_RETURN_IF_ERROR(undistorter.configure(*calibration, info.width, info.height));
-    undistorted.resize(static_cast<std::size_t>(info.width) *
-                       static_cast<std::size_t>(info.height));
-  }
+  if (calibration)
+    STRIDECAM_RETURN_IF_ERROR(check_calibration_fits(*calibration, info.width, info.height));
 
   AnalysisReport report;
   report.fps = info.fps;
@@ -119,13 +115,7 @@ Result<AnalysisReport> analyse_once(
     const Status s = source.next(frame);
     if (s.code() == StatusCode::kEndOfStream) break;
     if (!s) return s;
-    ConstGrayView luma = frame.luma;
-    if (calibration) {
-      const GrayView out{undistorted.data(), info.width, info.height, info.width};
-      undistorter.apply(frame.luma, out);
-      luma = out;
-    }
-    STRIDECAM_RETURN_IF_ERROR(tracking.process(luma, tracked));
+    STRIDECAM_RETURN_IF_ERROR(tracking.process(frame.luma, tracked));
     ++report.frames;
     if (progress) progress(progress_ctx, report.frames, info.frame_count);
   }
@@ -140,9 +130,13 @@ Result<AnalysisReport> analyse_once(
   }
 
   AnalysisScene scene = scene_from_options(options, info.fps, info.width, info.height);
-  if (calibration && calibration->plane_px_per_m) scene.px_per_m = *calibration->plane_px_per_m;
-  auto gait = write_gait_outputs(tracked, scene, options.out_dir,
-                                 {options.video_path, options.fps_override, options.overlay_path});
+  if (calibration) {
+    undistort_tracked_frames(*calibration, tracking.facing(), tracked);
+    if (calibration->plane_px_per_m) scene.px_per_m = *calibration->plane_px_per_m;
+  }
+  auto gait = write_gait_outputs(
+      tracked, scene, options.out_dir,
+      {options.video_path, options.fps_override, options.overlay_path, calibration});
   if (!gait) return gait.status();
   STRIDECAM_RETURN_IF_ERROR(write_model_file(options.out_dir, tracking.model_text()));
   report.valid_frames = gait->valid_frames;

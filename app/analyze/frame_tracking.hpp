@@ -25,6 +25,8 @@ class FrameTracking {
   bool learned_background() const;
   // The model used, in the documented text format (empty before one exists).
   std::string model_text() const;
+  // Which way the tracked runner faces (meaningful once a frame was tracked).
+  Facing facing() const { return stages_.tracker().facing(); }
 
  private:
   TrackingStages stages_;

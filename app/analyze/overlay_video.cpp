@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "app/analyze/tracked_undistortion.hpp"
 #include "drivers/camera/open_video.hpp"
 #endif
 
@@ -18,11 +19,21 @@ namespace {
 const cv::Scalar kSideColour[2] = {{43, 57, 192}, {176, 98, 32}};  // BGR: right red, left blue
 const cv::Scalar kBodyColour{60, 200, 60};
 
-cv::Point2f at(const TrackedFrame& f, Joint j) {
-  return {f.joint(j).x, f.joint(j).y};
-}
+// Image positions of undistorted measurements (unchanged without a lens).
+class ImagePoints {
+ public:
+  explicit ImagePoints(const std::optional<CameraCalibration>& lens) : lens_(lens) {}
+  cv::Point2f operator()(PixelPoint p) const {
+    if (lens_) p = distorted_point(*lens_, p);
+    return {p.x, p.y};
+  }
 
-void draw_model(cv::Mat& img, const TrackedFrame& f) {
+ private:
+  const std::optional<CameraCalibration>& lens_;
+};
+
+void draw_model(cv::Mat& img, const TrackedFrame& f, const ImagePoints& image) {
+  const auto at = [&](const TrackedFrame& t, Joint j) { return image(t.joint(j)); };
   const cv::Point2f hip_mid = 0.5f * (at(f, Joint::kRightHip) + at(f, Joint::kLeftHip));
   cv::line(img, hip_mid, at(f, Joint::kNeck), kBodyColour, 2, cv::LINE_AA);
   cv::line(img, hip_mid, at(f, Joint::kLumbosacral), kBodyColour, 2, cv::LINE_AA);
@@ -62,6 +73,8 @@ Status write_overlay_video(const OverlayRequest& request, std::span<const Tracke
     return Status::error(StatusCode::kIoError, "cannot write the overlay video '%s'",
                          request.out_path.c_str());
   }
+  const ImagePoints image(request.lens);
+  constexpr int kBeltStepPx = 16;  // the belt line in pieces, which a lens bends
   cv::Mat bgr;
   Frame frame;
   std::size_t index = 0;
@@ -74,9 +87,12 @@ Status write_overlay_video(const OverlayRequest& request, std::span<const Tracke
                        const_cast<std::uint8_t*>(frame.luma.data),
                        static_cast<std::size_t>(frame.luma.stride));
     cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
-    const int belt_y = static_cast<int>(analysis.belt_line_y_px + 0.5);
-    cv::line(bgr, {0, belt_y}, {bgr.cols - 1, belt_y}, {0, 200, 255}, 1);
-    if (index < frames.size() && frames[index].valid) draw_model(bgr, frames[index]);
+    for (int x = 0; x < bgr.cols; x += kBeltStepPx) {
+      const auto belt_y = static_cast<float>(analysis.belt_line_y_px);
+      cv::line(bgr, image({static_cast<float>(x), belt_y}),
+               image({static_cast<float>(x + kBeltStepPx), belt_y}), {0, 200, 255}, 1);
+    }
+    if (index < frames.size() && frames[index].valid) draw_model(bgr, frames[index], image);
     int row = 0;
     for (const GaitEvent& e : analysis.events) {
       const double since_s = static_cast<double>(index) / analysis.fps - e.time_s;

@@ -2,22 +2,26 @@
 // (the smoothed joints as a stick figure, right red and left blue, the belt
 // line, and each gait event named for a few frames). Host build only: it
 // writes through OpenCV's FFmpeg writer (mp4v), first beside the final name,
-// renamed when complete.
+// renamed when complete. With a lens calibration the joints and the belt
+// line (undistorted measurements) are drawn where the lens imaged them.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 
 #include "algo/core/status.hpp"
 #include "app/analyze/gait_analysis.hpp"
 #include "app/analyze/tracked_frame.hpp"
+#include "app/calibrate/camera_calibration.hpp"
 
 namespace stridecam {
 
 struct OverlayRequest {
-  std::string video_path;   // the analysed input
-  double fps_override = 0;  // as analyze --fps
-  std::string out_path;     // empty: no overlay
+  std::string video_path;                 // the analysed input
+  double fps_override = 0;                // as analyze --fps
+  std::string out_path;                   // empty: no overlay
+  std::optional<CameraCalibration> lens;  // the frames' joints are undistorted
 };
 
 Status write_overlay_video(const OverlayRequest& request, std::span<const TrackedFrame> frames,

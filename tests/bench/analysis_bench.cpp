@@ -18,6 +18,7 @@
 
 #include "algo/gait/series_smoother.hpp"
 #include "app/analyze/gait_analysis.hpp"
+#include "app/analyze/tracked_undistortion.hpp"
 #include "tests/algo/gait/fukuchi_trial.hpp"
 #include "tests/algo/gait/tracking_noise.hpp"
 #include "tests/bench/analysis_bench_io.hpp"
@@ -125,6 +126,24 @@ double pct(double found, double truth) {
   return 100.0 * std::abs(found - truth) / truth;
 }
 
+// The parameters of the clip as a user without a calibration would get them
+// (its events as the distorted joints give them).
+void print_uncalibrated(const std::vector<TrackedFrame>& tracked, const AnalysisTruth& truth) {
+  AnalysisScene scene;
+  scene.fps = truth.fps;
+  scene.belt_speed_mps = truth.belt_speed_mps;
+  auto r = analyze_gait(tracked, scene);
+  if (!r) return;
+  const auto m = testing::match_events(truth.events, r->events, 0.06, 0.0,
+                                       static_cast<double>(truth.frames.size()) / truth.fps);
+  std::printf(
+      "  without the calibration: MAE %5.2f ms, missed %d, false %d, contact %.2f%%, flight "
+      "%.2f%%\n",
+      1e3 * m.mae_s(), m.missed, m.false_events,
+      pct(r->all.contact_time_s.mean, truth.summary.at("contact_time_s")),
+      pct(r->all.flight_time_s.mean, truth.summary.at("flight_time_s")));
+}
+
 Result<ScenarioResult> run_scenario(const BenchOptions& o) {
   auto dir = clip_for(o);
   if (!dir) return dir.status();
@@ -134,8 +153,13 @@ Result<ScenarioResult> run_scenario(const BenchOptions& o) {
   if (o.tracker_input) {
     auto t = track_clip(dir.value(), truth.fps, truth.width, truth.height);
     if (!t) return t.status();
-    tracked = std::move(t.value());
+    tracked = std::move(t->frames);
     tracked.resize(truth.frames.size());
+    // A wide lens is calibrated, as `analyze --calibration` undistorts the tracked joints.
+    if (truth.lens) {
+      print_uncalibrated(tracked, truth);
+      undistort_tracked_frames(*truth.lens, t->facing, tracked);
+    }
   } else {
     tracked = with_tracking_noise(truth.frames, o);
   }

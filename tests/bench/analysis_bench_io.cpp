@@ -49,6 +49,18 @@ Status load_analysis_truth(const std::filesystem::path& dir, AnalysisTruth* t) {
   t->belt_line_y_px = json_number(scene, "belt_line_y_px");
   t->belt_speed_mps = json_number(scene, "belt_speed_mps");
   t->subject_height_m = json_number(scene, "subject_height_m");
+  const double k1 = json_number(scene, "k1"), k2 = json_number(scene, "k2");
+  if ((k1 != 0 && !std::isnan(k1)) || (k2 != 0 && !std::isnan(k2))) {
+    CameraCalibration lens;
+    lens.width_px = t->width;
+    lens.height_px = t->height;
+    lens.fx = lens.fy = json_number(scene, "f_px");
+    lens.cx = json_number(scene, "cx");
+    lens.cy = json_number(scene, "cy");
+    lens.k1 = k1;
+    lens.k2 = k2;
+    t->lens = lens;
+  }
 
   const std::string summary = slurp(dir / "summary.json");
   if (summary.empty()) return missing(dir / "summary.json");

@@ -5,12 +5,14 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "algo/core/status.hpp"
 #include "algo/gait/gait_events.hpp"
 #include "app/analyze/tracked_frame.hpp"
+#include "app/calibrate/camera_calibration.hpp"
 
 namespace stridecam::bench {
 
@@ -20,6 +22,9 @@ struct AnalysisTruth {
   std::vector<TrackedFrame> frames;  // truth joints and truth segment angles
   std::vector<GaitEvent> events;
   std::map<std::string, double> summary;  // the numeric top-level keys of summary.json
+  // The generator's lens (scene.json "distortion") when it bends the image:
+  // what `stridecam calibrate` would find, as a calibration file holds it.
+  std::optional<CameraCalibration> lens;
 };
 
 Status load_analysis_truth(const std::filesystem::path& clip_dir, AnalysisTruth* truth);

@@ -7,16 +7,17 @@ namespace stridecam::bench {
 
 // The same per-frame pipeline as `stridecam analyze` (FrameTracking), fed from
 // the clip's y4m.
-Result<std::vector<TrackedFrame>> track_clip(const std::filesystem::path& dir, double fps,
-                                             int width, int height) {
+Result<TrackedClip> track_clip(const std::filesystem::path& dir, double fps, int width,
+                               int height) {
   tracking::Y4mLumaReader video;  // the tracking benchmark's reader
   STRIDECAM_RETURN_IF_ERROR(video.open(dir / "video.y4m"));
   FrameTracking tracking;
   STRIDECAM_RETURN_IF_ERROR(tracking.configure(AnalyzeOptions{}, width, height, fps));
-  std::vector<TrackedFrame> out;
+  TrackedClip out;
   ConstGrayView luma;
   while (video.next(&luma))
-    STRIDECAM_RETURN_IF_ERROR(tracking.process(luma, out));
+    STRIDECAM_RETURN_IF_ERROR(tracking.process(luma, out.frames));
+  out.facing = tracking.facing();
   return out;
 }
 

@@ -11,8 +11,12 @@
 
 namespace stridecam::bench {
 
+struct TrackedClip {
+  std::vector<TrackedFrame> frames;
+  Facing facing = Facing::kRight;  // the tracked runner's
+};
+
 // dir holds video.y4m and scene.json (fps, size) from the generator.
-Result<std::vector<TrackedFrame>> track_clip(const std::filesystem::path& dir, double fps,
-                                             int width, int height);
+Result<TrackedClip> track_clip(const std::filesystem::path& dir, double fps, int width, int height);
 
 }  // namespace stridecam::bench
