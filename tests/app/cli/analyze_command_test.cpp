@@ -77,6 +77,31 @@ TEST(Analyze, AClipWithNoRunnerFailsWithoutInventingResults) {
   expect_clean_failure(r, 1, "no runner", dir + "/out");
 }
 
+TEST(Analyze, ACorruptCalibrationFileFailsBeforeReadingTheVideo) {
+  const std::string dir = fresh_test_dir("analyze_bad_calibration");
+  write_y4m(dir + "/clip.y4m", 50);
+  std::ofstream(dir + "/cam.txt") << "stridecam-calibration 1\nimage_size 64\n";
+  const auto r = run_command({STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/out",
+                              "--calibration", dir + "/cam.txt"});
+  expect_clean_failure(r, 1, "cam.txt", dir + "/out");
+}
+
+TEST(Analyze, ACalibrationForAnotherImageSizeIsRefused) {
+  const std::string dir = fresh_test_dir("analyze_other_size_calibration");
+  write_y4m(dir + "/clip.y4m", 50);
+  std::ofstream(dir + "/cam.txt") << "stridecam-calibration 1\n"
+                                     "image_size 1920 1080\n"
+                                     "camera_matrix 960 960 960 540\n"
+                                     "distortion -0.22 0.04 0 0 0\n"
+                                     "reprojection_error_px 0.2\n"
+                                     "views 10\n"
+                                     "board 9 6 25\n";
+  const auto r = run_command({STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/out",
+                              "--calibration", dir + "/cam.txt"});
+  expect_clean_failure(r, 1, "the calibration is for 1920x1080 images but the video is 64x48",
+                       dir + "/out");
+}
+
 #if defined(STRIDECAM_OFFLINE_TOOLS)
 // A real (synthetic) runner: every frame gets a row, tracked rows carry
 // numbers, untracked rows none, and time_s follows --fps.
@@ -97,7 +122,9 @@ TEST(Analyze, WritesOneRowPerFrameWithTheContractHeader) {
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const bool valid = lines[i].find(",1,") != std::string::npos;
     tracked += valid;
-    if (!valid) EXPECT_NE(lines[i].find(",0,,,,,,,,,,,,,,"), std::string::npos) << lines[i];
+    if (!valid) {
+      EXPECT_NE(lines[i].find(",0,,,,,,,,,,,,,,"), std::string::npos) << lines[i];
+    }
   }
   EXPECT_GT(tracked, static_cast<int>(lines.size()) / 2);
   for (const char* file : {"events.csv", "summary.json", "report.html", "body_model.txt"}) {
