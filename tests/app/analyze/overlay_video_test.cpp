@@ -26,13 +26,23 @@ void write_grey_y4m(const std::string& path, int frames, int fps) {
     out << "FRAME\n" << y << uv;
 }
 
+// Two seconds of RBDS001's markers as tracked frames, and a grey clip as long.
+struct OverlayInput {
+  std::string dir;
+  testing::MocapClip clip;
+  AnalysisScene scene;
+};
+
+OverlayInput overlay_input(const std::string& name) {
+  OverlayInput in{testing::fresh_test_dir(name), testing::mocap_clip(0, 2), {}};
+  write_grey_y4m(in.dir + "/in.y4m", static_cast<int>(in.clip.frames.size()), 150);
+  in.scene.fps = in.clip.fps;
+  return in;
+}
+
 TEST(OverlayVideo, OneOutputFramePerInputFrameWithTheModelDrawn) {
   if (!testing::fukuchi_available()) GTEST_SKIP() << "no ../shared/data/fukuchi-rbds001";
-  const std::string dir = testing::fresh_test_dir("overlay_video");
-  const auto clip = testing::mocap_clip(0, 2);
-  write_grey_y4m(dir + "/in.y4m", static_cast<int>(clip.frames.size()), 150);
-  AnalysisScene scene;
-  scene.fps = clip.fps;
+  const auto& [dir, clip, scene] = overlay_input("overlay_video");
   const OverlayRequest overlay{dir + "/in.y4m", 0, dir + "/overlay.mp4", {}};
   auto r = write_gait_outputs(clip.frames, scene, dir + "/", overlay);
   ASSERT_TRUE(r.is_ok()) << r.status().message();
@@ -67,11 +77,7 @@ cv::Point2d red_centre(const std::string& path) {
 
 TEST(OverlayVideo, WithALensTheModelIsDrawnWhereTheLensImagedIt) {
   if (!testing::fukuchi_available()) GTEST_SKIP() << "no ../shared/data/fukuchi-rbds001";
-  const std::string dir = testing::fresh_test_dir("overlay_video_lens");
-  const auto clip = testing::mocap_clip(0, 2);
-  write_grey_y4m(dir + "/in.y4m", static_cast<int>(clip.frames.size()), 150);
-  AnalysisScene scene;
-  scene.fps = clip.fps;
+  const auto& [dir, clip, scene] = overlay_input("overlay_video_lens");
   CameraCalibration lens;
   lens.width_px = 320;
   lens.height_px = 240;
@@ -102,11 +108,7 @@ TEST(OverlayVideo, WithALensTheModelIsDrawnWhereTheLensImagedIt) {
 
 TEST(OverlayVideo, AnUnwritablePathFailsTheRun) {
   if (!testing::fukuchi_available()) GTEST_SKIP() << "no ../shared/data/fukuchi-rbds001";
-  const std::string dir = testing::fresh_test_dir("overlay_video_bad");
-  const auto clip = testing::mocap_clip(0, 2);
-  write_grey_y4m(dir + "/in.y4m", static_cast<int>(clip.frames.size()), 150);
-  AnalysisScene scene;
-  scene.fps = clip.fps;
+  const auto& [dir, clip, scene] = overlay_input("overlay_video_bad");
   auto r = write_gait_outputs(clip.frames, scene, dir,
                               {dir + "/in.y4m", 0, dir + "/no/such/dir/overlay.mp4", {}});
   ASSERT_FALSE(r.is_ok());
