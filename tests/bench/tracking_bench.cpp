@@ -1,6 +1,7 @@
 // stridecam-bench tracking [--scenario NAME] [--input seg|truth] [--frames N]
 //                          [--clips DIR] [--particles P] [--iterations I] [--passes L]
 //                          [--trunk-particles P] [--trunk-iterations I]
+//                          [--foot-particles P] [--foot-iterations I]
 //                          [--prior-px X] [--floor-weight W] [--pelvis-window D]
 //                          [--calibration-frames N] [--seed S]
 //                          [--facing auto|right|left] [--instr-per-frame N]
@@ -213,6 +214,10 @@ bool parse(int argc, char** argv, Options* o) {
       o->tracker.trunk_particles = std::atoi(v);
     else if (a == "--trunk-iterations")
       o->tracker.trunk_iterations = std::atoi(v);
+    else if (a == "--foot-particles")
+      o->tracker.foot_particles = std::atoi(v);
+    else if (a == "--foot-iterations")
+      o->tracker.foot_iterations = std::atoi(v);
     else if (a == "--passes")
       o->tracker.leg_passes = std::atoi(v);
     else if (a == "--overlap")
@@ -248,6 +253,7 @@ int run_tracking_bench(int argc, char** argv) {
                  "usage: stridecam-bench tracking [--scenario NAME] [--input seg|truth] "
                  "[--frames N] [--clips DIR] [--particles P] [--iterations I] [--passes L] "
                  "[--trunk-particles P] [--trunk-iterations I] "
+                 "[--foot-particles P] [--foot-iterations I] "
                  "[--prior-px X] [--floor-weight W] [--pelvis-window D] [--calibration-frames N] "
                  "[--seed S] [--facing auto|right|left] [--instr-per-frame N]\n");
     return 2;
