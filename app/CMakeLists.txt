@@ -14,10 +14,10 @@ add_library(stridecam_app STATIC
   analyze/gait_analysis.cpp
   analyze/gait_outputs.cpp
   analyze/overlay_video.cpp
-  analyze/tracked_undistortion.cpp
   analyze/report_html.cpp
   analyze/summary_json.cpp
   analyze/svg_plot.cpp
+  analyze/tracked_undistortion.cpp
   calibrate/camera_calibration.cpp
   cli/analyze_command.cpp
   cli/calibrate_command.cpp
