@@ -15,6 +15,19 @@ struct SegmentAngles {
   float foot_deg[2] = {};   // heel -> toe sole line; +90 flat on the belt
 };
 
+// The segment angles as channels, in the contract's column order: trunk,
+// pelvis, then right and left thigh, shank and foot.
+inline constexpr int kSegmentAngleChannels = 8;
+inline float& segment_angle(SegmentAngles& s, int channel) {
+  if (channel == 0) return s.trunk_deg;
+  if (channel == 1) return s.pelvis_deg;
+  float* sides[3] = {s.thigh_deg, s.shank_deg, s.foot_deg};
+  return sides[(channel - 2) / 2][(channel - 2) % 2];
+}
+inline float segment_angle(const SegmentAngles& s, int channel) {
+  return segment_angle(const_cast<SegmentAngles&>(s), channel);
+}
+
 struct JointAngles {
   float hip_deg[2] = {};    // thigh + trunk: flexion +
   float knee_deg[2] = {};   // thigh - shank: flexion +

@@ -25,28 +25,6 @@ double distance(const PixelPoint& a, const PixelPoint& b) {
   return std::hypot(static_cast<double>(a.x - b.x), static_cast<double>(a.y - b.y));
 }
 
-float* channel(SegmentAngles& s, int c) {
-  switch (c) {
-    case 0:
-      return &s.trunk_deg;
-    case 1:
-      return &s.pelvis_deg;
-    case 2:
-      return &s.thigh_deg[kRight];
-    case 3:
-      return &s.thigh_deg[kLeft];
-    case 4:
-      return &s.shank_deg[kRight];
-    case 5:
-      return &s.shank_deg[kLeft];
-    case 6:
-      return &s.foot_deg[kRight];
-    default:
-      return &s.foot_deg[kLeft];
-  }
-}
-constexpr int kChannels = 8;
-
 const Joint kHeel[2] = {Joint::kRightHeel, Joint::kLeftHeel};
 const Joint kToe[2] = {Joint::kRightToe, Joint::kLeftToe};
 const Joint kHip[2] = {Joint::kRightHip, Joint::kLeftHip};
@@ -91,16 +69,16 @@ Status smooth_angles(std::span<const TrackedFrame> frames, double fps, GaitAnaly
   out.angles_valid.assign(n, 0);
   std::vector<double> raw(n), smooth(n);
   std::vector<std::uint8_t> smooth_valid(n);
-  for (int c = 0; c < kChannels; ++c) {
+  for (int c = 0; c < kSegmentAngleChannels; ++c) {
     for (std::size_t i = 0; i < n; ++i) {
       SegmentAngles a = frames[i].angles;
-      raw[i] = *channel(a, c);
+      raw[i] = segment_angle(a, c);
     }
     unwrap_degrees(raw, valid);
     STRIDECAM_RETURN_IF_ERROR(smooth_series(
         raw, valid, {fps, kAngleSmoothingCutoffHz, kMaxFilledGapS}, smooth, smooth_valid));
     for (std::size_t i = 0; i < n; ++i) {
-      *channel(out.angles[i], c) = static_cast<float>(smooth[i]);
+      segment_angle(out.angles[i], c) = static_cast<float>(smooth[i]);
       out.angles_valid[i] = smooth_valid[i];  // the same mask for every channel
     }
   }

@@ -13,13 +13,8 @@ float turn_deg(float a, float b) {
 }
 
 void shift_angles(const SegmentAngles& before, const SegmentAngles& after, SegmentAngles& out) {
-  out.trunk_deg += turn_deg(before.trunk_deg, after.trunk_deg);
-  out.pelvis_deg += turn_deg(before.pelvis_deg, after.pelvis_deg);
-  for (int s = 0; s < 2; ++s) {
-    out.thigh_deg[s] += turn_deg(before.thigh_deg[s], after.thigh_deg[s]);
-    out.shank_deg[s] += turn_deg(before.shank_deg[s], after.shank_deg[s]);
-    out.foot_deg[s] += turn_deg(before.foot_deg[s], after.foot_deg[s]);
-  }
+  for (int c = 0; c < kSegmentAngleChannels; ++c)
+    segment_angle(out, c) += turn_deg(segment_angle(before, c), segment_angle(after, c));
 }
 
 }  // namespace

@@ -81,19 +81,13 @@ std::vector<TrackedFrame> with_tracking_noise(const std::vector<TrackedFrame>& t
   testing::TrackingNoise noise;
   noise.sigma_deg = o.angle_noise_deg;
   noise.seed = o.seed;
-  float SegmentAngles::*scalar[2] = {&SegmentAngles::trunk_deg, &SegmentAngles::pelvis_deg};
-  for (int c = 0; c < 8; ++c) {
-    auto ref = [&](TrackedFrame& f) -> float& {
-      if (c < 2) return f.angles.*scalar[c];
-      float* arrays[3] = {f.angles.thigh_deg, f.angles.shank_deg, f.angles.foot_deg};
-      return arrays[(c - 2) / 2][(c - 2) % 2];
-    };
+  for (int c = 0; c < kSegmentAngleChannels; ++c) {
     for (std::size_t i = 0; i < out.size(); ++i)
-      values[i] = ref(out[i]);
+      values[i] = segment_angle(out[i].angles, c);
     noise.seed = o.seed * 100 + static_cast<unsigned>(c);
     testing::corrupt(values, noise, noisy, valid);
     for (std::size_t i = 0; i < out.size(); ++i)
-      ref(out[i]) = static_cast<float>(noisy[i]);
+      segment_angle(out[i].angles, c) = static_cast<float>(noisy[i]);
   }
   std::mt19937 drop_rng(o.seed + 7);
   std::uniform_real_distribution<double> u(0, 1);

@@ -111,18 +111,9 @@ Status load_analysis_truth(const std::filesystem::path& dir, AnalysisTruth* t) {
   for (std::size_t i = 0; std::getline(angles, line) && i < t->frames.size(); ++i) {
     const auto f = split_csv(line);
     if (f.size() < 11 || f[2] != "1") continue;
-    float v[8];
-    for (int c = 0; c < 8; ++c)
-      v[c] = std::strtof(f[static_cast<std::size_t>(3 + c)].c_str(), nullptr);
-    SegmentAngles& a = t->frames[i].angles;
-    a.trunk_deg = v[0];
-    a.pelvis_deg = v[1];
-    a.thigh_deg[kRight] = v[2];
-    a.thigh_deg[kLeft] = v[3];
-    a.shank_deg[kRight] = v[4];
-    a.shank_deg[kLeft] = v[5];
-    a.foot_deg[kRight] = v[6];
-    a.foot_deg[kLeft] = v[7];
+    for (int c = 0; c < kSegmentAngleChannels; ++c)  // angles.csv has the same column order
+      segment_angle(t->frames[i].angles, c) =
+          std::strtof(f[static_cast<std::size_t>(3 + c)].c_str(), nullptr);
   }
 
   std::ifstream events(dir / "events.csv");

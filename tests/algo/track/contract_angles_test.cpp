@@ -74,5 +74,22 @@ TEST(ContractAngles, FootReadsFromMinus90To270) {
   EXPECT_NEAR(foot_towards(-10, 1), -84.3, 0.1);   // toe down, behind the heel
 }
 
+// The channels run in angles.csv's column order, each naming its own field.
+TEST(ContractAngles, ChannelsFollowTheCsvColumns) {
+  SegmentAngles a;
+  a.trunk_deg = 1;
+  a.pelvis_deg = 2;
+  a.thigh_deg[kRight] = 3;
+  a.thigh_deg[kLeft] = 4;
+  a.shank_deg[kRight] = 5;
+  a.shank_deg[kLeft] = 6;
+  a.foot_deg[kRight] = 7;
+  a.foot_deg[kLeft] = 8;
+  for (int c = 0; c < kSegmentAngleChannels; ++c)
+    EXPECT_EQ(segment_angle(a, c), static_cast<float>(c + 1)) << c;
+  segment_angle(a, 6) = 90;
+  EXPECT_EQ(a.foot_deg[kRight], 90);
+}
+
 }  // namespace
 }  // namespace stridecam
