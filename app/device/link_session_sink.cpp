@@ -12,9 +12,9 @@ FrameSample frame_sample_from(const SegmentAngles& angles, std::uint32_t frame,
   s.frame = frame;
   s.sensor_time_us = sensor_time_us;
   s.valid = valid;
-  s.segment_deg = {angles.trunk_deg,        angles.pelvis_deg,        angles.thigh_deg[kRight],
-                   angles.thigh_deg[kLeft], angles.shank_deg[kRight], angles.shank_deg[kLeft],
-                   angles.foot_deg[kRight], angles.foot_deg[kLeft]};
+  static_assert(kSegmentCount == kSegmentAngleChannels);
+  for (int c = 0; c < kSegmentAngleChannels; ++c)
+    s.segment_deg[static_cast<std::size_t>(c)] = segment_angle(angles, c);
   return s;
 }
 

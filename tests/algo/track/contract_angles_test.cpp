@@ -76,15 +76,7 @@ TEST(ContractAngles, FootReadsFromMinus90To270) {
 
 // The channels run in angles.csv's column order, each naming its own field.
 TEST(ContractAngles, ChannelsFollowTheCsvColumns) {
-  SegmentAngles a;
-  a.trunk_deg = 1;
-  a.pelvis_deg = 2;
-  a.thigh_deg[kRight] = 3;
-  a.thigh_deg[kLeft] = 4;
-  a.shank_deg[kRight] = 5;
-  a.shank_deg[kLeft] = 6;
-  a.foot_deg[kRight] = 7;
-  a.foot_deg[kLeft] = 8;
+  SegmentAngles a{1, 2, {3, 4}, {5, 6}, {7, 8}};  // right before left
   for (int c = 0; c < kSegmentAngleChannels; ++c)
     EXPECT_EQ(segment_angle(a, c), static_cast<float>(c + 1)) << c;
   segment_angle(a, 6) = 90;
