@@ -3,7 +3,7 @@
 // real RBDS001 trial, exact joint positions and angles).
 //
 // The input is either the clip's video through the segmenter and the tracker
-// (--input tracker) or the clip's TRUTH joints and angles with documented
+// (--input tracker, the default) or the clip's TRUTH joints and angles with documented
 // noise: joints +- N(0, joint_noise_px) per coordinate, angles as
 // tests/algo/gait/tracking_noise.hpp (2.5 deg jitter, 2 % gross errors of
 // 10 deg, 1 % dropouts of 1-5 frames). The output says which on its first
@@ -38,7 +38,7 @@ struct BenchOptions {
   double joint_noise_px = 0.5;
   double angle_noise_deg = 2.5;
   unsigned seed = 1;
-  bool tracker_input = false;  // --input tracker: segmenter + tracker on the video
+  bool tracker_input = true;  // --input truth: the clip's truth joints with simulated noise
 };
 
 struct ScenarioResult {
@@ -156,6 +156,16 @@ Result<ScenarioResult> run_scenario(const BenchOptions& o) {
     }
   } else {
     tracked = with_tracking_noise(truth.frames, o);
+    // The truth joints are where the lens imaged them; the truth angles are
+    // already the running plane's.
+    if (truth.lens) {
+      for (TrackedFrame& f : tracked)
+        for (PixelPoint& p : f.joints_px) {
+          double x = 0, y = 0;
+          undistort_pixel(*truth.lens, p.x, p.y, &x, &y);
+          p = {static_cast<float>(x), static_cast<float>(y)};
+        }
+    }
   }
   ScenarioResult r;
 
@@ -244,7 +254,7 @@ Result<ScenarioResult> run_scenario(const BenchOptions& o) {
 int usage() {
   std::fprintf(stderr,
                "usage: stridecam-bench analysis [--scenario NAME|all] [--seconds S] "
-               "[--input truth|tracker] [--joint-noise-px X] [--angle-noise-deg X] [--seed N]\n");
+               "[--input tracker|truth] [--joint-noise-px X] [--angle-noise-deg X] [--seed N]\n");
   return 2;
 }
 
