@@ -31,12 +31,16 @@ void undistort_tracked_frames(const CameraCalibration& c, Facing facing,
   for (TrackedFrame& f : frames) {
     if (!f.valid) continue;
     const SegmentAngles before = contract_segment_angles(f.joints_px, facing, true);
-    for (PixelPoint& p : f.joints_px) {
-      double x = 0, y = 0;
-      undistort_pixel(c, p.x, p.y, &x, &y);
-      p = {static_cast<float>(x), static_cast<float>(y)};
-    }
+    undistort_joints(c, f);
     shift_angles(before, contract_segment_angles(f.joints_px, facing, true), f.angles);
+  }
+}
+
+void undistort_joints(const CameraCalibration& c, TrackedFrame& frame) {
+  for (PixelPoint& p : frame.joints_px) {
+    double x = 0, y = 0;
+    undistort_pixel(c, p.x, p.y, &x, &y);
+    p = {static_cast<float>(x), static_cast<float>(y)};
   }
 }
 

@@ -25,6 +25,9 @@ Status check_calibration_fits(const CameraCalibration& calibration, int width_px
 void undistort_tracked_frames(const CameraCalibration& calibration, Facing facing,
                               std::span<TrackedFrame> frames);
 
+// The joints alone, for frames whose angles are already the running plane's.
+void undistort_joints(const CameraCalibration& calibration, TrackedFrame& frame);
+
 // Where the lens imaged an undistorted joint (to draw on the recorded video).
 PixelPoint distorted_point(const CameraCalibration& calibration, PixelPoint undistorted);
 

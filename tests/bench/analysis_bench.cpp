@@ -160,11 +160,7 @@ Result<ScenarioResult> run_scenario(const BenchOptions& o) {
     // already the running plane's.
     if (truth.lens) {
       for (TrackedFrame& f : tracked)
-        for (PixelPoint& p : f.joints_px) {
-          double x = 0, y = 0;
-          undistort_pixel(*truth.lens, p.x, p.y, &x, &y);
-          p = {static_cast<float>(x), static_cast<float>(y)};
-        }
+        undistort_joints(*truth.lens, f);
     }
   }
   ScenarioResult r;
