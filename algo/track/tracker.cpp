@@ -14,6 +14,19 @@ float abs_f(float x) {
   return x < 0 ? -x : x;
 }
 
+// A stage's budget at `fps`: particles and iterations + 1 each times
+// sqrt(120 / fps), the ratio held within [1, 2] (TrackerConfig::
+// budget_per_frame_period).
+StageBudget for_frame_period(int particles, int iterations, float fps, bool scale) {
+  if (!scale || particles <= 0) return {particles, iterations};
+  float ratio = 120.0F / fps;
+  ratio = ratio < 1.0F ? 1.0F : (ratio > 2.0F ? 2.0F : ratio);
+  const float k = std::sqrt(ratio);
+  int p = static_cast<int>(std::lround(static_cast<float>(particles) * k));
+  p = p > kSwarmMaxParticles ? kSwarmMaxParticles : p;
+  return {p, static_cast<int>(std::lround(static_cast<float>(iterations + 1) * k)) - 1};
+}
+
 }  // namespace
 
 Status Tracker::configure(const TrackerConfig& config) {
@@ -46,6 +59,11 @@ Status Tracker::configure(const TrackerConfig& config) {
   kept_words_.assign(words * static_cast<std::size_t>(config.calibration_frames + 1), 0);
   kept_poses_.assign(static_cast<std::size_t>(config.calibration_frames), BodyPose{});
   config_ = config;
+  const bool scale = config.budget_per_frame_period;
+  trunk_budget_ =
+      for_frame_period(config.trunk_particles, config.trunk_iterations, config.fps, scale);
+  leg_budget_ = for_frame_period(config.particles, config.iterations, config.fps, scale);
+  foot_budget_ = for_frame_period(config.foot_particles, config.foot_iterations, config.fps, scale);
   configured_ = true;
   model_given_ = false;
   reset();
@@ -158,20 +176,17 @@ BodyPose Tracker::predicted_pose() const {
 void Tracker::track_one_frame(BodyPose* pose) {
   const BodyPose centre = predicted_pose();
   const SearchWindow window = window_for(centre);
-  const StageBudget budget{config_.particles, config_.iterations};
   search_.set_prior_px(config_.prior_px);
   *pose = centre;
-  search_.search_trunk(centre, window, {config_.trunk_particles, config_.trunk_iterations}, pose);
+  search_.search_trunk(centre, window, trunk_budget_, pose);
   for (int pass = 0; pass < config_.leg_passes; ++pass) {
     for (int chain = 0; chain < 2; ++chain)
-      search_.search_leg(chain, centre, window, budget, pose);
+      search_.search_leg(chain, centre, window, leg_budget_, pose);
   }
-  if (config_.foot_particles > 0) {
+  if (foot_budget_.particles > 0) {
     search_.set_ankle_slack_limit(config_.ankle_slack_fraction * model_stature_px(cost_.model()));
-    for (int chain = 0; chain < 2; ++chain) {
-      search_.search_foot(chain, centre, window, {config_.foot_particles, config_.foot_iterations},
-                          pose);
-    }
+    for (int chain = 0; chain < 2; ++chain)
+      search_.search_foot(chain, centre, window, foot_budget_, pose);
   }
   recover_lost_leg(pose);
   if (config_.continuity_swap_check && history_ >= 2 &&

@@ -105,6 +105,8 @@ class Tracker {
   static SearchWindow calibration_window();
 
   TrackerConfig config_;
+  // Per-frame stage budgets: the configuration's, grown for a slow camera.
+  StageBudget trunk_budget_, leg_budget_, foot_budget_;
   bool configured_ = false;
   bool model_given_ = false;
   PoseCost cost_;

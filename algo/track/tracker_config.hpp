@@ -39,6 +39,12 @@ struct TrackerConfig {
   // for the nominal figures). A window of 0.05 px a frame gained little.
   int foot_particles = 6;
   int foot_iterations = 4;
+  // The budgets above are those of a 120 fps camera. A slower one leaves more
+  // time per frame, so each stage's particles and iterations + 1 grow by
+  // sqrt(120 / fps) (at most 2x the evaluations, at 60 fps): the tracker's
+  // share of the core stays that of 120 fps. Measured on the 60 fps clip
+  // (README "Frame rates").
+  bool budget_per_frame_period = true;
   float ankle_slack_fraction = 0.027F;
   float ankle_slack_window_fraction = 0.0045F;
   std::uint64_t seed = 1;

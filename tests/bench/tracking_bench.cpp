@@ -1,7 +1,7 @@
 // stridecam-bench tracking [--scenario NAME] [--input seg|truth] [--frames N]
 //                          [--clips DIR] [--particles P] [--iterations I] [--passes L]
 //                          [--trunk-particles P] [--trunk-iterations I]
-//                          [--foot-particles P] [--foot-iterations I]
+//                          [--foot-particles P] [--foot-iterations I] [--fixed-budget]
 //                          [--prior-px X] [--floor-weight W] [--pelvis-window D]
 //                          [--calibration-frames N] [--seed S]
 //                          [--facing auto|right|left] [--instr-per-frame N]
@@ -196,6 +196,10 @@ bool parse(int argc, char** argv, Options* o) {
       o->tracker.continuity_swap_check = false;
       continue;
     }
+    if (a == "--fixed-budget") {  // the 120 fps budget at any frame rate
+      o->tracker.budget_per_frame_period = false;
+      continue;
+    }
     if (v == nullptr) return false;
     ++i;
     if (a == "--scenario")
@@ -253,7 +257,7 @@ int run_tracking_bench(int argc, char** argv) {
                  "usage: stridecam-bench tracking [--scenario NAME] [--input seg|truth] "
                  "[--frames N] [--clips DIR] [--particles P] [--iterations I] [--passes L] "
                  "[--trunk-particles P] [--trunk-iterations I] "
-                 "[--foot-particles P] [--foot-iterations I] "
+                 "[--foot-particles P] [--foot-iterations I] [--fixed-budget] "
                  "[--prior-px X] [--floor-weight W] [--pelvis-window D] [--calibration-frames N] "
                  "[--seed S] [--facing auto|right|left] [--instr-per-frame N]\n");
     return 2;

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -232,6 +233,40 @@ TEST(Tracker, SameSeedSameAngles) {
     EXPECT_EQ(ra.angles.thigh_deg[0], rb.angles.thigh_deg[0]);
     EXPECT_EQ(ra.angles.foot_deg[1], rb.angles.foot_deg[1]);
   }
+}
+
+// The fewest cost evaluations of a tracked frame over frames 5..39 (no
+// acquisition, lost-leg search or scale calibration in it): the budget.
+int steady_evaluations(float fps, bool per_frame_period) {
+  Renderer renderer(truth_model(Facing::kRight));
+  Tracker tracker;
+  TrackerConfig config = config_for(FacingChoice::kRight);
+  config.fps = fps;
+  config.budget_per_frame_period = per_frame_period;
+  EXPECT_TRUE(tracker.configure(config).is_ok());
+  int fewest = 1 << 30;
+  for (int f = 0; f < 40; ++f) {
+    const ConstGrayView v =
+        renderer.render(cycle_pose(static_cast<float>(f) * 1.4F / 120, Facing::kRight));
+    const PoseEstimate r = tracker.track({v, {}}).value();
+    if (f >= 5 && r.valid) fewest = std::min(fewest, r.cost_evaluations);
+  }
+  return fewest;
+}
+
+// 8 x 5 trunk + 2 x 9 x 7 legs + 2 x 6 x 5 feet at 120 fps; at 60 fps each
+// stage's particles and iterations + 1 grow by sqrt(2): 11 x 7 + 2 x 13 x 10
+// + 2 x 8 x 7.
+TEST(Tracker, ASlowerCameraGetsTheBudgetOfItsFramePeriod) {
+  const TrackerConfig c;
+  const int at_120 = c.trunk_particles * (c.trunk_iterations + 1) +
+                     2 * c.particles * (c.iterations + 1) +
+                     2 * c.foot_particles * (c.foot_iterations + 1);
+  EXPECT_EQ(steady_evaluations(120, true), at_120);
+  EXPECT_EQ(steady_evaluations(240, true), at_120);  // never less than 120 fps's
+  EXPECT_EQ(steady_evaluations(60, false), at_120);
+  EXPECT_EQ(steady_evaluations(60, true), 11 * 7 + 2 * 13 * 10 + 2 * 8 * 7);
+  EXPECT_EQ(steady_evaluations(30, true), steady_evaluations(60, true));  // at most 2x
 }
 
 // The paper's manual route: a label image (segment number per pixel) and a
