@@ -32,6 +32,20 @@ double json_number(const std::string& text, const std::string& key, std::size_t 
   return std::strtod(text.c_str() + at + key.size() + 3, nullptr);
 }
 
+std::optional<CameraCalibration> lens_from(const std::string& scene, int width, int height) {
+  const double k1 = json_number(scene, "k1"), k2 = json_number(scene, "k2");
+  if ((k1 == 0 || std::isnan(k1)) && (k2 == 0 || std::isnan(k2))) return std::nullopt;
+  CameraCalibration lens;
+  lens.width_px = width;
+  lens.height_px = height;
+  lens.fx = lens.fy = json_number(scene, "f_px");
+  lens.cx = json_number(scene, "cx");
+  lens.cy = json_number(scene, "cy");
+  lens.k1 = k1;
+  lens.k2 = k2;
+  return lens;
+}
+
 Status missing(const std::filesystem::path& p) {
   return Status::error(StatusCode::kNotFound, "truth file '%s' is missing or empty",
                        p.string().c_str());
@@ -49,18 +63,7 @@ Status load_analysis_truth(const std::filesystem::path& dir, AnalysisTruth* t) {
   t->belt_line_y_px = json_number(scene, "belt_line_y_px");
   t->belt_speed_mps = json_number(scene, "belt_speed_mps");
   t->subject_height_m = json_number(scene, "subject_height_m");
-  const double k1 = json_number(scene, "k1"), k2 = json_number(scene, "k2");
-  if ((k1 != 0 && !std::isnan(k1)) || (k2 != 0 && !std::isnan(k2))) {
-    CameraCalibration lens;
-    lens.width_px = t->width;
-    lens.height_px = t->height;
-    lens.fx = lens.fy = json_number(scene, "f_px");
-    lens.cx = json_number(scene, "cx");
-    lens.cy = json_number(scene, "cy");
-    lens.k1 = k1;
-    lens.k2 = k2;
-    t->lens = lens;
-  }
+  t->lens = lens_from(scene, t->width, t->height);
 
   const std::string summary = slurp(dir / "summary.json");
   if (summary.empty()) return missing(dir / "summary.json");
@@ -129,6 +132,13 @@ Status load_analysis_truth(const std::filesystem::path& dir, AnalysisTruth* t) {
     t->events.push_back(e);
   }
   return Status::ok();
+}
+
+std::optional<CameraCalibration> load_scene_lens(const std::filesystem::path& dir) {
+  const std::string scene = slurp(dir / "scene.json");
+  if (scene.empty()) return std::nullopt;
+  return lens_from(scene, static_cast<int>(json_number(scene, "width")),
+                   static_cast<int>(json_number(scene, "height")));
 }
 
 }  // namespace stridecam::bench

@@ -28,5 +28,8 @@ struct AnalysisTruth {
 };
 
 Status load_analysis_truth(const std::filesystem::path& clip_dir, AnalysisTruth* truth);
+// The lens of a generated clip (scene.json "distortion"), when it bends the
+// image; empty for a pinhole clip or an unreadable scene.json.
+std::optional<CameraCalibration> load_scene_lens(const std::filesystem::path& clip_dir);
 
 }  // namespace stridecam::bench

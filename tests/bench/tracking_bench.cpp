@@ -31,6 +31,9 @@
 #include "tests/bench/tracking_bench_io.hpp"
 #include "tests/bench/tracking_bench_score.hpp"
 #if !STRIDECAM_TRACKING_BENCH_NO_SYNTH
+#include "app/analyze/tracked_undistortion.hpp"
+#include "app/tracking/tracking_stages.hpp"
+#include "tests/bench/analysis_bench_io.hpp"
 #include "tests/synth/generator.hpp"
 #endif
 
@@ -121,6 +124,23 @@ Status ensure_clip(const std::string& name, const std::filesystem::path& dir) {
 #endif
 }
 
+#if !STRIDECAM_TRACKING_BENCH_NO_SYNTH
+// The estimate as `analyze --calibration` reports it: joints (at `scale`
+// times the processing size) undistorted, angles shifted with their axes.
+PoseEstimate through_lens(const CameraCalibration& lens, Facing facing, float scale,
+                          const PoseEstimate& e) {
+  TrackedFrame t;
+  t.valid = true;
+  t.angles = e.angles;
+  t.joints_px = anatomical_landmarks(e, scale);
+  undistort_tracked_frames(lens, facing, std::span<TrackedFrame>(&t, 1));
+  PoseEstimate out = e;
+  out.angles = t.angles;
+  out.joints = joint_angles_from(t.angles);
+  return out;
+}
+#endif
+
 Status run_scenario(const std::string& name, const Options& o, ScenarioScore* score) {
   const std::filesystem::path dir = o.clips / name;
   STRIDECAM_RETURN_IF_ERROR(ensure_clip(name, dir));
@@ -150,6 +170,10 @@ Status run_scenario(const std::string& name, const Options& o, ScenarioScore* sc
   score->name = name;
   ScoreInput input;
   input.facing_right_truth = scene.facing_right;
+#if !STRIDECAM_TRACKING_BENCH_NO_SYNTH
+  const std::optional<CameraCalibration> lens = load_scene_lens(dir);
+  ScoreInput recorded = input;  // a lens clip's figures without the calibration
+#endif
   double seg_ns = 0;
   double reg_ns = 0;
   int timed = 0;
@@ -169,14 +193,36 @@ Status run_scenario(const std::string& name, const Options& o, ScenarioScore* sc
       reg_ns += std::chrono::duration<double, std::nano>(t2 - t1).count();
       ++timed;
     }
+#if !STRIDECAM_TRACKING_BENCH_NO_SYNTH
+    if (lens) {
+      recorded.add(truth[f], e);
+      input.add(truth[f], e.valid ? through_lens(*lens, pipeline->tracker.facing(),
+                                                 static_cast<float>(factor), e)
+                                  : e);
+    } else {
+      input.add(truth[f], e);
+    }
+#else
     input.add(truth[f], e);
+#endif
     if (o.max_frames > 0 && static_cast<int>(f) + 1 >= scene.empty_frames + o.max_frames) break;
   }
   if (o.callgrind) {
     CALLGRIND_STOP_INSTRUMENTATION;
     std::printf("callgrind frames=%d\n", static_cast<int>(input.truth.size()) - scene.empty_frames);
   }
+#if !STRIDECAM_TRACKING_BENCH_NO_SYNTH
+  ScenarioScore without;  // first: STRIDECAM_BENCH_DUMP keeps the last one scored
+  if (lens) score_scenario(recorded, &without);
+#endif
   score_scenario(input, score);
+#if !STRIDECAM_TRACKING_BENCH_NO_SYNTH
+  if (lens) {
+    score->through_calibration = true;
+    score->uncalibrated_r_min = lowest_limb_r(without);
+    score->uncalibrated_joint_rmse_max = largest_joint_rmse_deg(without);
+  }
+#endif
   score->segmentation_ns = timed > 0 ? seg_ns / timed : 0;
   score->registration_ns = timed > 0 ? reg_ns / timed : 0;
   score->facing_detected_right = pipeline->tracker.facing() == Facing::kRight;

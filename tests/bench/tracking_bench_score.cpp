@@ -162,9 +162,29 @@ void print_scenario(const ScenarioScore& s, const char* input_name) {
     std::printf("  %-8s %7.4f %9.2f %9.2f %13.2f\n", kColumnNames[c], k.r, k.rmse_deg, k.bias_deg,
                 k.rmse_unbiased_deg);
   }
+  if (s.through_calibration) {
+    std::printf(
+        "  joints undistorted through the clip's lens (analyze --calibration); without: "
+        "r_min %.4f, worst joint RMSE %.2f deg\n",
+        s.uncalibrated_r_min, s.uncalibrated_joint_rmse_max);
+  }
   std::printf("  swaps: %d episodes (%d frames)\n", s.swap_episodes, s.swapped_frames);
   std::printf("  cost: segmentation %.0f ns/frame, registration %.0f ns/frame, frame %.0f ns\n",
               s.segmentation_ns, s.registration_ns, s.segmentation_ns + s.registration_ns);
+}
+
+double lowest_limb_r(const ScenarioScore& s) {
+  double r_min = 1;
+  for (int c = 2; c < 8; ++c)
+    r_min = std::min(r_min, s.column[c].r);
+  return r_min;
+}
+
+double largest_joint_rmse_deg(const ScenarioScore& s) {
+  double joint_max = 0;
+  for (int c = 8; c < kColumns; ++c)
+    joint_max = std::max(joint_max, s.column[c].rmse_deg);
+  return joint_max;
 }
 
 void print_final_line(const std::vector<ScenarioScore>& scores, long instr_per_frame) {
@@ -173,10 +193,8 @@ void print_final_line(const std::vector<ScenarioScore>& scores, long instr_per_f
   int swaps = 0;
   double valid_min = 100;
   for (const ScenarioScore& s : scores) {
-    for (int c = 2; c < 8; ++c)
-      r_min = std::min(r_min, s.column[c].r);
-    for (int c = 8; c < kColumns; ++c)
-      joint_max = std::max(joint_max, s.column[c].rmse_deg);
+    r_min = std::min(r_min, lowest_limb_r(s));
+    joint_max = std::max(joint_max, largest_joint_rmse_deg(s));
     swaps += s.swap_episodes;
     valid_min = std::min(valid_min, s.valid_pct);
   }

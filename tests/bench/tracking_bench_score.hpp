@@ -45,10 +45,18 @@ struct ScenarioScore {
   bool facing_detected_right = true;
   bool facing_truth_right = true;
   double model_stature_px = 0;  // the generated model's (after calibration)
+  // A lens clip is scored as `analyze --calibration` reports it (the tracked
+  // joints undistorted); these are the figures of the recorded image.
+  bool through_calibration = false;
+  double uncalibrated_r_min = 0;           // thighs, shanks, feet
+  double uncalibrated_joint_rmse_max = 0;  // hips, knees, ankles
 };
 
 void score_scenario(const ScoreInput& input, ScenarioScore* score);
 void print_scenario(const ScenarioScore& score, const char* input_name);
+// The lowest thigh/shank/foot r and the largest hip/knee/ankle RMSE.
+double lowest_limb_r(const ScenarioScore& score);
+double largest_joint_rmse_deg(const ScenarioScore& score);
 void print_final_line(const std::vector<ScenarioScore>& scores, long instr_per_frame);
 
 }  // namespace stridecam::bench::tracking
