@@ -170,6 +170,7 @@ Status run_scenario(const std::string& name, const Options& o, ScenarioScore* sc
   score->name = name;
   ScoreInput input;
   input.facing_right_truth = scene.facing_right;
+  input.fps = scene.fps;
 #if !STRIDECAM_TRACKING_BENCH_NO_SYNTH
   const std::optional<CameraCalibration> lens = load_scene_lens(dir);
   ScoreInput recorded = input;  // a lens clip's figures without the calibration

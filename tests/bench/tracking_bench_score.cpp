@@ -1,5 +1,7 @@
 #include "tests/bench/tracking_bench_score.hpp"
 
+#include "algo/gait/gait_defaults.hpp"
+#include "algo/gait/series_smoother.hpp"
 #include "algo/track/contract_angles.hpp"
 
 #include <algorithm>
@@ -81,6 +83,36 @@ bool frame_swapped(const AngleRow& t, const AngleRow& e) {
   return keep > 200.0 && swap * 4.0 < keep;
 }
 
+// Each column's RMSE over the frames where truth and estimate are valid,
+// after the estimate is smoothed as `analyze` smooths it.
+void score_smoothed(const ScoreInput& in, std::size_t first, ScenarioScore* s) {
+  const std::size_t n = in.estimate.size();
+  std::vector<double> raw(n), smooth(n);
+  std::vector<std::uint8_t> valid(n), smooth_valid(n);
+  for (int c = 0; c < kColumns; ++c) {
+    for (std::size_t f = 0; f < n; ++f) {
+      valid[f] = in.estimate[f].valid ? 1 : 0;
+      raw[f] = in.estimate[f].value[c];
+    }
+    unwrap_degrees(raw, valid);
+    if (!smooth_series(raw, valid, {in.fps, kAngleSmoothingCutoffHz, kMaxFilledGapS}, smooth,
+                       smooth_valid)
+             .is_ok()) {
+      continue;
+    }
+    double sum = 0;
+    int count = 0;
+    for (std::size_t f = first; f < n; ++f) {
+      if (!in.truth[f].valid || !valid[f] || !smooth_valid[f]) continue;
+      // Unwrapping may have moved the series by whole turns.
+      const double d = std::remainder(smooth[f] - in.truth[f].value[c], 360.0);
+      sum += d * d;
+      ++count;
+    }
+    s->column[c].rmse_smoothed_deg = count > 0 ? std::sqrt(sum / count) : 0;
+  }
+}
+
 }  // namespace
 
 void score_scenario(const ScoreInput& in, ScenarioScore* s) {
@@ -136,6 +168,7 @@ void score_scenario(const ScoreInput& in, ScenarioScore* s) {
   s->compared_frames = both_valid;
   s->valid_pct = truth_valid > 0 ? 100.0 * both_valid / truth_valid : 0;
   if (both_valid < 2) return;
+  score_smoothed(in, first_valid, s);
   const double n = both_valid;
   for (int c = 0; c < kColumns; ++c) {
     const double cov = sum_te[c] / n - (sum_t[c] / n) * (sum_e[c] / n);
@@ -156,11 +189,12 @@ void print_scenario(const ScenarioScore& s, const char* input_name) {
       s.name.c_str(), input_name, s.compared_frames, s.valid_pct,
       s.facing_detected_right ? "right" : "left", s.facing_truth_right ? "right" : "left",
       s.model_stature_px);
-  std::printf("  %-8s %7s %9s %9s %13s\n", "angle", "r", "rmse_deg", "bias_deg", "rmse-bias_deg");
+  std::printf("  %-8s %7s %9s %9s %13s %13s\n", "angle", "r", "rmse_deg", "bias_deg",
+              "rmse-bias_deg", "smoothed_rmse");
   for (int c = 0; c < kColumns; ++c) {
     const ColumnScore& k = s.column[c];
-    std::printf("  %-8s %7.4f %9.2f %9.2f %13.2f\n", kColumnNames[c], k.r, k.rmse_deg, k.bias_deg,
-                k.rmse_unbiased_deg);
+    std::printf("  %-8s %7.4f %9.2f %9.2f %13.2f %13.2f\n", kColumnNames[c], k.r, k.rmse_deg,
+                k.bias_deg, k.rmse_unbiased_deg, k.rmse_smoothed_deg);
   }
   if (s.through_calibration) {
     std::printf(

@@ -16,6 +16,7 @@ inline constexpr const char* kColumnNames[kColumns] = {
 
 struct ScoreInput {
   bool facing_right_truth = true;
+  double fps = 120;  // for the smoothing `analyze` applies
   std::vector<AngleRow> truth;
   std::vector<AngleRow> estimate;
   // Offline, frames tracked before the near leg was known are re-labelled
@@ -31,6 +32,9 @@ struct ColumnScore {
   double rmse_deg = 0;
   double bias_deg = 0;
   double rmse_unbiased_deg = 0;  // after removing the constant bias
+  // The same frames after the smoothing spline `analyze` writes angles.csv
+  // with (the paper, too, validated its smoothed angles).
+  double rmse_smoothed_deg = 0;
 };
 
 struct ScenarioScore {
