@@ -42,6 +42,7 @@ class PoseSearch {
  public:
   explicit PoseSearch(PoseCost& cost) : cost_(cost) {}
   void reseed(std::uint64_t seed) { rng_.reseed(seed); }
+  std::uint64_t rng_state() const { return rng_.state(); }
 
   // Absolute bounds of a rotation (the paper's +-90 degrees, widened for the
   // running range of motion).

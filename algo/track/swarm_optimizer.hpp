@@ -17,6 +17,7 @@ class Xorshift64 {
  public:
   explicit Xorshift64(std::uint64_t seed = 0x9E3779B97F4A7C15ULL) { reseed(seed); }
   void reseed(std::uint64_t seed) { state_ = seed != 0 ? seed : 0x9E3779B97F4A7C15ULL; }
+  std::uint64_t state() const { return state_; }  // reseed(state()) resumes the sequence
   std::uint64_t next() {
     state_ ^= state_ >> 12;
     state_ ^= state_ << 25;

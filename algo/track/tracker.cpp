@@ -214,12 +214,18 @@ void Tracker::recover_lost_leg(BodyPose* pose) {
                               : typical_deficit_px_ + 0.05F * (deficit - typical_deficit_px_);
     return;
   }
+  float cost = full;
+  wide_leg_search(pose, &cost);
+  ++recoveries_;
+}
+
+void Tracker::wide_leg_search(BodyPose* pose, float* cost) {
   SearchWindow wide;
   wide.leg_rad = {2.6F, 2.8F, 1.8F};  // the range of motion bounds
   const StageBudget budget{config_.recovery_particles, config_.recovery_iterations};
   search_.set_prior_px(0.0F);
   BodyPose best = *pose;
-  float best_cost = full;
+  float best_cost = *cost;
   for (int chain = 0; chain < 2; ++chain) {
     BodyPose trial = *pose;
     search_.search_leg(chain, *pose, wide, budget, &trial);
@@ -231,7 +237,7 @@ void Tracker::recover_lost_leg(BodyPose* pose) {
   }
   search_.set_prior_px(config_.prior_px);
   *pose = best;
-  ++recoveries_;
+  *cost = best_cost;
 }
 
 PoseEstimate Tracker::make_estimate(const BodyPose& pose, bool valid, float mismatch_fraction) {
@@ -285,6 +291,7 @@ Result<PoseEstimate> Tracker::track(const SilhouetteFrame& frame) {
     registered = true;
   } else if ((index - lost_since_) % config_.reacquire_interval_frames == 0) {
     acquire(&pose);
+    recheck_legs(&pose);
     registered = true;
   }
   float fraction = 1.0F;

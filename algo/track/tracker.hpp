@@ -88,11 +88,16 @@ class Tracker {
   void apply_floor();
   bool generate_model();
   float acquire(BodyPose* pose);
+  // After an acquisition: the wide leg search, kept if it fits better.
+  void recheck_legs(BodyPose* pose);
   float acquire_with(StageBudget budget, BodyPose* pose);
   // The medium and fine stages of an acquisition, around *pose.
   float settle(StageBudget budget, BodyPose* pose);
   void track_one_frame(BodyPose* pose);
   void recover_lost_leg(BodyPose* pose);
+  // Each leg searched over its whole range of motion from *pose; the better
+  // of the two results replaces *pose if it lowers *cost (the full mismatch).
+  void wide_leg_search(BodyPose* pose, float* cost);
   SearchWindow window_for(const BodyPose& centre) const;
   BodyPose predicted_pose() const;
   PoseEstimate make_estimate(const BodyPose& pose, bool valid, float mismatch_fraction);

@@ -30,6 +30,22 @@ float Tracker::acquire(BodyPose* pose) {
   return acquire_with({config_.acquisition_particles, config_.acquisition_iterations}, pose);
 }
 
+// A screening swarm now and then leaves a leg that is swung far back (around
+// toe-off) in a wrong local fit: on the facing-left clip, tracker seeds 1 and
+// 5, the first frame's fit mismatched 671 and 685 pixels, the left shank
+// 60 deg off, and took six frames to recover (its foot r 0.982 and 0.980 over
+// the clip). One wide search of each leg over its range of motion (the lost-
+// leg search) found 581 and 586. Where it finds nothing better it leaves no
+// trace: the random sequence is rewound, so the tracking that follows is the
+// one without it.
+void Tracker::recheck_legs(BodyPose* pose) {
+  const float before = static_cast<float>(cost_.full_mismatch(*pose));
+  float after = before;
+  const std::uint64_t rng = search_.rng_state();
+  wide_leg_search(pose, &after);
+  if (!(after < before)) search_.reseed(rng);
+}
+
 float Tracker::acquire_with(StageBudget budget, BodyPose* pose) {
   const float stature = model_stature_px(cost_.model());
   const SilhouetteStats& s = cost_.silhouette_stats();
@@ -170,6 +186,7 @@ bool Tracker::generate_model() {
   if (settle({config_.acquisition_particles, config_.acquisition_iterations}, &refined) <=
       best_cost)
     best_pose = refined;
+  recheck_legs(&best_pose);
   previous_ = best_pose;
   state_ = TrackState::kTracking;
   history_ = 0;

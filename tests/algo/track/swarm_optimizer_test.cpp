@@ -67,6 +67,19 @@ TEST(SwarmOptimizer, SameSeedSameResult) {
   EXPECT_NE(a.best, c.best);
 }
 
+// The tracker rewinds the sequence after a search it discards.
+TEST(Xorshift64, ReseedingWithItsStateResumesTheSequence) {
+  Xorshift64 rng(11);
+  rng.next();
+  const std::uint64_t saved = rng.state();
+  const std::uint64_t a = rng.next();
+  const std::uint64_t b = rng.next();
+  rng.reseed(saved);
+  EXPECT_EQ(rng.next(), a);
+  EXPECT_EQ(rng.next(), b);
+  EXPECT_NE(a, b);
+}
+
 TEST(Xorshift64, UniformIsInTheUnitInterval) {
   Xorshift64 rng(1);
   double sum = 0;
