@@ -53,6 +53,19 @@ inline constexpr double kStanceLevelHalfWindowS = 1.0;
 // through the tracker (seeds 1-5) scenarios with flight > 8 % off 13 -> 10
 // of 45 (README "Gait events").
 inline constexpr double kToeOffClearancePerFootLength = 0.08;
+// A foot that comes within the contact threshold while still moving forwards
+// at more than kSkimmingSpeedPerBeltSpeed of the belt's speed is skimming it
+// in late swing (the tracked heel a pixel low): its strike is timed where
+// its backward speed reaches kLandedSpeedPerBeltSpeed of the belt's
+// (GaitEventOptions::skim_speed, landed_speed). Such crossings came 55-75 ms
+// before the force plate's strike; other strikes are untouched. Through the
+// tracker (seeds 1-5, 10 scenarios) no scenario's event MAE rose and 11 of 50
+// fell (clean seed 5 7.56 -> 6.57 ms, missed 4 -> 2). Timed where the foot
+// stops moving forwards (landed 0) those strikes were still 25-30 ms early;
+// landed 0.3 left 5 scenarios with flight > 8 % off, 0.6 three (README
+// "Gait events").
+inline constexpr double kSkimmingSpeedPerBeltSpeed = 0.3;
+inline constexpr double kLandedSpeedPerBeltSpeed = 0.6;
 // The ball of the foot at this fraction of the heel-toe sole line (the
 // metatarsal heads; the generator's and RBDS001's feet put them at 0.78-0.85).
 inline constexpr double kBallOfFootFraction = 0.85;

@@ -39,9 +39,29 @@ double toe_off_frame(std::span<const double> c, std::size_t first, std::size_t j
   return c[k + 1] >= level ? crossing(c, k, level) : crossing(c, j, leave);
 }
 
+// The strike of the contact whose clearance crossing is at `start` and whose
+// last frame on the belt is j: where a foot still moving forwards faster than
+// skim_speed at `start` is moving backwards at landed_speed, if it is by
+// frame j; else `start`.
+double skimming_strike_frame(std::span<const double> v, double start, std::size_t j,
+                             const GaitEventOptions& o) {
+  if (o.skim_speed <= 0 || v.size() <= j) return start;
+  const auto a = static_cast<std::size_t>(start);
+  if (a + 1 >= v.size() || !std::isfinite(v[a]) || !std::isfinite(v[a + 1])) return start;
+  const double at_start = v[a] + (start - static_cast<double>(a)) * (v[a + 1] - v[a]);
+  if (!(at_start > o.skim_speed)) return start;
+  const double level = -std::max(0.0, o.landed_speed);
+  for (std::size_t k = a + 1; k <= j; ++k) {
+    if (!std::isfinite(v[k])) return start;
+    if (v[k] <= level) return crossing(v, k - 1, level);
+  }
+  return start;
+}
+
 }  // namespace
 
-std::vector<ContactInterval> find_contacts(std::span<const double> c, const GaitEventOptions& o) {
+std::vector<ContactInterval> find_contacts(std::span<const double> c, const GaitEventOptions& o,
+                                           std::span<const double> forward_speed) {
   std::vector<ContactInterval> runs;
   const std::size_t n = c.size();
   const double leave = std::max(o.contact_threshold, o.leave_threshold);
@@ -59,6 +79,8 @@ std::vector<ContactInterval> find_contacts(std::span<const double> c, const Gait
     run.end_seen = j + 1 < n && std::isfinite(c[j + 1]);
     run.start_frame =
         run.start_seen ? crossing(c, i - 1, o.contact_threshold) : static_cast<double>(i);
+    if (run.start_seen)
+      run.start_frame = skimming_strike_frame(forward_speed, run.start_frame, j, o);
     run.lift_frame = run.end_seen ? crossing(c, j, leave) : static_cast<double>(j);
     run.end_frame = run.end_seen ? toe_off_frame(c, i, j, leave, o) : run.lift_frame;
     runs.push_back(run);
@@ -84,7 +106,9 @@ std::vector<ContactInterval> find_contacts(std::span<const double> c, const Gait
 
 Result<std::vector<GaitEvent>> detect_gait_events(std::span<const double> right_clearance,
                                                   std::span<const double> left_clearance,
-                                                  const GaitEventOptions& o) {
+                                                  const GaitEventOptions& o,
+                                                  std::span<const double> right_forward_speed,
+                                                  std::span<const double> left_forward_speed) {
   if (!(o.fps > 0) || !(o.contact_threshold > 0) ||
       right_clearance.size() != left_clearance.size()) {
     return Status::error(StatusCode::kInvalidArgument,
@@ -92,8 +116,9 @@ Result<std::vector<GaitEvent>> detect_gait_events(std::span<const double> right_
   }
   std::vector<GaitEvent> events;
   const std::span<const double> series[2] = {right_clearance, left_clearance};
+  const std::span<const double> speed[2] = {right_forward_speed, left_forward_speed};
   for (int side = 0; side < 2; ++side) {
-    for (const ContactInterval& r : find_contacts(series[side], o)) {
+    for (const ContactInterval& r : find_contacts(series[side], o, speed[side])) {
       if (r.start_seen) {
         const double t = r.start_frame / o.fps + o.foot_strike_offset_s;
         events.push_back({static_cast<Side>(side), GaitEventType::kFootStrike, t, t * o.fps});

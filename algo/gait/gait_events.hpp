@@ -44,13 +44,25 @@ struct GaitEventOptions {
   double toe_off_offset_s = 0;
   double min_contact_s = 0.08;  // shorter dips are a swinging foot brushing the line
   double min_swing_s = 0.12;    // shorter lifts are noise inside one stance
+  // A foot on the belt moves backwards with it. One that reaches the contact
+  // threshold while still moving forwards faster than skim_speed (series
+  // units per frame, towards the runner's facing) skims the belt in late
+  // swing: its strike is timed where it has taken on the belt's motion, its
+  // backward speed reaching landed_speed, if that happens within the
+  // contact. skim_speed 0 (or no forward-speed series) turns this off.
+  double skim_speed = 0;
+  double landed_speed = 0;
 };
 
 // clearance[side][frame]: height of the foot's lowest point above the belt;
-// NaN where the foot is untracked. Events come out sorted by time.
+// NaN where the foot is untracked. forward_speed[side][frame] (optional, for
+// skim_speed): the foot's speed towards the runner's facing, per frame.
+// Events come out sorted by time.
 Result<std::vector<GaitEvent>> detect_gait_events(std::span<const double> right_clearance,
                                                   std::span<const double> left_clearance,
-                                                  const GaitEventOptions& options);
+                                                  const GaitEventOptions& options,
+                                                  std::span<const double> right_forward_speed = {},
+                                                  std::span<const double> left_forward_speed = {});
 
 // Contact intervals [strike, toe-off] in fractional frames for one side,
 // including those cut by the clip's ends (for belt-speed estimation).
@@ -60,6 +72,7 @@ struct ContactInterval {
   bool start_seen = false, end_seen = false;  // crossing observed, not cut off
 };
 std::vector<ContactInterval> find_contacts(std::span<const double> clearance,
-                                           const GaitEventOptions& options);
+                                           const GaitEventOptions& options,
+                                           std::span<const double> forward_speed = {});
 
 }  // namespace stridecam

@@ -60,6 +60,44 @@ std::vector<double> smooth_foot_points(const std::vector<double>& y, double fps,
   return out;
 }
 
+// Per side, the speed of the foot's middle (heel-toe midpoint, smoothed as
+// the contact points are) towards the runner's facing, pixels per frame; NaN
+// where untracked. The facing is where the toes point.
+void forward_foot_speeds(std::span<const TrackedFrame> frames, double fps, double cutoff_hz,
+                         std::vector<double> out[2]) {
+  const std::size_t n = frames.size();
+  std::vector<double> toe_ahead;
+  std::vector<double> x[2];
+  for (int s = 0; s < 2; ++s) {
+    x[s].assign(n, kNaN);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!frames[i].valid) continue;
+      const PixelPoint heel = frames[i].joint(kHeel[s]), toe = frames[i].joint(kToe[s]);
+      x[s][i] = 0.5 * (static_cast<double>(heel.x) + toe.x);
+      toe_ahead.push_back(static_cast<double>(toe.x) - heel.x);
+    }
+  }
+  const double facing = median(toe_ahead) < 0 ? -1.0 : 1.0;
+  for (int s = 0; s < 2; ++s) {
+    const std::vector<double> smooth = smooth_foot_points(x[s], fps, cutoff_hz);
+    out[s].assign(n, kNaN);
+    for (std::size_t i = 1; i + 1 < n; ++i)
+      out[s][i] = facing * 0.5 * (smooth[i + 1] - smooth[i - 1]);  // NaN propagates
+  }
+}
+
+// The belt's speed in pixels per frame: the median backward speed of the
+// feet while on the belt (NaN if no frame is).
+double belt_px_per_frame(const std::vector<double> clearance[2],
+                         const std::vector<double> forward[2], double contact_threshold) {
+  std::vector<double> backward;
+  for (int s = 0; s < 2; ++s)
+    for (std::size_t i = 0; i < clearance[s].size(); ++i)
+      if (clearance[s][i] < contact_threshold && std::isfinite(forward[s][i]))
+        backward.push_back(-forward[s][i]);
+  return median(backward);
+}
+
 Status smooth_angles(std::span<const TrackedFrame> frames, double fps, GaitAnalysis& out) {
   const std::size_t n = frames.size();
   std::vector<std::uint8_t> valid(n);
@@ -152,11 +190,18 @@ Status find_events(std::span<const TrackedFrame> frames, double fps, GaitAnalysi
   o.leave_threshold = out.contact_threshold_px + kContactLeaveNoiseSigmas * smoothed_sigma;
   o.toe_off_threshold =
       std::max(out.contact_threshold_px, kToeOffClearancePerFootLength * out.foot_length_px);
-  auto events = detect_gait_events(clearance[0], clearance[1], o);
+  std::vector<double> forward[2];
+  forward_foot_speeds(frames, fps, foot_cutoff_hz, forward);
+  const double belt = belt_px_per_frame(clearance, forward, out.contact_threshold_px);
+  if (std::isfinite(belt) && belt > 0) {
+    o.skim_speed = kSkimmingSpeedPerBeltSpeed * belt;
+    o.landed_speed = kLandedSpeedPerBeltSpeed * belt;
+  }
+  auto events = detect_gait_events(clearance[0], clearance[1], o, forward[0], forward[1]);
   if (!events) return events.status();
   out.events = std::move(events.value());
   for (int s = 0; s < 2; ++s)
-    contacts[s] = find_contacts(clearance[s], o);
+    contacts[s] = find_contacts(clearance[s], o, forward[s]);
   return Status::ok();
 }
 

@@ -167,6 +167,53 @@ TEST(GaitEvents, AStanceLiftedBetweenThresholdAndLeaveThresholdStaysOneContact) 
     EXPECT_DOUBLE_EQ((*a)[i].time_s, (*b)[i].time_s);
 }
 
+TEST(GaitEvents, AFootSkimmingTheBeltStrikesWhereItMovesWithTheBelt) {
+  // One contact: the clearance crosses the 10 mm threshold at frame 20.5 and
+  // stays at 0 until frame 60. The forward speed (per frame) falls linearly
+  // by 1 a frame; the belt carries a stance foot back at 4 a frame.
+  const double fps = 120;
+  std::vector<double> clearance(100, 50.0);
+  for (int f = 0; f < 100; ++f) {
+    if (f <= 20) clearance[f] = 15.0 + 10.0 * (20 - f);
+    if (f == 21) clearance[f] = 5.0;
+    if (f > 21 && f <= 60) clearance[f] = 0;
+  }
+  auto speed_from = [](double at_20) {
+    std::vector<double> v(100);
+    for (int f = 0; f < 100; ++f)
+      v[f] = std::max(-4.0, at_20 - (f - 20));
+    return v;
+  };
+  GaitEventOptions o = opts(fps);
+  o.skim_speed = 1.2;    // 0.3 x the belt
+  o.landed_speed = 2.4;  // 0.6 x the belt
+  auto strike_of = [&](const std::vector<double>& v) {
+    const auto c = find_contacts(clearance, o, v);
+    EXPECT_EQ(c.size(), 1U);
+    return c.empty() ? -1.0 : c.front().start_frame;
+  };
+  // Moving forwards at 6 a frame at the crossing (20.5 -> 5.5): skimming.
+  // Its speed is -2.4 at frame 28.4.
+  EXPECT_NEAR(strike_of(speed_from(6.0)), 28.4, 1e-9);
+  // Slower than skim_speed at the crossing (1.5 - 0.5 = 1.0): a landing, timed at the crossing.
+  EXPECT_NEAR(strike_of(speed_from(1.5)), 20.5, 1e-9);
+  // Without a speed series, or with skim_speed 0, the crossing decides.
+  EXPECT_NEAR(find_contacts(clearance, o).front().start_frame, 20.5, 1e-9);
+  o.skim_speed = 0;
+  EXPECT_NEAR(strike_of(speed_from(6.0)), 20.5, 1e-9);
+  // A foot that never takes on the belt's motion within the contact keeps its crossing.
+  o.skim_speed = 1.2;
+  std::vector<double> forwards(100, 6.0);
+  EXPECT_NEAR(strike_of(forwards), 20.5, 1e-9);
+  // detect_gait_events passes each side its own series.
+  const std::vector<double> far(100, 50.0);
+  auto events = detect_gait_events(clearance, far, o, speed_from(6.0), {});
+  ASSERT_TRUE(events.is_ok());
+  ASSERT_FALSE(events->empty());
+  EXPECT_EQ(events->front().type, GaitEventType::kFootStrike);
+  EXPECT_NEAR(events->front().frame, 28.4, 1e-9);
+}
+
 TEST(BeltLine, RollingLevelFollowsADriftingBelt) {
   // Both feet; the belt's apparent row drifts by 6 px over 10 s (light).
   const double fps = 120;
