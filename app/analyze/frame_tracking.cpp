@@ -28,9 +28,10 @@ FacingChoice facing_choice(FacingOption facing) {
 }  // namespace
 
 Status FrameTracking::configure(const AnalyzeOptions& options, int width_px, int height_px,
-                                double fps) {
+                                double fps, std::uint64_t tracker_seed) {
   TrackingSetup setup;
   setup.fps = fps;
+  setup.tracker_seed = tracker_seed;
   setup.facing = facing_choice(options.facing);
   if (options.subject_height_m)
     setup.subject_height_m = static_cast<float>(*options.subject_height_m);

@@ -3,11 +3,13 @@
 // Frames tracked before the near leg is known are relabelled once it is.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "algo/core/image_view.hpp"
 #include "algo/core/status.hpp"
+#include "algo/track/tracker_config.hpp"
 #include "app/analyze/analyze_options.hpp"
 #include "app/analyze/tracked_frame.hpp"
 #include "app/tracking/tracking_stages.hpp"
@@ -16,7 +18,9 @@ namespace stridecam {
 
 class FrameTracking {
  public:
-  Status configure(const AnalyzeOptions& options, int width_px, int height_px, double fps);
+  // tracker_seed: the swarm's random sequence (benchmarks vary it; analyze keeps the default).
+  Status configure(const AnalyzeOptions& options, int width_px, int height_px, double fps,
+                   std::uint64_t tracker_seed = TrackerConfig{}.seed);
   // An empty-treadmill image at the input size, for clips without empty frames.
   Status set_background(ConstGrayView luma);
   // Appends one TrackedFrame for `luma` to `out` (invalid when untracked).

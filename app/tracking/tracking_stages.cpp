@@ -19,6 +19,7 @@ Status TrackingStages::configure(const TrackingSetup& setup, int width_px, int h
   tc.fps = static_cast<float>(setup.fps);
   tc.facing = setup.facing;
   tc.subject_height_m = setup.subject_height_m;
+  tc.seed = setup.tracker_seed;
   STRIDECAM_RETURN_IF_ERROR(tracker_->configure(tc));
   scale_ = static_cast<float>(width_px) / static_cast<float>(tc.width_px);
   return Status::ok();

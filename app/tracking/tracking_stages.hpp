@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <span>
 
@@ -23,6 +24,7 @@ struct TrackingSetup {
   FacingChoice facing = FacingChoice::kAuto;
   float subject_height_m = 0;  // 0: not given (the first silhouette's height sets the scale)
   int learning_frames = 0;     // 0: the segmenter's default learning time
+  std::uint64_t tracker_seed = TrackerConfig{}.seed;  // the particle swarm's random sequence
 };
 
 // The body model's landmarks, indexed by Landmark, anatomical sides.

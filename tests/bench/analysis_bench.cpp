@@ -17,6 +17,7 @@
 #include <string>
 
 #include "algo/gait/series_smoother.hpp"
+#include "algo/track/tracker_config.hpp"
 #include "app/analyze/gait_analysis.hpp"
 #include "app/analyze/tracked_undistortion.hpp"
 #include "tests/algo/gait/fukuchi_trial.hpp"
@@ -38,6 +39,7 @@ struct BenchOptions {
   double joint_noise_px = 0.5;
   double angle_noise_deg = 2.5;
   unsigned seed = 1;
+  std::uint64_t tracker_seed = TrackerConfig{}.seed;
   bool tracker_input = true;  // --input truth: the clip's truth joints with simulated noise
 };
 
@@ -145,7 +147,7 @@ Result<ScenarioResult> run_scenario(const BenchOptions& o) {
   STRIDECAM_RETURN_IF_ERROR(load_analysis_truth(dir.value(), &truth));
   std::vector<TrackedFrame> tracked;
   if (o.tracker_input) {
-    auto t = track_clip(dir.value(), truth.fps, truth.width, truth.height);
+    auto t = track_clip(dir.value(), truth.fps, truth.width, truth.height, o.tracker_seed);
     if (!t) return t.status();
     tracked = std::move(t->frames);
     tracked.resize(truth.frames.size());
@@ -248,9 +250,14 @@ Result<ScenarioResult> run_scenario(const BenchOptions& o) {
 }
 
 int usage() {
-  std::fprintf(stderr,
-               "usage: stridecam-bench analysis [--scenario NAME|all] [--seconds S] "
-               "[--input tracker|truth] [--joint-noise-px X] [--angle-noise-deg X] [--seed N]\n");
+  std::fprintf(
+      stderr,
+      "usage: stridecam-bench analysis [--scenario NAME|all] [--seconds S] "
+      "[--input tracker|truth] [--joint-noise-px X] [--angle-noise-deg X] [--seed N]\n"
+      "                                [--tracker-seed S]\n"
+      "  --seed N          the simulated noise's seed (--input truth)\n"
+      "  --tracker-seed S  the tracker's random sequence (--input tracker; default %llu)\n",
+      static_cast<unsigned long long>(TrackerConfig{}.seed));
   return 2;
 }
 
@@ -274,6 +281,8 @@ int run_analysis_bench(int argc, char** argv) {
       o.tracker_input = std::strcmp(v, "tracker") == 0;
     else if (a == "--seed")
       o.seed = static_cast<unsigned>(std::atoi(v));
+    else if (a == "--tracker-seed" && std::strtoull(v, nullptr, 10) > 0)
+      o.tracker_seed = std::strtoull(v, nullptr, 10);
     else
       return usage();
   }

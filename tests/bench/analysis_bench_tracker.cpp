@@ -7,12 +7,12 @@ namespace stridecam::bench {
 
 // The same per-frame pipeline as `stridecam analyze` (FrameTracking), fed from
 // the clip's y4m.
-Result<TrackedClip> track_clip(const std::filesystem::path& dir, double fps, int width,
-                               int height) {
+Result<TrackedClip> track_clip(const std::filesystem::path& dir, double fps, int width, int height,
+                               std::uint64_t tracker_seed) {
   tracking::Y4mLumaReader video;  // the tracking benchmark's reader
   STRIDECAM_RETURN_IF_ERROR(video.open(dir / "video.y4m"));
   FrameTracking tracking;
-  STRIDECAM_RETURN_IF_ERROR(tracking.configure(AnalyzeOptions{}, width, height, fps));
+  STRIDECAM_RETURN_IF_ERROR(tracking.configure(AnalyzeOptions{}, width, height, fps, tracker_seed));
   TrackedClip out;
   ConstGrayView luma;
   while (video.next(&luma))

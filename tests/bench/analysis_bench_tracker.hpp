@@ -3,6 +3,7 @@
 // TrackedFrame (anatomical sides, full-resolution pixels).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct TrackedClip {
 };
 
 // dir holds video.y4m and scene.json (fps, size) from the generator.
-Result<TrackedClip> track_clip(const std::filesystem::path& dir, double fps, int width, int height);
+Result<TrackedClip> track_clip(const std::filesystem::path& dir, double fps, int width, int height,
+                               std::uint64_t tracker_seed);
 
 }  // namespace stridecam::bench
