@@ -43,7 +43,8 @@ void crossing(double c0, double t0, double f0, double c1, double t1, double f1, 
 
 FootPoints foot_points(double heel_x_px, double heel_y_px, double toe_x_px, double toe_y_px) {
   return {heel_y_px, ball_of_foot_y(heel_y_px, toe_y_px),
-          std::hypot(toe_x_px - heel_x_px, toe_y_px - heel_y_px)};
+          std::hypot(toe_x_px - heel_x_px, toe_y_px - heel_y_px), 0.5 * (heel_x_px + toe_x_px),
+          toe_x_px - heel_x_px};
 }
 
 void LiveGaitDetector::Ring::push(double v) {
@@ -79,6 +80,7 @@ Status LiveGaitDetector::configure(const LiveGaitOptions& options) {
   heel_levels_.allocate(kLevelCapacity);
   ball_levels_.allocate(kLevelCapacity);
   foot_lengths_.allocate(kFootLengthCapacity);
+  belt_speeds_.allocate(kLevelCapacity);
   scratch_.assign(kLevelCapacity, 0.0);
   // Both feet go into one level ring: keep the last level_window_s of them.
   const double per_window = 2.0 * options.level_window_s * options.fps;
@@ -86,6 +88,7 @@ Status LiveGaitDetector::configure(const LiveGaitOptions& options) {
   const auto kept = static_cast<std::size_t>(std::ceil(per_window / level_decimation_));
   heel_levels_.limit_to(kept);
   ball_levels_.limit_to(kept);
+  belt_speeds_.limit_to(kept);
   statistics_period_frames_ =
       std::max(1, static_cast<int>(std::lround(options.statistics_period_s * options.fps)));
   warm_up_frames_ = std::max(20, static_cast<int>(std::lround(options.warm_up_s * options.fps)));
@@ -102,6 +105,9 @@ void LiveGaitDetector::reset() {
   heel_levels_.clear();
   ball_levels_.clear();
   foot_lengths_.clear();
+  belt_speeds_.clear();
+  belt_px_per_frame_ = 0;
+  toe_ahead_sum_px_ = 0;
   level_phase_ = 0;
   frames_since_statistics_ = 0;
   tracked_frames_ = 0;
@@ -168,11 +174,13 @@ void LiveGaitDetector::smooth_and_step(const LiveGaitSample& sample) {
       for (int side = 0; side < 2; ++side) {
         s.heel[side] += k * w.feet[side].heel_y_px;
         s.ball[side] += k * w.feet[side].ball_y_px;
+        s.middle_x[side] += k * w.feet[side].middle_x_px;
       }
     }
     for (int side = 0; side < 2; ++side) {
       s.heel[side] /= weight;
       s.ball[side] /= weight;
+      s.middle_x[side] /= weight;
     }
   }
   if (!s.valid) {
@@ -180,8 +188,10 @@ void LiveGaitDetector::smooth_and_step(const LiveGaitSample& sample) {
     return;
   }
   learn(s);
-  for (int side = 0; side < 2 && centre.valid; ++side)
+  for (int side = 0; side < 2 && centre.valid; ++side) {
     foot_lengths_.push(centre.feet[side].length_px);
+    toe_ahead_sum_px_ += centre.feet[side].toe_ahead_x_px;
+  }
   if (!levels_ready_) return;
   for (int side = 0; side < 2; ++side)
     step_side(side, s);
@@ -222,6 +232,14 @@ void LiveGaitDetector::update_statistics() {
   toe_off_threshold_px_ =
       std::max(threshold_px_, options_.toe_off_clearance_per_foot_length * *middle);
   levels_ready_ = threshold_px_ > 0;
+  // The belt's speed from the feet on it (none before the levels are known).
+  constexpr std::size_t kMinBeltSamples = 16;
+  if (belt_speeds_.size() >= kMinBeltSamples) {
+    const std::span<double> speeds = in_scratch(belt_speeds_.values());
+    const auto half = speeds.begin() + static_cast<std::ptrdiff_t>(speeds.size() / 2);
+    std::nth_element(speeds.begin(), half, speeds.end());
+    belt_px_per_frame_ = std::max(0.0, *half);
+  }
 }
 
 void LiveGaitDetector::step_side(int side, const Smoothed& s) {
@@ -232,6 +250,12 @@ void LiveGaitDetector::step_side(int side, const Smoothed& s) {
   const bool was_on = st.have_previous && st.on;
   const double limit = was_on ? leave_threshold_px_ : threshold_px_;
   const bool on = clearance < limit;
+  const double facing = toe_ahead_sum_px_ < 0 ? -1.0 : 1.0;
+  const double speed =
+      st.have_previous && s.frame > st.previous_frame
+          ? facing * (s.middle_x[side] - st.previous_middle_x) / (s.frame - st.previous_frame)
+          : kNaN;
+  if (on && std::isfinite(speed)) belt_speeds_.push(-speed);
   const double rise_level = toe_off_threshold_px_;
   if (st.have_previous && (st.previous_clearance < rise_level) != (clearance < rise_level)) {
     st.risen = clearance >= rise_level;
@@ -257,6 +281,7 @@ void LiveGaitDetector::step_side(int side, const Smoothed& s) {
     crossing(st.previous_clearance, st.previous_time_s, st.previous_frame, clearance, s.time_s,
              s.frame, limit, &t, &f);
     if (!on) {
+      st.skimming = false;  // never moved with the belt: the crossing times the strike
       st.lift_pending = true;
       st.lift_s = t;
       st.lift_frame = f;
@@ -276,20 +301,44 @@ void LiveGaitDetector::step_side(int side, const Smoothed& s) {
       st.strike_emitted = false;
       st.start_s = t;
       st.start_frame = f;
+      // The foot's speed at the crossing: still swinging forwards, it skims.
+      const double u = s.time_s > st.previous_time_s
+                           ? (t - st.previous_time_s) / (s.time_s - st.previous_time_s)
+                           : 1.0;
+      const double at_crossing = st.previous_speed + u * (speed - st.previous_speed);
+      st.skimming = options_.skimming_speed_per_belt_speed > 0 && belt_px_per_frame_ > 0 &&
+                    at_crossing > options_.skimming_speed_per_belt_speed * belt_px_per_frame_;
     }
   }
+  if (st.skimming && on) time_skimming_strike(st, speed, s);
   st.have_previous = true;
   st.on = on;
   st.previous_clearance = clearance;
   st.previous_time_s = s.time_s;
   st.previous_frame = s.frame;
+  st.previous_middle_x = s.middle_x[side];
+  st.previous_speed = speed;
   if (st.lift_pending && !on && s.time_s - st.lift_s >= options_.min_swing_s) confirm_toe_off(side);
   // On the belt for min_contact_s: whatever follows, this contact is kept.
-  if (on && st.contact_open && st.start_seen && !st.strike_emitted &&
+  if (on && st.contact_open && st.start_seen && !st.strike_emitted && !st.skimming &&
       s.time_s - st.start_s >= options_.min_contact_s) {
     st.strike_emitted = true;
     emit_strike(side, st.start_s, st.start_frame);
   }
+}
+
+// A skimming foot lands where its backward speed reaches the landed speed
+// (interpolated between this sample and the previous one).
+void LiveGaitDetector::time_skimming_strike(SideState& st, double speed, const Smoothed& s) {
+  if (!std::isfinite(speed) || !std::isfinite(st.previous_speed)) {
+    st.skimming = false;  // no speed to judge by: the crossing stands
+    return;
+  }
+  const double level = -options_.landed_speed_per_belt_speed * belt_px_per_frame_;
+  if (speed > level) return;
+  crossing(st.previous_speed, st.previous_time_s, st.previous_frame, speed, s.time_s, s.frame,
+           level, &st.start_s, &st.start_frame);
+  st.skimming = false;
 }
 
 void LiveGaitDetector::confirm_toe_off(int side) {
@@ -306,6 +355,7 @@ void LiveGaitDetector::confirm_toe_off(int side) {
 
 void LiveGaitDetector::close_unseen(int side) {
   SideState& st = sides_[side];
+  st.skimming = false;
   // A lift seen before the cut stands (its swing cannot be merged across it);
   // a contact cut before its end is not judged a dip (as offline).
   if (st.lift_pending) {

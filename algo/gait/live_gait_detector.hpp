@@ -19,6 +19,13 @@
 //     The offline rules hold exactly: a lift shorter than min_swing_s inside a
 //     stance is merged, a dip shorter than min_contact_s is no contact, an
 //     invalid frame cuts a contact (no event is invented across it).
+//   * A skimming foot (offline's GaitEventOptions::skim_speed): one that
+//     crosses the contact threshold still moving forwards faster than
+//     kSkimmingSpeedPerBeltSpeed of the belt's speed strikes where its
+//     backward speed reaches kLandedSpeedPerBeltSpeed of it, within the
+//     contact. The belt's speed (pixels per frame) is the median backward
+//     speed of the feet on the belt over the last level_window_s; the foot's
+//     speed is the backward difference of its smoothed heel-toe midpoint.
 //
 // A stride (strides_from_events' definition) is dropped when it spans a
 // tracking gap, holds two strikes of the other foot (one of its own was
@@ -26,7 +33,8 @@
 // is longer than max_stride_ratio x the median of the last nine.
 //
 // Latency, bounded: a strike is reported min_contact_s after it (the dip
-// rule needs that long), a toe-off min_swing_s after it (the merge rule),
+// rule needs that long; a skimming foot's, min_contact_s after it lands or
+// when its contact ends), a toe-off min_swing_s after it (the merge rule),
 // both plus the smoothing delay; a stride with its closing strike.
 #pragma once
 
@@ -46,8 +54,10 @@ namespace stridecam {
 // One foot in one frame, image pixels (y down).
 struct FootPoints {
   double heel_y_px = 0;
-  double ball_y_px = 0;  // ball_of_foot_y(heel, toe)
-  double length_px = 0;  // heel to toe tip
+  double ball_y_px = 0;       // ball_of_foot_y(heel, toe)
+  double length_px = 0;       // heel to toe tip
+  double middle_x_px = 0;     // the heel-toe midpoint: the foot's horizontal motion
+  double toe_ahead_x_px = 0;  // toe x - heel x: which way the runner faces
 };
 FootPoints foot_points(double heel_x_px, double heel_y_px, double toe_x_px, double toe_y_px);
 
@@ -64,6 +74,8 @@ struct LiveGaitOptions {
   double contact_threshold_noise_sigmas = kContactThresholdNoiseSigmas;
   double contact_leave_noise_sigmas = kContactLeaveNoiseSigmas;
   double toe_off_clearance_per_foot_length = kToeOffClearancePerFootLength;
+  double skimming_speed_per_belt_speed = kSkimmingSpeedPerBeltSpeed;  // 0: no skim rule
+  double landed_speed_per_belt_speed = kLandedSpeedPerBeltSpeed;
   double min_contact_s = 0.08;
   double min_swing_s = 0.12;
   double level_window_s = 2.0;
@@ -96,17 +108,21 @@ class LiveGaitDetector {
   double contact_threshold_px() const { return threshold_px_; }
   double leave_threshold_px() const { return leave_threshold_px_; }
   double toe_off_threshold_px() const { return toe_off_threshold_px_; }
+  double belt_px_per_frame() const { return belt_px_per_frame_; }  // 0 until known
 
  private:
   struct Smoothed {
     double time_s = 0, frame = 0;
     bool valid = false;
-    double heel[2] = {0, 0}, ball[2] = {0, 0};
+    double heel[2] = {0, 0}, ball[2] = {0, 0}, middle_x[2] = {0, 0};
   };
   struct SideState {
     bool have_previous = false;
     double previous_clearance = 0, previous_time_s = 0, previous_frame = 0;
-    bool on = false;            // the last sample was on the belt
+    double previous_middle_x = 0,
+           previous_speed = 0;  // speed: forwards, px per frame (NaN: unknown)
+    bool skimming = false;  // the open contact's strike waits for the foot to move with the belt
+    bool on = false;        // the last sample was on the belt
     bool contact_open = false;  // on the belt, or lifted for less than min_swing_s
     bool start_seen = false, strike_emitted = false;
     double start_s = 0, start_frame = 0;
@@ -147,6 +163,7 @@ class LiveGaitDetector {
   void learn(const Smoothed& s);
   void update_statistics();
   void step_side(int side, const Smoothed& s);
+  void time_skimming_strike(SideState& st, double speed, const Smoothed& s);
   void cut_contacts();
   void close_unseen(int side);
   void confirm_toe_off(int side);
@@ -166,7 +183,7 @@ class LiveGaitDetector {
   int raw_history_ = 0;
 
   Ring second_differences_[4];  // heel r, heel l, ball r, ball l
-  Ring heel_levels_, ball_levels_, foot_lengths_;
+  Ring heel_levels_, ball_levels_, foot_lengths_, belt_speeds_;
   std::vector<double> scratch_;
   int level_decimation_ = 1, level_phase_ = 0;
   int statistics_period_frames_ = 1, frames_since_statistics_ = 0;
@@ -175,6 +192,8 @@ class LiveGaitDetector {
   bool levels_ready_ = false;
   double heel_level_px_ = 0, ball_level_px_ = 0, threshold_px_ = 0, leave_threshold_px_ = 0;
   double toe_off_threshold_px_ = 0;
+  double belt_px_per_frame_ = 0;
+  double toe_ahead_sum_px_ = 0;  // its sign: the runner's facing in the image
 
   SideState sides_[2];
   std::array<double, 9> recent_strides_s_{};

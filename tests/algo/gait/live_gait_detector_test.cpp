@@ -194,6 +194,91 @@ TEST(LiveGaitDetector, NothingBeforeTheWarmUpAndLatencyIsBounded) {
             o.min_swing_s - (kToeOffClearancePerFootLength * kFootLength - kThreshold) / v);
 }
 
+// Forward speed (px per frame, the displacement from the frame before) of a
+// foot on foot()'s clearance: -3 on the belt, +4 in swing, and across its
+// strike crossing (40 ms before contact) a ramp from +4 ten frames before it
+// to -3 twenty frames after: still swinging forwards at the crossing (+1.67,
+// above 0.3 x 3), it moves back at 0.6 x 3 14.86 frames after.
+std::vector<double> skimming_speed(double fps, double seconds, double phase_s, double stride_s,
+                                   double contact_s) {
+  std::vector<double> v;
+  for (int f = 0; f < static_cast<int>(seconds * fps); ++f) {
+    const double t = std::fmod(f / fps - phase_s + 10 * stride_s, stride_s);
+    const double g =
+        (t < contact_s ? t + 0.04 : t - stride_s + 0.04) * fps;  // frames from the crossing
+    v.push_back(g >= -10 && g <= 20 ? 4.0 - (g + 10) * 7.0 / 30.0 : t < contact_s ? -3.0 : 4.0);
+  }
+  return v;
+}
+
+TEST(LiveGaitDetector, ASkimmingFootStrikesWhereItMovesWithTheBeltAsOffline) {
+  // Long stances, so that most samples on the belt move back at exactly 3 a
+  // frame (the belt's speed is their median); compared once it has settled.
+  const double fps = 120, stride = 1.0, contact = 0.55, v = 250, phase = 0.3037, seconds = 12;
+  const double from_s = 4.0;
+  const auto right = foot(fps, seconds, phase, stride, contact, v);
+  const auto left = foot(fps, seconds, phase + stride / 2, stride, contact, v);
+  const std::vector<double> speed[2] = {
+      skimming_speed(fps, seconds, phase, stride, contact),
+      skimming_speed(fps, seconds, phase + stride / 2, stride, contact)};
+  LiveGaitDetector live;
+  LiveGaitOptions lo;
+  lo.fps = fps;
+  ASSERT_TRUE(live.configure(lo).is_ok());
+  std::vector<GaitEvent> found;
+  double x[2] = {0, 0};
+  for (std::size_t i = 0; i < right.size(); ++i) {
+    LiveGaitSample s;
+    s.time_s = static_cast<double>(i) / fps;
+    s.frame = static_cast<double>(i);
+    s.valid = true;
+    const double c[2] = {right[i], left[i]};
+    for (int side = 0; side < 2; ++side) {
+      x[side] += speed[side][i];
+      s.feet[side] = {kBeltY - c[side], kBeltY - c[side], kFootLength, x[side], 100.0};
+    }
+    live.push(s);
+    found.insert(found.end(), live.events().begin(), live.events().end());
+  }
+  live.finish();
+  found.insert(found.end(), live.events().begin(), live.events().end());
+  std::sort(found.begin(), found.end(),
+            [](const GaitEvent& a, const GaitEvent& b) { return a.time_s < b.time_s; });
+  EXPECT_DOUBLE_EQ(live.belt_px_per_frame(), 3.0);
+  // From contact start (phase), the strike is 14.86 frames after the crossing.
+  auto from_contact_s = [&](const GaitEvent& e) {
+    return std::remainder(e.time_s - (e.side == kRight ? phase : phase + stride / 2), stride);
+  };
+  int strikes = 0;
+  for (const GaitEvent& e : from_time(found, from_s)) {
+    if (e.type != GaitEventType::kFootStrike) continue;
+    EXPECT_NEAR(from_contact_s(e), -0.04 + (-10 + 5.8 * 30 / 7) / fps, 1e-9) << e.time_s;
+    ++strikes;
+  }
+  EXPECT_GE(strikes, 14);
+  // The offline detector given the same speeds finds the same events.
+  GaitEventOptions o;
+  o.fps = fps;
+  o.contact_threshold = kThreshold;
+  o.toe_off_threshold = kToeOffClearancePerFootLength * kFootLength;
+  o.skim_speed = kSkimmingSpeedPerBeltSpeed * 3.0;
+  o.landed_speed = kLandedSpeedPerBeltSpeed * 3.0;
+  auto offline = detect_gait_events(right, left, o, speed[0], speed[1]);
+  ASSERT_TRUE(offline.is_ok());
+  expect_same_events(from_time(found, from_s), from_time(offline.value(), from_s));
+  // Without the rule the strikes are the crossings, 40 ms before contact.
+  lo.skimming_speed_per_belt_speed = 0;
+  ASSERT_TRUE(live.configure(lo).is_ok());
+  const LiveRun plain = run_live(live, right, left, fps);
+  int crossings = 0;
+  for (const GaitEvent& e : from_time(plain.events, from_s)) {
+    if (e.type != GaitEventType::kFootStrike) continue;
+    EXPECT_NEAR(from_contact_s(e), -0.04, 1e-9) << e.time_s;
+    ++crossings;
+  }
+  EXPECT_GE(crossings, 14);
+}
+
 // At 60 fps (3-tap kernel): a swinging foot's 72 ms dip to 1 px is no
 // contact, a stance lift of 80 ms above the threshold is merged, and an
 // untracked gap around a strike cuts the contact without inventing events.
