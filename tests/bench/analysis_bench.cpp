@@ -281,7 +281,8 @@ int run_analysis_bench(int argc, char** argv) {
       o.tracker_input = std::strcmp(v, "tracker") == 0;
     else if (a == "--seed")
       o.seed = static_cast<unsigned>(std::atoi(v));
-    else if (a == "--tracker-seed" && std::strtoull(v, nullptr, 10) > 0)
+    else if (a == "--tracker-seed" && std::strspn(v, "0123456789") == std::strlen(v) &&
+             std::strtoull(v, nullptr, 10) > 0)
       o.tracker_seed = std::strtoull(v, nullptr, 10);
     else
       return usage();
