@@ -66,6 +66,10 @@ inline constexpr double kToeOffClearancePerFootLength = 0.08;
 // "Gait events").
 inline constexpr double kSkimmingSpeedPerBeltSpeed = 0.3;
 inline constexpr double kLandedSpeedPerBeltSpeed = 0.6;
+// The rule needs a moving belt: stance feet carried back at least this many
+// foot lengths a second (0.26 m/s for a 26 cm foot; treadmills run at 2 m/s
+// and up, a foot on the ground stands still).
+inline constexpr double kMinBeltSpeedFootLengthsPerS = 1.0;
 // The ball of the foot at this fraction of the heel-toe sole line (the
 // metatarsal heads; the generator's and RBDS001's feet put them at 0.78-0.85).
 inline constexpr double kBallOfFootFraction = 0.85;

@@ -225,12 +225,13 @@ void LiveGaitDetector::update_statistics() {
   const std::span<double> lengths = in_scratch(foot_lengths_.values());
   const auto middle = lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2);
   std::nth_element(lengths.begin(), middle, lengths.end());
-  threshold_px_ = std::max(options_.contact_threshold_per_foot_length * *middle,
+  const double foot_length_px = *middle;  // scratch_ is reused below
+  threshold_px_ = std::max(options_.contact_threshold_per_foot_length * foot_length_px,
                            options_.contact_threshold_noise_sigmas * noise_gain_ * sigma);
   leave_threshold_px_ =
       threshold_px_ + std::max(0.0, options_.contact_leave_noise_sigmas) * noise_gain_ * sigma;
   toe_off_threshold_px_ =
-      std::max(threshold_px_, options_.toe_off_clearance_per_foot_length * *middle);
+      std::max(threshold_px_, options_.toe_off_clearance_per_foot_length * foot_length_px);
   levels_ready_ = threshold_px_ > 0;
   // The belt's speed from the feet on it (none before the levels are known).
   constexpr std::size_t kMinBeltSamples = 16;
@@ -238,7 +239,8 @@ void LiveGaitDetector::update_statistics() {
     const std::span<double> speeds = in_scratch(belt_speeds_.values());
     const auto half = speeds.begin() + static_cast<std::ptrdiff_t>(speeds.size() / 2);
     std::nth_element(speeds.begin(), half, speeds.end());
-    belt_px_per_frame_ = std::max(0.0, *half);
+    const bool moving = *half * options_.fps >= kMinBeltSpeedFootLengthsPerS * foot_length_px;
+    belt_px_per_frame_ = moving ? *half : 0.0;
   }
 }
 

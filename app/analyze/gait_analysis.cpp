@@ -127,7 +127,8 @@ Status smooth_angles(std::span<const TrackedFrame> frames, double fps, GaitAnaly
 // their own stance level (as each marker does in the RBDS001 test): a model's
 // sole points need not both touch the belt line, only return to one level
 // every stance.
-Status find_events(std::span<const TrackedFrame> frames, double fps, GaitAnalysis& out,
+Status find_events(std::span<const TrackedFrame> frames, double fps,
+                   std::optional<bool> treadmill_given, GaitAnalysis& out,
                    std::vector<ContactInterval> contacts[2]) {
   const std::size_t n = frames.size();
   std::vector<double> heel[2], ball[2], foot_len, leg_len;
@@ -160,12 +161,21 @@ Status find_events(std::span<const TrackedFrame> frames, double fps, GaitAnalysi
   const auto heel_level = find_belt_line(all_heel);
   const auto ball_level = find_belt_line(all_ball);
   if (!heel_level || !ball_level) {
+    const auto tracked = static_cast<std::size_t>(
+        std::count_if(frames.begin(), frames.end(), [](const TrackedFrame& f) { return f.valid; }));
     return Status::error(StatusCode::kNotFound,
-                         "the runner was tracked in too few frames to find the belt line");
+                         "the runner was tracked in only %zu of %zu frames, too few to find the "
+                         "line the feet land on",
+                         tracked, n);
   }
   out.belt_line_y_px = std::max(heel_level->y_px, ball_level->y_px);
   out.foot_length_px = median(foot_len);
   out.leg_length_px = median(leg_len);
+  std::vector<double> hip_x(n, kNaN);
+  for (std::size_t i = 0; i < n; ++i)
+    if (frames[i].valid) hip_x[i] = 0.5 * (frames[i].joint(kHip[0]).x + frames[i].joint(kHip[1]).x);
+  out.treadmill =
+      treadmill_given ? *treadmill_given : looks_like_treadmill(hip_x, out.leg_length_px);
   // The spline's gain 1 / (1 + (f/fc)^4) leaves this much white-noise variance.
   const double smoothed_sigma =
       sigma * std::sqrt(std::min(1.0, 2.0 * foot_cutoff_hz / fps * 0.8330));
@@ -192,8 +202,10 @@ Status find_events(std::span<const TrackedFrame> frames, double fps, GaitAnalysi
       std::max(out.contact_threshold_px, kToeOffClearancePerFootLength * out.foot_length_px);
   std::vector<double> forward[2];
   forward_foot_speeds(frames, fps, foot_cutoff_hz, forward);
+  // A belt carries the stance foot back; on the ground it stands still.
   const double belt = belt_px_per_frame(clearance, forward, out.contact_threshold_px);
-  if (std::isfinite(belt) && belt > 0) {
+  if (out.treadmill && std::isfinite(belt) &&
+      belt * fps >= kMinBeltSpeedFootLengthsPerS * out.foot_length_px) {
     o.skim_speed = kSkimmingSpeedPerBeltSpeed * belt;
     o.landed_speed = kLandedSpeedPerBeltSpeed * belt;
   }
@@ -215,12 +227,7 @@ void find_scale_and_speed(std::span<const TrackedFrame> frames, const AnalysisSc
     out.scale_source = ScaleSource::kSubjectHeight;
     out.px_per_m = px_per_m_from_leg_length(out.leg_length_px, *scene.subject_height_m);
   }
-  std::vector<double> hip_x(frames.size(), kNaN);
-  for (std::size_t i = 0; i < frames.size(); ++i)
-    if (frames[i].valid) hip_x[i] = 0.5 * (frames[i].joint(kHip[0]).x + frames[i].joint(kHip[1]).x);
-  out.treadmill =
-      scene.treadmill ? *scene.treadmill : looks_like_treadmill(hip_x, out.leg_length_px);
-  out.belt_speed_mps = kNaN;
+  out.belt_speed_mps = kNaN;  // out.treadmill: decided by find_events
   if (!out.treadmill) {
     out.notes.push_back(
         "not a treadmill: the runner travels across the image, so belt speed, stride and step "
@@ -273,7 +280,7 @@ Result<GaitAnalysis> analyze_gait(std::span<const TrackedFrame> frames,
   }
   STRIDECAM_RETURN_IF_ERROR(smooth_angles(frames, scene.fps, out));
   std::vector<ContactInterval> contacts[2];
-  STRIDECAM_RETURN_IF_ERROR(find_events(frames, scene.fps, out, contacts));
+  STRIDECAM_RETURN_IF_ERROR(find_events(frames, scene.fps, scene.treadmill, out, contacts));
   find_scale_and_speed(frames, scene, contacts, out);
   std::optional<double> speed;
   if (std::isfinite(out.belt_speed_mps)) speed = out.belt_speed_mps;

@@ -211,6 +211,34 @@ std::vector<double> skimming_speed(double fps, double seconds, double phase_s, d
   return v;
 }
 
+// The live events of feet at clearances right/left whose heel-toe midpoints
+// move by speed[side][frame] + shift a frame (toes ahead: facing right).
+std::vector<GaitEvent> run_live_moving(LiveGaitDetector& live, const std::vector<double>& right,
+                                       const std::vector<double>& left,
+                                       const std::vector<double> speed[2], double shift,
+                                       double fps) {
+  std::vector<GaitEvent> found;
+  double x[2] = {0, 0};
+  for (std::size_t i = 0; i < right.size(); ++i) {
+    LiveGaitSample s;
+    s.time_s = static_cast<double>(i) / fps;
+    s.frame = static_cast<double>(i);
+    s.valid = true;
+    const double c[2] = {right[i], left[i]};
+    for (int side = 0; side < 2; ++side) {
+      x[side] += speed[side][i] + shift;
+      s.feet[side] = {kBeltY - c[side], kBeltY - c[side], kFootLength, x[side], 100.0};
+    }
+    live.push(s);
+    found.insert(found.end(), live.events().begin(), live.events().end());
+  }
+  live.finish();
+  found.insert(found.end(), live.events().begin(), live.events().end());
+  std::sort(found.begin(), found.end(),
+            [](const GaitEvent& a, const GaitEvent& b) { return a.time_s < b.time_s; });
+  return found;
+}
+
 TEST(LiveGaitDetector, ASkimmingFootStrikesWhereItMovesWithTheBeltAsOffline) {
   // Long stances, so that most samples on the belt move back at exactly 3 a
   // frame (the belt's speed is their median); compared once it has settled.
@@ -225,25 +253,7 @@ TEST(LiveGaitDetector, ASkimmingFootStrikesWhereItMovesWithTheBeltAsOffline) {
   LiveGaitOptions lo;
   lo.fps = fps;
   ASSERT_TRUE(live.configure(lo).is_ok());
-  std::vector<GaitEvent> found;
-  double x[2] = {0, 0};
-  for (std::size_t i = 0; i < right.size(); ++i) {
-    LiveGaitSample s;
-    s.time_s = static_cast<double>(i) / fps;
-    s.frame = static_cast<double>(i);
-    s.valid = true;
-    const double c[2] = {right[i], left[i]};
-    for (int side = 0; side < 2; ++side) {
-      x[side] += speed[side][i];
-      s.feet[side] = {kBeltY - c[side], kBeltY - c[side], kFootLength, x[side], 100.0};
-    }
-    live.push(s);
-    found.insert(found.end(), live.events().begin(), live.events().end());
-  }
-  live.finish();
-  found.insert(found.end(), live.events().begin(), live.events().end());
-  std::sort(found.begin(), found.end(),
-            [](const GaitEvent& a, const GaitEvent& b) { return a.time_s < b.time_s; });
+  const std::vector<GaitEvent> found = run_live_moving(live, right, left, speed, 0.0, fps);
   EXPECT_DOUBLE_EQ(live.belt_px_per_frame(), 3.0);
   // From contact start (phase), the strike is 14.86 frames after the crossing.
   auto from_contact_s = [&](const GaitEvent& e) {
@@ -277,6 +287,20 @@ TEST(LiveGaitDetector, ASkimmingFootStrikesWhereItMovesWithTheBeltAsOffline) {
     ++crossings;
   }
   EXPECT_GE(crossings, 14);
+  // On the ground (every speed 2.9 higher: the stance foot all but stands
+  // still, 0.1 a frame or 12 px/s against a 200 px foot) there is no belt to
+  // move with, and the crossings time the strikes again.
+  lo.skimming_speed_per_belt_speed = kSkimmingSpeedPerBeltSpeed;
+  ASSERT_TRUE(live.configure(lo).is_ok());
+  const std::vector<GaitEvent> ground = run_live_moving(live, right, left, speed, 2.9, fps);
+  EXPECT_EQ(live.belt_px_per_frame(), 0.0);
+  int on_ground = 0;
+  for (const GaitEvent& e : from_time(ground, from_s)) {
+    if (e.type != GaitEventType::kFootStrike) continue;
+    EXPECT_NEAR(from_contact_s(e), -0.04, 1e-9) << e.time_s;
+    ++on_ground;
+  }
+  EXPECT_GE(on_ground, 14);
 }
 
 // At 60 fps (3-tap kernel): a swinging foot's 72 ms dip to 1 px is no
