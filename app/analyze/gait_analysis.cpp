@@ -161,12 +161,10 @@ Status find_events(std::span<const TrackedFrame> frames, double fps,
   const auto heel_level = find_belt_line(all_heel);
   const auto ball_level = find_belt_line(all_ball);
   if (!heel_level || !ball_level) {
-    const auto tracked = static_cast<std::size_t>(
-        std::count_if(frames.begin(), frames.end(), [](const TrackedFrame& f) { return f.valid; }));
     return Status::error(StatusCode::kNotFound,
-                         "the runner was tracked in only %zu of %zu frames, too few to find the "
+                         "the runner was tracked in only %lld of %zu frames, too few to find the "
                          "line the feet land on",
-                         tracked, n);
+                         static_cast<long long>(out.valid_frames), n);
   }
   out.belt_line_y_px = std::max(heel_level->y_px, ball_level->y_px);
   out.foot_length_px = median(foot_len);

@@ -171,6 +171,20 @@ TEST(GaitOutputs, NoRunnerIsAnErrorAndWritesNothing) {
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
+TEST(GaitOutputs, ARunnerTrackedInTooFewFramesIsAnErrorThatCountsThem) {
+  SKIP_WITHOUT_DATA();
+  const std::string dir = testing::fresh_test_dir("gait_outputs_few_frames");
+  auto clip = testing::mocap_clip(0.3, 4);
+  for (std::size_t i = 3; i < clip.frames.size(); ++i)
+    clip.frames[i].valid = false;  // three tracked frames: no belt line to find
+  auto r = write_gait_outputs(clip.frames, scene_for(clip), dir);
+  ASSERT_FALSE(r.is_ok());
+  EXPECT_EQ(r.status().message(), "the runner was tracked in only 3 of " +
+                                      std::to_string(clip.frames.size()) +
+                                      " frames, too few to find the line the feet land on");
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
 TEST(GaitOutputs, NoCompleteStrideIsAnErrorAndWritesNothing) {
   SKIP_WITHOUT_DATA();
   const std::string dir = testing::fresh_test_dir("gait_outputs_no_stride");
