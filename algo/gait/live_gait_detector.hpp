@@ -119,8 +119,8 @@ class LiveGaitDetector {
   struct SideState {
     bool have_previous = false;
     double previous_clearance = 0, previous_time_s = 0, previous_frame = 0;
-    double previous_middle_x = 0,
-           previous_speed = 0;  // speed: forwards, px per frame (NaN: unknown)
+    double previous_middle_x = 0;  // the smoothed heel-toe midpoint
+    double previous_speed = 0;     // forwards, px per frame (NaN: unknown)
     bool skimming = false;  // the open contact's strike waits for the foot to move with the belt
     bool on = false;        // the last sample was on the belt
     bool contact_open = false;  // on the belt, or lifted for less than min_swing_s
