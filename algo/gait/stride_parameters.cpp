@@ -46,6 +46,61 @@ double stride_angle_deg(double flight_time_s, double step_length_m) {
   return std::atan(4.0 * h / step_length_m) * 180.0 / std::numbers::pi;
 }
 
+namespace {
+
+void set_lengths(std::optional<double> belt_speed_mps, Stride& s) {
+  if (belt_speed_mps) {
+    s.stride_length_m = *belt_speed_mps * s.stride_time_s;
+    s.step_length_m = *belt_speed_mps * s.step_time_s;
+    s.stride_angle_deg = stride_angle_deg(s.flight_time_s, s.step_length_m);
+  } else {
+    s.stride_length_m = s.step_length_m = s.stride_angle_deg = kNaN;
+  }
+}
+
+// Drops the entries whose `time` exceeds 1.5x the median (a tracking gap).
+void drop_gaps(std::vector<Stride>& strides, double Stride::*time) {
+  if (strides.empty()) return;
+  std::vector<double> times;
+  for (const Stride& s : strides)
+    times.push_back(s.*time);
+  std::nth_element(times.begin(), times.begin() + static_cast<long>(times.size() / 2), times.end());
+  const double median = times[times.size() / 2];
+  std::erase_if(strides, [&](const Stride& s) { return s.*time > 1.5 * median; });
+}
+
+}  // namespace
+
+std::vector<Stride> steps_from_events(std::span<const GaitEvent> events,
+                                      std::optional<double> belt_speed_mps) {
+  std::vector<Stride> steps;
+  for (const GaitEvent& strike : events) {
+    if (strike.type != GaitEventType::kFootStrike) continue;
+    const Side side = strike.side;
+    const Side other = side == kRight ? kLeft : kRight;
+    const GaitEvent* off = first_after(events, strike.time_s, side, GaitEventType::kToeOff);
+    const GaitEvent* other_strike =
+        first_after(events, strike.time_s, other, GaitEventType::kFootStrike);
+    if (!off || !other_strike) continue;
+    const GaitEvent* next = first_after(events, strike.time_s, side, GaitEventType::kFootStrike);
+    if (next && (next->time_s < other_strike->time_s || next->time_s < off->time_s)) continue;
+    Stride s;
+    s.side = side;
+    s.strike_s = strike.time_s;
+    s.toe_off_s = off->time_s;
+    s.other_strike_s = other_strike->time_s;
+    s.next_strike_s = kNaN;
+    s.step_time_s = other_strike->time_s - strike.time_s;
+    s.stride_time_s = 2.0 * s.step_time_s;
+    s.contact_time_s = off->time_s - strike.time_s;
+    s.flight_time_s = std::max(0.0, other_strike->time_s - off->time_s);
+    set_lengths(belt_speed_mps, s);
+    steps.push_back(s);
+  }
+  drop_gaps(steps, &Stride::step_time_s);
+  return steps;
+}
+
 std::vector<Stride> strides_from_events(std::span<const GaitEvent> events,
                                         std::optional<double> belt_speed_mps) {
   std::vector<Stride> strides;
@@ -69,22 +124,10 @@ std::vector<Stride> strides_from_events(std::span<const GaitEvent> events,
     s.contact_time_s = off->time_s - strike.time_s;
     s.flight_time_s = std::max(0.0, other_strike->time_s - off->time_s);
     s.step_time_s = other_strike->time_s - strike.time_s;
-    if (belt_speed_mps) {
-      s.stride_length_m = *belt_speed_mps * s.stride_time_s;
-      s.step_length_m = *belt_speed_mps * s.step_time_s;
-      s.stride_angle_deg = stride_angle_deg(s.flight_time_s, s.step_length_m);
-    } else {
-      s.stride_length_m = s.step_length_m = s.stride_angle_deg = kNaN;
-    }
+    set_lengths(belt_speed_mps, s);
     strides.push_back(s);
   }
-  if (strides.empty()) return strides;
-  std::vector<double> times;
-  for (const Stride& s : strides)
-    times.push_back(s.stride_time_s);
-  std::nth_element(times.begin(), times.begin() + static_cast<long>(times.size() / 2), times.end());
-  const double median = times[times.size() / 2];
-  std::erase_if(strides, [&](const Stride& s) { return s.stride_time_s > 1.5 * median; });
+  drop_gaps(strides, &Stride::stride_time_s);
   return strides;
 }
 

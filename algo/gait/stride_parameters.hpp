@@ -38,6 +38,14 @@ struct Stride {
 std::vector<Stride> strides_from_events(std::span<const GaitEvent> events,
                                         std::optional<double> belt_speed_mps);
 
+// For a clip too short to hold a complete stride (a runner passing by): the
+// whole steps, each a strike, its toe-off and the other foot's next strike
+// (with no strike of the same foot between), as Strides whose stride time is
+// taken as two steps (next_strike_s NaN). Steps longer than 1.5x the median
+// step time span a tracking gap and are dropped.
+std::vector<Stride> steps_from_events(std::span<const GaitEvent> events,
+                                      std::optional<double> belt_speed_mps);
+
 struct Stat {
   double mean = 0, sd = 0;  // NaN when n == 0; sd 0 when n == 1
   int n = 0;
@@ -45,6 +53,9 @@ struct Stat {
 
 struct GaitParameters {
   int strides = 0;
+  // When no stride is complete: the whole steps the parameters come from
+  // (steps_from_events; strides is then 0).
+  int steps = 0;
   Stat stride_frequency_hz, cadence_spm, stride_time_s, contact_time_s, flight_time_s, step_time_s,
       duty_factor, stride_length_m, step_length_m, stride_angle_deg;
 };

@@ -8,6 +8,7 @@ add_library(stridecam_segment STATIC
   luma_downsampler.cpp
   mask_kernels.cpp
   segmenter.cpp
+  segmenter_background_samples.cpp
   segmenter_cues.cpp
   segmenter_stages.cpp
 )

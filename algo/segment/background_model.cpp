@@ -122,6 +122,46 @@ void BackgroundModel::learn_from_single_image(ConstGrayView luma) {
   learned_frames_ = 1;
 }
 
+namespace {
+
+// The median of `v` (the mean of the two middle values when the count is
+// even); reorders `v`.
+int median_of(std::span<int> v) {
+  const std::size_t half = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(half), v.end());
+  const int upper = v[half];
+  if (v.size() % 2 == 1) return upper;
+  const int lower = *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(half));
+  return (lower + upper + 1) / 2;
+}
+
+}  // namespace
+
+void BackgroundModel::learn_from_samples(std::span<const std::uint8_t> samples, int count) {
+  const auto plane = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  STRIDECAM_CHECK(count >= 1 && samples.size() >= plane * static_cast<std::size_t>(count));
+  const auto n = static_cast<std::size_t>(count);
+  std::vector<int> values(n), deviations(n);  // Q7 luma; setup, not the per-frame path
+  // The floor is twice the noise floor: a compressed clip drifts by a few
+  // levels over its length, too slowly for the deviations' median to see.
+  const int floor = std::min<int>(params_.limit_min_q7 * 2, params_.limit_max_q7);
+  const double limit_per_mad = match_sigmas_ * 1.4826;
+  for (std::size_t i = 0; i < plane; ++i) {
+    for (std::size_t k = 0; k < n; ++k)
+      values[k] = samples[k * plane + i] << 7;
+    const int median = median_of(values);
+    for (std::size_t k = 0; k < n; ++k)
+      deviations[k] = std::abs(values[k] - median);
+    const auto limit = static_cast<int>(std::lround(limit_per_mad * median_of(deviations)));
+    mean0_[i] = static_cast<std::int16_t>(median);
+    limit0_[i] = static_cast<std::int16_t>(std::clamp<int>(limit, floor, params_.limit_max_q7));
+    mean1_[i] = mean0_[i];
+    limit1_[i] = params_.limit_new_q7;
+    weight1_[i] = 0;
+  }
+  learned_frames_ = count;
+}
+
 void BackgroundModel::set_input_transform(float gain, float offset) {
   params_.gain_half_q15 = to_q(std::clamp(gain, 0.5F, 1.99F) / 2.0F, kQ15);
   params_.offset_q7 =

@@ -101,6 +101,13 @@ class BackgroundModel {
   void finish_learning();
   // The remedy when no empty frames exist: one known background image.
   void learn_from_single_image(ConstGrayView luma);
+  // The remedy for a clip that shows a runner passing by in every frame:
+  // `count` planes (width x height each, back to back) spread over the clip.
+  // Each pixel's mean is their median, which a runner covering the pixel in
+  // fewer than half of them leaves at the background; its limit is k x
+  // 1.4826 x their median absolute deviation (sigma of Gaussian noise), at
+  // least twice the configured floor. Needs count >= 1 (checked).
+  void learn_from_samples(std::span<const std::uint8_t> samples, int count);
 
   // Dense planes (stride == width): luma, gate, foreground and contrast (see
   // classify_and_update_neon). The shadow test runs on `shadow` rows only.

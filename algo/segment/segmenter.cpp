@@ -86,6 +86,8 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
 void Segmenter::restart_learning() {
   if (width_ == 0) return;
   model_.begin_learning();
+  background_samples_.clear();
+  background_sample_count_ = 0;
   learning_seen_ = 0;
   moving_frames_ = 0;
   frame_index_ = 0;
@@ -117,13 +119,17 @@ Status Segmenter::set_background(ConstGrayView luma) {
   take_brightness_reference();
   refresh_background_edges(0, height_);
   calibrate_texture_threshold(false);  // one image says nothing about noise
+  start_tracking_on_given_background();
+  return Status::ok();
+}
+
+void Segmenter::start_tracking_on_given_background() {
   std::fill(gate_.begin(), gate_.end(), kGateOpen);
   runner_found_ = false;
   frames_since_runner_ = 1 << 20;
   zone_valid_ = false;
   clear_outputs();
   phase_ = SegmentationPhase::kTracking;
-  return Status::ok();
 }
 
 Result<SegmentationFrame> Segmenter::process(ConstGrayView luma) {

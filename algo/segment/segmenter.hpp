@@ -72,6 +72,15 @@ class Segmenter {
   // The remedy for a session without empty frames: a known empty image at the
   // input size replaces the learning phase; tracking starts with the next frame.
   Status set_background(ConstGrayView luma);
+  // The remedy for a clip that shows a runner passing by from its first
+  // frame: feed it frames from across the clip, then learn the background
+  // from them (BackgroundModel::learn_from_samples: each pixel's median and
+  // spread); tracking starts with the next frame. Any number of frames may
+  // be fed: at most kMaxBackgroundSamples, evenly spaced, are kept (every
+  // 2^n-th). Errors: those of process() for a bad frame; no frame fed.
+  static constexpr int kMaxBackgroundSamples = 64;
+  Status add_background_sample(ConstGrayView luma);
+  Status set_background_from_samples();
   // Starts a new learning phase (a new session).
   void restart_learning();
 
@@ -95,6 +104,8 @@ class Segmenter {
   void add_two_sided_texture_cue(int y, const PixelBox& near);
   void refresh_background_edges(int first_row, int rows);
   void calibrate_texture_threshold(bool from_noise);
+  void start_tracking_on_given_background();
+  std::size_t emptiest_background_sample() const;
   void select_runner(const PixelBox& search);
   void fill_holes();
   void derive_maps();
@@ -142,6 +153,12 @@ class Segmenter {
   // The brightness transform: gain_ x input + offset_ (luma levels).
   float gain_ = 1.0F;
   float offset_ = 0.0F;
+
+  // Background samples (add_background_sample): reduced, smoothed frames.
+  std::vector<std::uint8_t> background_samples_;
+  int background_sample_count_ = 0;
+  int background_sample_stride_ = 1;  // every this many fed frames is kept
+  int background_frames_fed_ = 0;
 
   // Learning and presence detection.
   int learning_seen_ = 0;

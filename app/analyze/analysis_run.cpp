@@ -48,23 +48,21 @@ Status load_background(const std::string& path, const VideoInfo& video, FrameTra
 }
 
 // A clip that starts with the runner in view (a runner filmed passing by, not
-// on a treadmill) often ends empty: its last frame is the next best background.
-Result<std::vector<std::uint8_t>> read_last_frame(const AnalyzeOptions& options,
-                                                  const VideoInfo& info) {
+// on a treadmill): frames from across it give the background, each pixel's
+// median (Segmenter::add_background_sample). Its last frame alone, as before,
+// left her tracked in 1 of 47 frames of the bundled outdoor clip: a
+// compressed clip's grain drifts by a few levels from frame to frame.
+Status learn_background_from_clip(const AnalyzeOptions& options, FrameTracking& tracking) {
   auto opened = open_video(options.video_path, options.fps_override);
   if (!opened) return opened.status();
-  std::vector<std::uint8_t> last(static_cast<std::size_t>(info.width) *
-                                 static_cast<std::size_t>(info.height));
   Frame frame;
   for (;;) {
     const Status s = opened.value()->next(frame);
-    if (s.code() == StatusCode::kEndOfStream) return last;
+    if (s.code() == StatusCode::kEndOfStream) break;
     if (!s) return s;
-    for (int y = 0; y < info.height; ++y) {
-      std::copy_n(frame.luma.row(y), info.width,
-                  last.data() + static_cast<std::size_t>(y) * info.width);
-    }
+    STRIDECAM_RETURN_IF_ERROR(tracking.add_background_sample(frame.luma));
   }
+  return tracking.set_background_from_samples();
 }
 
 Status write_model_file(const std::string& dir, const std::string& text) {
@@ -79,9 +77,10 @@ Status write_model_file(const std::string& dir, const std::string& text) {
 
 namespace {
 
-Result<AnalysisReport> analyse_once(
-    const AnalyzeOptions& options, const std::vector<std::uint8_t>* background,
-    void (*progress)(void* ctx, std::int64_t done, std::int64_t total), void* progress_ctx) {
+Result<AnalysisReport> analyse_once(const AnalyzeOptions& options, bool background_from_clip,
+                                    void (*progress)(void* ctx, std::int64_t done,
+                                                     std::int64_t total),
+                                    void* progress_ctx) {
   // Output first: a run that cannot write should fail before minutes of work.
   STRIDECAM_RETURN_IF_ERROR(prepare_output_directory(options.out_dir));
   std::optional<CameraCalibration> calibration;
@@ -99,9 +98,8 @@ Result<AnalysisReport> analyse_once(
   STRIDECAM_RETURN_IF_ERROR(tracking.configure(options, info.width, info.height, info.fps));
   if (!options.background_path.empty()) {
     STRIDECAM_RETURN_IF_ERROR(load_background(options.background_path, info, tracking));
-  } else if (background != nullptr) {
-    STRIDECAM_RETURN_IF_ERROR(
-        tracking.set_background({background->data(), info.width, info.height, info.width}));
+  } else if (background_from_clip) {
+    STRIDECAM_RETURN_IF_ERROR(learn_background_from_clip(options, tracking));
   }
   if (calibration)
     STRIDECAM_RETURN_IF_ERROR(check_calibration_fits(*calibration, info.width, info.height));
@@ -141,6 +139,7 @@ Result<AnalysisReport> analyse_once(
   STRIDECAM_RETURN_IF_ERROR(write_model_file(options.out_dir, tracking.model_text()));
   report.valid_frames = gait->valid_frames;
   report.strides = gait->strides;
+  report.steps = gait->steps;
   return report;
 }
 
@@ -150,19 +149,15 @@ Result<AnalysisReport> run_analysis(const AnalyzeOptions& options,
                                     void (*progress)(void* ctx, std::int64_t done,
                                                      std::int64_t total),
                                     void* progress_ctx) {
-  auto first = analyse_once(options, nullptr, progress, progress_ctx);
+  auto first = analyse_once(options, false, progress, progress_ctx);
   if (first || first.status().code() != StatusCode::kFailedPrecondition ||
       !options.background_path.empty()) {
     return first;
   }
-  // No empty treadmill at the start: try the clip's last frame as the background.
-  auto opened = open_video(options.video_path, options.fps_override);
-  if (!opened) return opened.status();
-  auto last = read_last_frame(options, opened.value()->info());
-  if (!last) return last.status();
-  auto second = analyse_once(options, &last.value(), progress, progress_ctx);
+  // No empty treadmill at the start: learn the background from the whole clip.
+  auto second = analyse_once(options, true, progress, progress_ctx);
   if (!second && second.status().code() == StatusCode::kFailedPrecondition) return first;
-  if (second) second->background_from_last_frame = true;
+  if (second) second->background_from_clip = true;
   return second;
 }
 

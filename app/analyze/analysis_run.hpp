@@ -13,7 +13,10 @@ struct AnalysisReport {
   std::int64_t frames = 0;
   std::int64_t valid_frames = 0;
   int strides = 0;
-  bool background_from_last_frame = false;  // the clip had no empty frames at its start
+  int steps = 0;  // without a complete stride: the whole steps measured
+  // The clip had no empty frames at its start: its background was learned
+  // from frames across it.
+  bool background_from_clip = false;
   double fps = 0;
 };
 

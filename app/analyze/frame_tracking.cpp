@@ -42,6 +42,14 @@ Status FrameTracking::set_background(ConstGrayView luma) {
   return stages_.set_background(luma);
 }
 
+Status FrameTracking::add_background_sample(ConstGrayView luma) {
+  return stages_.add_background_sample(luma);
+}
+
+Status FrameTracking::set_background_from_samples() {
+  return stages_.set_background_from_samples();
+}
+
 bool FrameTracking::learned_background() const {
   return stages_.segmenter().phase() == SegmentationPhase::kTracking;
 }

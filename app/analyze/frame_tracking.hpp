@@ -23,6 +23,9 @@ class FrameTracking {
                    std::uint64_t tracker_seed = TrackerConfig{}.seed);
   // An empty-treadmill image at the input size, for clips without empty frames.
   Status set_background(ConstGrayView luma);
+  // Or frames from across the clip (TrackingStages::add_background_sample).
+  Status add_background_sample(ConstGrayView luma);
+  Status set_background_from_samples();
   // Appends one TrackedFrame for `luma` to `out` (invalid when untracked).
   Status process(ConstGrayView luma, std::vector<TrackedFrame>& out);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "algo/gait/belt_line.hpp"
@@ -283,15 +284,34 @@ Result<GaitAnalysis> analyze_gait(std::span<const TrackedFrame> frames,
   std::optional<double> speed;
   if (std::isfinite(out.belt_speed_mps)) speed = out.belt_speed_mps;
   out.strides = strides_from_events(out.events, speed);
-  if (out.strides.empty()) {
+  if (!out.strides.empty()) {
+    out.all = summarize_strides(out.strides, std::nullopt);
+    out.side[kRight] = summarize_strides(out.strides, kRight);
+    out.side[kLeft] = summarize_strides(out.strides, kLeft);
+    return out;
+  }
+  // A runner passing by may show whole steps but no complete stride.
+  const std::vector<Stride> steps = steps_from_events(out.events, speed);
+  if (steps.empty()) {
     return Status::error(StatusCode::kNotFound,
-                         "the runner never completes a stride in the video (%zu gait events "
-                         "found; a stride needs two strikes of one foot)",
+                         "the runner never completes a step in the video (%zu gait events "
+                         "found; a step needs a foot strike, its toe-off and the other foot's "
+                         "strike)",
                          out.events.size());
   }
-  out.all = summarize_strides(out.strides, std::nullopt);
-  out.side[kRight] = summarize_strides(out.strides, kRight);
-  out.side[kLeft] = summarize_strides(out.strides, kLeft);
+  out.all = summarize_strides(steps, std::nullopt);
+  out.side[kRight] = summarize_strides(steps, kRight);
+  out.side[kLeft] = summarize_strides(steps, kLeft);
+  for (GaitParameters* p : {&out.all, &out.side[kRight], &out.side[kLeft]}) {
+    p->steps = p->strides;
+    p->strides = 0;
+  }
+  char note[192];
+  std::snprintf(note, sizeof note,
+                "no complete stride in the video: the parameters come from %d whole step%s, a "
+                "stride taken as two steps; no gait-cycle curves",
+                out.all.steps, out.all.steps == 1 ? "" : "s");
+  out.notes.push_back(note);
   return out;
 }
 

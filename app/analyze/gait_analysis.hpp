@@ -37,7 +37,9 @@ struct GaitAnalysis {
   std::vector<std::string> notes;  // human sentences for the summary and report
 };
 
-// Fails (one sentence) when no runner was tracked or no stride is complete.
+// Fails (one sentence) when no runner was tracked or not even one step is
+// whole. Without a complete stride the parameters come from whole steps
+// (GaitParameters::steps, a note says so) and `strides` stays empty.
 Result<GaitAnalysis> analyze_gait(std::span<const TrackedFrame> frames, const AnalysisScene& scene);
 
 }  // namespace stridecam

@@ -59,6 +59,7 @@ Result<GaitOutputsReport> write_gait_outputs(std::span<const TrackedFrame> frame
   GaitOutputsReport r;
   r.valid_frames = a.valid_frames;
   r.strides = a.all.strides;
+  r.steps = a.all.steps;
   r.events = static_cast<int>(a.events.size());
   return r;
 }

@@ -18,6 +18,7 @@ namespace stridecam {
 struct GaitOutputsReport {
   std::int64_t valid_frames = 0;
   int strides = 0;
+  int steps = 0;  // without a complete stride: the whole steps measured
   int events = 0;
 };
 

@@ -26,6 +26,7 @@ void stat(std::string& out, const char* key, const Stat& s, int decimals, const 
 void parameters(std::string& out, const GaitParameters& p, const char* indent) {
   out += indent;
   out += "\"strides\": " + std::to_string(p.strides) + ",\n" + indent;
+  if (p.steps > 0) out += "\"steps\": " + std::to_string(p.steps) + ",\n" + indent;
   stat(out, "stride_frequency_hz", p.stride_frequency_hz, 4, indent);
   out += ",\n" + std::string(indent);
   stat(out, "cadence_spm", p.cadence_spm, 2, indent);

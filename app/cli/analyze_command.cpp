@@ -25,14 +25,22 @@ int run_analyze_command(int argc, char** argv) {
     print_error("analyze", report.status().message());
     return kExitFailure;
   }
-  if (report->background_from_last_frame) {
-    std::printf("no empty background at the start of the video: used its last frame instead\n");
+  if (report->background_from_clip) {
+    std::printf(
+        "no empty background at the start of the video: learned it from frames across the "
+        "clip (each pixel's median)\n");
   }
+  char gait[64];
+  if (report->strides == 0 && report->steps > 0)
+    std::snprintf(gait, sizeof gait, "no complete stride, %d whole step%s", report->steps,
+                  report->steps == 1 ? "" : "s");
+  else
+    std::snprintf(gait, sizeof gait, "%d strides", report->strides);
   std::printf(
-      "analyzed %lld frames at %.2f fps (%lld with a tracked runner, %d strides); results in %s "
+      "analyzed %lld frames at %.2f fps (%lld with a tracked runner, %s); results in %s "
       "(angles.csv, events.csv, summary.json, report.html)\n",
       static_cast<long long>(report->frames), report->fps,
-      static_cast<long long>(report->valid_frames), report->strides, options->out_dir.c_str());
+      static_cast<long long>(report->valid_frames), gait, options->out_dir.c_str());
   return kExitOk;
 }
 

@@ -34,6 +34,14 @@ Status TrackingStages::set_background(ConstGrayView luma) {
   return segmenter_->set_background(luma);
 }
 
+Status TrackingStages::add_background_sample(ConstGrayView luma) {
+  return segmenter_->add_background_sample(luma);
+}
+
+Status TrackingStages::set_background_from_samples() {
+  return segmenter_->set_background_from_samples();
+}
+
 Result<TrackingStep> TrackingStages::process(ConstGrayView luma) {
   Result<SegmentationFrame> seg = segmenter_->process(luma);
   if (!seg) return seg.status();

@@ -45,6 +45,10 @@ class TrackingStages {
   void restart();
   // An empty-treadmill image at the input size, for clips without empty frames.
   Status set_background(ConstGrayView luma);
+  // Or frames from across a clip that shows the runner passing by from its
+  // start (Segmenter::add_background_sample), then set_background_from_samples().
+  Status add_background_sample(ConstGrayView luma);
+  Status set_background_from_samples();
   // Errors: those of Segmenter::process (wrong size, no empty background).
   Result<TrackingStep> process(ConstGrayView luma);
 

@@ -91,5 +91,37 @@ TEST(StrideParameters, TooFewEventsGiveNoStride) {
   EXPECT_TRUE(std::isnan(p.contact_time_s.mean));
 }
 
+// A runner passing by: right strike 0.10, toe-off 0.33, left strike 0.45,
+// left toe-off 0.68, then out of view: one whole step, no complete stride.
+TEST(StrideParameters, StepsWithoutACompleteStrideGiveTheirTiming) {
+  const std::vector<GaitEvent> e = {{kRight, GaitEventType::kFootStrike, 0.10, 0},
+                                    {kRight, GaitEventType::kToeOff, 0.33, 0},
+                                    {kLeft, GaitEventType::kFootStrike, 0.45, 0},
+                                    {kLeft, GaitEventType::kToeOff, 0.68, 0}};
+  EXPECT_TRUE(strides_from_events(e, 3.5).empty());
+  const auto steps = steps_from_events(e, 3.5);
+  ASSERT_EQ(steps.size(), 1U);
+  EXPECT_EQ(steps[0].side, kRight);
+  EXPECT_NEAR(steps[0].contact_time_s, 0.23, 1e-12);
+  EXPECT_NEAR(steps[0].flight_time_s, 0.12, 1e-12);
+  EXPECT_NEAR(steps[0].step_time_s, 0.35, 1e-12);
+  EXPECT_NEAR(steps[0].stride_time_s, 0.70, 1e-12);  // taken as two steps
+  EXPECT_TRUE(std::isnan(steps[0].next_strike_s));
+  EXPECT_NEAR(steps[0].step_length_m, 3.5 * 0.35, 1e-12);
+  const GaitParameters p = summarize_strides(steps, std::nullopt);
+  EXPECT_NEAR(p.cadence_spm.mean, 60.0 / 0.35, 1e-9);
+  EXPECT_NEAR(p.duty_factor.mean, 0.23 / 0.70, 1e-9);
+  // Regular running: a step from every strike that has its toe-off and the
+  // other foot's strike after it; a step across a lost strike is dropped.
+  auto running = regular_running(4, 0.7, 0.23);
+  EXPECT_EQ(steps_from_events(running, std::nullopt).size(), 7U);
+  std::erase_if(running, [](const GaitEvent& g) {
+    return g.side == kLeft && g.type == GaitEventType::kFootStrike &&
+           std::abs(g.time_s - 1.05) < 1e-9;
+  });
+  for (const Stride& st : steps_from_events(running, std::nullopt))
+    EXPECT_NEAR(st.step_time_s, 0.35, 1e-9);
+}
+
 }  // namespace
 }  // namespace stridecam

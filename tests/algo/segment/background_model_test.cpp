@@ -129,6 +129,40 @@ TEST_F(BackgroundModelTest, SingleImageGivesAUsableModel) {
   EXPECT_EQ(foreground_count(), kW * kH);
 }
 
+// Nine samples of a clip a runner passes through: pixel 0 is covered in
+// four of them, pixel 1 flickers by +-10 levels, the rest stays at 100.
+TEST_F(BackgroundModelTest, SamplesGiveEachPixelItsMedianAndSpread) {
+  constexpr int kSamples = 9;
+  const std::size_t plane = kW * kH;
+  std::vector<std::uint8_t> samples(plane * kSamples, 100);
+  for (int k = 0; k < kSamples; ++k) {
+    if (k % 2 == 1) samples[k * plane + 0] = 220;  // the runner, in 4 of 9
+    samples[k * plane + 1] = static_cast<std::uint8_t>(k % 2 == 0 ? 90 : 110);
+  }
+  model_.learn_from_samples(samples, kSamples);
+  EXPECT_EQ(model_.learned_frames(), kSamples);
+  EXPECT_EQ(model_.mean0()[0], 100 * 128);  // not pulled towards the runner
+  EXPECT_EQ(model_.mean0()[1], 90 * 128);   // five 90s, four 110s
+  // Pixel 1's deviations: five 0s, four 20s, median 0: the floor. Pixel 0
+  // likewise. A pixel whose every sample deviates has a wider limit:
+  const std::int16_t floor = model_.limit0()[2];
+  EXPECT_EQ(floor, 2 * model_.params().limit_min_q7);
+  EXPECT_EQ(model_.limit0()[0], floor);
+  // Every sample 6 levels off a median of 100: the limit is 2.5 x 1.4826 x 6.
+  for (int k = 0; k < kSamples; ++k)
+    samples[k * plane + 3] = static_cast<std::uint8_t>(k == 4 ? 100 : (k % 2 == 0 ? 94 : 106));
+  model_.learn_from_samples(samples, kSamples);
+  EXPECT_EQ(model_.mean0()[3], 100 * 128);
+  EXPECT_NEAR(model_.limit0()[3], 2.5 * 1.4826 * 6 * 128, 2);
+  step(100);
+  EXPECT_EQ(fg_[0], 0);
+  EXPECT_EQ(fg_[1], 0xFF);  // 10 levels above its median, 4 allowed
+  EXPECT_EQ(fg_[3], 0);
+  EXPECT_EQ(foreground_count(), 1);
+  step(220);
+  EXPECT_EQ(foreground_count(), kW * kH);
+}
+
 TEST(MixtureParams, RatesFollowTimeConstantsInFrames) {
   SegmenterConfig c;
   c.frame_rate_hz = 120.0F;

@@ -188,6 +188,34 @@ TEST(Segmenter, ReportsARunnerPresentFromTheFirstFrameAndAcceptsABackgroundImage
   EXPECT_GT(f1_score(r->silhouette, run.scene.truth()), 0.9);
 }
 
+// A runner passing by, in view in every frame of the clip: the frames give
+// the background (each pixel's median) and then the silhouettes. 150 frames
+// overflow the 64 kept samples twice (every 4th frame ends up kept).
+TEST(Segmenter, LearnsTheBackgroundFromAClipARunnerPassesThrough) {
+  SceneRun run;
+  ASSERT_TRUE(run.seg.configure(test_config(), 320, 240).is_ok());
+  EXPECT_EQ(run.seg.set_background_from_samples().code(), StatusCode::kFailedPrecondition);
+  constexpr int kFrames = 150;
+  auto pass = [&](int t) {
+    run.options.runner_visible = true;
+    run.options.leg_phase_rad = 0.3F * static_cast<float>(t);
+    run.options.runner_x = 30.0F + 260.0F * static_cast<float>(t) / kFrames;
+    return run.scene.render(run.options);
+  };
+  for (int t = 0; t < kFrames; ++t)
+    ASSERT_TRUE(run.seg.add_background_sample(pass(t)).is_ok());
+  ASSERT_TRUE(run.seg.set_background_from_samples().is_ok());
+  EXPECT_EQ(run.seg.phase(), SegmentationPhase::kTracking);
+  double worst = 1.0;
+  for (int t = 0; t < kFrames; t += 5) {
+    auto r = run.seg.process(pass(t));
+    ASSERT_TRUE(r.is_ok()) << r.status().message();
+    ASSERT_TRUE(r->runner_found) << "frame " << t;
+    worst = std::min(worst, f1_score(r->silhouette, run.scene.truth()));
+  }
+  EXPECT_GT(worst, 0.9);
+}
+
 TEST(Segmenter, OutputsAgreeWithEachOther) {
   SceneRun run;
   ASSERT_TRUE(run.seg.configure(test_config(), 320, 240).is_ok());

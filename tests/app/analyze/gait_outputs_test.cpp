@@ -185,15 +185,46 @@ TEST(GaitOutputs, ARunnerTrackedInTooFewFramesIsAnErrorThatCountsThem) {
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
-TEST(GaitOutputs, NoCompleteStrideIsAnErrorAndWritesNothing) {
+TEST(GaitOutputs, NoWholeStepIsAnErrorAndWritesNothing) {
   SKIP_WITHOUT_DATA();
-  const std::string dir = testing::fresh_test_dir("gait_outputs_no_stride");
-  const auto clip = testing::mocap_clip(0.3, 0.5);  // about one step
+  const std::string dir = testing::fresh_test_dir("gait_outputs_no_step");
+  // 0.3-0.8 s: a right toe-off and a left strike, but no strike with its
+  // toe-off and the other foot's next strike.
+  const auto clip = testing::mocap_clip(0.3, 0.5);
   auto r = write_gait_outputs(clip.frames, scene_for(clip), dir);
   ASSERT_FALSE(r.is_ok());
-  EXPECT_NE(r.status().message().find("never completes a stride"), std::string::npos)
+  EXPECT_NE(r.status().message().find("never completes a step"), std::string::npos)
       << r.status().message();
   EXPECT_TRUE(fs::is_empty(dir));
+}
+
+// A runner passing by (the bundled outdoor clip) can show a whole step and
+// no complete stride: its timing is reported, from the steps, and said so.
+TEST(GaitOutputs, AWholeStepWithoutACompleteStrideGivesItsTimingAgainstTheForcePlate) {
+  SKIP_WITHOUT_DATA();
+  const std::string dir = testing::fresh_test_dir("gait_outputs_one_step");
+  // 0.05-0.9 s: right strike 0.260, toe-off 0.493, left strike 0.617 (force
+  // plate); the next right strike (0.967) is outside.
+  const auto clip = testing::mocap_clip(0.05, 0.85);
+  auto r = write_gait_outputs(clip.frames, scene_for(clip), dir);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  EXPECT_EQ(r->strides, 0);
+  const std::string summary = slurp(fs::path(dir) / "summary.json");
+  EXPECT_EQ(json_number(summary, "strides"), 0);
+  EXPECT_EQ(json_number(summary, "steps"), 1);
+  // The markers put this trial's right strikes 19 ms before the plate's
+  // (0.241 s for 0.260, 0.948 for 0.967, however the clip is cut), which
+  // lengthens this contact and step by as much.
+  EXPECT_NEAR(json_number(summary, "contact_time_s"), 0.4933 - 0.2600, 0.025);
+  EXPECT_NEAR(json_number(summary, "flight_time_s"), 0.6167 - 0.4933, 0.008);
+  const double step_s = 0.6167 - 0.2600;
+  EXPECT_NEAR(json_number(summary, "cadence_spm") / (60.0 / step_s), 1, 0.08);
+  EXPECT_NEAR(json_number(summary, "stride_frequency_hz"),
+              json_number(summary, "cadence_spm") / 120.0, 1e-3);
+  EXPECT_NEAR(json_number(summary, "duty_factor"),
+              json_number(summary, "contact_time_s") / json_number(summary, "stride_time_s"), 1e-3);
+  EXPECT_NE(summary.find("no complete stride in the video"), std::string::npos);
+  EXPECT_NE(summary.find("\"per_stride\": []"), std::string::npos);
 }
 
 TEST(GaitOutputs, OvergroundRunningReportsNoTreadmillParameters) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -134,6 +135,36 @@ TEST(Analyze, WritesOneRowPerFrameWithTheContractHeader) {
       run_command({STRIDECAM_BINARY, "analyze", video, "--out", dir + "/slow", "--fps", "59.94"});
   ASSERT_EQ(slow.exit_code, 0) << slow.err;
   EXPECT_EQ(read_lines(dir + "/slow/angles.csv")[2].substr(0, 11), "1,0.016683,");
+}
+#endif
+
+#if defined(STRIDECAM_OFFLINE_TOOLS)
+// Real footage (Sports2D's demo clip, ../shared/data/video): a runner passing
+// an outdoor fence, in view from the first frame, out of it for the last 12.
+// The background comes from the whole clip, she is tracked, and the summary
+// says it is not a treadmill and reports her one whole step.
+TEST(Analyze, RunsToCompletionOnTheRealOutdoorClip) {
+  const std::string video =
+      std::string(STRIDECAM_SHARED_DIR) + "/data/video/running-side-outdoor.mp4";
+  if (!fs::exists(video)) GTEST_SKIP() << "no " << video;
+  const std::string dir = fresh_test_dir("analyze_outdoor");
+  const auto r = run_command({STRIDECAM_BINARY, "analyze", video, "--out", dir + "/out"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("learned it from frames across the clip"), std::string::npos) << r.out;
+  const auto lines = read_lines(dir + "/out/angles.csv");
+  ASSERT_EQ(lines.size(), 48U);
+  int tracked = 0;
+  for (std::size_t i = 1; i < lines.size(); ++i)
+    tracked += lines[i].find(",1,") != std::string::npos;
+  EXPECT_GE(tracked, 25);  // of the 35 frames she is in view
+  std::ifstream in(dir + "/out/summary.json");
+  const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(summary.find("\"treadmill\": false"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"stride_length_m\": null"), std::string::npos);
+  EXPECT_NE(summary.find("\"belt_speed_mps\": null"), std::string::npos);
+  EXPECT_NE(summary.find("\"steps\": "), std::string::npos);
+  for (const char* file : {"events.csv", "report.html", "body_model.txt"})
+    EXPECT_TRUE(fs::exists(dir + "/out/" + file)) << file;
 }
 #endif
 
