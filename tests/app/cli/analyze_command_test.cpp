@@ -46,7 +46,7 @@ void write_y4m(const std::string& path, int frames, std::size_t cut_bytes = 0,
   std::ofstream(path, std::ios::binary) << data;
 }
 
-std::vector<std::string> read_lines(const std::string& path) {
+[[maybe_unused]] std::vector<std::string> read_lines(const std::string& path) {
   std::ifstream in(path);
   std::vector<std::string> lines;
   for (std::string l; std::getline(in, l);)
