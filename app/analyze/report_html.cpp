@@ -62,6 +62,11 @@ const Row kRows[] = {
     {"Stride angle (deg)", &GaitParameters::stride_angle_deg, 2, &PublishedNorm::stride_angle_deg},
 };
 
+constexpr const char* kAngleConventions =
+    "<p class=\"meta\">Angles in degrees in the runner's frame (contract section 1): segments "
+    "from vertical, + forward; hip = thigh + trunk, knee = thigh &minus; shank (+ flexed), "
+    "ankle = foot &minus; shank &minus; 90 (+ dorsiflexed).</p>\n";
+
 std::string parameter_table(const GaitAnalysis& a) {
   std::string s =
       "<table id=\"parameters\"><thead><tr><th>Parameter</th><th>Right</th>"
@@ -80,6 +85,15 @@ std::string parameter_table(const GaitAnalysis& a) {
   for (std::size_t i = 0; i < std::size(kPublishedNorms); ++i)
     s += "<td class=\"na\"></td>";
   s += "</tr>\n";
+  if (a.all.steps > 0) {
+    std::snprintf(strides, sizeof strides,
+                  "<tr><td>Whole steps</td><td>%d</td><td>%d</td><td>%d</td>", a.side[kRight].steps,
+                  a.side[kLeft].steps, a.all.steps);
+    s += strides;
+    for (std::size_t i = 0; i < std::size(kPublishedNorms); ++i)
+      s += "<td class=\"na\"></td>";
+    s += "</tr>\n";
+  }
   for (const Row& r : kRows) {
     s += std::string("<tr><td>") + r.label + "</td>" + cell(a.side[kRight].*r.stat, r.decimals) +
          cell(a.side[kLeft].*r.stat, r.decimals) + cell(a.all.*r.stat, r.decimals);
@@ -87,8 +101,10 @@ std::string parameter_table(const GaitAnalysis& a) {
       s += r.norm ? cell(n.*r.norm, r.decimals) : cell(NAN, 0);
     s += "</tr>\n";
   }
-  s += "</tbody></table>\n<p class=\"meta\">Mean &plusmn; SD over complete strides. Published "
-       "columns:";
+  s += a.all.steps > 0 ? "</tbody></table>\n<p class=\"meta\">Mean &plusmn; SD over whole steps "
+                         "(no stride is complete; a stride taken as two steps). Published columns:"
+                       : "</tbody></table>\n<p class=\"meta\">Mean &plusmn; SD over complete "
+                         "strides. Published columns:";
   for (const PublishedNorm& n : kPublishedNorms) {
     char buf[256];
     std::snprintf(buf, sizeof buf, " %.2f m/s: %s.", n.speed_mps, n.source);
@@ -139,15 +155,17 @@ std::string format_report_html(const GaitAnalysis& a, const AnalysisScene& scene
     s += "</ul>\n";
   }
   s += "<h2>Spatio-temporal parameters</h2>\n" + parameter_table(a);
+  if (a.strides.empty()) {
+    s += "<p class=\"meta\" id=\"no-curves\">No complete stride in the video, so no angle "
+         "curves over the gait cycle (angles.csv has every tracked frame).</p>\n";
+    return s + kAngleConventions + "</body></html>\n";
+  }
   const CycleCurves curves = cycle_curves(a);
   s += "<p class=\"key\">Mean &plusmn; 1 SD over strides:<span style=\"background:#c0392b\">"
        "</span>right<span style=\"background:#2062b0\"></span>left; dashed: toe-off</p>\n";
   s += "<h2>Segment angles over the gait cycle</h2>\n" + plots(curves, kCycTrunk, kCycFoot);
   s += "<h2>Joint angles over the gait cycle</h2>\n" + plots(curves, kCycHip, kCycAnkle);
-  s += "<p class=\"meta\">Angles in degrees in the runner's frame (contract section 1): segments "
-       "from vertical, + forward; hip = thigh + trunk, knee = thigh &minus; shank (+ flexed), "
-       "ankle = foot &minus; shank &minus; 90 (+ dorsiflexed).</p>\n</body></html>\n";
-  return s;
+  return s + kAngleConventions + "</body></html>\n";
 }
 
 }  // namespace stridecam

@@ -225,6 +225,11 @@ TEST(GaitOutputs, AWholeStepWithoutACompleteStrideGivesItsTimingAgainstTheForceP
               json_number(summary, "contact_time_s") / json_number(summary, "stride_time_s"), 1e-3);
   EXPECT_NE(summary.find("no complete stride in the video"), std::string::npos);
   EXPECT_NE(summary.find("\"per_stride\": []"), std::string::npos);
+  const std::string html = slurp(fs::path(dir) / "report.html");
+  EXPECT_NE(html.find("<td>Whole steps</td><td>1</td><td>0</td><td>1</td>"), std::string::npos);
+  EXPECT_NE(html.find("over whole steps"), std::string::npos);
+  EXPECT_NE(html.find("id=\"no-curves\""), std::string::npos);
+  EXPECT_EQ(html.find("<svg"), std::string::npos);  // no empty cycle plots
 }
 
 TEST(GaitOutputs, OvergroundRunningReportsNoTreadmillParameters) {
