@@ -107,7 +107,7 @@ Result<ScenarioRow> run_real_clip() {
       std::string(STRIDECAM_SHARED_DIR) + "/data/video/running-side-outdoor.mp4";
   auto clip = open_plain_video(path);
   if (!clip) return clip.status();
-  // Keep every frame: the last one (empty background) is the remedy's image.
+  // Keep every frame: they are fed twice (learning, then the remedy).
   std::vector<std::vector<std::uint8_t>> frames;
   const int w = clip.value()->width(), h = clip.value()->height();
   for (;;) {
@@ -136,11 +136,14 @@ Result<ScenarioRow> run_real_clip() {
     refused = both.segmenter().process(view(i)).status();
   }
   row.note = refused.is_ok() ? "runner-in-view NOT detected"
-                             : "runner-in-view detected; --background last frame";
-  // 2. The remedy: the last (empty) frame as background, then the whole clip.
+                             : "runner-in-view detected; background from the clip's frames";
+  // 2. The remedy analyze uses: the background from frames across the clip
+  // (Segmenter::add_background_sample), then the whole clip.
   SideBySide remedied;
   STRIDECAM_RETURN_IF_ERROR(remedied.configure(config_for(clip.value()->fps()), w, h));
-  STRIDECAM_RETURN_IF_ERROR(remedied.segmenter().set_background(view(frames.size() - 1)));
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    STRIDECAM_RETURN_IF_ERROR(remedied.segmenter().add_background_sample(view(i)));
+  STRIDECAM_RETURN_IF_ERROR(remedied.segmenter().set_background_from_samples());
   for (std::size_t i = 0; i < frames.size(); ++i) {
     auto step = remedied.step(view(i), {}, nullptr, nullptr);
     if (!step) return step.status();
