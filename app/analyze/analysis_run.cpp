@@ -52,6 +52,11 @@ Status load_background(const std::string& path, const VideoInfo& video, FrameTra
 // median (Segmenter::add_background_sample). Its last frame alone, as before,
 // left her tracked in 1 of 47 frames of the bundled outdoor clip: a
 // compressed clip's grain drifts by a few levels from frame to frame.
+// Below this fraction of tracked frames a background from the clip is taken
+// to have absorbed the runner (the outdoor clip: 31 of 47; a treadmill clip
+// without empty frames: 0).
+constexpr double kMinTrackedFractionWithClipBackground = 0.25;
+
 Status learn_background_from_clip(const AnalyzeOptions& options, FrameTracking& tracking) {
   auto opened = open_video(options.video_path, options.fps_override);
   if (!opened) return opened.status();
@@ -125,6 +130,20 @@ Result<AnalysisReport> analyse_once(const AnalyzeOptions& options, bool backgrou
     return Status::error(StatusCode::kFailedPrecondition,
                          "the video ends before the empty background was learned (%lld frames)",
                          static_cast<long long>(report.frames));
+  }
+  if (background_from_clip) {
+    // A runner who stays on the same pixels (a treadmill) is part of the
+    // clip's median: then almost nothing is tracked, and the remedy is an
+    // empty-treadmill image, not a verdict on the runner.
+    const auto valid = std::count_if(tracked.begin(), tracked.end(),
+                                     [](const TrackedFrame& t) { return t.valid; });
+    if (static_cast<double>(valid) <
+        kMinTrackedFractionWithClipBackground * static_cast<double>(report.frames)) {
+      return Status::error(StatusCode::kFailedPrecondition,
+                           "a background from the whole clip tracks the runner in only %lld of "
+                           "%lld frames",
+                           static_cast<long long>(valid), static_cast<long long>(report.frames));
+    }
   }
 
   AnalysisScene scene = scene_from_options(options, info.fps, info.width, info.height);

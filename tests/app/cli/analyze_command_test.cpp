@@ -139,6 +139,21 @@ TEST(Analyze, WritesOneRowPerFrameWithTheContractHeader) {
 #endif
 
 #if defined(STRIDECAM_OFFLINE_TOOLS)
+// A treadmill clip with the runner in view from its first frame: the
+// background from the whole clip holds the runner, so analyze asks for an
+// empty-treadmill image instead of reporting that no runner was found.
+TEST(Analyze, ATreadmillClipWithoutEmptyFramesAsksForABackgroundImage) {
+  const std::string dir = fresh_test_dir("analyze_no_empty_start");
+  auto clip = synth::scenario_by_name("quick");
+  ASSERT_TRUE(clip.is_ok());
+  clip->empty_s = 0;
+  clip->seconds = 3;
+  ASSERT_TRUE(synth::generate_clip(*clip, dir + "/clip").is_ok());
+  const auto r =
+      run_command({STRIDECAM_BINARY, "analyze", dir + "/clip/video.y4m", "--out", dir + "/out"});
+  expect_clean_failure(r, 1, "give an empty-treadmill image with --background IMAGE", dir + "/out");
+}
+
 // Real footage (Sports2D's demo clip, ../shared/data/video): a runner passing
 // an outdoor fence, in view from the first frame, out of it for the last 12.
 // The background comes from the whole clip, she is tracked, and the summary
