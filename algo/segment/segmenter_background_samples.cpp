@@ -29,9 +29,10 @@ Status Segmenter::add_background_sample(ConstGrayView luma) {
     if (fed % background_sample_stride_ != 0) return Status::ok();
   }
   reduce(luma);
-  std::copy(model_input_.begin(), model_input_.end(),
-            background_samples_.begin() +
-                static_cast<std::ptrdiff_t>(plane * static_cast<std::size_t>(background_sample_count_)));
+  std::copy(
+      model_input_.begin(), model_input_.end(),
+      background_samples_.begin() +
+          static_cast<std::ptrdiff_t>(plane * static_cast<std::size_t>(background_sample_count_)));
   ++background_sample_count_;
   return Status::ok();
 }
