@@ -73,6 +73,12 @@ inline constexpr double kMinBeltSpeedFootLengthsPerS = 1.0;
 // The ball of the foot at this fraction of the heel-toe sole line (the
 // metatarsal heads; the generator's and RBDS001's feet put them at 0.78-0.85).
 inline constexpr double kBallOfFootFraction = 0.85;
+// The lowest frame rate the tracker and the event detector were measured at
+// (the benchmark's 60 fps clip). Below it analyze says its numbers are rough:
+// on the real 30 fps outdoor clip, tracker seeds 1-8 gave contact times of
+// 0.11-0.29 s and 3 of the 8 found no whole step.
+inline constexpr double kMinMeasuredFps = 60.0;
+
 // The ball of the foot on the heel-toe sole line (image y, either unit).
 inline double ball_of_foot_y(double heel_y, double toe_y) {
   return heel_y + kBallOfFootFraction * (toe_y - heel_y);

@@ -278,6 +278,14 @@ Result<GaitAnalysis> analyze_gait(std::span<const TrackedFrame> frames,
     return Status::error(StatusCode::kNotFound, "no runner was found in the video");
   }
   STRIDECAM_RETURN_IF_ERROR(smooth_angles(frames, scene.fps, out));
+  if (scene.fps < kMinMeasuredFps) {
+    char note[192];
+    std::snprintf(note, sizeof note,
+                  "at %.0f fps, below the %.0f fps the tracking and the gait events were measured "
+                  "at, treat the angles and parameters as rough",
+                  scene.fps, kMinMeasuredFps);
+    out.notes.push_back(note);
+  }
   std::vector<ContactInterval> contacts[2];
   STRIDECAM_RETURN_IF_ERROR(find_events(frames, scene.fps, scene.treadmill, out, contacts));
   find_scale_and_speed(frames, scene, contacts, out);

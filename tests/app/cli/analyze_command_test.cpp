@@ -178,6 +178,7 @@ TEST(Analyze, RunsToCompletionOnTheRealOutdoorClip) {
   EXPECT_NE(summary.find("\"stride_length_m\": null"), std::string::npos);
   EXPECT_NE(summary.find("\"belt_speed_mps\": null"), std::string::npos);
   EXPECT_NE(summary.find("\"steps\": "), std::string::npos);
+  EXPECT_NE(summary.find("at 30 fps, below the 60 fps"), std::string::npos);
   for (const char* file : {"events.csv", "report.html", "body_model.txt"})
     EXPECT_TRUE(fs::exists(dir + "/out/" + file)) << file;
 }
