@@ -47,16 +47,16 @@ Status load_background(const std::string& path, const VideoInfo& video, FrameTra
 #endif
 }
 
-// A clip that starts with the runner in view (a runner filmed passing by, not
-// on a treadmill): frames from across it give the background, each pixel's
-// median (Segmenter::add_background_sample). Its last frame alone, as before,
-// left her tracked in 1 of 47 frames of the bundled outdoor clip: a
-// compressed clip's grain drifts by a few levels from frame to frame.
 // Below this fraction of tracked frames a background from the clip is taken
 // to have absorbed the runner (the outdoor clip: 31 of 47; a treadmill clip
 // without empty frames: 0).
 constexpr double kMinTrackedFractionWithClipBackground = 0.25;
 
+// A clip that starts with the runner in view (a runner filmed passing by, not
+// on a treadmill): frames from across it give the background, each pixel's
+// median (Segmenter::add_background_sample). Its last frame alone, as before,
+// left her tracked in 1 of 47 frames of the bundled outdoor clip: a
+// compressed clip's grain drifts by a few levels from frame to frame.
 Status learn_background_from_clip(const AnalyzeOptions& options, FrameTracking& tracking) {
   auto opened = open_video(options.video_path, options.fps_override);
   if (!opened) return opened.status();
