@@ -46,7 +46,7 @@ struct BenchOptions {
 struct ScenarioResult {
   double event_mae_ms = 0;
   int missed = 0, false_events = 0;
-  double stride_freq_err_pct = 0, contact_err_pct = 0, flight_err_pct = 0;
+  double stride_freq_err_pct = 0, contact_err_pct = 0, flight_err_pct = 0, duty_err_pct = 0;
   double stride_len_err_pct = 0, stride_len_est_err_pct = 0, stride_len_height_err_pct = 0;
   double raw_rmse_deg = 0, smoothed_rmse_deg = 0;
 };
@@ -217,6 +217,7 @@ Result<ScenarioResult> run_scenario(const BenchOptions& o) {
       pct(given->all.stride_frequency_hz.mean, truth.summary["stride_frequency_hz"]);
   r.contact_err_pct = pct(given->all.contact_time_s.mean, truth.summary["contact_time_s"]);
   r.flight_err_pct = pct(given->all.flight_time_s.mean, truth.summary["flight_time_s"]);
+  r.duty_err_pct = pct(given->all.duty_factor.mean, truth.summary["duty_factor"]);
   r.stride_len_err_pct = pct(given->all.stride_length_m.mean, truth.summary["stride_length_m"]);
 
   AnalysisScene calibrated;
@@ -236,16 +237,16 @@ Result<ScenarioResult> run_scenario(const BenchOptions& o) {
 
   std::printf(
       "%-15s events %3zu/%3zu  MAE %5.2f ms (bias %+5.2f)  missed %d false %d | "
-      "f %+.2f%%  contact %.2f%%  flight %.2f%%  L(given) %.2f%%  L(calibration, "
+      "f %+.2f%%  contact %.2f%%  flight %.2f%%  duty %.2f%%  L(given) %.2f%%  L(calibration, "
       "%.3f m/s) %.2f%%  L(height, %.3f m/s, %.0f vs %.0f px/m) %.2f%% | joint RMSE raw "
       "%.2f deg, smoothed %.2f deg | belt %.1f px (truth %.1f)\n",
       o.scenario.c_str(), m.errors_s.size(), truth.events.size(), r.event_mae_ms, 1e3 * m.mean_s(),
       r.missed, r.false_events,
       100 * (given->all.stride_frequency_hz.mean / truth.summary["stride_frequency_hz"] - 1),
-      r.contact_err_pct, r.flight_err_pct, r.stride_len_err_pct, est->belt_speed_mps,
-      r.stride_len_est_err_pct, height->belt_speed_mps, height->px_per_m, truth.px_per_m,
-      r.stride_len_height_err_pct, r.raw_rmse_deg, r.smoothed_rmse_deg, given->belt_line_y_px,
-      truth.belt_line_y_px);
+      r.contact_err_pct, r.flight_err_pct, r.duty_err_pct, r.stride_len_err_pct,
+      est->belt_speed_mps, r.stride_len_est_err_pct, height->belt_speed_mps, height->px_per_m,
+      truth.px_per_m, r.stride_len_height_err_pct, r.raw_rmse_deg, r.smoothed_rmse_deg,
+      given->belt_line_y_px, truth.belt_line_y_px);
   return r;
 }
 
@@ -324,11 +325,15 @@ int run_analysis_bench(int argc, char** argv) {
     worst.stride_freq_err_pct = std::max(worst.stride_freq_err_pct, r->stride_freq_err_pct);
     worst.contact_err_pct = std::max(worst.contact_err_pct, r->contact_err_pct);
     worst.flight_err_pct = std::max(worst.flight_err_pct, r->flight_err_pct);
+    worst.duty_err_pct = std::max(worst.duty_err_pct, r->duty_err_pct);
     worst.stride_len_err_pct = std::max(worst.stride_len_err_pct, r->stride_len_err_pct);
     worst.stride_len_est_err_pct =
         std::max(worst.stride_len_est_err_pct, r->stride_len_est_err_pct);
   }
-  if (count > 1) std::printf("(all scenarios: mean MAE, summed counts, worst errors)\n");
+  if (count > 1) {
+    std::printf("(all scenarios: mean MAE, summed counts, worst errors; duty factor %.2f%%)\n",
+                worst.duty_err_pct);
+  }
   std::printf(
       "analysis event_mae_ms=%.2f missed=%d false=%d stride_freq_err_pct=%.2f "
       "contact_err_pct=%.2f flight_err_pct=%.2f stride_len_err_pct=%.2f "
