@@ -35,7 +35,8 @@ int run_analyze_command(int argc, char** argv) {
     std::snprintf(gait, sizeof gait, "no complete stride, %d whole step%s", report->steps,
                   report->steps == 1 ? "" : "s");
   else
-    std::snprintf(gait, sizeof gait, "%d strides", report->strides);
+    std::snprintf(gait, sizeof gait, "%d stride%s", report->strides,
+                  report->strides == 1 ? "" : "s");
   std::printf(
       "analyzed %lld frames at %.2f fps (%lld with a tracked runner, %s); results in %s "
       "(angles.csv, events.csv, summary.json, report.html)\n",
