@@ -1,7 +1,6 @@
 # Thin: CLI sub-commands, the offline analysis, the session state machine
 # (device/), the protocol (protocol/) and the phone viewer (viewer/).
 add_subdirectory(protocol)
-add_subdirectory(tracking)
 add_subdirectory(device)
 
 add_library(stridecam_app STATIC
@@ -11,7 +10,6 @@ add_library(stridecam_app STATIC
   analyze/cycle_curves.cpp
   analyze/events_csv.cpp
   analyze/frame_tracking.cpp
-  analyze/gait_analysis.cpp
   analyze/gait_outputs.cpp
   analyze/overlay_video.cpp
   analyze/report_html.cpp
@@ -30,7 +28,7 @@ add_library(stridecam_app STATIC
 )
 target_link_libraries(stridecam_app PUBLIC stridecam_core stridecam_camera stridecam_gpio stridecam_storage
                                            stridecam_gait stridecam_segment stridecam_track stridecam_body
-                                           stridecam_device stridecam_link stridecam_tracking
+                                           stridecam_device stridecam_link stridecam_pipeline
                                            stridecam::opencv_imgproc)
 # Finding checkerboards and Zhang's calibration need OpenCV calib3d/imgcodecs,
 # which only the host (offline) build has; reading a calibration file and

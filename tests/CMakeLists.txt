@@ -44,3 +44,6 @@ add_subdirectory(synth)  # the library everywhere, the tool and its tests offlin
 if(STRIDECAM_OFFLINE_TOOLS)
   add_subdirectory(bench)
 endif()
+
+# The layering of the source tree (which folder may include which).
+add_test(NAME layering_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})

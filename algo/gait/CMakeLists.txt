@@ -4,6 +4,7 @@ add_library(stridecam_gait STATIC
   belt_line.cpp
   belt_speed.cpp
   fixed_lag_smoother.cpp
+  gait_analysis.cpp
   gait_events.cpp
   live_angle_smoother.cpp
   live_gait_detector.cpp
@@ -13,4 +14,4 @@ add_library(stridecam_gait STATIC
   stride_parameters.cpp
   stride_totals.cpp
 )
-target_link_libraries(stridecam_gait PUBLIC stridecam_core Eigen3::Eigen)
+target_link_libraries(stridecam_gait PUBLIC stridecam_body stridecam_core Eigen3::Eigen)

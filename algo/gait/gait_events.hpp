@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "algo/core/status.hpp"
-#include "algo/gait/body_angles.hpp"
+#include "algo/body/body_angles.hpp"
 
 namespace stridecam {
 

@@ -8,7 +8,7 @@
 #include <cstdint>
 
 #include "algo/core/status.hpp"
-#include "algo/gait/body_angles.hpp"
+#include "algo/body/body_angles.hpp"
 #include "algo/gait/fixed_lag_smoother.hpp"
 
 namespace stridecam {

@@ -137,7 +137,7 @@ Result<SegmentationFrame> Segmenter::process(ConstGrayView luma) {
   if (phase_ == SegmentationPhase::kNoEmptyBackground) {
     return Status::error(StatusCode::kFailedPrecondition,
                          "the runner was in view from the first frame, so there is no empty "
-                         "background to learn; give an empty-treadmill image (--background IMAGE)");
+                         "background to learn");
   }
   reduce(luma);
   if (phase_ == SegmentationPhase::kLearning) {
@@ -145,7 +145,7 @@ Result<SegmentationFrame> Segmenter::process(ConstGrayView luma) {
     if (phase_ == SegmentationPhase::kNoEmptyBackground) {
       return Status::error(StatusCode::kFailedPrecondition,
                            "someone moved in view during %d of %d learning frames: no empty "
-                           "background; start with the treadmill empty or give --background IMAGE",
+                           "background; start with the treadmill empty",
                            moving_frames_, learning_seen_);
     }
   } else {

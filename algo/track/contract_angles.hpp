@@ -6,7 +6,7 @@
 #include <array>
 
 #include "algo/body/body_model.hpp"
-#include "algo/gait/body_angles.hpp"
+#include "algo/body/body_angles.hpp"
 
 namespace stridecam {
 

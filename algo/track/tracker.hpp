@@ -24,7 +24,7 @@
 #include "algo/body/proportional_model.hpp"
 #include "algo/core/image_view.hpp"
 #include "algo/core/status.hpp"
-#include "algo/gait/body_angles.hpp"
+#include "algo/body/body_angles.hpp"
 #include "algo/track/body_pose.hpp"
 #include "algo/track/leg_identity.hpp"
 #include "algo/track/pose_cost.hpp"

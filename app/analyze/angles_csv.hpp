@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "algo/gait/body_angles.hpp"
+#include "algo/body/body_angles.hpp"
 
 namespace stridecam {
 

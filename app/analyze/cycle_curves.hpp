@@ -5,7 +5,7 @@
 
 #include <array>
 
-#include "app/analyze/gait_analysis.hpp"
+#include "algo/gait/gait_analysis.hpp"
 
 namespace stridecam {
 

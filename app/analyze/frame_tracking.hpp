@@ -11,8 +11,8 @@
 #include "algo/core/status.hpp"
 #include "algo/track/tracker_config.hpp"
 #include "app/analyze/analyze_options.hpp"
-#include "app/analyze/tracked_frame.hpp"
-#include "app/tracking/tracking_stages.hpp"
+#include "algo/gait/tracked_frame.hpp"
+#include "algo/pipeline/tracking_stages.hpp"
 
 namespace stridecam {
 

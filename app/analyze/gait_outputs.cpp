@@ -2,9 +2,9 @@
 
 #include <filesystem>
 
+#include "algo/gait/gait_analysis.hpp"
 #include "app/analyze/angles_csv.hpp"
 #include "app/analyze/events_csv.hpp"
-#include "app/analyze/gait_analysis.hpp"
 #include "app/analyze/report_html.hpp"
 #include "app/analyze/summary_json.hpp"
 #include "drivers/storage/atomic_file.hpp"
@@ -27,8 +27,17 @@ Result<GaitOutputsReport> write_gait_outputs(std::span<const TrackedFrame> frame
                                              const AnalysisScene& scene, const std::string& out_dir,
                                              const OverlayRequest& overlay) {
   auto analyzed = analyze_gait(frames, scene);
-  if (!analyzed) return analyzed.status();
-  const GaitAnalysis& a = analyzed.value();
+  if (!analyzed) {
+    if (!(scene.fps > 0))
+      return Status::error(StatusCode::kInvalidArgument, "the video has no frame rate: give --fps");
+    return analyzed.status();
+  }
+  GaitAnalysis& a = analyzed.value();
+  // The analysis names what is missing; analyze names the flags that give it.
+  for (std::string& note : a.notes)
+    if (note == kNoteNoBeltSpeedNorScale)
+      note =
+          "no belt speed: give --belt-speed, or --calibration or --subject-height to estimate it";
 
   AtomicFile angles, events, summary, report;
   STRIDECAM_RETURN_IF_ERROR(angles.open(out_dir, "angles.csv"));

@@ -11,7 +11,7 @@
 #include "algo/core/status.hpp"
 #include "app/analyze/analyze_options.hpp"
 #include "app/analyze/overlay_video.hpp"
-#include "app/analyze/tracked_frame.hpp"
+#include "algo/gait/tracked_frame.hpp"
 
 namespace stridecam {
 

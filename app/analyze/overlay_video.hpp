@@ -11,8 +11,8 @@
 #include <string>
 
 #include "algo/core/status.hpp"
-#include "app/analyze/gait_analysis.hpp"
-#include "app/analyze/tracked_frame.hpp"
+#include "algo/gait/gait_analysis.hpp"
+#include "algo/gait/tracked_frame.hpp"
 #include "app/calibrate/camera_calibration.hpp"
 
 namespace stridecam {

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "app/analyze/gait_analysis.hpp"
+#include "algo/gait/gait_analysis.hpp"
 
 namespace stridecam {
 

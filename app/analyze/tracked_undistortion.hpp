@@ -11,7 +11,7 @@
 
 #include "algo/body/body_model.hpp"
 #include "algo/core/status.hpp"
-#include "app/analyze/tracked_frame.hpp"
+#include "algo/gait/tracked_frame.hpp"
 #include "app/calibrate/camera_calibration.hpp"
 
 namespace stridecam {

@@ -5,8 +5,8 @@ add_library(stridecam_device STATIC
   device_command.cpp
   device_config.cpp
   device_controller.cpp
+  led_pattern.cpp
   gait_files.cpp
-  libcamera_device_camera.cpp
   link_session_sink.cpp
   session_pipeline.cpp
   session_recorder.cpp
@@ -16,5 +16,5 @@ add_library(stridecam_device STATIC
   tracking_processor.cpp
 )
 target_link_libraries(stridecam_device PUBLIC stridecam_core stridecam_camera stridecam_gpio
-                                              stridecam_storage stridecam_board stridecam_link
-                                              stridecam_gait stridecam_tracking Threads::Threads)
+                                              stridecam_storage stridecam_board stridecam_board_devices stridecam_link
+                                              stridecam_gait stridecam_pipeline Threads::Threads)

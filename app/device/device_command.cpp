@@ -9,18 +9,15 @@
 
 #include "app/device/device_config.hpp"
 #include "app/device/device_controller.hpp"
-#include "app/device/libcamera_device_camera.hpp"
 #include "app/device/link_session_sink.hpp"
 #include "app/device/session_pipeline.hpp"
 #include "app/device/session_recorder.hpp"
 #include "app/device/tracking_processor.hpp"
 #include "app/protocol/link_writer.hpp"
+#include "board/board_devices.hpp"
 #include "board/board_profile.hpp"
 #include "board/rpi4/board_constants.hpp"
 #include "board/systemd/service_notifier.hpp"
-#include "drivers/gpio/gpiod_button.hpp"
-#include "drivers/gpio/gpiod_led.hpp"
-#include "drivers/serial/termios_serial_port.hpp"
 #include "drivers/storage/session_store.hpp"
 
 namespace stridecam::device {
@@ -67,46 +64,18 @@ Result<DeviceConfig> configuration(int argc, char** argv) {
   return config;
 }
 
-struct Hardware {
-  std::unique_ptr<LibcameraDeviceCamera> camera;
-  std::unique_ptr<GpiodButton> button;
-  std::unique_ptr<GpiodLed> led;
-};
-
-// Opens every device and reports each one that is missing.
-bool open_hardware(const DeviceConfig& c, Hardware& hw) {
-  bool ok = true;
-  CameraSettings camera;
-  camera.width = c.camera_width;
-  camera.height = c.camera_height;
-  camera.fps = c.camera_fps;
-  if (const board::BoardProfile* p = board::find_board(c.board)) {
-    camera.sensor_width = p->sensor_width;
-    camera.sensor_height = p->sensor_height;
-  }
-  if (auto opened = LibcameraDeviceCamera::open(camera)) {
-    hw.camera = std::move(opened.value());
-  } else {
-    say(opened.status().message());
-    ok = false;
-  }
-  GpioLineSettings button{c.gpio_chip, static_cast<unsigned>(c.button_line), c.button_active_low};
-  if (auto opened = GpiodButton::open(button)) {
-    hw.button = std::move(opened.value());
-  } else {
-    say(opened.status().message());
-    ok = false;
-  }
-  GpioLineSettings led{c.gpio_chip, static_cast<unsigned>(c.led_line), c.led_active_low};
-  if (hw.button) {  // the LED shares the button's chip: no second message about it
-    if (auto opened = GpiodLed::open(led)) {
-      hw.led = std::move(opened.value());
-    } else {
-      say(opened.status().message());
-      ok = false;
-    }
-  }
-  return ok;
+// The board's devices as its configuration names them.
+board::BoardDeviceSettings board_device_settings(const DeviceConfig& c) {
+  board::BoardDeviceSettings s;
+  s.board = c.board;
+  s.camera.width = c.camera_width;
+  s.camera.height = c.camera_height;
+  s.camera.fps = c.camera_fps;
+  s.button = {c.gpio_chip, static_cast<unsigned>(c.button_line), c.button_active_low};
+  s.led = {c.gpio_chip, static_cast<unsigned>(c.led_line), c.led_active_low};
+  s.serial_device = c.serial_device;
+  s.serial_baud = static_cast<std::uint32_t>(c.serial_baud);
+  return s;
 }
 
 }  // namespace
@@ -118,8 +87,8 @@ int run_device_command(int argc, char** argv) {
     return config.status().code() == StatusCode::kInvalidArgument ? kExitUsage : kExitFailure;
   }
   const DeviceConfig& c = config.value();
-  Hardware hw;
-  if (!open_hardware(c, hw)) return kExitFailure;
+  board::BoardDevices hw;
+  if (!board::open_board_devices(board_device_settings(c), hw, say)) return kExitFailure;
 
   SessionStore store(c.session_dir);
   bool recording = true;
@@ -145,9 +114,7 @@ int run_device_command(int argc, char** argv) {
   // thread drains them into the port, so the camera never waits on the link.
   auto streamer = std::make_unique<protocol::LinkStreamer>();  // ~45 KB, once
   protocol::LinkSessionSink link(*streamer, {.baud = static_cast<std::uint32_t>(c.serial_baud)});
-  drivers::TermiosSerialPort port(c.serial_device.c_str(),
-                                  static_cast<std::uint32_t>(c.serial_baud));
-  protocol::LinkWriter writer(*streamer, port);
+  protocol::LinkWriter writer(*streamer, *hw.serial);
   if (Status s = writer.start(); !s) {
     say(s.message());
     return kExitFailure;

@@ -14,7 +14,7 @@
 #include "drivers/gpio/button_debouncer.hpp"
 #include "drivers/gpio/button_input.hpp"
 #include "drivers/gpio/led_output.hpp"
-#include "drivers/gpio/led_pattern.hpp"
+#include "app/device/led_pattern.hpp"
 #include "drivers/gpio/monotonic_clock.hpp"
 
 namespace stridecam::device {

@@ -13,7 +13,7 @@
 
 #include "algo/body/body_model.hpp"
 #include "algo/core/status.hpp"
-#include "algo/gait/body_angles.hpp"
+#include "algo/body/body_angles.hpp"
 #include "drivers/camera/frame_source.hpp"
 
 namespace stridecam::device {

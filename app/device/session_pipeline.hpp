@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "algo/gait/live_gait_detector.hpp"
-#include "app/device/device_camera.hpp"
+#include "drivers/camera/device_camera.hpp"
 #include "app/device/frame_processor.hpp"
 #include "app/device/session_runner.hpp"
 #include "app/device/session_sink.hpp"

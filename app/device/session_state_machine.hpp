@@ -13,7 +13,7 @@
 #include <cstdint>
 
 #include "app/device/session_sink.hpp"
-#include "drivers/gpio/led_pattern.hpp"
+#include "app/device/led_pattern.hpp"
 
 namespace stridecam::device {
 

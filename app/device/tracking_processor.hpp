@@ -15,7 +15,7 @@
 
 #include "algo/track/tracker_config.hpp"
 #include "app/device/frame_processor.hpp"
-#include "app/tracking/tracking_stages.hpp"
+#include "algo/pipeline/tracking_stages.hpp"
 
 namespace stridecam::device {
 

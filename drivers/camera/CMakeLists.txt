@@ -1,4 +1,5 @@
 add_library(stridecam_camera STATIC
+  libcamera_device_camera.cpp
   libcamera_probe.cpp
   libcamera_source.cpp
   open_video.cpp

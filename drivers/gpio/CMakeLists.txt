@@ -7,6 +7,5 @@ add_library(stridecam_gpio STATIC
   fake_led.cpp
   gpiod_button.cpp
   gpiod_led.cpp
-  led_pattern.cpp
 )
 target_link_libraries(stridecam_gpio PUBLIC stridecam_core PRIVATE stridecam::gpiod)

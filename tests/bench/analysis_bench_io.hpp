@@ -11,7 +11,7 @@
 
 #include "algo/core/status.hpp"
 #include "algo/gait/gait_events.hpp"
-#include "app/analyze/tracked_frame.hpp"
+#include "algo/gait/tracked_frame.hpp"
 #include "app/calibrate/camera_calibration.hpp"
 
 namespace stridecam::bench {

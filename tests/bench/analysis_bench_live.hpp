@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "algo/gait/gait_events.hpp"
-#include "app/analyze/tracked_frame.hpp"
+#include "algo/gait/tracked_frame.hpp"
 #include "tests/algo/gait/fukuchi_trial.hpp"
 
 namespace stridecam::bench {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "algo/core/status.hpp"
-#include "app/analyze/tracked_frame.hpp"
+#include "algo/gait/tracked_frame.hpp"
 
 namespace stridecam::bench {
 

@@ -176,7 +176,9 @@ TEST(Segmenter, ReportsARunnerPresentFromTheFirstFrameAndAcceptsABackgroundImage
     last = run.step(t * 3).status();
   ASSERT_FALSE(last.is_ok());
   EXPECT_EQ(last.code(), StatusCode::kFailedPrecondition);
-  EXPECT_NE(last.message().find("--background"), std::string_view::npos) << last.message();
+  // It says what went wrong; which flag fixes it is the app's to say.
+  EXPECT_NE(last.message().find("no empty background"), std::string_view::npos) << last.message();
+  EXPECT_EQ(last.message().find("--"), std::string_view::npos) << last.message();
   EXPECT_EQ(run.seg.phase(), SegmentationPhase::kNoEmptyBackground);
   EXPECT_FALSE(run.step(99).is_ok());  // stays refused until told what the background is
 

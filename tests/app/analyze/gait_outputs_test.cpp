@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/analyze/gait_analysis.hpp"
+#include "algo/gait/gait_analysis.hpp"
 #include "tests/algo/gait/fukuchi_trial.hpp"
 #include "tests/app/analyze/mocap_frames.hpp"
 #include "tests/support/run_command.hpp"

@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "app/analyze/tracked_frame.hpp"
+#include "algo/gait/tracked_frame.hpp"
 
 namespace stridecam::testing {
 

@@ -47,3 +47,4 @@ stridecam_add_test(NAME gait_records_test SOURCES gait_records_test.cpp
                    LIBS stridecam_device stridecam_serial)
 stridecam_add_test(NAME link_session_sink_test SOURCES link_session_sink_test.cpp
                    LIBS stridecam_device)
+stridecam_add_test(NAME led_pattern_test SOURCES led_pattern_test.cpp LIBS stridecam_device)

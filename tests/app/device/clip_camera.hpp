@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "app/device/device_camera.hpp"
+#include "drivers/camera/device_camera.hpp"
 #include "drivers/gpio/monotonic_clock.hpp"
 
 namespace stridecam::device::testing {

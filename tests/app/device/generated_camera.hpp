@@ -10,7 +10,7 @@
 #include <functional>
 #include <vector>
 
-#include "app/device/device_camera.hpp"
+#include "drivers/camera/device_camera.hpp"
 #include "drivers/gpio/monotonic_clock.hpp"
 
 namespace stridecam::device::testing {

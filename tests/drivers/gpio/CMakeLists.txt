@@ -1,3 +1,2 @@
 stridecam_add_test(NAME button_debouncer_test SOURCES button_debouncer_test.cpp LIBS stridecam_gpio)
-stridecam_add_test(NAME led_pattern_test SOURCES led_pattern_test.cpp LIBS stridecam_gpio)
 stridecam_add_test(NAME gpiod_devices_test SOURCES gpiod_devices_test.cpp LIBS stridecam_gpio)

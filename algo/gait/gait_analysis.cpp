@@ -1,4 +1,4 @@
-#include "app/analyze/gait_analysis.hpp"
+#include "algo/gait/gait_analysis.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -239,8 +239,7 @@ void find_scale_and_speed(std::span<const TrackedFrame> frames, const AnalysisSc
     return;
   }
   if (out.scale_source == ScaleSource::kNone) {
-    out.notes.push_back(
-        "no belt speed: give --belt-speed, or --calibration or --subject-height to estimate it");
+    out.notes.push_back(std::string(kNoteNoBeltSpeedNorScale));
     return;
   }
   std::vector<double> speeds;
@@ -267,7 +266,7 @@ void find_scale_and_speed(std::span<const TrackedFrame> frames, const AnalysisSc
 Result<GaitAnalysis> analyze_gait(std::span<const TrackedFrame> frames,
                                   const AnalysisScene& scene) {
   if (!(scene.fps > 0)) {
-    return Status::error(StatusCode::kInvalidArgument, "the video has no frame rate: give --fps");
+    return Status::error(StatusCode::kInvalidArgument, "the video has no frame rate");
   }
   GaitAnalysis out;
   out.fps = scene.fps;

@@ -1,6 +1,6 @@
-#include "app/device/libcamera_device_camera.hpp"
+#include "drivers/camera/libcamera_device_camera.hpp"
 
-namespace stridecam::device {
+namespace stridecam {
 
 Result<std::unique_ptr<LibcameraDeviceCamera>> LibcameraDeviceCamera::open(
     const CameraSettings& settings) {
@@ -42,4 +42,4 @@ std::uint64_t LibcameraDeviceCamera::dropped_frames() const {
   return source_ != nullptr ? source_->dropped_frames() : 0;
 }
 
-}  // namespace stridecam::device
+}  // namespace stridecam

@@ -9,8 +9,8 @@
 #include <optional>
 #include <string>
 
+#include "algo/body/body_angles.hpp"
 #include "algo/body/body_model.hpp"
-#include "algo/gait/body_angles.hpp"
 
 namespace stridecam {
 

@@ -1,4 +1,4 @@
-// The camera as a session uses it: started when the runner presses the button,
+// The camera as a device session uses it: started when the runner presses the button,
 // stopped at the end of the session, restartable after it was lost. The live
 // implementation wraps LibcameraSource; tests use a generated-frame fake.
 #pragma once
@@ -8,7 +8,7 @@
 #include "algo/core/status.hpp"
 #include "drivers/camera/frame_source.hpp"
 
-namespace stridecam::device {
+namespace stridecam {
 
 class DeviceCamera {
  public:
@@ -30,4 +30,4 @@ class DeviceCamera {
   virtual std::uint64_t dropped_frames() const = 0;
 };
 
-}  // namespace stridecam::device
+}  // namespace stridecam

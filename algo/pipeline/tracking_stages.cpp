@@ -1,4 +1,4 @@
-#include "app/tracking/tracking_stages.hpp"
+#include "algo/pipeline/tracking_stages.hpp"
 
 #include <utility>
 

@@ -1,4 +1,4 @@
-#include "drivers/gpio/led_pattern.hpp"
+#include "app/device/led_pattern.hpp"
 
 #include <gtest/gtest.h>
 

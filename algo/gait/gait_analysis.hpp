@@ -7,13 +7,18 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "algo/core/status.hpp"
 #include "algo/gait/stride_parameters.hpp"
-#include "app/analyze/tracked_frame.hpp"
+#include "algo/gait/tracked_frame.hpp"
 
 namespace stridecam {
+
+// A note whose remedy is the caller's to name (a command-line flag, a setting).
+inline constexpr std::string_view kNoteNoBeltSpeedNorScale =
+    "no belt speed: neither given nor measurable without a metric scale";
 
 enum class BeltSpeedSource { kGiven, kEstimated, kNone };
 enum class ScaleSource { kCalibration, kSubjectHeight, kNone };

@@ -5,10 +5,10 @@
 
 #include <memory>
 
-#include "app/device/device_camera.hpp"
+#include "drivers/camera/device_camera.hpp"
 #include "drivers/camera/libcamera_source.hpp"
 
-namespace stridecam::device {
+namespace stridecam {
 
 class LibcameraDeviceCamera final : public DeviceCamera {
  public:
@@ -29,4 +29,4 @@ class LibcameraDeviceCamera final : public DeviceCamera {
   bool started_ = false;
 };
 
-}  // namespace stridecam::device
+}  // namespace stridecam
