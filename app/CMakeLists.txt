@@ -7,7 +7,6 @@ add_library(stridecam_app STATIC
   analyze/analysis_run.cpp
   analyze/analyze_options.cpp
   analyze/angles_csv.cpp
-  analyze/cycle_curves.cpp
   analyze/events_csv.cpp
   analyze/frame_tracking.cpp
   analyze/gait_outputs.cpp
@@ -15,7 +14,6 @@ add_library(stridecam_app STATIC
   analyze/report_html.cpp
   analyze/summary_json.cpp
   analyze/svg_plot.cpp
-  analyze/tracked_undistortion.cpp
   calibrate/camera_calibration.cpp
   cli/analyze_command.cpp
   cli/calibrate_command.cpp

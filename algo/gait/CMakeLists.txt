@@ -3,6 +3,7 @@ add_library(stridecam_gait STATIC
   banded_solver.cpp
   belt_line.cpp
   belt_speed.cpp
+  cycle_curves.cpp
   fixed_lag_smoother.cpp
   gait_analysis.cpp
   gait_events.cpp

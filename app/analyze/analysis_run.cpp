@@ -6,7 +6,7 @@
 
 #include "app/analyze/frame_tracking.hpp"
 #include "app/analyze/gait_outputs.hpp"
-#include "app/analyze/tracked_undistortion.hpp"
+#include "algo/pipeline/tracked_undistortion.hpp"
 #include "app/calibrate/camera_calibration.hpp"
 #include "drivers/camera/open_video.hpp"
 #include "drivers/storage/atomic_file.hpp"

@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "app/analyze/tracked_undistortion.hpp"
+#include "algo/pipeline/tracked_undistortion.hpp"
 #include "drivers/camera/open_video.hpp"
 #endif
 

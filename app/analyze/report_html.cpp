@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/analyze/cycle_curves.hpp"
+#include "algo/gait/cycle_curves.hpp"
 #include "app/analyze/published_norms.hpp"
 #include "app/analyze/svg_plot.hpp"
 

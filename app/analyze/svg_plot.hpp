@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "app/analyze/cycle_curves.hpp"
+#include "algo/gait/cycle_curves.hpp"
 
 namespace stridecam {
 

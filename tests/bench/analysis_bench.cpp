@@ -19,7 +19,7 @@
 #include "algo/gait/series_smoother.hpp"
 #include "algo/track/tracker_config.hpp"
 #include "algo/gait/gait_analysis.hpp"
-#include "app/analyze/tracked_undistortion.hpp"
+#include "algo/pipeline/tracked_undistortion.hpp"
 #include "tests/algo/gait/fukuchi_trial.hpp"
 #include "tests/algo/gait/tracking_noise.hpp"
 #include "tests/bench/analysis_bench_io.hpp"

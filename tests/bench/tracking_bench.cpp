@@ -31,7 +31,7 @@
 #include "tests/bench/tracking_bench_io.hpp"
 #include "tests/bench/tracking_bench_score.hpp"
 #if !STRIDECAM_TRACKING_BENCH_NO_SYNTH
-#include "app/analyze/tracked_undistortion.hpp"
+#include "algo/pipeline/tracked_undistortion.hpp"
 #include "algo/pipeline/tracking_stages.hpp"
 #include "tests/bench/analysis_bench_io.hpp"
 #include "tests/synth/generator.hpp"

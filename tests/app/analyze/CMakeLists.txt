@@ -5,8 +5,6 @@ stridecam_add_test(NAME gait_outputs_test SOURCES gait_outputs_test.cpp
                    LIBS stridecam_mocap_frames stridecam_app)
 stridecam_add_test(NAME calibration_test SOURCES calibration_file_test.cpp
                    LIBS stridecam_app)
-stridecam_add_test(NAME tracked_undistortion_test SOURCES tracked_undistortion_test.cpp
-                   LIBS stridecam_app)
 if(STRIDECAM_OFFLINE_TOOLS)
   stridecam_add_test(NAME board_calibration_test SOURCES board_calibration_test.cpp
                      LIBS stridecam_app OFFLINE)

@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "app/analyze/gait_outputs.hpp"
-#include "app/analyze/tracked_undistortion.hpp"
+#include "algo/pipeline/tracked_undistortion.hpp"
 #include "tests/algo/gait/fukuchi_trial.hpp"
 #include "tests/app/analyze/mocap_frames.hpp"
 #include "tests/support/run_command.hpp"

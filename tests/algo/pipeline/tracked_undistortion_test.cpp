@@ -1,6 +1,6 @@
 // analyze --calibration: tracked joints move to their undistorted positions
 // and the angles follow the contract's axes between them.
-#include "app/analyze/tracked_undistortion.hpp"
+#include "algo/pipeline/tracked_undistortion.hpp"
 
 #include <gtest/gtest.h>
 

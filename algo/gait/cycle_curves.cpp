@@ -1,4 +1,4 @@
-#include "app/analyze/cycle_curves.hpp"
+#include "algo/gait/cycle_curves.hpp"
 
 #include <cmath>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "app/analyze/tracked_undistortion.hpp"
+#include "algo/pipeline/tracked_undistortion.hpp"
 
 #include <cmath>
 

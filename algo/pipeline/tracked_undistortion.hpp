@@ -12,7 +12,7 @@
 #include "algo/body/body_model.hpp"
 #include "algo/core/status.hpp"
 #include "algo/gait/tracked_frame.hpp"
-#include "app/calibrate/camera_calibration.hpp"
+#include "algo/lens/lens_model.hpp"
 
 namespace stridecam {
 
