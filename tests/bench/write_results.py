@@ -28,6 +28,7 @@ BENCHES = [  # (name, file stem, bench arguments)
     ("tracking", "tracking", ["tracking"]),
     ("analysis", "analysis", ["analysis", "--scenario", "all"]),
 ]
+PROGRESS_RE = re.compile(r"[a-z-]+ bench: rendering \S+ \.\.\.\n")
 BEGIN = "<!-- results:begin -->"
 END = "<!-- results:end -->"
 
@@ -299,7 +300,7 @@ def load(args, set_name, stem, bench_args):
     if args.bench:
         cmd = [args.bench] + bench_args + (["--set", set_name] if set_name else [])
         print("running: " + " ".join(cmd), file=sys.stderr)
-        run = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        run = subprocess.run(cmd, stdout=subprocess.PIPE, text=True)  # progress stays on stderr
         if run.returncode != 0:
             print(f"write_results: {' '.join(cmd)} exited {run.returncode}", file=sys.stderr)
             return None
@@ -309,7 +310,9 @@ def load(args, set_name, stem, bench_args):
         print(f"write_results: {path} is missing or empty; skipped", file=sys.stderr)
         return None
     with open(path, encoding="utf-8") as f:
-        return f.read()
+        # A file saved with 2>&1 may have the progress lines ("tracking bench:
+        # rendering NAME ...") spliced into the middle of a table row.
+        return PROGRESS_RE.sub("", f.read())
 
 
 def main():
