@@ -1,4 +1,5 @@
-// Measured choices of the gait analysis, in one place (README: "Smoothing").
+// Measured choices of the gait analysis, in one place (docs/design/gait.md;
+// the measurements: docs/experiments.md).
 #pragma once
 
 #include <algorithm>
@@ -23,10 +24,9 @@ inline int live_smoothing_lag_frames(double fps) {
 inline constexpr double kMaxFilledGapS = 0.1;
 
 // A foot is on the belt while its heel or its ball is within this fraction of
-// the foot length of that point's stance level: 13 mm for a 26 cm foot. On the
-// RBDS001 markers vs force plate (fukuchi_events_test.cpp) 10-12 mm is best
-// (3.4-3.7 ms MAE); on the generator's nominal clip 0.05 beat 0.03 and 0.08
-// (tests/bench/analysis_bench.cpp, README "Gait events").
+// the foot length of that point's stance level: 13 mm for a 26 cm foot, near
+// the best on the RBDS001 markers (fukuchi_events_test.cpp) and the best of
+// those tried on the generator's nominal clip.
 inline constexpr double kContactThresholdPerFootLength = 0.05;
 // ... and at least this many sigmas of the smoothed foot points' noise (MAD
 // of second differences, scaled by the smoothing), so tracking jitter does
@@ -36,34 +36,26 @@ inline constexpr double kContactThresholdNoiseSigmas = 3.0;
 // sigmas of the smoothed foot points' noise (a Schmitt trigger): the
 // segmenter's silhouettes lift a stance foot's sole by a processing pixel now
 // and then, which split one stance into several and ended contacts early.
-// On RBDS001's markers the noise is 0.03 px and the margin all but vanishes
-// (gait_outputs_test: MAE 7.3 ms, flight within 5 %). Each point's stance
-// level is the belt line of the kStanceLevelHalfWindowS before and after
-// (about 1.4 strides each way), so a level that drifts with the light is
-// followed. Measured with stridecam-bench analysis --input tracker, tracker
-// seeds 1-5 (README "Gait events").
+// On clean markers the noise, and so the margin, all but vanishes. Each
+// point's stance level is the belt line of the kStanceLevelHalfWindowS before
+// and after (about 1.4 strides each way), so a level that drifts with the
+// light is followed.
 inline constexpr double kContactLeaveNoiseSigmas = 3.0;
 inline constexpr double kStanceLevelHalfWindowS = 1.0;
 // A toe-off is timed where the clearance rises through this fraction of the
 // foot length (or the contact threshold, if higher), not where it passes the
 // leave threshold: that threshold's noise margin grows with the tracked
-// points' noise, which put toe-offs 8.5 ms late at 60 fps and 7.3 ms early at
-// 240 fps. 0.08 is 0.6 px above nominal's leave threshold; on the RBDS001
-// markers event MAE 7.3 -> 6.7 ms (0.085 shortened their flight by 5.6 %);
-// through the tracker (seeds 1-5) scenarios with flight > 8 % off 13 -> 10
-// of 45 (README "Gait events").
+// points' noise, so toe-offs followed the frame rate (late at 60 fps, early
+// at 240). 0.08 sits just above nominal's leave threshold; higher shortened
+// flight on the markers.
 inline constexpr double kToeOffClearancePerFootLength = 0.08;
 // A foot that comes within the contact threshold while still moving forwards
 // at more than kSkimmingSpeedPerBeltSpeed of the belt's speed is skimming it
 // in late swing (the tracked heel a pixel low): its strike is timed where
 // its backward speed reaches kLandedSpeedPerBeltSpeed of the belt's
-// (GaitEventOptions::skim_speed, landed_speed). Such crossings came 55-75 ms
-// before the force plate's strike; other strikes are untouched. Through the
-// tracker (seeds 1-5, 10 scenarios) no scenario's event MAE rose and 11 of 50
-// fell (clean seed 5 7.56 -> 6.57 ms, missed 4 -> 2). Timed where the foot
-// stops moving forwards (landed 0) those strikes were still 25-30 ms early;
-// landed 0.3 left 5 scenarios with flight > 8 % off, 0.6 three (README
-// "Gait events").
+// (GaitEventOptions::skim_speed, landed_speed). Such crossings came tens of
+// ms before the force plate's strike; other strikes are untouched. A strike
+// timed where the foot merely stops moving forwards is still early.
 inline constexpr double kSkimmingSpeedPerBeltSpeed = 0.3;
 inline constexpr double kLandedSpeedPerBeltSpeed = 0.6;
 // The rule needs a moving belt: stance feet carried back at least this many
@@ -75,8 +67,7 @@ inline constexpr double kMinBeltSpeedFootLengthsPerS = 1.0;
 inline constexpr double kBallOfFootFraction = 0.85;
 // The lowest frame rate the tracker and the event detector were measured at
 // (the benchmark's 60 fps clip). Below it analyze says its numbers are rough:
-// on the real 30 fps outdoor clip, tracker seeds 1-8 gave contact times of
-// 0.11-0.29 s and 3 of the 8 found no whole step.
+// on the real 30 fps outdoor clip the result depends on the tracker's seed.
 inline constexpr double kMinMeasuredFps = 60.0;
 
 // The ball of the foot on the heel-toe sole line (image y, either unit).
@@ -84,14 +75,12 @@ inline double ball_of_foot_y(double heel_y, double toe_y) {
   return heel_y + kBallOfFootFraction * (toe_y - heel_y);
 }
 // Foot points are smoothed lightly before contact detection (bridging short
-// gaps); 20 Hz keeps the landing's corner (12 Hz moved strikes by ~1 ms more).
+// gaps); 20 Hz keeps the landing's corner.
 inline constexpr double kFootSmoothingCutoffHz = 20.0;
 // ... but at most a fifth of the frame rate (0.4 x Nyquist): at 60 fps 20 Hz
-// is two thirds of Nyquist and passes 75 % of the tracked points' noise,
-// which widened the thresholds and lengthened every contact. 12 Hz there took
-// the 60 fps clip's event MAE from 13.6-16.3 ms to 9.1-11.8 ms and the quick
-// clip's from 8.1-11.9 to 7.5-11.9 ms (stridecam-bench analysis --input
-// tracker, tracker seeds 1-5); from 100 fps up nothing changes.
+// is two thirds of Nyquist and passes most of the tracked points' noise,
+// which widened the thresholds and lengthened every contact; from 100 fps up
+// the cap changes nothing.
 inline double foot_smoothing_cutoff_hz(double fps) {
   return std::min(kFootSmoothingCutoffHz, fps / 5.0);
 }

@@ -36,10 +36,10 @@ struct GaitEventOptions {
   // A toe-off is timed where the clearance rises through this (the leave
   // threshold if 0), before or after the leave crossing that decides it: the
   // leave threshold's noise margin would otherwise time it later the noisier
-  // the clearance (60 fps toe-offs +8.5 ms, 240 fps -7.3 ms).
+  // the clearance (late at 60 fps, early at 240).
   double toe_off_threshold = 0;
   // A constant shift of strikes/toe-offs, seconds, for a threshold crossing
-  // that leads or lags the force-plate event (measured, see README).
+  // that leads or lags the force-plate event (measured: docs/experiments.md).
   double foot_strike_offset_s = 0;
   double toe_off_offset_s = 0;
   double min_contact_s = 0.08;  // shorter dips are a swinging foot brushing the line

@@ -10,9 +10,8 @@ namespace stridecam {
 namespace {
 
 constexpr float kRadPerDeg = 0.017453292519943295F;
-// Facing costs closer than this fraction of the lower one are screened again.
-// First screenings on the six scenarios, tracker seeds 1-5: the true facing
-// won by 5-77 % in 28 of 30, and lost by 2-3 % in the other two.
+// Facing costs closer than this fraction of the lower one are screened again:
+// a true facing that loses a first screening loses it narrowly.
 constexpr float kFacingRecheckMargin = 0.2F;
 
 }  // namespace
@@ -31,13 +30,10 @@ float Tracker::acquire(BodyPose* pose) {
 }
 
 // A screening swarm now and then leaves a leg that is swung far back (around
-// toe-off) in a wrong local fit: on the facing-left clip, tracker seeds 1 and
-// 5, the first frame's fit mismatched 671 and 685 pixels, the left shank
-// 60 deg off, and took six frames to recover (its foot r 0.982 and 0.980 over
-// the clip). One wide search of each leg over its range of motion (the lost-
-// leg search) found 581 and 586. Where it finds nothing better it leaves no
-// trace: the random sequence is rewound, so the tracking that follows is the
-// one without it.
+// toe-off) in a wrong local fit, which takes frames to recover. One wide
+// search of each leg over its range of motion (the lost-leg search) finds the
+// better fit. Where it finds nothing better it leaves no trace: the random
+// sequence is rewound, so the tracking that follows is the one without it.
 void Tracker::recheck_legs(BodyPose* pose) {
   const float before = static_cast<float>(cost_.full_mismatch(*pose));
   float after = before;
@@ -163,11 +159,10 @@ bool Tracker::generate_model() {
   float facing_cost[2] = {0, 0};
   for (int f = 0; f < facing_count; ++f)
     facing_cost[f] = try_model(facings[f], scales[0], nullptr);
-  // A screening swarm now and then misses the pose: on one low-contrast clip
-  // the true facing scored 1136 (its other seeds 864-905) and the mirrored
-  // model's 1079 won. A close call is screened once more; each facing keeps
-  // its better fit (screening only the loser again measured worse: the
-  // winner's second try also gives the scales a better pose to start from).
+  // A screening swarm now and then misses the pose, and the mirrored model
+  // wins. A close call is screened once more; each facing keeps its better
+  // fit (both are screened again: the winner's second try also gives the
+  // scales a better pose to start from).
   if (facing_count == 2 && std::abs(facing_cost[0] - facing_cost[1]) <
                                kFacingRecheckMargin * std::min(facing_cost[0], facing_cost[1])) {
     for (int f = 0; f < facing_count; ++f)

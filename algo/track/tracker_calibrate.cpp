@@ -1,7 +1,7 @@
 // Scale calibration. Model generation picks the stature from one silhouette
 // (four candidate scales, a small search each), and one frame can mislead it:
-// on the facing-left clip it chose a model 5 % too tall, whose ankles then
-// sat inside the shoes and tilted both feet ~15 degrees. After generation a
+// a model a few percent too tall puts its ankles inside the shoes and tilts
+// both feet. After generation a
 // stride of tracked frames is kept, and the stature is fitted to all of them
 // at once: each candidate re-poses every kept frame with a small search from
 // its tracked pose (the same seed for every candidate, so candidates differ
@@ -17,8 +17,7 @@ namespace {
 constexpr float kRadPerDeg = 0.017453292519943295F;
 
 // Candidate statures, relative to the generated one: a coarse pass, then a
-// fine pass around the best. Steps of 6 % were never chosen once the scales
-// were screened from one pose (six scenarios, tracker seeds 1-5).
+// fine pass around the best (larger steps were never chosen).
 constexpr float kCoarseSteps[] = {-0.03F, 0.03F};
 constexpr float kFineSteps[] = {-0.015F, 0.015F};
 

@@ -21,47 +21,40 @@ struct TrackerConfig {
   float pixels_per_metre = 0.0F;  // at the processing resolution
 
   // Per-frame budget (the default fits the 120 fps instruction budget).
-  int particles = 9;  // 10 before the foot stage; 9 keeps the frame within 6 M instructions
+  int particles = 9;  // keeps the frame, foot stage included, within 6 M instructions
   int iterations = 6;
   // The trunk stage draws the whole body per evaluation (~2x a leg
   // evaluation) and moves least between frames: a smaller swarm.
   int trunk_particles = 8;
   int trunk_iterations = 4;
-  int leg_passes = 1;  // 2 measured no better on nominal (r_min 0.954 vs 0.949) at 1.7x the cost
+  int leg_passes = 1;  // 2 was no better, at 1.7x the cost (docs/experiments.md)
   // The foot stage, after the leg stages: the shoe's rotation and its joint's
   // slack against the shank's ankle (each axis within +-ankle_slack_fraction
   // of the stature, moving at most ankle_slack_window_fraction per frame at
   // 120 fps; 3 px and 0.5 px at 110 px). A rigid ankle of published
-  // proportions tilted the nominal stance foot toe-up. Measured on the six
-  // scenarios (segmenter silhouettes): nominal feet r 0.984-0.989 -> 0.991-0.994
-  // and ankle RMSE 10.2-10.9 -> 5.9-6.6 deg, the lowest thigh/shank/foot r of
-  // any scenario 0.958-0.972 -> 0.982-0.986 (seeds 1-5; before: seeds 1-3
-  // for the nominal figures). A window of 0.05 px a frame gained little.
+  // proportions tilted the stance foot toe-up (docs/design/tracking.md).
   int foot_particles = 6;
   int foot_iterations = 4;
   // The budgets above are those of a 120 fps camera. A slower one leaves more
   // time per frame, so each stage's particles and iterations + 1 grow by
   // sqrt(120 / fps) (at most 2x the evaluations, at 60 fps): the tracker's
-  // share of the core stays that of 120 fps. Measured on the 60 fps clip
-  // (README "Frame rates").
+  // share of the core stays that of 120 fps (docs/design/tracking.md).
   bool budget_per_frame_period = true;
   float ankle_slack_fraction = 0.027F;
   float ankle_slack_window_fraction = 0.0045F;
   std::uint64_t seed = 1;
 
   // Temporal prior: cost pixels for a deviation of one window half-width
-  // (on top of the window around the prediction). Measured over the six
-  // scenarios on segmenter silhouettes, seeds 1-9: 0 gave swap episodes in
-  // 2 of 5 runs, 1 in 1 of 9 (r_min 0.938-0.976), 2 in 1 of 9, 5 in 1 of 4.
+  // (on top of the window around the prediction). Without it the legs swap
+  // more often; a heavier pull did no better.
   float prior_px = 1.0F;
   // Search half-widths per frame at 120 fps (scaled by 120 / fps), widened by
   // `velocity_window_gain` x the predicted per-frame change.
   float translation_window_px = 2.5F;
   float trunk_window_deg = 2.5F;
   // The pelvis relative to the trunk. A silhouette shows no pelvic landmark:
-  // searched at 2 degrees a frame, the pelvis angle measured 8.3 degrees RMSE
-  // after its bias (r -0.1, noise; truth sd 2.2) on the nominal clip; held at
-  // the tilt the acquisition found, 2.75 degrees, with the legs unchanged.
+  // searched, the pelvis angle is noise; 0 holds it at the tilt the
+  // acquisition found.
   float pelvis_window_deg = 0.0F;
   float thigh_window_deg = 5.0F;
   float shank_window_deg = 7.0F;
@@ -83,7 +76,7 @@ struct TrackerConfig {
   float floor_release_px_per_s = 2.0F;
 
   // Cost per pixel where the two legs overlap (see PoseSearch).
-  float leg_overlap_weight = 0.0F;  // measured: 0.3 and 0.6 raised swaps 1 -> 9 (nominal)
+  float leg_overlap_weight = 0.0F;  // off: a weight raised left/right swaps
   // Lost-leg recovery: when the silhouette left uncovered below the hips
   // exceeds factor x its running mean + margin, each leg gets a wide search.
   float lost_leg_factor = 1.6F;

@@ -71,13 +71,10 @@ double estimate_belt_speed(const Motion& m) {
 void synthesize_upper_body(Motion* m) {
   const double scale = m->subject_height_m / 1.81;
   // Hip-joint midpoint to the base of the head (chin height): Winter's
-  // greater trochanter (0.530 H) to chin (0.870 H), 0.340 H. It was 0.54 m
-  // (0.298 H), which with the head above it put the head top 0.431 H above
-  // the hips instead of Winter's 0.470 H: the rendered runner stood 1.73 m
-  // for a 1.81 m subject whose legs (real markers: hip joints at 0.527 H)
-  // are Winter's, and a model of published proportions could fit his trunk
-  // or his legs but not both (nominal hip joints 6-7 px low, hip angle
-  // RMSE 6.3-6.8 deg).
+  // greater trochanter (0.530 H) to chin (0.870 H), 0.340 H, so the rendered
+  // runner has the stature of the subject whose real legs (hip joints at
+  // 0.527 H) are Winter's: a model of published proportions must fit both
+  // his trunk and his legs (docs/experiments.md, "Generator").
   const double trunk_len = 0.615 * scale;
   const double upper_arm = 0.30 * scale;  // shoulder to elbow
   const double forearm = 0.26 * scale;    // elbow to wrist

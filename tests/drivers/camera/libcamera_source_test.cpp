@@ -1,6 +1,6 @@
 // The live camera driver on a machine without a camera: it must say so as a
 // Status, quickly, without crashing. (On a board with a camera this test skips;
-// the first run on a real Pi checks streaming, see README.)
+// the first run on a real Pi checks streaming, see docs/design/device.md.)
 #include "drivers/camera/libcamera_source.hpp"
 
 #include <gtest/gtest.h>
