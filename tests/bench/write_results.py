@@ -241,11 +241,6 @@ def readme_rows(results):
                     vals[set_name] = "?"
         rows.append((label, vals))
 
-    def seg_nominal(p):
-        cols = p["columns"]
-        first = p["rows"][0]
-        return f"{first[cols.index('ours_f1')]} ({first[0]})"
-
     def seg_min(p):
         kv = key_values(p["final"])
         f1 = [(float(r[p["columns"].index("ours_f1")]), r[0]) for r in p["rows"]
@@ -322,8 +317,10 @@ def main():
     src.add_argument("--from", dest="from_dir", help="a directory of saved outputs")
     ap.add_argument("--set", action="append", default=[], dest="sets",
                     help="a scenario set (passed as --set NAME; repeatable)")
-    ap.add_argument("--out", default="docs/results.md")
-    ap.add_argument("--readme", default="README.md", help="'' to leave the README alone")
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    ap.add_argument("--out", default=os.path.join(root, "docs", "results.md"))
+    ap.add_argument("--readme", default=os.path.join(root, "README.md"),
+                    help="'' to leave the README alone")
     ap.add_argument("--command", help="the regenerating command written into the output "
                                       "(default: this invocation)")
     args = ap.parse_args()
