@@ -248,25 +248,52 @@ def readme_rows(results):
         worst = min(f1)[1] if f1 else ""
         return f"{kv['f1_min']} ({worst})"
 
-    def tr(key, fmt="{}"):
-        return lambda p: fmt.format(key_values(p["final"])[key])
-
-    def an(key, fmt="{}"):
-        return lambda p: fmt.format(key_values(p["final"])[key])
-
     add("segmentation F1, lowest scenario", "segmentation", seg_min)
-    add("tracking: lowest Pearson r of thigh, shank, foot", "tracking", tr("r_min"))
-    add("tracking: worst joint RMSE (deg)", "tracking", tr("joint_rmse_max_deg"))
+    def where(p, pattern, col, value):
+        """'scenario angle' whose `col` prints as `value`, among angles matching pattern."""
+        for s in p["scenarios"]:
+            for angle, v in s["angles"].items():
+                if re.search(pattern, angle) and col in v and abs(float(v[col]) - float(value)) < 5e-3:
+                    return f"{s['name']} {angle}"
+        return ""
+
+    def tr_where(key, pattern, col):
+        def fn(p):
+            value = key_values(p["final"])[key]
+            at = where(p, pattern, col, value)
+            return f"{value} ({at})" if at else value
+        return fn
+
+    def first_joints(p):
+        s = p["scenarios"][0]
+        worst = [max(float(v["rmse_deg"]) for a, v in s["angles"].items() if a.endswith(j))
+                 for j in ("_hip", "_knee", "_ankle")]
+        return " / ".join(f"{w:.2f}" for w in worst) + f" ({s['name']})"
+
+    add("tracking: lowest Pearson r of thigh, shank, foot", "tracking",
+        tr_where("r_min", r"thigh|shank|foot", "r"))
+    add("tracking: worst hip / knee / ankle RMSE, first scenario (deg)", "tracking",
+        first_joints)
+    add("tracking: worst joint RMSE, any scenario (deg)", "tracking",
+        tr_where("joint_rmse_max_deg", r"hip|knee|ankle", "rmse_deg"))
     add("tracking: left/right swaps, lowest valid %", "tracking",
         lambda p: f"{key_values(p['final'])['swaps']}, {key_values(p['final'])['valid_pct']} %")
     add("gait events: mean MAE (ms), missed / false", "analysis",
         lambda p: f"{key_values(p['final'])['event_mae_ms']}, "
                   f"{key_values(p['final'])['missed']} / {key_values(p['final'])['false']}")
+    def an_where(key, column):
+        def fn(p):
+            value = key_values(p["final"])[key]
+            at = [s["name"] for s in p["scenarios"]
+                  if s["fields"].get(column) and abs(float(s["fields"][column]) - float(value)) < 5e-3]
+            return f"{value} ({at[0]})" if at else value
+        return fn
+
     add("contact / flight time, worst error (%)", "analysis",
-        lambda p: f"{key_values(p['final'])['contact_err_pct']} / "
-                  f"{key_values(p['final'])['flight_err_pct']}")
+        lambda p: f"{an_where('contact_err_pct', 'contact %')(p)} / "
+                  f"{an_where('flight_err_pct', 'flight %')(p)}")
     add("stride length estimated from the video, worst error (%)", "analysis",
-        an("stride_len_est_err_pct"))
+        an_where("stride_len_est_err_pct", "L(calibration) %"))
     return rows
 
 
