@@ -475,8 +475,8 @@ TEST(LiveGaitDetector, PushNeverAllocates) {
 
 // RBDS001: heel (Heel.Bottom) and ball (the lower of the MT1/MT5 markers,
 // the metatarsal point nearest the sole) heights as image rows, 150 Hz, frame
-// by frame into the live detector; events vs the force plate. (The MT1/MT5
-// midpoint gives 7.2 ms MAE, MT1 alone 7.7 ms: those sit higher above the sole.)
+// by frame into the live detector; events vs the force plate. (The lower
+// marker: the others sit higher above the sole.)
 TEST(LiveGaitDetector, RealFootMarkersAgainstTheForcePlate) {
   if (!testing::fukuchi_available()) GTEST_SKIP() << "no ../shared/data/fukuchi-rbds001";
   const auto markers = testing::load_markers(testing::fukuchi_dir() + "/RBDS001runT35_markers.csv");

@@ -163,7 +163,7 @@ TEST(Segmenter, ShadowsAreNotPartOfTheSilhouette) {
   // Measured 0.917 with suppression, 0.868 without. The texture cue also
   // runs in the shadow band (for a light shoe on the belt, see
   // Segmenter::keep_cue_outside_dark_shadow) and admits a few pixels of the
-  // shadow's rim here: 0.93 before it.
+  // shadow's rim here.
   EXPECT_GT(f1_with, 0.91) << "without suppression: " << f1_without;
   EXPECT_GT(f1_with, f1_without + 0.04);
 }
