@@ -39,7 +39,7 @@ struct GaitEventOptions {
   // the clearance (late at 60 fps, early at 240).
   double toe_off_threshold = 0;
   // A constant shift of strikes/toe-offs, seconds, for a threshold crossing
-  // that leads or lags the force-plate event (0: none was needed).
+  // that leads or lags the force-plate event (0 by default; nothing sets one).
   double foot_strike_offset_s = 0;
   double toe_off_offset_s = 0;
   double min_contact_s = 0.08;  // shorter dips are a swinging foot brushing the line
