@@ -3,6 +3,10 @@
 add_subdirectory(protocol)
 add_subdirectory(device)
 
+# The sub-commands' option parser, shared with `stridecam run` (device/).
+add_library(stridecam_cli_options STATIC cli/option_parser.cpp)
+target_link_libraries(stridecam_cli_options PUBLIC stridecam_core)
+
 add_library(stridecam_app STATIC
   analyze/analysis_run.cpp
   analyze/analyze_options.cpp
@@ -22,13 +26,12 @@ add_library(stridecam_app STATIC
   cli/command_table.cpp
   cli/decode_command.cpp
   cli/devices_command.cpp
-  cli/option_parser.cpp
   cli/progress_bar.cpp
   cli/replay_command.cpp
 )
 target_link_libraries(stridecam_app PUBLIC stridecam_core stridecam_camera stridecam_gpio stridecam_storage
                                            stridecam_gait stridecam_segment stridecam_track stridecam_body
-                                           stridecam_device stridecam_link stridecam_pipeline
+                                           stridecam_device stridecam_link stridecam_pipeline stridecam_cli_options
                                            stridecam::opencv_imgproc)
 # Finding checkerboards and Zhang's calibration need OpenCV calib3d/imgcodecs,
 # which only the host (offline) build has; reading a calibration file and

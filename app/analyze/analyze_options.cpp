@@ -26,17 +26,17 @@ Result<AnalyzeOptions> parse_analyze_options(int argc, char** argv) {
   }
   o.out_dir = *p.get("out");
   if (auto v = p.get("fps")) {
-    auto fps = cli::parse_number("fps", *v, 1, 2000);
+    auto fps = cli::parse_number("fps", *v, 1, 2000, "frames per second");
     if (!fps) return fps.status();
     o.fps_override = fps.value();
   }
   if (auto v = p.get("subject-height")) {
-    auto h = cli::parse_number("subject-height", *v, 0.8, 2.6);
+    auto h = cli::parse_number("subject-height", *v, 0.8, 2.6, "metres");
     if (!h) return h.status();
     o.subject_height_m = h.value();
   }
   if (auto v = p.get("belt-speed")) {
-    auto s = cli::parse_number("belt-speed", *v, 0.3, 12);
+    auto s = cli::parse_number("belt-speed", *v, 0.3, 12, "metres per second");
     if (!s) return s.status();
     o.belt_speed_mps = s.value();
   }

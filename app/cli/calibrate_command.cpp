@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "app/calibrate/camera_calibration.hpp"
+#include "app/cli/command_table.hpp"
+#include "app/cli/exit_codes.hpp"
 #include "app/cli/option_parser.hpp"
 #if defined(STRIDECAM_OFFLINE_TOOLS)
 #include "app/calibrate/board_calibration.hpp"
@@ -13,15 +15,24 @@
 namespace stridecam::cli {
 namespace {
 
-// Same shape as print_error() in command_table.cpp: one line on stderr.
 int fail(int code, std::string_view message) {
-  std::fprintf(stderr, "stridecam calibrate: %.*s\n", static_cast<int>(message.size()),
-               message.data());
+  print_error("calibrate", message);
   return code;
 }
 
-constexpr int kExitFailure = 1;
-constexpr int kExitUsage = 2;
+#if defined(STRIDECAM_OFFLINE_TOOLS)
+// COLSxROWS inner corners, 3 to 50 each, in decimal ("9x6").
+bool parse_board(const std::string& text, BoardSpec& board) {
+  const std::size_t x = text.find('x');
+  if (x == std::string::npos) return false;
+  auto cols = parse_integer("board", text.substr(0, x), 3, 50, "corners");
+  auto rows = parse_integer("board", text.substr(x + 1), 3, 50, "corners");
+  if (!cols || !rows) return false;
+  board.cols = static_cast<int>(cols.value());
+  board.rows = static_cast<int>(rows.value());
+  return true;
+}
+#endif
 
 }  // namespace
 
@@ -34,19 +45,13 @@ int run_calibrate_command(int argc, char** argv) {
   if (!p.has("square")) return fail(kExitUsage, "no square size given: add --square MM");
   if (!p.has("out") || p.get("out")->empty())
     return fail(kExitUsage, "no output file given: add --out FILE");
-  auto square = parse_number("square", *p.get("square"), 1, 1000);
+  auto square = parse_number("square", *p.get("square"), 1, 1000, "millimetres");
   if (!square) return fail(kExitUsage, square.status().message());
 #if defined(STRIDECAM_OFFLINE_TOOLS)
   BoardSpec board;
   board.square_mm = square.value();
-  if (auto b = p.get("board")) {
-    char tail = 0;
-    if (std::sscanf(b->c_str(), "%dx%d%c", &board.cols, &board.rows, &tail) != 2 ||
-        board.cols < 3 || board.rows < 3 || board.cols > 50 || board.rows > 50) {
-      return fail(kExitUsage,
-                  "--board must be COLSxROWS inner corners, e.g. 9x6, not '" + *b + "'");
-    }
-  }
+  if (auto b = p.get("board"); b && !parse_board(*b, board))
+    return fail(kExitUsage, "--board must be COLSxROWS inner corners, e.g. 9x6, not '" + *b + "'");
   auto run = calibrate_from_images(p.positional, board, p.get("plane").value_or(""));
   if (!run) return fail(kExitFailure, run.status().message());
   const CameraCalibration& c = run->calibration;
@@ -59,7 +64,7 @@ int run_calibrate_command(int argc, char** argv) {
       c.width_px, c.height_px, c.views, c.fx, c.fy, c.k1, c.k2, c.reprojection_error_px);
   if (c.plane_px_per_m) std::printf("; running plane %.1f px/m", *c.plane_px_per_m);
   std::printf("\nwritten %s\n", p.get("out")->c_str());
-  return 0;
+  return kExitOk;
 #else
   return fail(kExitFailure,
               "this build has no OpenCV calib3d: calibrate on the host build and copy the file");

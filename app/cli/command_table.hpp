@@ -5,12 +5,9 @@
 #include <span>
 #include <string_view>
 
-namespace stridecam::cli {
+#include "app/cli/exit_codes.hpp"
 
-// Exit statuses shared by every sub-command.
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;  // the work could not be done (bad input file, device)
-inline constexpr int kExitUsage = 2;    // the command line itself is wrong
+namespace stridecam::cli {
 
 struct Command {
   std::string_view name;

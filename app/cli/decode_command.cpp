@@ -14,6 +14,8 @@
 #include <memory>
 #include <string_view>
 
+#include "app/cli/exit_codes.hpp"
+#include "app/cli/option_parser.hpp"
 #include "app/cli/protocol_commands.hpp"
 #include "app/protocol/packet_text.hpp"
 #include "app/protocol/stream_decoder.hpp"
@@ -23,10 +25,6 @@ namespace stridecam::cli {
 namespace {
 
 using protocol::DecodeEvent;
-
-constexpr int kExitOk = 0;
-constexpr int kExitFailure = 1;
-constexpr int kExitUsage = 2;
 
 std::atomic<bool> g_interrupted{false};
 void on_interrupt(int) {
@@ -53,51 +51,68 @@ const char* event_text(DecodeEvent event) {
 }
 
 struct DecodeOptions {
-  const char* input = nullptr;
+  std::string input;
   bool json = false;
   std::uint32_t baud = 115200;
   double idle_exit_s = 0.0;  // 0: read a port until interrupted
 };
 
-void usage_error(const char* message) {
-  std::fprintf(stderr, "stridecam decode: %s\nusage: stridecam decode %s\n", message,
-               kDecodeSynopsis);
+constexpr double kMaxIdleExitS = 86400.0;
+
+void usage_error(std::string_view message) {
+  std::fprintf(stderr, "stridecam decode: %.*s\nusage: stridecam decode %s\n",
+               static_cast<int>(message.size()), message.data(), kDecodeSynopsis);
 }
 
-bool parse(int argc, char** argv, DecodeOptions& options) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (arg == "--format" && has_value) {
-      const std::string_view value = argv[++i];
-      if (value != "csv" && value != "json") {
-        usage_error("--format must be csv or json");
-        return false;
-      }
-      options.json = value == "json";
-    } else if (arg == "--baud" && has_value) {
-      options.baud = static_cast<std::uint32_t>(std::strtoul(argv[++i], nullptr, 10));
-      if (!drivers::is_supported_baud(options.baud)) {
-        usage_error("--baud must be one of 9600 ... 921600 (a standard rate)");
-        return false;
-      }
-    } else if (arg == "--idle-exit" && has_value) {
-      options.idle_exit_s = std::strtod(argv[++i], nullptr);
-    } else if (arg.size() > 1 && arg[0] == '-' && arg != "-") {
-      std::fprintf(stderr, "stridecam decode: unknown or incomplete option '%s'\n", argv[i]);
+// The values of the options given; false after a usage message.
+bool parse_values(const ParsedOptions& p, DecodeOptions& options) {
+  if (auto format = p.get("format")) {
+    if (*format != "csv" && *format != "json") {
+      usage_error("--format must be csv or json");
       return false;
-    } else if (options.input == nullptr) {
-      options.input = argv[i];
-    } else {
-      usage_error("only one input may be given");
+    }
+    options.json = *format == "json";
+  }
+  if (auto text = p.get("baud")) {
+    auto baud = parse_integer("baud", *text, 1, 4'000'000, "bits per second");
+    if (!baud) {
+      usage_error(baud.status().message());
+      return false;
+    }
+    options.baud = static_cast<std::uint32_t>(baud.value());
+    if (!drivers::is_supported_baud(options.baud)) {
+      usage_error("--baud must be one of 9600 ... 921600 (a standard rate)");
       return false;
     }
   }
-  if (options.input == nullptr) {
+  if (auto text = p.get("idle-exit")) {
+    auto idle = parse_number("idle-exit", *text, 0, kMaxIdleExitS, "seconds");
+    if (!idle) {
+      usage_error(idle.status().message());
+      return false;
+    }
+    options.idle_exit_s = idle.value();
+  }
+  return true;
+}
+
+bool parse(int argc, char** argv, DecodeOptions& options) {
+  auto parsed = parse_options(argc, argv, {{"format", true}, {"baud", true}, {"idle-exit", true}});
+  if (!parsed) {
+    usage_error(parsed.status().message());
+    return false;
+  }
+  const ParsedOptions& p = parsed.value();
+  if (p.positional.size() > 1) {
+    usage_error("only one input may be given");
+    return false;
+  }
+  if (p.positional.empty()) {
     usage_error("no input given");
     return false;
   }
-  return true;
+  options.input = p.positional[0];
+  return parse_values(p, options);
 }
 
 class Printer {
@@ -167,7 +182,7 @@ int decode_file(std::FILE* file, Printer& printer) {
 }
 
 int decode_port(const DecodeOptions& options, Printer& printer) {
-  drivers::TermiosSerialPort port(options.input, options.baud);
+  drivers::TermiosSerialPort port(options.input.c_str(), options.baud);
   const Status opened = port.open();
   if (!opened.is_ok()) {
     std::fprintf(stderr, "stridecam decode: %.*s\n", static_cast<int>(opened.message().size()),
@@ -209,16 +224,16 @@ int run_decode_command(int argc, char** argv) {
   std::signal(SIGTERM, on_interrupt);
   auto printer = std::make_unique<Printer>(options.json);
 
-  if (std::string_view(options.input) == "-") return decode_file(stdin, *printer);
+  if (options.input == "-") return decode_file(stdin, *printer);
   struct stat st {};
-  if (::stat(options.input, &st) != 0) {
-    std::fprintf(stderr, "stridecam decode: '%s' does not exist\n", options.input);
+  if (::stat(options.input.c_str(), &st) != 0) {
+    std::fprintf(stderr, "stridecam decode: '%s' does not exist\n", options.input.c_str());
     return kExitFailure;
   }
   if (S_ISCHR(st.st_mode)) return decode_port(options, *printer);
-  std::FILE* file = std::fopen(options.input, "rb");
+  std::FILE* file = std::fopen(options.input.c_str(), "rb");
   if (file == nullptr) {
-    std::fprintf(stderr, "stridecam decode: cannot open '%s': %s\n", options.input,
+    std::fprintf(stderr, "stridecam decode: cannot open '%s': %s\n", options.input.c_str(),
                  std::strerror(errno));
     return kExitFailure;
   }

@@ -67,19 +67,79 @@ Result<ParsedOptions> parse_options(int argc, char** argv, const std::vector<Opt
   return out;
 }
 
-Result<double> parse_number(std::string_view option, const std::string& text, double min,
-                            double max) {
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno != 0 || !std::isfinite(v)) {
-    return Status::error(StatusCode::kInvalidArgument, "option '--%.*s' needs a number, not '%s'",
-                         static_cast<int>(option.size()), option.data(), text.c_str());
+namespace {
+
+// Advances past the digits at text[i]; returns how many there were.
+std::size_t skip_digits(std::string_view text, std::size_t& i) {
+  const std::size_t start = i;
+  while (i < text.size() && text[i] >= '0' && text[i] <= '9')
+    ++i;
+  return i - start;
+}
+
+void skip_sign(std::string_view text, std::size_t& i) {
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+}
+
+// [+-]digits[.digits][e[+-]digits], digits on at least one side of the point.
+bool is_decimal(std::string_view text) {
+  std::size_t i = 0;
+  skip_sign(text, i);
+  std::size_t mantissa_digits = skip_digits(text, i);
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    mantissa_digits += skip_digits(text, i);
   }
+  if (mantissa_digits == 0) return false;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    skip_sign(text, i);
+    if (skip_digits(text, i) == 0) return false;
+  }
+  return i == text.size();
+}
+
+bool is_whole(std::string_view text) {
+  std::size_t i = 0;
+  skip_sign(text, i);
+  return skip_digits(text, i) > 0 && i == text.size();
+}
+
+Status not_a_number(std::string_view option, std::string_view kind, const std::string& text,
+                    std::string_view unit) {
+  return Status::error(StatusCode::kInvalidArgument, "option '--%.*s' needs %.*s of %.*s, not '%s'",
+                       static_cast<int>(option.size()), option.data(),
+                       static_cast<int>(kind.size()), kind.data(), static_cast<int>(unit.size()),
+                       unit.data(), text.c_str());
+}
+
+}  // namespace
+
+Result<double> parse_number(std::string_view option, const std::string& text, double min,
+                            double max, std::string_view unit) {
+  if (!is_decimal(text)) return not_a_number(option, "a decimal number", text, unit);
+  errno = 0;
+  const double v = std::strtod(text.c_str(), nullptr);
+  if (errno != 0 || !std::isfinite(v)) return not_a_number(option, "a decimal number", text, unit);
   if (v < min || v > max) {
     return Status::error(StatusCode::kInvalidArgument,
-                         "option '--%.*s' must be between %g and %g, not %g",
-                         static_cast<int>(option.size()), option.data(), min, max, v);
+                         "option '--%.*s' must be between %g and %g %.*s, not %g",
+                         static_cast<int>(option.size()), option.data(), min, max,
+                         static_cast<int>(unit.size()), unit.data(), v);
+  }
+  return v;
+}
+
+Result<long long> parse_integer(std::string_view option, const std::string& text, long long min,
+                                long long max, std::string_view unit) {
+  if (!is_whole(text)) return not_a_number(option, "a whole number", text, unit);
+  errno = 0;
+  const long long v = std::strtoll(text.c_str(), nullptr, 10);
+  if (errno != 0 || v < min || v > max) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "option '--%.*s' must be between %lld and %lld %.*s, not %s",
+                         static_cast<int>(option.size()), option.data(), min, max,
+                         static_cast<int>(unit.size()), unit.data(), text.c_str());
   }
   return v;
 }

@@ -28,8 +28,14 @@ struct ParsedOptions {
 // argv[0] is the sub-command's name, used in messages.
 Result<ParsedOptions> parse_options(int argc, char** argv, const std::vector<OptionSpec>& specs);
 
-// Parses a finite number within [min, max]; the message names the option.
+// A number as a user types it: decimal digits with an optional sign, point
+// and exponent; no hex, no inf or nan, no spaces. Refused with one sentence
+// naming the option and the unit (a noun: "seconds", "frames per second").
 Result<double> parse_number(std::string_view option, const std::string& text, double min,
-                            double max);
+                            double max, std::string_view unit);
+
+// The same for a whole number (digits and an optional sign only).
+Result<long long> parse_integer(std::string_view option, const std::string& text, long long min,
+                                long long max, std::string_view unit);
 
 }  // namespace stridecam::cli

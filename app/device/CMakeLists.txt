@@ -17,4 +17,4 @@ add_library(stridecam_device STATIC
 )
 target_link_libraries(stridecam_device PUBLIC stridecam_core stridecam_camera stridecam_gpio
                                               stridecam_storage stridecam_board stridecam_board_devices stridecam_link
-                                              stridecam_gait stridecam_pipeline Threads::Threads)
+                                              stridecam_gait stridecam_pipeline stridecam_cli_options Threads::Threads)

@@ -7,6 +7,8 @@
 #include <string>
 #include <string_view>
 
+#include "app/cli/exit_codes.hpp"
+#include "app/cli/option_parser.hpp"
 #include "app/device/device_config.hpp"
 #include "app/device/device_controller.hpp"
 #include "app/device/link_session_sink.hpp"
@@ -23,7 +25,10 @@
 namespace stridecam::device {
 namespace {
 
-constexpr int kExitOk = 0, kExitFailure = 1, kExitUsage = 2;
+using cli::kExitFailure;
+using cli::kExitOk;
+using cli::kExitUsage;
+
 std::atomic<bool> g_quit{false};
 
 void request_quit(int) {
@@ -37,20 +42,18 @@ void say(std::string_view message) {
 // The configuration: --config FILE, else the installed file if there is one,
 // else the built-in defaults; board defaults filled in.
 Result<DeviceConfig> configuration(int argc, char** argv) {
-  std::string path;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view a = argv[i];
-    if (a == "--config" && i + 1 < argc) {
-      path = argv[++i];
-    } else if (a.rfind("--config=", 0) == 0) {
-      path = std::string(a.substr(9));
-    } else {
-      return Status::error(StatusCode::kInvalidArgument,
-                           "unexpected argument '%s' (usage: "
-                           "stridecam run [--config FILE])",
-                           argv[i]);
-    }
+  constexpr const char* kUsage = "usage: stridecam run [--config FILE]";
+  auto parsed = cli::parse_options(argc, argv, {{"config", true}});
+  if (!parsed) {
+    return Status::error(StatusCode::kInvalidArgument, "%.*s; %s",
+                         static_cast<int>(parsed.status().message().size()),
+                         parsed.status().message().data(), kUsage);
   }
+  if (!parsed->positional.empty()) {
+    return Status::error(StatusCode::kInvalidArgument, "unexpected argument '%s' (%s)",
+                         parsed->positional[0].c_str(), kUsage);
+  }
+  std::string path = parsed->get("config").value_or("");
   std::error_code ec;
   if (path.empty() && std::filesystem::exists(kDefaultConfigPath, ec)) path = kDefaultConfigPath;
   Result<DeviceConfig> config =

@@ -4,3 +4,7 @@ add_dependencies(analyze_command_test stridecam)
 if(STRIDECAM_OFFLINE_TOOLS)
   target_link_libraries(analyze_command_test PRIVATE stridecam::opencv_videoio stridecam_synth)
 endif()
+
+stridecam_add_test(NAME option_parser_test SOURCES option_parser_test.cpp LIBS stridecam_cli_options)
+target_compile_definitions(option_parser_test PRIVATE STRIDECAM_BINARY="$<TARGET_FILE:stridecam>")
+add_dependencies(option_parser_test stridecam)
