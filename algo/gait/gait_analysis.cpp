@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 
+#include "algo/core/math_constants.hpp"
 #include "algo/gait/belt_line.hpp"
 #include "algo/gait/belt_speed.hpp"
 #include "algo/gait/gait_defaults.hpp"
@@ -13,8 +13,6 @@
 
 namespace stridecam {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double median(std::vector<double> v) {
   if (v.empty()) return kNaN;

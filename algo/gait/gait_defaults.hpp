@@ -96,4 +96,9 @@ inline double foot_smoothing_cutoff_hz(double fps) {
   return std::min(kFootSmoothingCutoffHz, fps / 5.0);
 }
 
+// Shorter dips are a swinging foot brushing the line; shorter lifts are noise
+// inside one stance (offline and live detectors alike).
+inline constexpr double kMinContactS = 0.08;
+inline constexpr double kMinSwingS = 0.12;
+
 }  // namespace stridecam

@@ -11,8 +11,9 @@
 #include <span>
 #include <vector>
 
-#include "algo/core/status.hpp"
 #include "algo/body/body_angles.hpp"
+#include "algo/core/status.hpp"
+#include "algo/gait/gait_defaults.hpp"
 
 namespace stridecam {
 
@@ -42,8 +43,8 @@ struct GaitEventOptions {
   // that leads or lags the force-plate event (measured, see README).
   double foot_strike_offset_s = 0;
   double toe_off_offset_s = 0;
-  double min_contact_s = 0.08;  // shorter dips are a swinging foot brushing the line
-  double min_swing_s = 0.12;    // shorter lifts are noise inside one stance
+  double min_contact_s = kMinContactS;  // shorter dips are a swinging foot brushing the line
+  double min_swing_s = kMinSwingS;      // shorter lifts are noise inside one stance
   // A foot on the belt moves backwards with it. One that reaches the contact
   // threshold while still moving forwards faster than skim_speed (series
   // units per frame, towards the runner's facing) skims the belt in late

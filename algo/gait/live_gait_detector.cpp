@@ -2,16 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 
+#include "algo/core/math_constants.hpp"
 #include "algo/gait/belt_line.hpp"
 #include "algo/gait/noise_level.hpp"
 
 namespace stridecam {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kSecondDifferenceCapacity = 512;
 constexpr std::size_t kLevelCapacity = 1024;
 constexpr std::size_t kFootLengthCapacity = 256;

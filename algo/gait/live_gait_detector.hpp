@@ -76,8 +76,8 @@ struct LiveGaitOptions {
   double toe_off_clearance_per_foot_length = kToeOffClearancePerFootLength;
   double skimming_speed_per_belt_speed = kSkimmingSpeedPerBeltSpeed;  // 0: no skim rule
   double landed_speed_per_belt_speed = kLandedSpeedPerBeltSpeed;
-  double min_contact_s = 0.08;
-  double min_swing_s = 0.12;
+  double min_contact_s = kMinContactS;
+  double min_swing_s = kMinSwingS;
   double level_window_s = 2.0;
   double warm_up_s = 1.0;
   double statistics_period_s = 0.25;

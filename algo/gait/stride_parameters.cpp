@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
+
+#include "algo/core/math_constants.hpp"
 
 namespace stridecam {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 const GaitEvent* first_after(std::span<const GaitEvent> events, double t, Side side,
                              GaitEventType type) {

@@ -1,6 +1,6 @@
 #include "algo/gait/stride_totals.hpp"
 
-#include <limits>
+#include "algo/core/math_constants.hpp"
 
 namespace stridecam {
 
@@ -24,7 +24,6 @@ StrideMeans StrideTotals::means(std::optional<Side> side) const {
   StrideMeans m;
   m.strides = total.n;
   if (total.n == 0) {
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     m.stride_time_s = m.stride_frequency_hz = m.cadence_spm = kNaN;
     m.contact_time_s = m.flight_time_s = m.duty_factor = kNaN;
     return m;

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
+#include "algo/core/math_constants.hpp"
+
 namespace stridecam {
 namespace {
-
-constexpr float kDegPerRad = 57.29577951308232F;
 
 struct Axis {
   float forward;

@@ -1,11 +1,10 @@
 #include "algo/track/pose_search.hpp"
 
+#include "algo/core/math_constants.hpp"
 #include "algo/track/contract_angles.hpp"
 
 namespace stridecam {
 namespace {
-
-constexpr float kRadPerDeg = 0.017453292519943295F;
 
 // The interval of v for which sign * v lies in [lo, hi].
 void signed_interval(float sign, float lo, float hi, float* v_lo, float* v_hi) {

@@ -3,12 +3,11 @@
 #include <cmath>
 
 #include "algo/body/proportional_model.hpp"
+#include "algo/core/math_constants.hpp"
 #include "algo/track/contract_angles.hpp"
 
 namespace stridecam {
 namespace {
-
-constexpr float kRadPerDeg = 0.017453292519943295F;
 
 float abs_f(float x) {
   return x < 0 ? -x : x;

@@ -4,12 +4,12 @@
 #include <cmath>
 
 #include "algo/body/proportional_model.hpp"
+#include "algo/core/math_constants.hpp"
 #include "algo/track/tracker.hpp"
 
 namespace stridecam {
 namespace {
 
-constexpr float kRadPerDeg = 0.017453292519943295F;
 // Facing costs closer than this fraction of the lower one are screened again.
 // First screenings on the six scenarios, tracker seeds 1-5: the true facing
 // won by 5-77 % in 28 of 30, and lost by 2-3 % in the other two.

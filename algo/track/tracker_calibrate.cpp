@@ -11,10 +11,10 @@
 // only the scale is fitted.
 #include "algo/track/tracker.hpp"
 
+#include "algo/core/math_constants.hpp"
+
 namespace stridecam {
 namespace {
-
-constexpr float kRadPerDeg = 0.017453292519943295F;
 
 // Candidate statures, relative to the generated one: a coarse pass, then a
 // fine pass around the best. Steps of 6 % were never chosen once the scales
