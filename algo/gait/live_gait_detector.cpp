@@ -243,137 +243,186 @@ void LiveGaitDetector::update_statistics() {
   }
 }
 
+// One foot's contact as a state machine. The inputs, in the order a sample
+// applies them: the first sample after a gap; the clearance crossing the
+// Schmitt trigger downwards (land) or upwards (leave); min_swing_s off the
+// belt since a leave; min_contact_s on it since a seen landing; a skimming
+// foot reaching the landed speed. Then, outside a sample: a cut (tracking
+// gap) or the session's end (finish).
+//
+//   state          input                        next
+//   kNoHistory     first sample, on             kUnseenStart (start unseen: no strike)
+//                  first sample, off            kSwing
+//   kSwing         land                         kLanding; kSkimming if still moving forwards
+//   kUnseenStart   leave                        kLiftedUnseen
+//   kLanding       on for min_contact_s         kStance, the strike reported
+//                  leave                        kLiftedLanding
+//   kSkimming      landed speed (or none known) kLanding, the strike timed there
+//                  leave                        kLiftedLanding
+//   kStance        leave                        kLiftedStance
+//   kLifted*       land within min_swing_s      the contact it lifted from (noise in a stance)
+//                  land later                   toe-off confirmed*, then as from kSwing
+//                  off for min_swing_s          kSwing, toe-off confirmed*
+//   any but        finish                       kSwing: a lift's toe-off confirmed*, a
+//     kNoHistory                                kLanding's or kSkimming's strike reported
+//   any            cut                          as finish, then kNoHistory
+//
+// * confirm_toe_off(): after a seen start shorter than min_contact_s it was a
+//   dip (no event); a landing's strike is reported before its toe-off.
+bool LiveGaitDetector::on_belt(Contact c) {
+  return c == Contact::kUnseenStart || c == Contact::kLanding || c == Contact::kSkimming ||
+         c == Contact::kStance;
+}
+
+bool LiveGaitDetector::lifted(Contact c) {
+  return c == Contact::kLiftedUnseen || c == Contact::kLiftedLanding || c == Contact::kLiftedStance;
+}
+
 void LiveGaitDetector::step_side(int side, const Smoothed& s) {
   SideState& st = sides_[side];
+  const bool have_previous = st.contact != Contact::kNoHistory;
   const double clearance = std::min(heel_level_px_ - s.heel[side], ball_level_px_ - s.ball[side]);
   // A Schmitt trigger: on the belt below the contact threshold, off it only
   // beyond the leave threshold.
-  const bool was_on = st.have_previous && st.on;
+  const bool was_on = on_belt(st.contact);
   const double limit = was_on ? leave_threshold_px_ : threshold_px_;
   const bool on = clearance < limit;
   const double facing = toe_ahead_sum_px_ < 0 ? -1.0 : 1.0;
   const double speed =
-      st.have_previous && s.frame > st.previous_frame
+      have_previous && s.frame > st.previous_frame
           ? facing * (s.middle_x[side] - st.previous_middle_x) / (s.frame - st.previous_frame)
           : kNaN;
   if (on && std::isfinite(speed)) belt_speeds_.push(-speed);
-  const double rise_level = toe_off_threshold_px_;
-  if (st.have_previous && (st.previous_clearance < rise_level) != (clearance < rise_level)) {
-    st.risen = clearance >= rise_level;
-    if (st.risen) {
-      crossing(st.previous_clearance, st.previous_time_s, st.previous_frame, clearance, s.time_s,
-               s.frame, rise_level, &st.rise_s, &st.rise_frame);
-      // A lift decided below this level is timed by this rise (as offline).
-      if (st.lift_pending && !st.toe_off_timed && rise_level > leave_threshold_px_) {
-        st.toe_off_timed = true;
-        st.toe_off_s = st.rise_s;
-        st.toe_off_frame = st.rise_frame;
-      }
-    }
-  }
-  if (!st.have_previous) {
-    // The first sample after a gap (or the warm-up): a contact already under
-    // way has no seen start, so it gives no strike.
-    st.contact_open = on;
-    st.start_seen = st.strike_emitted = st.lift_pending = st.risen = false;
+  if (have_previous) track_rise(st, clearance, s);
+  if (!have_previous) {
+    st.contact = on ? Contact::kUnseenStart : Contact::kSwing;
+    st.risen = false;
     st.start_s = s.time_s;
-  } else if (st.on != on) {
+  } else if (was_on != on) {
     double t = 0, f = 0;
     crossing(st.previous_clearance, st.previous_time_s, st.previous_frame, clearance, s.time_s,
              s.frame, limit, &t, &f);
-    if (!on) {
-      st.skimming = false;  // never moved with the belt: the crossing times the strike
-      st.lift_pending = true;
-      st.lift_s = t;
-      st.lift_frame = f;
-      // Timed where the clearance rose through the toe-off threshold: last
-      // before this leave crossing, or (a higher threshold) first after it.
-      const bool timed_by_rise =
-          st.risen && (rise_level <= leave_threshold_px_ || clearance >= rise_level);
-      st.toe_off_timed = timed_by_rise;
-      st.toe_off_s = timed_by_rise ? st.rise_s : t;
-      st.toe_off_frame = timed_by_rise ? st.rise_frame : f;
-    } else if (st.lift_pending && t - st.lift_s < options_.min_swing_s) {
-      st.lift_pending = false;  // noise inside one stance: the contact goes on
-    } else {
-      if (st.lift_pending) confirm_toe_off(side);  // its swing ended between two samples
-      st.contact_open = true;
-      st.start_seen = true;
-      st.strike_emitted = false;
-      st.start_s = t;
-      st.start_frame = f;
-      // The foot's speed at the crossing: still swinging forwards, it skims.
-      const double u = s.time_s > st.previous_time_s
-                           ? (t - st.previous_time_s) / (s.time_s - st.previous_time_s)
-                           : 1.0;
-      const double at_crossing = st.previous_speed + u * (speed - st.previous_speed);
-      st.skimming = options_.skimming_speed_per_belt_speed > 0 && belt_px_per_frame_ > 0 &&
-                    at_crossing > options_.skimming_speed_per_belt_speed * belt_px_per_frame_;
-    }
+    if (on)
+      land(side, speed, s, t, f);
+    else
+      leave(st, clearance, t, f);
   }
-  if (st.skimming && on) time_skimming_strike(st, speed, s);
-  st.have_previous = true;
-  st.on = on;
+  if (st.contact == Contact::kSkimming) time_skimming_strike(st, speed, s);
   st.previous_clearance = clearance;
   st.previous_time_s = s.time_s;
   st.previous_frame = s.frame;
   st.previous_middle_x = s.middle_x[side];
   st.previous_speed = speed;
-  if (st.lift_pending && !on && s.time_s - st.lift_s >= options_.min_swing_s) confirm_toe_off(side);
+  if (lifted(st.contact) && s.time_s - st.lift_s >= options_.min_swing_s) confirm_toe_off(side);
   // On the belt for min_contact_s: whatever follows, this contact is kept.
-  if (on && st.contact_open && st.start_seen && !st.strike_emitted && !st.skimming &&
-      s.time_s - st.start_s >= options_.min_contact_s) {
-    st.strike_emitted = true;
+  if (st.contact == Contact::kLanding && s.time_s - st.start_s >= options_.min_contact_s) {
+    st.contact = Contact::kStance;
     emit_strike(side, st.start_s, st.start_frame);
   }
+}
+
+// The last crossing of the toe-off threshold, and the time of its last rise.
+void LiveGaitDetector::track_rise(SideState& st, double clearance, const Smoothed& s) {
+  const double rise_level = toe_off_threshold_px_;
+  if ((st.previous_clearance < rise_level) == (clearance < rise_level)) return;
+  st.risen = clearance >= rise_level;
+  if (!st.risen) return;
+  crossing(st.previous_clearance, st.previous_time_s, st.previous_frame, clearance, s.time_s,
+           s.frame, rise_level, &st.rise_s, &st.rise_frame);
+  // A lift decided below this level is timed by this rise (as offline).
+  if (lifted(st.contact) && !st.toe_off_from_rise && rise_level > leave_threshold_px_) {
+    st.toe_off_from_rise = true;
+    st.toe_off_s = st.rise_s;
+    st.toe_off_frame = st.rise_frame;
+  }
+}
+
+// The clearance rose through the leave threshold at (t, f): a lift, pending
+// until min_swing_s says it was no noise inside the stance.
+void LiveGaitDetector::leave(SideState& st, double clearance, double t, double f) {
+  // A skimming foot never moved with the belt: the crossing times its strike.
+  st.contact = st.contact == Contact::kUnseenStart ? Contact::kLiftedUnseen
+               : st.contact == Contact::kStance    ? Contact::kLiftedStance
+                                                   : Contact::kLiftedLanding;
+  st.lift_s = t;
+  st.lift_frame = f;
+  // Timed where the clearance rose through the toe-off threshold: last
+  // before this leave crossing, or (a higher threshold) first after it.
+  const double rise_level = toe_off_threshold_px_;
+  const bool timed_by_rise =
+      st.risen && (rise_level <= leave_threshold_px_ || clearance >= rise_level);
+  st.toe_off_from_rise = timed_by_rise;
+  st.toe_off_s = timed_by_rise ? st.rise_s : t;
+  st.toe_off_frame = timed_by_rise ? st.rise_frame : f;
+}
+
+// The clearance fell below the contact threshold at (t, f).
+void LiveGaitDetector::land(int side, double speed, const Smoothed& s, double t, double f) {
+  SideState& st = sides_[side];
+  if (lifted(st.contact) && t - st.lift_s < options_.min_swing_s) {
+    // Noise inside one stance: the contact goes on.
+    st.contact = st.contact == Contact::kLiftedUnseen   ? Contact::kUnseenStart
+                 : st.contact == Contact::kLiftedStance ? Contact::kStance
+                                                        : Contact::kLanding;
+    return;
+  }
+  if (lifted(st.contact)) confirm_toe_off(side);  // its swing ended between two samples
+  st.start_s = t;
+  st.start_frame = f;
+  // The foot's speed at the crossing: still swinging forwards, it skims.
+  const double u = s.time_s > st.previous_time_s
+                       ? (t - st.previous_time_s) / (s.time_s - st.previous_time_s)
+                       : 1.0;
+  const double at_crossing = st.previous_speed + u * (speed - st.previous_speed);
+  const bool skimming = options_.skimming_speed_per_belt_speed > 0 && belt_px_per_frame_ > 0 &&
+                        at_crossing > options_.skimming_speed_per_belt_speed * belt_px_per_frame_;
+  st.contact = skimming ? Contact::kSkimming : Contact::kLanding;
 }
 
 // A skimming foot lands where its backward speed reaches the landed speed
 // (interpolated between this sample and the previous one).
 void LiveGaitDetector::time_skimming_strike(SideState& st, double speed, const Smoothed& s) {
   if (!std::isfinite(speed) || !std::isfinite(st.previous_speed)) {
-    st.skimming = false;  // no speed to judge by: the crossing stands
+    st.contact = Contact::kLanding;  // no speed to judge by: the crossing stands
     return;
   }
   const double level = -options_.landed_speed_per_belt_speed * belt_px_per_frame_;
   if (speed > level) return;
   crossing(st.previous_speed, st.previous_time_s, st.previous_frame, speed, s.time_s, s.frame,
            level, &st.start_s, &st.start_frame);
-  st.skimming = false;
+  st.contact = Contact::kLanding;
 }
 
 void LiveGaitDetector::confirm_toe_off(int side) {
   SideState& st = sides_[side];
-  st.lift_pending = false;
-  st.contact_open = false;
-  if (st.start_seen) {
+  const Contact lift = st.contact;
+  st.contact = Contact::kSwing;
+  if (lift != Contact::kLiftedUnseen) {
     if (st.lift_s - st.start_s < options_.min_contact_s) return;  // a swinging foot's dip
-    if (!st.strike_emitted) emit_strike(side, st.start_s, st.start_frame);
-    st.strike_emitted = true;
+    if (lift == Contact::kLiftedLanding) emit_strike(side, st.start_s, st.start_frame);
   }
   emit_toe_off(side, st.toe_off_s, st.toe_off_frame);
 }
 
 void LiveGaitDetector::close_unseen(int side) {
   SideState& st = sides_[side];
-  st.skimming = false;
+  if (st.contact == Contact::kNoHistory) return;
   // A lift seen before the cut stands (its swing cannot be merged across it);
   // a contact cut before its end is not judged a dip (as offline).
-  if (st.lift_pending) {
+  if (lifted(st.contact)) {
     confirm_toe_off(side);
-  } else if (st.contact_open && st.start_seen && !st.strike_emitted) {
-    st.strike_emitted = true;
+  } else if (st.contact == Contact::kLanding || st.contact == Contact::kSkimming) {
     emit_strike(side, st.start_s, st.start_frame);
   }
-  st.contact_open = false;
+  st.contact = Contact::kSwing;
 }
 
 void LiveGaitDetector::cut_contacts() {
   for (int side = 0; side < 2; ++side) {
     SideState& st = sides_[side];
     close_unseen(side);
-    st.have_previous = false;
-    st.gap_since_strike = true;
+    st.contact = Contact::kNoHistory;
+    if (st.stride_start == StrideStart::kStrike) st.stride_start = StrideStart::kBeforeGap;
   }
 }
 
@@ -391,7 +440,7 @@ void LiveGaitDetector::emit(int side, GaitEventType type, double time_s, double 
 void LiveGaitDetector::emit_toe_off(int side, double time_s, double frame) {
   emit(side, GaitEventType::kToeOff, time_s, frame);
   SideState& st = sides_[side];
-  if (st.have_strike && time_s > st.strike_s &&
+  if (st.stride_start != StrideStart::kNone && time_s > st.strike_s &&
       (std::isnan(st.first_toe_off_s) || time_s < st.first_toe_off_s))
     st.first_toe_off_s = time_s;
 }
@@ -409,7 +458,7 @@ void LiveGaitDetector::emit_strike(int side, double time_s, double frame) {
   SideState& st = sides_[side];
   const int other = 1 - side;
   // The stride this strike closes (the definition of strides_from_events).
-  if (st.have_strike && !st.gap_since_strike && st.other_strikes_since_strike == 1 &&
+  if (st.stride_start == StrideStart::kStrike && st.other_strikes_since_strike == 1 &&
       std::isfinite(st.first_toe_off_s) && std::isfinite(st.first_other_strike_s) &&
       st.first_toe_off_s < time_s && st.first_other_strike_s < time_s) {
     Stride s;
@@ -436,15 +485,14 @@ void LiveGaitDetector::emit_strike(int side, double time_s, double frame) {
     recent_stride_count_ = std::min(recent_stride_count_ + 1, recent_strides_s_.size());
     if (!spans_gap && stride_count_ < strides_.size()) strides_[stride_count_++] = s;
   }
-  st.have_strike = true;
-  st.gap_since_strike = false;
+  st.stride_start = StrideStart::kStrike;
   st.strike_s = time_s;
   st.first_toe_off_s = kNaN;
   st.first_other_strike_s = kNaN;
   st.other_strikes_since_strike = 0;
   SideState& o = sides_[other];
   ++o.other_strikes_since_strike;
-  if (o.have_strike && time_s > o.strike_s &&
+  if (o.stride_start != StrideStart::kNone && time_s > o.strike_s &&
       (std::isnan(o.first_other_strike_s) || time_s < o.first_other_strike_s))
     o.first_other_strike_s = time_s;
 }

@@ -116,25 +116,39 @@ class LiveGaitDetector {
     bool valid = false;
     double heel[2] = {0, 0}, ball[2] = {0, 0}, middle_x[2] = {0, 0};
   };
+  // One foot's contact, as states; the transitions are tabled in
+  // live_gait_detector.cpp above step_side().
+  enum class Contact : std::uint8_t {
+    kNoHistory,      // no previous sample: the start, or after a gap
+    kSwing,          // off the belt, no contact open
+    kUnseenStart,    // on the belt since before its first sample: gives no strike
+    kLanding,        // on the belt from a seen crossing, the strike not yet reported
+    kSkimming,       // ... its strike waiting for the foot to move with the belt
+    kStance,         // on the belt, the strike reported
+    kLiftedUnseen,   // lifted for less than min_swing_s from kUnseenStart
+    kLiftedLanding,  // ... from kLanding or kSkimming
+    kLiftedStance,   // ... from kStance
+  };
+  // The strike that opens the stride the next strike closes.
+  enum class StrideStart : std::uint8_t {
+    kNone,
+    kStrike,     // a strike, no tracking gap since
+    kBeforeGap,  // a strike, then a tracking gap: the stride spans it
+  };
   struct SideState {
-    bool have_previous = false;
+    Contact contact = Contact::kNoHistory;
     double previous_clearance = 0, previous_time_s = 0, previous_frame = 0;
-    double previous_middle_x = 0;  // the smoothed heel-toe midpoint
-    double previous_speed = 0;     // forwards, px per frame (NaN: unknown)
-    bool skimming = false;  // the open contact's strike waits for the foot to move with the belt
-    bool on = false;        // the last sample was on the belt
-    bool contact_open = false;  // on the belt, or lifted for less than min_swing_s
-    bool start_seen = false, strike_emitted = false;
-    double start_s = 0, start_frame = 0;
-    bool lift_pending = false;
-    double lift_s = 0, lift_frame = 0;
-    bool toe_off_timed = false;  // the pending lift's toe-off is a rise's, not the leave's
+    double previous_middle_x = 0;         // the smoothed heel-toe midpoint
+    double previous_speed = 0;            // forwards, px per frame (NaN: unknown)
+    double start_s = 0, start_frame = 0;  // the open contact's strike
+    double lift_s = 0, lift_frame = 0;    // the pending lift's leave crossing
+    bool toe_off_from_rise = false;       // the pending lift's toe-off is a rise's, not the leave's
     double toe_off_s = 0, toe_off_frame = 0;
     // The last rise through the toe-off threshold (which times the toe-off).
     bool risen = false;
     double rise_s = 0, rise_frame = 0;
     // The stride that the next strike closes.
-    bool have_strike = false, gap_since_strike = false;
+    StrideStart stride_start = StrideStart::kNone;
     double strike_s = 0, first_toe_off_s = 0, first_other_strike_s = 0;
     int other_strikes_since_strike = 0;  // two: this foot's strike between was missed
   };
@@ -162,7 +176,12 @@ class LiveGaitDetector {
   void smooth_and_step(const LiveGaitSample& sample);
   void learn(const Smoothed& s);
   void update_statistics();
+  static bool on_belt(Contact c);
+  static bool lifted(Contact c);
   void step_side(int side, const Smoothed& s);
+  void track_rise(SideState& st, double clearance, const Smoothed& s);
+  void leave(SideState& st, double clearance, double t, double f);
+  void land(int side, double speed, const Smoothed& s, double t, double f);
   void time_skimming_strike(SideState& st, double speed, const Smoothed& s);
   void cut_contacts();
   void close_unseen(int side);
