@@ -86,6 +86,105 @@ Status line_error(int line_number, const char* what) {
   return Status::error(StatusCode::kDataLoss, "body model line %d: %s", line_number, what);
 }
 
+// What a body model file has said so far.
+struct ModelParse {
+  BodyModel model;
+  bool seen_magic = false;
+  bool seen_size = false;
+  bool seen_landmark[kLandmarkCount] = {};
+};
+
+// Each line parser: nullptr, or what is wrong with the line.
+const char* parse_size(Tokens& tokens, ModelParse& parse) {
+  BodyModel& model = parse.model;
+  if (!tokens.next_int(&model.width_px) || !tokens.next_int(&model.height_px) ||
+      model.width_px <= 0 || model.height_px <= 0) {
+    return "size needs two positive integers";
+  }
+  parse.seen_size = true;
+  return nullptr;
+}
+
+const char* parse_facing(Tokens& tokens, BodyModel& model) {
+  std::string_view f;
+  if (!tokens.next(&f) || (f != "right" && f != "left")) return "facing must be right or left";
+  model.facing = f == "right" ? Facing::kRight : Facing::kLeft;
+  return nullptr;
+}
+
+const char* parse_landmark(Tokens& tokens, ModelParse& parse) {
+  std::string_view name;
+  int index = -1;
+  if (!tokens.next(&name) || (index = find_landmark(name)) < 0) return "unknown landmark name";
+  Point2f& p = parse.model.landmarks[index];
+  if (!tokens.next_float(&p.x) || !tokens.next_float(&p.y)) return "landmark needs x and y";
+  parse.seen_landmark[index] = true;
+  return nullptr;
+}
+
+// Its vertices counter-clockwise (a positive area), whichever way they came.
+void orient(ConvexPolygon& polygon) {
+  if (!(polygon_area_px2(polygon) < 0)) return;
+  for (int i = 0, j = polygon.count - 1; i < j; ++i, --j) {
+    const Point2f t = polygon.vertices[i];
+    polygon.vertices[i] = polygon.vertices[j];
+    polygon.vertices[j] = t;
+  }
+}
+
+const char* parse_polygon(Tokens& tokens, BodyModel& model) {
+  std::string_view name;
+  int segment = -1;
+  if (!tokens.next(&name) || (segment = find_segment(name)) < 0) return "unknown segment name";
+  SegmentShape& shape = model.shapes[segment];
+  if (shape.polygon_count >= SegmentShape::kMaxPolygons) {
+    return "more than 3 polygons for one segment";
+  }
+  ConvexPolygon& polygon = shape.polygons[shape.polygon_count++];
+  if (!tokens.next_int(&polygon.count) || polygon.count < 3 ||
+      polygon.count > ConvexPolygon::kMaxVertices) {
+    return "a polygon needs 3..10 vertices";
+  }
+  for (int v = 0; v < polygon.count; ++v) {
+    if (!tokens.next_float(&polygon.vertices[v].x) || !tokens.next_float(&polygon.vertices[v].y))
+      return "polygon has fewer coordinates than vertices";
+  }
+  orient(polygon);
+  return nullptr;
+}
+
+// One line, its keyword already read; the first must be the magic line.
+const char* parse_line(std::string_view key, Tokens& tokens, ModelParse& parse) {
+  if (!parse.seen_magic) {
+    int version = 0;
+    if (key != kMagic || !tokens.next_int(&version) || version != 1)
+      return "not a 'stridecam-body-model 1' file";
+    parse.seen_magic = true;
+    return nullptr;
+  }
+  if (key == "size") return parse_size(tokens, parse);
+  if (key == "facing") return parse_facing(tokens, parse.model);
+  if (key == "landmark") return parse_landmark(tokens, parse);
+  if (key == "polygon") return parse_polygon(tokens, parse.model);
+  return "unknown keyword";
+}
+
+Status check_complete(const ModelParse& parse, bool require_polygons) {
+  if (!parse.seen_magic || !parse.seen_size) {
+    return Status::error(StatusCode::kDataLoss, "body model: missing header or size line");
+  }
+  for (int i = 0; i < kLandmarkCount; ++i) {
+    if (!parse.seen_landmark[i]) {
+      return Status::error(StatusCode::kDataLoss, "body model: landmark '%s' missing",
+                           landmark_name(static_cast<Landmark>(i)));
+    }
+  }
+  if (require_polygons && !is_well_formed(parse.model)) {
+    return Status::error(StatusCode::kDataLoss, "body model: every segment needs a convex polygon");
+  }
+  return Status::ok();
+}
+
 }  // namespace
 
 Result<std::size_t> format_body_model(const BodyModel& model, std::span<char> out) {
@@ -117,10 +216,7 @@ Result<std::size_t> format_body_model(const BodyModel& model, std::span<char> ou
 }
 
 Result<BodyModel> parse_body_model(std::string_view text, bool require_polygons) {
-  BodyModel model;
-  bool seen_magic = false;
-  bool seen_size = false;
-  bool seen_landmark[kLandmarkCount] = {};
+  ModelParse parse;
   int line_number = 0;
   while (!text.empty()) {
     const std::size_t eol = text.find('\n');
@@ -132,81 +228,11 @@ Result<BodyModel> parse_body_model(std::string_view text, bool require_polygons)
     Tokens tokens(line);
     std::string_view key;
     if (!tokens.next(&key)) continue;
-    if (!seen_magic) {
-      int version = 0;
-      if (key != kMagic || !tokens.next_int(&version) || version != 1) {
-        return line_error(line_number, "not a 'stridecam-body-model 1' file");
-      }
-      seen_magic = true;
-    } else if (key == "size") {
-      if (!tokens.next_int(&model.width_px) || !tokens.next_int(&model.height_px) ||
-          model.width_px <= 0 || model.height_px <= 0) {
-        return line_error(line_number, "size needs two positive integers");
-      }
-      seen_size = true;
-    } else if (key == "facing") {
-      std::string_view f;
-      if (!tokens.next(&f) || (f != "right" && f != "left")) {
-        return line_error(line_number, "facing must be right or left");
-      }
-      model.facing = f == "right" ? Facing::kRight : Facing::kLeft;
-    } else if (key == "landmark") {
-      std::string_view name;
-      int index = -1;
-      if (!tokens.next(&name) || (index = find_landmark(name)) < 0) {
-        return line_error(line_number, "unknown landmark name");
-      }
-      if (!tokens.next_float(&model.landmarks[index].x) ||
-          !tokens.next_float(&model.landmarks[index].y)) {
-        return line_error(line_number, "landmark needs x and y");
-      }
-      seen_landmark[index] = true;
-    } else if (key == "polygon") {
-      std::string_view name;
-      int segment = -1;
-      if (!tokens.next(&name) || (segment = find_segment(name)) < 0) {
-        return line_error(line_number, "unknown segment name");
-      }
-      SegmentShape& shape = model.shapes[segment];
-      if (shape.polygon_count >= SegmentShape::kMaxPolygons) {
-        return line_error(line_number, "more than 3 polygons for one segment");
-      }
-      ConvexPolygon& polygon = shape.polygons[shape.polygon_count++];
-      if (!tokens.next_int(&polygon.count) || polygon.count < 3 ||
-          polygon.count > ConvexPolygon::kMaxVertices) {
-        return line_error(line_number, "a polygon needs 3..10 vertices");
-      }
-      for (int v = 0; v < polygon.count; ++v) {
-        if (!tokens.next_float(&polygon.vertices[v].x) ||
-            !tokens.next_float(&polygon.vertices[v].y)) {
-          return line_error(line_number, "polygon has fewer coordinates than vertices");
-        }
-      }
-      if (polygon_area_px2(polygon) < 0) {
-        for (int i = 0, j = polygon.count - 1; i < j; ++i, --j) {
-          const Point2f t = polygon.vertices[i];
-          polygon.vertices[i] = polygon.vertices[j];
-          polygon.vertices[j] = t;
-        }
-      }
-    } else {
-      return line_error(line_number, "unknown keyword");
-    }
+    if (const char* error = parse_line(key, tokens, parse)) return line_error(line_number, error);
     if (!tokens.at_end()) return line_error(line_number, "unexpected text at the end");
   }
-  if (!seen_magic || !seen_size) {
-    return Status::error(StatusCode::kDataLoss, "body model: missing header or size line");
-  }
-  for (int i = 0; i < kLandmarkCount; ++i) {
-    if (!seen_landmark[i]) {
-      return Status::error(StatusCode::kDataLoss, "body model: landmark '%s' missing",
-                           landmark_name(static_cast<Landmark>(i)));
-    }
-  }
-  if (require_polygons && !is_well_formed(model)) {
-    return Status::error(StatusCode::kDataLoss, "body model: every segment needs a convex polygon");
-  }
-  return model;
+  STRIDECAM_RETURN_IF_ERROR(check_complete(parse, require_polygons));
+  return parse.model;
 }
 
 }  // namespace stridecam

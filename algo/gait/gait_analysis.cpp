@@ -122,6 +122,93 @@ Status smooth_angles(std::span<const TrackedFrame> frames, double fps, GaitAnaly
   return Status::ok();
 }
 
+// The tracked foot points of both sides (NaN where untracked), and every
+// tracked frame's foot and leg lengths.
+struct FootSeries {
+  std::vector<double> heel[2], ball[2], foot_len, leg_len;
+};
+
+FootSeries foot_series(std::span<const TrackedFrame> frames) {
+  const std::size_t n = frames.size();
+  FootSeries out;
+  for (int s = 0; s < 2; ++s) {
+    out.heel[s].assign(n, kNaN);
+    out.ball[s].assign(n, kNaN);
+    for (std::size_t i = 0; i < n; ++i) {
+      const TrackedFrame& f = frames[i];
+      if (!f.valid) continue;
+      out.heel[s][i] = f.joint(kHeel[s]).y;
+      out.ball[s][i] = ball_y(f, s);
+      out.foot_len.push_back(distance(f.joint(kHeel[s]), f.joint(kToe[s])));
+      out.leg_len.push_back(distance(f.joint(kHip[s]), f.joint(kKnee[s])) +
+                            distance(f.joint(kKnee[s]), f.joint(kAnkle[s])));
+    }
+  }
+  return out;
+}
+
+// The points' noise (the noisiest of the four series), then the points smoothed.
+double smooth_foot_series(FootSeries& f, double fps, double cutoff_hz) {
+  double sigma = 0;
+  for (int s = 0; s < 2; ++s)
+    sigma = std::max({sigma, noise_sigma_px(f.heel[s]), noise_sigma_px(f.ball[s])});
+  for (int s = 0; s < 2; ++s) {
+    f.heel[s] = smooth_foot_points(f.heel[s], fps, cutoff_hz);
+    f.ball[s] = smooth_foot_points(f.ball[s], fps, cutoff_hz);
+  }
+  return sigma;
+}
+
+std::vector<double> both_sides(const std::vector<double> series[2]) {
+  std::vector<double> all;
+  for (int s = 0; s < 2; ++s)
+    all.insert(all.end(), series[s].begin(), series[s].end());
+  return all;
+}
+
+std::vector<double> hip_midpoint_x(std::span<const TrackedFrame> frames) {
+  std::vector<double> hip_x(frames.size(), kNaN);
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    if (frames[i].valid) hip_x[i] = 0.5 * (frames[i].joint(kHip[0]).x + frames[i].joint(kHip[1]).x);
+  return hip_x;
+}
+
+// Clearances from each point's stance level over the surrounding stride or so.
+void foot_clearances(const FootSeries& f, double heel_level_px, double ball_level_px, double fps,
+                     std::vector<double> clearance[2]) {
+  const auto half_window = static_cast<std::size_t>(std::lround(kStanceLevelHalfWindowS * fps));
+  const std::vector<double> heel_at =
+      rolling_belt_line(f.heel[0], f.heel[1], half_window, heel_level_px);
+  const std::vector<double> ball_at =
+      rolling_belt_line(f.ball[0], f.ball[1], half_window, ball_level_px);
+  const std::size_t n = f.heel[0].size();
+  for (int s = 0; s < 2; ++s) {
+    clearance[s].assign(n, kNaN);
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::isfinite(f.heel[s][i]))
+        clearance[s][i] = std::min(heel_at[i] - f.heel[s][i], ball_at[i] - f.ball[s][i]);
+  }
+}
+
+// The thresholds of the event detector; a belt adds the skimming rule.
+GaitEventOptions event_options(const GaitAnalysis& out, double fps, double smoothed_sigma,
+                               double belt_px_per_frame) {
+  GaitEventOptions o;
+  o.fps = fps;
+  o.contact_threshold = out.contact_threshold_px;
+  o.leave_threshold = out.contact_threshold_px + kContactLeaveNoiseSigmas * smoothed_sigma;
+  o.toe_off_threshold =
+      std::max(out.contact_threshold_px, kToeOffClearancePerFootLength * out.foot_length_px);
+  // A belt carries the stance foot back; on the ground it stands still.
+  const double belt = belt_px_per_frame;
+  if (out.treadmill && std::isfinite(belt) &&
+      belt * fps >= kMinBeltSpeedFootLengthsPerS * out.foot_length_px) {
+    o.skim_speed = kSkimmingSpeedPerBeltSpeed * belt;
+    o.landed_speed = kLandedSpeedPerBeltSpeed * belt;
+  }
+  return o;
+}
+
 // Belt line, foot clearances and the events. The heel and the toe each get
 // their own stance level (as each marker does in the RBDS001 test): a model's
 // sole points need not both touch the belt line, only return to one level
@@ -129,83 +216,33 @@ Status smooth_angles(std::span<const TrackedFrame> frames, double fps, GaitAnaly
 Status find_events(std::span<const TrackedFrame> frames, double fps,
                    std::optional<bool> treadmill_given, GaitAnalysis& out,
                    std::vector<ContactInterval> contacts[2]) {
-  const std::size_t n = frames.size();
-  std::vector<double> heel[2], ball[2], foot_len, leg_len;
-  for (int s = 0; s < 2; ++s) {
-    heel[s].assign(n, kNaN);
-    ball[s].assign(n, kNaN);
-    for (std::size_t i = 0; i < n; ++i) {
-      const TrackedFrame& f = frames[i];
-      if (!f.valid) continue;
-      heel[s][i] = f.joint(kHeel[s]).y;
-      ball[s][i] = ball_y(f, s);
-      foot_len.push_back(distance(f.joint(kHeel[s]), f.joint(kToe[s])));
-      leg_len.push_back(distance(f.joint(kHip[s]), f.joint(kKnee[s])) +
-                        distance(f.joint(kKnee[s]), f.joint(kAnkle[s])));
-    }
-  }
-  double sigma = 0;
-  for (int s = 0; s < 2; ++s)
-    sigma = std::max({sigma, noise_sigma_px(heel[s]), noise_sigma_px(ball[s])});
+  FootSeries feet = foot_series(frames);
   const double foot_cutoff_hz = foot_smoothing_cutoff_hz(fps);
-  for (int s = 0; s < 2; ++s) {
-    heel[s] = smooth_foot_points(heel[s], fps, foot_cutoff_hz);
-    ball[s] = smooth_foot_points(ball[s], fps, foot_cutoff_hz);
-  }
-  std::vector<double> all_heel, all_ball;
-  for (int s = 0; s < 2; ++s) {
-    all_heel.insert(all_heel.end(), heel[s].begin(), heel[s].end());
-    all_ball.insert(all_ball.end(), ball[s].begin(), ball[s].end());
-  }
-  const auto heel_level = find_belt_line(all_heel);
-  const auto ball_level = find_belt_line(all_ball);
+  const double sigma = smooth_foot_series(feet, fps, foot_cutoff_hz);
+  const auto heel_level = find_belt_line(both_sides(feet.heel));
+  const auto ball_level = find_belt_line(both_sides(feet.ball));
   if (!heel_level || !ball_level) {
     return Status::error(StatusCode::kNotFound,
                          "the runner was tracked in only %lld of %zu frames, too few to find the "
                          "line the feet land on",
-                         static_cast<long long>(out.valid_frames), n);
+                         static_cast<long long>(out.valid_frames), frames.size());
   }
   out.belt_line_y_px = std::max(heel_level->y_px, ball_level->y_px);
-  out.foot_length_px = median(foot_len);
-  out.leg_length_px = median(leg_len);
-  std::vector<double> hip_x(n, kNaN);
-  for (std::size_t i = 0; i < n; ++i)
-    if (frames[i].valid) hip_x[i] = 0.5 * (frames[i].joint(kHip[0]).x + frames[i].joint(kHip[1]).x);
-  out.treadmill =
-      treadmill_given ? *treadmill_given : looks_like_treadmill(hip_x, out.leg_length_px);
+  out.foot_length_px = median(feet.foot_len);
+  out.leg_length_px = median(feet.leg_len);
+  out.treadmill = treadmill_given ? *treadmill_given
+                                  : looks_like_treadmill(hip_midpoint_x(frames), out.leg_length_px);
   // The spline's gain 1 / (1 + (f/fc)^4) leaves this much white-noise variance.
   const double smoothed_sigma =
       sigma * std::sqrt(std::min(1.0, 2.0 * foot_cutoff_hz / fps * 0.8330));
   out.contact_threshold_px = std::max(kContactThresholdPerFootLength * out.foot_length_px,
                                       kContactThresholdNoiseSigmas * smoothed_sigma);
-  // Clearances from each point's stance level over the surrounding stride or so.
-  const auto half_window = static_cast<std::size_t>(std::lround(kStanceLevelHalfWindowS * fps));
-  const std::vector<double> heel_at =
-      rolling_belt_line(heel[0], heel[1], half_window, heel_level->y_px);
-  const std::vector<double> ball_at =
-      rolling_belt_line(ball[0], ball[1], half_window, ball_level->y_px);
   std::vector<double> clearance[2];
-  for (int s = 0; s < 2; ++s) {
-    clearance[s].assign(n, kNaN);
-    for (std::size_t i = 0; i < n; ++i)
-      if (std::isfinite(heel[s][i]))
-        clearance[s][i] = std::min(heel_at[i] - heel[s][i], ball_at[i] - ball[s][i]);
-  }
-  GaitEventOptions o;
-  o.fps = fps;
-  o.contact_threshold = out.contact_threshold_px;
-  o.leave_threshold = out.contact_threshold_px + kContactLeaveNoiseSigmas * smoothed_sigma;
-  o.toe_off_threshold =
-      std::max(out.contact_threshold_px, kToeOffClearancePerFootLength * out.foot_length_px);
+  foot_clearances(feet, heel_level->y_px, ball_level->y_px, fps, clearance);
   std::vector<double> forward[2];
   forward_foot_speeds(frames, fps, foot_cutoff_hz, forward);
-  // A belt carries the stance foot back; on the ground it stands still.
-  const double belt = belt_px_per_frame(clearance, forward, out.contact_threshold_px);
-  if (out.treadmill && std::isfinite(belt) &&
-      belt * fps >= kMinBeltSpeedFootLengthsPerS * out.foot_length_px) {
-    o.skim_speed = kSkimmingSpeedPerBeltSpeed * belt;
-    o.landed_speed = kLandedSpeedPerBeltSpeed * belt;
-  }
+  const GaitEventOptions o = event_options(
+      out, fps, smoothed_sigma, belt_px_per_frame(clearance, forward, out.contact_threshold_px));
   auto events = detect_gait_events(clearance[0], clearance[1], o, forward[0], forward[1]);
   if (!events) return events.status();
   out.events = std::move(events.value());

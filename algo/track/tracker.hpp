@@ -20,11 +20,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "algo/body/body_angles.hpp"
 #include "algo/body/body_model.hpp"
 #include "algo/body/proportional_model.hpp"
 #include "algo/core/image_view.hpp"
 #include "algo/core/status.hpp"
-#include "algo/body/body_angles.hpp"
 #include "algo/track/body_pose.hpp"
 #include "algo/track/leg_identity.hpp"
 #include "algo/track/pose_cost.hpp"
@@ -86,7 +86,18 @@ class Tracker {
   bool silhouette_plausible() const;
   void update_floor();
   void apply_floor();
+  // Model generation's best screened candidate so far.
+  struct ModelCandidate {
+    bool found = false;
+    float cost = 0;
+    BodyModel model;
+    ProportionalModelSpec spec;
+    BodyPose pose;
+  };
   bool generate_model();
+  void screen_facings(float stature_px, float scale, ModelCandidate* best);
+  float screen_model(Facing facing, float stature_px, const BodyPose* from, ModelCandidate* best);
+  SearchWindow acquisition_window(const AcquisitionWindow& w) const;
   float acquire(BodyPose* pose);
   // After an acquisition: the wide leg search, kept if it fits better.
   void recheck_legs(BodyPose* pose);

@@ -2,6 +2,7 @@
 // run once when the runner first appears and again after a loss.
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "algo/body/proportional_model.hpp"
 #include "algo/core/math_constants.hpp"
@@ -47,7 +48,6 @@ void Tracker::recheck_legs(BodyPose* pose) {
 }
 
 float Tracker::acquire_with(StageBudget budget, BodyPose* pose) {
-  const float stature = model_stature_px(cost_.model());
   const SilhouetteStats& s = cost_.silhouette_stats();
   // Start with the model's feet on the silhouette's lowest row and its trunk
   // centroid over the silhouette's centroid.
@@ -62,12 +62,7 @@ float Tracker::acquire_with(StageBudget budget, BodyPose* pose) {
   // than a running silhouette, and the floor would push its trunk up.
   cost_.set_floor(-1, 0);
 
-  SearchWindow wide;
-  wide.translation_px = 0.12F * stature;
-  wide.trunk_rad = 30 * kRadPerDeg;
-  wide.pelvis_rad = 15 * kRadPerDeg;
-  wide.leg_rad = {150 * kRadPerDeg, 160 * kRadPerDeg,
-                  100 * kRadPerDeg};  // the range of motion bounds
+  const SearchWindow wide = acquisition_window(config_.wide_window);
   search_.search_trunk(*pose, wide, budget, pose);
   const BodyPose wide_centre = *pose;
   search_.search_leg(0, wide_centre, wide, budget, pose);
@@ -75,15 +70,21 @@ float Tracker::acquire_with(StageBudget budget, BodyPose* pose) {
   return settle(budget, pose);
 }
 
+// A window of config_'s, for the current model.
+SearchWindow Tracker::acquisition_window(const AcquisitionWindow& w) const {
+  SearchWindow out;
+  out.translation_px = w.translation_per_stature * model_stature_px(cost_.model());
+  out.trunk_rad = w.trunk_deg * kRadPerDeg;
+  out.pelvis_rad = w.pelvis_deg * kRadPerDeg;
+  for (std::size_t k = 0; k < w.leg_deg.size(); ++k)
+    out.leg_rad[k] = w.leg_deg[k] * kRadPerDeg;
+  return out;
+}
+
 float Tracker::settle(StageBudget budget, BodyPose* pose) {
-  const float stature = model_stature_px(cost_.model());
   search_.set_prior_px(0.0F);
   cost_.set_floor(-1, 0);
-  SearchWindow medium;
-  medium.translation_px = 0.03F * stature;
-  medium.trunk_rad = 8 * kRadPerDeg;
-  medium.pelvis_rad = 8 * kRadPerDeg;
-  medium.leg_rad = {30 * kRadPerDeg, 35 * kRadPerDeg, 40 * kRadPerDeg};
+  const SearchWindow medium = acquisition_window(config_.medium_window);
   search_.search_trunk(*pose, medium, budget, pose);
   for (int pass = 0; pass < 2; ++pass) {
     for (int chain = 0; chain < 2; ++chain) {
@@ -91,78 +92,51 @@ float Tracker::settle(StageBudget budget, BodyPose* pose) {
       search_.search_leg(chain, centre, medium, budget, pose);
     }
   }
-  SearchWindow fine = medium;
-  fine.translation_px = 0.015F * stature;
-  fine.trunk_rad = 4 * kRadPerDeg;
-  fine.pelvis_rad = 4 * kRadPerDeg;
-  fine.leg_rad = {8 * kRadPerDeg, 10 * kRadPerDeg, 12 * kRadPerDeg};
-  refine(fine, budget, pose);
+  refine(acquisition_window(config_.fine_window), budget, pose);
   apply_floor();
   return static_cast<float>(cost_.full_mismatch(*pose));
 }
 
-bool Tracker::generate_model() {
+// One candidate model (facing, stature) screened with the small budget:
+// from scratch (a wide search), or from the pose *from of the current model,
+// moved to keep the trunk's place. Kept in *best if it fits better.
+float Tracker::screen_model(Facing facing, float stature_px, const BodyPose* from,
+                            ModelCandidate* best) {
   const SilhouetteStats& s = cost_.silhouette_stats();
-  const float silhouette_height = static_cast<float>(s.rows.last - s.rows.first);
-  const bool stature_known = config_.subject_height_m > 0 && config_.pixels_per_metre > 0;
-  const float stature = stature_known ? config_.subject_height_m * config_.pixels_per_metre
-                                      : silhouette_height * kRunningHeightToStature;
-  static constexpr float kKnownScales[] = {1.0F, 0.97F, 1.03F};
-  // Guessed from the silhouette: the scenarios' runners come out at 0.94 or
-  // 0.98 (1.06 was never chosen in 50 runs; the calibration adds +-4.5 %).
-  static constexpr float kGuessedScales[] = {0.98F, 0.90F, 0.94F, 1.02F};
-  const float* scales = stature_known ? kKnownScales : kGuessedScales;
-  const int scale_count = stature_known ? 3 : 4;
+  const StageBudget screening{config_.screening_particles, config_.screening_iterations};
+  ProportionalModelSpec spec;
+  spec.stature_px = stature_px;
+  spec.facing = facing;
+  spec.floor_below_hip_px = {s.centroid_x, static_cast<float>(s.rows.last)};
+  spec.width_px = config_.width_px;
+  spec.height_px = config_.height_px;
+  const Point2f old_pivot = cost_.trunk_pivot();
+  cost_.set_model(proportional_body_model(spec));
+  search_.set_model_geometry(cost_.model(), RangeOfMotion{});
+  BodyPose pose;
+  float c;
+  if (from) {
+    pose = *from;
+    pose.tx_px += old_pivot.x - cost_.trunk_pivot().x;
+    pose.ty_px += old_pivot.y - cost_.trunk_pivot().y;
+    c = settle(screening, &pose);
+  } else {
+    c = acquire_with(screening, &pose);
+  }
+  if (!best->found || c < best->cost) *best = {true, c, cost_.model(), spec, pose};
+  return c;
+}
+
+// Facing first, at the first scale: a mirrored model must bend its knees
+// forwards to fit, which the range of motion forbids.
+void Tracker::screen_facings(float stature_px, float scale, ModelCandidate* best) {
   Facing facings[2] = {Facing::kRight, Facing::kLeft};
   int facing_count = 2;
   if (config_.facing == FacingChoice::kLeft) facings[0] = Facing::kLeft;
   if (config_.facing != FacingChoice::kAuto) facing_count = 1;
-
-  float best_cost = 0;
-  bool have_best = false;
-  BodyModel best_model;
-  ProportionalModelSpec best_spec;
-  BodyPose best_pose;
-  // Candidates (facing x scale) are screened with a small budget; only the
-  // winner gets the full budget. Each facing is screened from scratch (a wide
-  // search); the other scales start from the winning facing's pose, moved to
-  // keep the trunk's place, and skip the wide stage, so scales differ by
-  // their fit rather than by their luck (as in the stature calibration).
-  const StageBudget screening{config_.screening_particles, config_.screening_iterations};
-  auto try_model = [&](Facing facing, float scale, const BodyPose* from) -> float {
-    ProportionalModelSpec spec;
-    spec.stature_px = stature * scale;
-    spec.facing = facing;
-    spec.floor_below_hip_px = {s.centroid_x, static_cast<float>(s.rows.last)};
-    spec.width_px = config_.width_px;
-    spec.height_px = config_.height_px;
-    const Point2f old_pivot = cost_.trunk_pivot();
-    cost_.set_model(proportional_body_model(spec));
-    search_.set_model_geometry(cost_.model(), RangeOfMotion{});
-    BodyPose pose;
-    float c;
-    if (from) {
-      pose = *from;
-      pose.tx_px += old_pivot.x - cost_.trunk_pivot().x;
-      pose.ty_px += old_pivot.y - cost_.trunk_pivot().y;
-      c = settle(screening, &pose);
-    } else {
-      c = acquire_with(screening, &pose);
-    }
-    if (!have_best || c < best_cost) {
-      have_best = true;
-      best_cost = c;
-      best_model = cost_.model();
-      best_spec = spec;
-      best_pose = pose;
-    }
-    return c;
-  };
-  // Facing first at the first scale (a mirrored model must bend its knees
-  // forwards to fit, which the range of motion forbids), then the scales.
   float facing_cost[2] = {0, 0};
   for (int f = 0; f < facing_count; ++f)
-    facing_cost[f] = try_model(facings[f], scales[0], nullptr);
+    facing_cost[f] = screen_model(facings[f], stature_px * scale, nullptr, best);
   // A screening swarm now and then misses the pose: on one low-contrast clip
   // the true facing scored 1136 (its other seeds 864-905) and the mirrored
   // model's 1079 won. A close call is screened once more; each facing keeps
@@ -171,23 +145,42 @@ bool Tracker::generate_model() {
   if (facing_count == 2 && std::abs(facing_cost[0] - facing_cost[1]) <
                                kFacingRecheckMargin * std::min(facing_cost[0], facing_cost[1])) {
     for (int f = 0; f < facing_count; ++f)
-      try_model(facings[f], scales[0], nullptr);
+      screen_model(facings[f], stature_px * scale, nullptr, best);
   }
-  const BodyModel facing_model = best_model;
-  const BodyPose facing_pose = best_pose;
-  for (int k = 1; k < scale_count; ++k) {
+}
+
+// Candidates (facing x scale) are screened with a small budget; only the
+// winner gets the full budget. Each facing is screened from scratch (a wide
+// search); the other scales start from the winning facing's pose and skip
+// the wide stage, so scales differ by their fit rather than by their luck (as
+// in the stature calibration).
+bool Tracker::generate_model() {
+  const SilhouetteStats& s = cost_.silhouette_stats();
+  const float silhouette_height = static_cast<float>(s.rows.last - s.rows.first);
+  const bool stature_known = config_.subject_height_m > 0 && config_.pixels_per_metre > 0;
+  const float stature = stature_known ? config_.subject_height_m * config_.pixels_per_metre
+                                      : silhouette_height * kRunningHeightToStature;
+  const std::span<const float> scales =
+      stature_known ? std::span<const float>(config_.known_stature_scales)
+                    : std::span<const float>(config_.guessed_stature_scales);
+  ModelCandidate best;
+  screen_facings(stature, scales[0], &best);
+  const BodyModel facing_model = best.model;
+  const BodyPose facing_pose = best.pose;
+  for (std::size_t k = 1; k < scales.size(); ++k) {
     cost_.set_model(facing_model);  // the start pose is relative to its pivot
-    try_model(facing_model.facing, scales[k], &facing_pose);
+    screen_model(facing_model.facing, stature * scales[k], &facing_pose, &best);
   }
-  cost_.set_model(best_model);
-  model_spec_ = best_spec;
+  cost_.set_model(best.model);
+  model_spec_ = best.spec;
   search_.set_model_geometry(cost_.model(), RangeOfMotion{});
-  BodyPose refined = best_pose;
+  BodyPose refined = best.pose;
+  BodyPose pose = best.pose;
   if (settle({config_.acquisition_particles, config_.acquisition_iterations}, &refined) <=
-      best_cost)
-    best_pose = refined;
-  recheck_legs(&best_pose);
-  previous_ = best_pose;
+      best.cost)
+    pose = refined;
+  recheck_legs(&pose);
+  previous_ = pose;
   state_ = TrackState::kTracking;
   history_ = 0;
   return true;

@@ -4,11 +4,20 @@
 // = 226 by default (a foot evaluation draws only the foot: ~1/3 of a leg's).
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 namespace stridecam {
 
 enum class FacingChoice : std::uint8_t { kAuto, kRight, kLeft };
+
+// One stage's search window in an acquisition, relative to the model.
+struct AcquisitionWindow {
+  float translation_per_stature = 0;  // px per px of the model's stature
+  float trunk_deg = 0;
+  float pelvis_deg = 0;
+  std::array<float, 3> leg_deg{};  // thigh, shank, foot
+};
 
 struct TrackerConfig {
   int width_px = 320;  // processing resolution of the silhouettes
@@ -125,6 +134,17 @@ struct TrackerConfig {
   // While lost, try to re-acquire every this many frames (acquisition is
   // ~50x a tracking frame).
   int reacquire_interval_frames = 6;
+
+  // Acquisition: a wide stage (the legs over their range of motion), then
+  // medium and fine stages around its pose.
+  AcquisitionWindow wide_window = {0.12F, 30.0F, 15.0F, {150.0F, 160.0F, 100.0F}};
+  AcquisitionWindow medium_window = {0.03F, 8.0F, 8.0F, {30.0F, 35.0F, 40.0F}};
+  AcquisitionWindow fine_window = {0.015F, 4.0F, 4.0F, {8.0F, 10.0F, 12.0F}};
+  // Model generation's candidate statures, relative to the subject's known
+  // one or to the one guessed from the silhouette (its runners come out at
+  // 0.94 or 0.98; 1.06 was never chosen in 50 runs), the first screened first.
+  std::array<float, 3> known_stature_scales = {1.0F, 0.97F, 1.03F};
+  std::array<float, 4> guessed_stature_scales = {0.98F, 0.90F, 0.94F, 1.02F};
 };
 
 }  // namespace stridecam

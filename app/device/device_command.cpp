@@ -81,68 +81,37 @@ board::BoardDeviceSettings board_device_settings(const DeviceConfig& c) {
   return s;
 }
 
-}  // namespace
-
-int run_device_command(int argc, char** argv) {
-  auto config = configuration(argc, argv);
-  if (!config) {
-    say(config.status().message());
-    return config.status().code() == StatusCode::kInvalidArgument ? kExitUsage : kExitFailure;
-  }
-  const DeviceConfig& c = config.value();
-  board::BoardDevices hw;
-  if (!board::open_board_devices(board_device_settings(c), hw, say)) return kExitFailure;
-
-  SessionStore store(c.session_dir);
-  bool recording = true;
+// Sessions are recorded if the store can be prepared; sessions a power cut
+// interrupted are recovered first.
+bool prepare_store(SessionStore& store) {
   if (Status s = store.prepare(); !s) {
     say(s.message());
     say("sessions will not be recorded");
-    recording = false;
-  } else if (auto recovered = store.recover_interrupted(recovered_session_summary); !recovered) {
+    return false;
+  }
+  if (auto recovered = store.recover_interrupted(recovered_session_summary); !recovered) {
     say(recovered.status().message());
   } else {
     for (const RecoveredSession& r : recovered.value())
       std::fprintf(stderr, "stridecam run: recovered interrupted session %s (%llu rows kept)\n",
                    r.dir.c_str(), static_cast<unsigned long long>(r.csv_rows));
   }
+  return true;
+}
 
-  RecorderSettings recorder_settings;
-  recorder_settings.flush_period_ns = static_cast<std::int64_t>(c.flush_period_ms) * 1'000'000;
-  recorder_settings.config_text = format_device_config(c);
-  SessionRecorder recorder(store, recorder_settings);
-  NullSessionSink no_recording;
+// The stream the camera actually configured (the ISP may align the size).
+PipelineSettings pipeline_settings_for(const DeviceConfig& c, const VideoInfo& stream) {
+  PipelineSettings p;
+  p.width = stream.width > 0 ? stream.width : c.camera_width;
+  p.height = stream.height > 0 ? stream.height : c.camera_height;
+  p.fps = stream.fps > 0 ? stream.fps : c.camera_fps;
+  p.exposure_settle_frames = c.exposure_settle_frames;
+  return p;
+}
 
-  // The phone link: the pipeline posts packets to the streamer, the writer's
-  // thread drains them into the port, so the camera never waits on the link.
-  auto streamer = std::make_unique<protocol::LinkStreamer>();  // ~45 KB, once
-  protocol::LinkSessionSink link(*streamer, {.baud = static_cast<std::uint32_t>(c.serial_baud)});
-  protocol::LinkWriter writer(*streamer, *hw.serial);
-  if (Status s = writer.start(); !s) {
-    say(s.message());
-    return kExitFailure;
-  }
-
-  // The stream the camera actually configured (the ISP may align the size).
-  const VideoInfo& stream = hw.camera->frames().info();
-  PipelineSettings pipeline_settings;
-  pipeline_settings.width = stream.width > 0 ? stream.width : c.camera_width;
-  pipeline_settings.height = stream.height > 0 ? stream.height : c.camera_height;
-  pipeline_settings.fps = stream.fps > 0 ? stream.fps : c.camera_fps;
-  pipeline_settings.exposure_settle_frames = c.exposure_settle_frames;
-
-  TrackingProcessorSettings processor_settings;
-  processor_settings.fps = pipeline_settings.fps;
-  processor_settings.background_frames = c.background_frames;
-  TrackingProcessor processor(processor_settings);  // sized by pipeline.configure()
-  SessionPipeline pipeline(*hw.camera, processor, link,
-                           recording ? static_cast<SessionSink&>(recorder) : no_recording,
-                           pipeline_settings);
-  if (Status s = pipeline.configure(); !s) {
-    say(s.message());
-    return kExitFailure;
-  }
-
+// The button and LED loop until SIGTERM/SIGINT, then the link drained.
+int run_controller(const DeviceConfig& c, board::BoardDevices& hw, SessionPipeline& pipeline,
+                   protocol::LinkWriter& writer) {
   SteadyClock clock;
   SdNotifier notifier = SdNotifier::from_environment();
   ControllerSettings controller_settings;
@@ -165,6 +134,51 @@ int run_device_command(int argc, char** argv) {
     return kExitFailure;
   }
   return kExitOk;
+}
+
+}  // namespace
+
+int run_device_command(int argc, char** argv) {
+  auto config = configuration(argc, argv);
+  if (!config) {
+    say(config.status().message());
+    return config.status().code() == StatusCode::kInvalidArgument ? kExitUsage : kExitFailure;
+  }
+  const DeviceConfig& c = config.value();
+  board::BoardDevices hw;
+  if (!board::open_board_devices(board_device_settings(c), hw, say)) return kExitFailure;
+
+  SessionStore store(c.session_dir);
+  const bool recording = prepare_store(store);
+  RecorderSettings recorder_settings;
+  recorder_settings.flush_period_ns = static_cast<std::int64_t>(c.flush_period_ms) * 1'000'000;
+  recorder_settings.config_text = format_device_config(c);
+  SessionRecorder recorder(store, recorder_settings);
+  NullSessionSink no_recording;
+
+  // The phone link: the pipeline posts packets to the streamer, the writer's
+  // thread drains them into the port, so the camera never waits on the link.
+  auto streamer = std::make_unique<protocol::LinkStreamer>();  // ~45 KB, once
+  protocol::LinkSessionSink link(*streamer, {.baud = static_cast<std::uint32_t>(c.serial_baud)});
+  protocol::LinkWriter writer(*streamer, *hw.serial);
+  if (Status s = writer.start(); !s) {
+    say(s.message());
+    return kExitFailure;
+  }
+
+  const PipelineSettings pipeline_settings = pipeline_settings_for(c, hw.camera->frames().info());
+  TrackingProcessorSettings processor_settings;
+  processor_settings.fps = pipeline_settings.fps;
+  processor_settings.background_frames = c.background_frames;
+  TrackingProcessor processor(processor_settings);  // sized by pipeline.configure()
+  SessionPipeline pipeline(*hw.camera, processor, link,
+                           recording ? static_cast<SessionSink&>(recorder) : no_recording,
+                           pipeline_settings);
+  if (Status s = pipeline.configure(); !s) {
+    say(s.message());
+    return kExitFailure;
+  }
+  return run_controller(c, hw, pipeline, writer);
 }
 
 }  // namespace stridecam::device

@@ -229,6 +229,69 @@ void csv_frame_row(std::uint32_t frame, std::uint64_t time_us, bool valid, const
   out.append("\n");
 }
 
+constexpr const char* kFrameHeader =
+    "#frame,frame,time_s,valid,trunk,pelvis,r_thigh,l_thigh,r_shank,l_shank,r_foot,l_foot";
+constexpr const char* kSessionStartHeader =
+    "#session_start,protocol_version,device_id,firmware_version,fps,width_px,height_px,link_baud,"
+    "frame_mode,frame_decimation,frames_per_batch";
+constexpr const char* kGaitEventHeader = "#gait_event,side,event,frame,time_s";
+constexpr const char* kStrideHeader =
+    "#stride,stride_index,side,start_time_s,duration_s,contact_time_s,flight_time_s,cadence_spm,"
+    "stride_length_m,duty_factor,stride_angle_deg";
+constexpr const char* kStatusHeader =
+    "#status,uptime_s,frames_captured,frames_sent,frames_decimated,frames_dropped,frames_pending,"
+    "link_overruns,link_disconnects,bytes_sent,link_bytes_per_s,errors,soc_temperature_c";
+constexpr const char* kSummaryHeader =
+    "#summary,uptime_s,frames_captured,frames_sent,frames_decimated,frames_dropped,frames_pending,"
+    "link_overruns,link_disconnects,bytes_sent,link_bytes_per_s,errors,soc_temperature_c";
+
+void csv_session_start(const stridecam_link_SessionStart& s, TextSink& out) {
+  out.append("session_start,%" PRIu32 ",%s,%s,%.3f,%" PRIu32 ",%" PRIu32 ",%" PRIu32 ",%s,%" PRIu32
+             ",%" PRIu32 "\n",
+             s.protocol_version, s.device_id, s.firmware_version, s.fps_milli / 1000.0,
+             s.processing_width_px, s.processing_height_px, s.link_baud, mode_name(s.frame_mode),
+             s.frame_decimation, s.frames_per_batch);
+}
+
+void csv_frame_batch(const stridecam_link_FrameBatch& b, TextSink& out) {
+  std::uint64_t time_us = b.first_sensor_time_us;
+  pb_size_t angle_index = 0;
+  for (std::uint32_t i = 0; i < b.entry_count; ++i) {
+    if (i > 0) time_us += b.sensor_time_delta_us[i - 1];
+    const bool valid = (b.valid_mask >> i) & 1U;
+    csv_frame_row(b.first_frame + i * b.frame_step, time_us, valid,
+                  valid ? &b.segment_cdeg[angle_index] : nullptr, out);
+    if (valid) angle_index += kSegmentCount;
+  }
+}
+
+void csv_gait_event(const stridecam_link_GaitEvent& e, TextSink& out) {
+  out.append("gait_event,%s,%s,%" PRIu32 ",%.6f\n",
+             e.side == stridecam_link_Side_SIDE_RIGHT ? "r" : "l",
+             e.kind == stridecam_link_GaitEvent_Kind_KIND_FOOT_STRIKE ? "foot_strike" : "toe_off",
+             e.frame, static_cast<double>(e.time_us) / 1e6);
+}
+
+void csv_stride(const stridecam_link_StrideParameters& s, TextSink& out) {
+  out.append("stride,%" PRIu32 ",%s,%.6f,%.6f,%.6f,%.6f,%.2f,%.3f,%.3f,%.2f\n", s.stride_index,
+             s.side == stridecam_link_Side_SIDE_RIGHT ? "r" : "l",
+             static_cast<double>(s.start_time_us) / 1e6, s.duration_us / 1e6,
+             s.contact_time_us / 1e6, s.flight_time_us / 1e6, s.cadence_centi_spm / 100.0,
+             s.stride_length_mm / 1000.0, s.duty_factor_permille / 1000.0,
+             s.stride_angle_cdeg / 100.0);
+}
+
+// A status packet's counters, or a summary's (the same fields).
+void csv_link_counters(const char* row, const stridecam_link_LinkStatus& s, TextSink& out) {
+  out.append("%s,%.3f,%" PRIu32 ",%" PRIu32 ",%" PRIu32 ",%" PRIu32 ",%" PRIu32 ",%" PRIu32
+             ",%" PRIu32 ",%" PRIu64 ",%" PRIu32 ",%" PRIu32 ",",
+             row, static_cast<double>(s.uptime_us) / 1e6, s.frames_captured, s.frames_sent,
+             s.frames_decimated, s.frames_dropped, s.frames_pending, s.link_overruns,
+             s.link_disconnects, s.bytes_sent, s.link_bytes_per_s, s.error_count);
+  if (s.has_soc_temperature_cdeg) out.append("%.2f", s.soc_temperature_cdeg / 100.0);
+  out.append("\n");
+}
+
 }  // namespace
 
 const char* packet_type_name(const stridecam_link_Packet& packet) {
@@ -266,94 +329,36 @@ void CsvPacketWriter::header_once(int index, const char* header, TextSink& out) 
 
 void CsvPacketWriter::append(const stridecam_link_Packet& p, TextSink& out) {
   switch (p.which_body) {
-    case stridecam_link_Packet_frame_tag:
-    case stridecam_link_Packet_frame_batch_tag:
-      header_once(stridecam_link_Packet_frame_tag,
-                  "#frame,frame,time_s,valid,trunk,pelvis,r_thigh,l_thigh,r_shank,l_shank,r_foot,"
-                  "l_foot",
-                  out);
-      break;
-    default:
-      break;
-  }
-  switch (p.which_body) {
-    case stridecam_link_Packet_session_start_tag: {
-      const auto& s = p.body.session_start;
-      header_once(type_index(p),
-                  "#session_start,protocol_version,device_id,firmware_version,fps,width_px,"
-                  "height_px,link_baud,frame_mode,frame_decimation,frames_per_batch",
-                  out);
-      out.append("session_start,%" PRIu32 ",%s,%s,%.3f,%" PRIu32 ",%" PRIu32 ",%" PRIu32
-                 ",%s,%" PRIu32 ",%" PRIu32 "\n",
-                 s.protocol_version, s.device_id, s.firmware_version, s.fps_milli / 1000.0,
-                 s.processing_width_px, s.processing_height_px, s.link_baud,
-                 mode_name(s.frame_mode), s.frame_decimation, s.frames_per_batch);
+    case stridecam_link_Packet_session_start_tag:
+      header_once(type_index(p), kSessionStartHeader, out);
+      csv_session_start(p.body.session_start, out);
       return;
-    }
     case stridecam_link_Packet_frame_tag: {
+      header_once(stridecam_link_Packet_frame_tag, kFrameHeader, out);
       const auto& f = p.body.frame;
       csv_frame_row(f.frame, f.sensor_time_us, f.valid, f.segment_cdeg, out);
       return;
     }
-    case stridecam_link_Packet_frame_batch_tag: {
-      const auto& b = p.body.frame_batch;
-      std::uint64_t time_us = b.first_sensor_time_us;
-      pb_size_t angle_index = 0;
-      for (std::uint32_t i = 0; i < b.entry_count; ++i) {
-        if (i > 0) time_us += b.sensor_time_delta_us[i - 1];
-        const bool valid = (b.valid_mask >> i) & 1U;
-        csv_frame_row(b.first_frame + i * b.frame_step, time_us, valid,
-                      valid ? &b.segment_cdeg[angle_index] : nullptr, out);
-        if (valid) angle_index += kSegmentCount;
-      }
+    case stridecam_link_Packet_frame_batch_tag:
+      header_once(stridecam_link_Packet_frame_tag, kFrameHeader, out);
+      csv_frame_batch(p.body.frame_batch, out);
       return;
-    }
-    case stridecam_link_Packet_gait_event_tag: {
-      const auto& e = p.body.gait_event;
-      header_once(type_index(p), "#gait_event,side,event,frame,time_s", out);
-      out.append(
-          "gait_event,%s,%s,%" PRIu32 ",%.6f\n",
-          e.side == stridecam_link_Side_SIDE_RIGHT ? "r" : "l",
-          e.kind == stridecam_link_GaitEvent_Kind_KIND_FOOT_STRIKE ? "foot_strike" : "toe_off",
-          e.frame, static_cast<double>(e.time_us) / 1e6);
+    case stridecam_link_Packet_gait_event_tag:
+      header_once(type_index(p), kGaitEventHeader, out);
+      csv_gait_event(p.body.gait_event, out);
       return;
-    }
-    case stridecam_link_Packet_stride_tag: {
-      const auto& s = p.body.stride;
-      header_once(type_index(p),
-                  "#stride,stride_index,side,start_time_s,duration_s,contact_time_s,flight_time_s,"
-                  "cadence_spm,stride_length_m,duty_factor,stride_angle_deg",
-                  out);
-      out.append("stride,%" PRIu32 ",%s,%.6f,%.6f,%.6f,%.6f,%.2f,%.3f,%.3f,%.2f\n", s.stride_index,
-                 s.side == stridecam_link_Side_SIDE_RIGHT ? "r" : "l",
-                 static_cast<double>(s.start_time_us) / 1e6, s.duration_us / 1e6,
-                 s.contact_time_us / 1e6, s.flight_time_us / 1e6, s.cadence_centi_spm / 100.0,
-                 s.stride_length_mm / 1000.0, s.duty_factor_permille / 1000.0,
-                 s.stride_angle_cdeg / 100.0);
+    case stridecam_link_Packet_stride_tag:
+      header_once(type_index(p), kStrideHeader, out);
+      csv_stride(p.body.stride, out);
       return;
-    }
     case stridecam_link_Packet_status_tag:
-    case stridecam_link_Packet_summary_tag: {
-      const bool is_status = p.which_body == stridecam_link_Packet_status_tag;
-      const auto& s = is_status ? p.body.status : p.body.summary.link;
-      header_once(type_index(p),
-                  is_status ? "#status,uptime_s,frames_captured,frames_sent,frames_decimated,"
-                              "frames_dropped,frames_pending,link_overruns,link_disconnects,"
-                              "bytes_sent,link_bytes_per_s,errors,soc_temperature_c"
-                            : "#summary,uptime_s,frames_captured,frames_sent,frames_decimated,"
-                              "frames_dropped,frames_pending,link_overruns,link_disconnects,"
-                              "bytes_sent,link_bytes_per_s,errors,soc_temperature_c",
-                  out);
-      out.append("%s,%.3f,%" PRIu32 ",%" PRIu32 ",%" PRIu32 ",%" PRIu32 ",%" PRIu32 ",%" PRIu32
-                 ",%" PRIu32 ",%" PRIu64 ",%" PRIu32 ",%" PRIu32 ",",
-                 is_status ? "status" : "summary", static_cast<double>(s.uptime_us) / 1e6,
-                 s.frames_captured, s.frames_sent, s.frames_decimated, s.frames_dropped,
-                 s.frames_pending, s.link_overruns, s.link_disconnects, s.bytes_sent,
-                 s.link_bytes_per_s, s.error_count);
-      if (s.has_soc_temperature_cdeg) out.append("%.2f", s.soc_temperature_cdeg / 100.0);
-      out.append("\n");
+      header_once(type_index(p), kStatusHeader, out);
+      csv_link_counters("status", p.body.status, out);
       return;
-    }
+    case stridecam_link_Packet_summary_tag:
+      header_once(type_index(p), kSummaryHeader, out);
+      csv_link_counters("summary", p.body.summary.link, out);
+      return;
     default:
       return;
   }
