@@ -257,6 +257,58 @@ PoseEstimate Tracker::make_estimate(const BodyPose& pose, bool valid, float mism
   return e;
 }
 
+// The silhouette into the cost function: the segmenter's bits when they fit.
+void Tracker::load_silhouette(const SilhouetteFrame& frame) {
+  const BitMaskView& bits = frame.silhouette_bits;
+  if (bits.words != nullptr && bits.width == config_.width_px && bits.height == config_.height_px &&
+      bits.words_per_row == BitMaskView::words_per_row_for(config_.width_px)) {
+    cost_.set_silhouette_bits(bits);
+  } else {
+    cost_.set_silhouette(frame.silhouette);
+  }
+}
+
+// This frame's pose as the state says: a new model, a tracked frame, or now
+// and then while lost a new acquisition. False: no pose this frame.
+bool Tracker::register_frame(std::int64_t index, BodyPose* pose) {
+  if (!silhouette_plausible()) return false;  // nothing to register
+  if (state_ == TrackState::kNoModel) {
+    if (!generate_model()) return false;
+    *pose = previous_;
+    reference_area_px_ = static_cast<float>(cost_.silhouette_stats().area_px);
+    return true;
+  }
+  if (state_ == TrackState::kTracking) {
+    track_one_frame(pose);
+    return true;
+  }
+  if ((index - lost_since_) % config_.reacquire_interval_frames != 0) return false;
+  acquire(pose);
+  recheck_legs(pose);
+  return true;
+}
+
+// A registered pose kept: the running statistics, the stature calibration
+// and the pose history move on.
+void Tracker::keep_pose(float fraction, ConstGrayView luma, BodyPose* pose) {
+  if (state_ != TrackState::kTracking) {
+    state_ = TrackState::kTracking;
+    history_ = 0;
+  }
+  if (reference_area_px_ <= 0)
+    reference_area_px_ = static_cast<float>(cost_.silhouette_stats().area_px);
+  typical_mismatch_ =
+      typical_mismatch_ < 0 ? fraction : typical_mismatch_ + 0.05F * (fraction - typical_mismatch_);
+  if (!model_given_ && !calibrated_ && config_.calibration_frames > 0) {
+    keep_for_calibration(*pose);
+    if (kept_ == config_.calibration_frames) calibrate_stature(pose);
+  }
+  before_previous_ = previous_;
+  previous_ = *pose;
+  if (history_ < 2) ++history_;
+  identity_.observe(cost_, *pose, luma);
+}
+
 Result<PoseEstimate> Tracker::track(const SilhouetteFrame& frame) {
   if (!configured_) return Status::error(StatusCode::kFailedPrecondition, "tracker not configured");
   if (!frame.silhouette.same_size(config_.width_px, config_.height_px)) {
@@ -265,34 +317,12 @@ Result<PoseEstimate> Tracker::track(const SilhouetteFrame& frame) {
         frame.silhouette.width, frame.silhouette.height, config_.width_px, config_.height_px);
   }
   search_.reset_evaluations();
-  const BitMaskView& bits = frame.silhouette_bits;
-  if (bits.words != nullptr && bits.width == config_.width_px && bits.height == config_.height_px &&
-      bits.words_per_row == BitMaskView::words_per_row_for(config_.width_px)) {
-    cost_.set_silhouette_bits(bits);
-  } else {
-    cost_.set_silhouette(frame.silhouette);
-  }
+  load_silhouette(frame);
   const std::int64_t index = frame_index_++;
   const SilhouetteStats& stats = cost_.silhouette_stats();
   update_floor();
   BodyPose pose;
-  bool registered = false;
-  if (!silhouette_plausible()) {
-    // Nothing to register.
-  } else if (state_ == TrackState::kNoModel) {
-    registered = generate_model();
-    if (registered) {
-      pose = previous_;
-      reference_area_px_ = static_cast<float>(stats.area_px);
-    }
-  } else if (state_ == TrackState::kTracking) {
-    track_one_frame(&pose);
-    registered = true;
-  } else if ((index - lost_since_) % config_.reacquire_interval_frames == 0) {
-    acquire(&pose);
-    recheck_legs(&pose);
-    registered = true;
-  }
+  bool registered = register_frame(index, &pose);
   float fraction = 1.0F;
   if (registered) {
     fraction = static_cast<float>(cost_.full_mismatch(pose)) /
@@ -309,21 +339,7 @@ Result<PoseEstimate> Tracker::track(const SilhouetteFrame& frame) {
     }
     return make_estimate(pose, false, fraction);
   }
-  if (state_ != TrackState::kTracking) {
-    state_ = TrackState::kTracking;
-    history_ = 0;
-  }
-  if (reference_area_px_ <= 0) reference_area_px_ = static_cast<float>(stats.area_px);
-  typical_mismatch_ =
-      typical_mismatch_ < 0 ? fraction : typical_mismatch_ + 0.05F * (fraction - typical_mismatch_);
-  if (!model_given_ && !calibrated_ && config_.calibration_frames > 0) {
-    keep_for_calibration(pose);
-    if (kept_ == config_.calibration_frames) calibrate_stature(&pose);
-  }
-  before_previous_ = previous_;
-  previous_ = pose;
-  if (history_ < 2) ++history_;
-  identity_.observe(cost_, pose, frame.luma);
+  keep_pose(fraction, frame.luma, &pose);
   return make_estimate(pose, true, fraction);
 }
 

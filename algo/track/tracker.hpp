@@ -83,6 +83,9 @@ class Tracker {
   bool calibrated() const { return calibrated_; }
 
  private:
+  void load_silhouette(const SilhouetteFrame& frame);
+  bool register_frame(std::int64_t index, BodyPose* pose);
+  void keep_pose(float fraction, ConstGrayView luma, BodyPose* pose);
   bool silhouette_plausible() const;
   void update_floor();
   void apply_floor();

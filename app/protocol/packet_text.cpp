@@ -138,73 +138,79 @@ void json_session_start(const stridecam_link_SessionStart& s, TextSink& out) {
       s.session_id, s.link_baud, mode_name(s.frame_mode), s.frame_decimation, s.frames_per_batch);
 }
 
+void json_frame(const stridecam_link_FrameAngles& f, TextSink& out) {
+  out.append("{\"frame\":%" PRIu32 ",\"sensor_time_us\":%" PRIu64 ",\"valid\":%s,\"segment_cdeg\":",
+             f.frame, f.sensor_time_us, f.valid ? "true" : "false");
+  json_array(out, f.segment_cdeg, f.segment_cdeg_count);
+  out.append("}");
+}
+
+void json_frame_batch(const stridecam_link_FrameBatch& b, TextSink& out) {
+  out.append("{\"first_frame\":%" PRIu32 ",\"frame_step\":%" PRIu32
+             ",\"first_sensor_time_us\":%" PRIu64 ",\"sensor_time_delta_us\":",
+             b.first_frame, b.frame_step, b.first_sensor_time_us);
+  json_array(out, b.sensor_time_delta_us, b.sensor_time_delta_us_count);
+  out.append(",\"valid_mask\":%" PRIu32 ",\"segment_cdeg\":", b.valid_mask);
+  json_array(out, b.segment_cdeg, b.segment_cdeg_count);
+  out.append(",\"entry_count\":%" PRIu32 "}", b.entry_count);
+}
+
+void json_stride(const stridecam_link_StrideParameters& s, TextSink& out) {
+  out.append("{\"stride_index\":%" PRIu32 ",\"side\":\"%s\",\"start_time_us\":%" PRIu64
+             ",\"duration_us\":%" PRIu32 ",\"contact_time_us\":%" PRIu32
+             ",\"flight_time_us\":%" PRIu32 ",\"cadence_centi_spm\":%" PRIu32
+             ",\"stride_length_mm\":%" PRIu32 ",\"duty_factor_permille\":%" PRIu32
+             ",\"stride_angle_cdeg\":%" PRId32 "}",
+             s.stride_index, side_name(s.side), s.start_time_us, s.duration_us, s.contact_time_us,
+             s.flight_time_us, s.cadence_centi_spm, s.stride_length_mm, s.duty_factor_permille,
+             s.stride_angle_cdeg);
+}
+
+void json_summary(const stridecam_link_SessionSummary& m, TextSink& out) {
+  out.append("{\"frames\":%" PRIu32 ",\"valid_frames\":%" PRIu32, m.frames, m.valid_frames);
+  const struct {
+    bool has;
+    const char* name;
+    const stridecam_link_SideSummary& side;
+  } sides[] = {
+      {m.has_both, "both", m.both}, {m.has_right, "right", m.right}, {m.has_left, "left", m.left}};
+  for (const auto& side : sides) {
+    if (!side.has) continue;
+    out.append(",\"%s\":", side.name);
+    json_side(side.side, out);
+  }
+  out.append(",\"belt_speed_mmps\":%" PRIu32 ",\"belt_speed_source\":\"%s\"", m.belt_speed_mmps,
+             belt_name(m.belt_speed_source));
+  if (m.has_link) {
+    out.append(",\"link\":");
+    json_status(m.link, out);
+  }
+  out.append("}");
+}
+
 void json_body(const stridecam_link_Packet& p, TextSink& out) {
   switch (p.which_body) {
     case stridecam_link_Packet_session_start_tag:
       json_session_start(p.body.session_start, out);
       return;
-    case stridecam_link_Packet_frame_tag: {
-      const auto& f = p.body.frame;
-      out.append("{\"frame\":%" PRIu32 ",\"sensor_time_us\":%" PRIu64
-                 ",\"valid\":%s,\"segment_cdeg\":",
-                 f.frame, f.sensor_time_us, f.valid ? "true" : "false");
-      json_array(out, f.segment_cdeg, f.segment_cdeg_count);
-      out.append("}");
+    case stridecam_link_Packet_frame_tag:
+      json_frame(p.body.frame, out);
       return;
-    }
-    case stridecam_link_Packet_frame_batch_tag: {
-      const auto& b = p.body.frame_batch;
-      out.append("{\"first_frame\":%" PRIu32 ",\"frame_step\":%" PRIu32
-                 ",\"first_sensor_time_us\":%" PRIu64 ",\"sensor_time_delta_us\":",
-                 b.first_frame, b.frame_step, b.first_sensor_time_us);
-      json_array(out, b.sensor_time_delta_us, b.sensor_time_delta_us_count);
-      out.append(",\"valid_mask\":%" PRIu32 ",\"segment_cdeg\":", b.valid_mask);
-      json_array(out, b.segment_cdeg, b.segment_cdeg_count);
-      out.append(",\"entry_count\":%" PRIu32 "}", b.entry_count);
+    case stridecam_link_Packet_frame_batch_tag:
+      json_frame_batch(p.body.frame_batch, out);
       return;
-    }
     case stridecam_link_Packet_gait_event_tag: {
       const auto& e = p.body.gait_event;
       out.append("{\"side\":\"%s\",\"kind\":\"%s\",\"frame\":%" PRIu32 ",\"time_us\":%" PRIu64 "}",
                  side_name(e.side), kind_name(e.kind), e.frame, e.time_us);
       return;
     }
-    case stridecam_link_Packet_stride_tag: {
-      const auto& s = p.body.stride;
-      out.append("{\"stride_index\":%" PRIu32 ",\"side\":\"%s\",\"start_time_us\":%" PRIu64
-                 ",\"duration_us\":%" PRIu32 ",\"contact_time_us\":%" PRIu32
-                 ",\"flight_time_us\":%" PRIu32 ",\"cadence_centi_spm\":%" PRIu32
-                 ",\"stride_length_mm\":%" PRIu32 ",\"duty_factor_permille\":%" PRIu32
-                 ",\"stride_angle_cdeg\":%" PRId32 "}",
-                 s.stride_index, side_name(s.side), s.start_time_us, s.duration_us,
-                 s.contact_time_us, s.flight_time_us, s.cadence_centi_spm, s.stride_length_mm,
-                 s.duty_factor_permille, s.stride_angle_cdeg);
+    case stridecam_link_Packet_stride_tag:
+      json_stride(p.body.stride, out);
       return;
-    }
-    case stridecam_link_Packet_summary_tag: {
-      const auto& m = p.body.summary;
-      out.append("{\"frames\":%" PRIu32 ",\"valid_frames\":%" PRIu32, m.frames, m.valid_frames);
-      const struct {
-        bool has;
-        const char* name;
-        const stridecam_link_SideSummary& side;
-      } sides[] = {{m.has_both, "both", m.both},
-                   {m.has_right, "right", m.right},
-                   {m.has_left, "left", m.left}};
-      for (const auto& side : sides) {
-        if (!side.has) continue;
-        out.append(",\"%s\":", side.name);
-        json_side(side.side, out);
-      }
-      out.append(",\"belt_speed_mmps\":%" PRIu32 ",\"belt_speed_source\":\"%s\"", m.belt_speed_mmps,
-                 belt_name(m.belt_speed_source));
-      if (m.has_link) {
-        out.append(",\"link\":");
-        json_status(m.link, out);
-      }
-      out.append("}");
+    case stridecam_link_Packet_summary_tag:
+      json_summary(p.body.summary, out);
       return;
-    }
     case stridecam_link_Packet_status_tag:
       json_status(p.body.status, out);
       return;
