@@ -85,58 +85,55 @@ Result<double> plane_scale(const std::string& path, const BoardSpec& board, cons
   return std::sqrt(std::abs(du(0) * dv(1) - du(1) * dv(0)));
 }
 
-}  // namespace
-
-Result<CalibrationRun> calibrate_from_images(std::span<const std::string> images,
-                                             const BoardSpec& board,
-                                             const std::string& plane_image) {
-  if (board.cols < 3 || board.rows < 3 || !(board.square_mm > 0)) {
-    return Status::error(StatusCode::kInvalidArgument,
-                         "the board needs at least 3x3 inner corners and a positive square size");
-  }
-  CalibrationRun run;
-  std::vector<std::vector<cv::Point2f>> image_points;
-  cv::Size size;
+// The board's corners in every image that shows it, all of one size; the
+// others listed in run->unusable.
+Status collect_views(std::span<const std::string> images, const BoardSpec& board,
+                     CalibrationRun* run, std::vector<std::vector<cv::Point2f>>* image_points,
+                     cv::Size* size) {
   for (const std::string& path : images) {
     const cv::Mat gray = read_gray(path);
     if (gray.empty()) {
       if (!std::filesystem::exists(path)) {
         return Status::error(StatusCode::kNotFound, "image '%s' does not exist", path.c_str());
       }
-      run.unusable.push_back(base_name(path) + " (not an image)");
+      run->unusable.push_back(base_name(path) + " (not an image)");
       continue;
     }
-    if (size.empty()) size = gray.size();
-    if (gray.size() != size) {
+    if (size->empty()) *size = gray.size();
+    if (gray.size() != *size) {
       return Status::error(StatusCode::kInvalidArgument,
                            "image '%s' is %dx%d but the first image is %dx%d: all views must "
                            "come from one camera mode",
-                           base_name(path).c_str(), gray.cols, gray.rows, size.width, size.height);
+                           base_name(path).c_str(), gray.cols, gray.rows, size->width,
+                           size->height);
     }
     std::vector<cv::Point2f> corners;
     if (!find_corners(gray, board, corners)) {
-      run.unusable.push_back(base_name(path) + " (no board found)");
+      run->unusable.push_back(base_name(path) + " (no board found)");
       continue;
     }
-    image_points.push_back(std::move(corners));
+    image_points->push_back(std::move(corners));
   }
-  const int usable = static_cast<int>(image_points.size());
-  if (usable < kMinCalibrationViews) {
-    std::string which;
-    for (const std::string& u : run.unusable)
-      which += (which.empty() ? "" : ", ") + u;
-    return Status::error(StatusCode::kInvalidArgument,
-                         "only %d of %zu images show the %dx%d-corner board, at least %d are "
-                         "needed%s%s",
-                         usable, images.size(), board.cols, board.rows, kMinCalibrationViews,
-                         which.empty() ? "" : "; unusable: ", which.c_str());
-  }
+  const int usable = static_cast<int>(image_points->size());
+  if (usable >= kMinCalibrationViews) return Status::ok();
+  std::string which;
+  for (const std::string& u : run->unusable)
+    which += (which.empty() ? "" : ", ") + u;
+  return Status::error(StatusCode::kInvalidArgument,
+                       "only %d of %zu images show the %dx%d-corner board, at least %d are "
+                       "needed%s%s",
+                       usable, images.size(), board.cols, board.rows, kMinCalibrationViews,
+                       which.empty() ? "" : "; unusable: ", which.c_str());
+}
+
+// Zhang's calibration of the views: the camera matrix k, the distortion d.
+Result<double> fit_camera(const std::vector<std::vector<cv::Point2f>>& image_points,
+                          const BoardSpec& board, cv::Size size, cv::Mat& k, cv::Mat& d) {
   const std::vector<std::vector<cv::Point3f>> object_points(image_points.size(),
                                                             board_points_m(board));
-  cv::Mat k, d;
   std::vector<cv::Mat> rvecs, tvecs;
   // Few views cannot pin down the sixth-order radial term.
-  const int flags = usable < 8 ? cv::CALIB_FIX_K3 : 0;
+  const int flags = image_points.size() < 8 ? cv::CALIB_FIX_K3 : 0;
   double rms = 0;
   try {
     rms = cv::calibrateCamera(object_points, image_points, size, k, d, rvecs, tvecs, flags);
@@ -149,6 +146,25 @@ Result<CalibrationRun> calibrate_from_images(std::span<const std::string> images
                          "most %.1f px is usable); check the board size and square count",
                          rms, kMaxReprojectionErrorPx);
   }
+  return rms;
+}
+
+}  // namespace
+
+Result<CalibrationRun> calibrate_from_images(std::span<const std::string> images,
+                                             const BoardSpec& board,
+                                             const std::string& plane_image) {
+  if (board.cols < 3 || board.rows < 3 || !(board.square_mm > 0)) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "the board needs at least 3x3 inner corners and a positive square size");
+  }
+  CalibrationRun run;
+  std::vector<std::vector<cv::Point2f>> image_points;
+  cv::Size size;
+  STRIDECAM_RETURN_IF_ERROR(collect_views(images, board, &run, &image_points, &size));
+  cv::Mat k, d;
+  const Result<double> rms = fit_camera(image_points, board, size, k, d);
+  if (!rms) return rms.status();
   CameraCalibration& c = run.calibration;
   c.width_px = size.width;
   c.height_px = size.height;
@@ -159,8 +175,8 @@ Result<CalibrationRun> calibrate_from_images(std::span<const std::string> images
   const double* dist = d.ptr<double>();
   c.k1 = dist[0], c.k2 = dist[1], c.p1 = dist[2], c.p2 = dist[3],
   c.k3 = d.total() > 4 ? dist[4] : 0;
-  c.reprojection_error_px = rms;
-  c.views = usable;
+  c.reprojection_error_px = rms.value();
+  c.views = static_cast<int>(image_points.size());
   c.board_cols = board.cols;
   c.board_rows = board.rows;
   c.square_mm = board.square_mm;
