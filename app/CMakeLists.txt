@@ -1,19 +1,18 @@
 # Thin: CLI sub-commands, the offline analysis, the session state machine
-# (device/), the protocol (protocol/) and the phone viewer (viewer/).
+# (device/), the protocol (protocol/), the contract's files (contract/) and the
+# phone viewer (viewer/).
+add_subdirectory(contract)
 add_subdirectory(protocol)
 add_subdirectory(device)
 
 add_library(stridecam_app STATIC
   analyze/analysis_run.cpp
   analyze/analyze_options.cpp
-  analyze/angles_csv.cpp
   analyze/cycle_curves.cpp
-  analyze/events_csv.cpp
   analyze/frame_tracking.cpp
   analyze/gait_outputs.cpp
   analyze/overlay_video.cpp
   analyze/report_html.cpp
-  analyze/summary_json.cpp
   analyze/svg_plot.cpp
   analyze/tracked_undistortion.cpp
   calibrate/camera_calibration.cpp
@@ -29,6 +28,7 @@ add_library(stridecam_app STATIC
 target_link_libraries(stridecam_app PUBLIC stridecam_core stridecam_camera stridecam_gpio stridecam_storage
                                            stridecam_gait stridecam_segment stridecam_track stridecam_body
                                            stridecam_device stridecam_link stridecam_pipeline
+                                           stridecam_contract
                                            stridecam::opencv_imgproc)
 # Finding checkerboards and Zhang's calibration need OpenCV calib3d/imgcodecs,
 # which only the host (offline) build has; reading a calibration file and

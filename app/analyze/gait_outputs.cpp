@@ -3,10 +3,10 @@
 #include <filesystem>
 
 #include "algo/gait/gait_analysis.hpp"
-#include "app/analyze/angles_csv.hpp"
-#include "app/analyze/events_csv.hpp"
 #include "app/analyze/report_html.hpp"
-#include "app/analyze/summary_json.hpp"
+#include "app/contract/angles_csv.hpp"
+#include "app/contract/events_csv.hpp"
+#include "app/contract/summary_json.hpp"
 #include "drivers/storage/atomic_file.hpp"
 
 namespace stridecam {
@@ -45,18 +45,18 @@ Result<GaitOutputsReport> write_gait_outputs(std::span<const TrackedFrame> frame
   STRIDECAM_RETURN_IF_ERROR(summary.open(out_dir, "summary.json"));
   STRIDECAM_RETURN_IF_ERROR(report.open(out_dir, "report.html"));
 
-  STRIDECAM_RETURN_IF_ERROR(angles.write(kAnglesCsvHeader));
-  char row[kAnglesRowCapacity];
+  STRIDECAM_RETURN_IF_ERROR(angles.write(contract::kAnglesCsvHeader));
+  char row[contract::kAnglesRowCapacity];
   for (std::size_t i = 0; i < a.angles.size(); ++i) {
     // The contract's valid = tracked: a gap the spline bridges stays empty here
     // (its filled values feed the gait-cycle curves only).
     const bool tracked = frames[i].valid && a.angles_valid[i];
-    const std::size_t n = format_angles_row(row, sizeof row, static_cast<std::int64_t>(i), a.fps,
-                                            tracked ? &a.angles[i] : nullptr);
+    const std::size_t n = contract::format_angles_row(row, sizeof row, static_cast<std::int64_t>(i),
+                                                      a.fps, tracked ? &a.angles[i] : nullptr);
     STRIDECAM_RETURN_IF_ERROR(angles.write({row, n}));
   }
-  STRIDECAM_RETURN_IF_ERROR(events.write(format_events_csv(a.events)));
-  STRIDECAM_RETURN_IF_ERROR(summary.write(format_summary_json(a)));
+  STRIDECAM_RETURN_IF_ERROR(events.write(contract::format_events_csv(a.events)));
+  STRIDECAM_RETURN_IF_ERROR(summary.write(contract::format_summary_json(a)));
   STRIDECAM_RETURN_IF_ERROR(report.write(format_report_html(a, scene)));
   if (!overlay.out_path.empty()) STRIDECAM_RETURN_IF_ERROR(write_overlay_video(overlay, frames, a));
   // summary.json last: its presence says the run is complete.

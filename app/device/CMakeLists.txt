@@ -1,7 +1,6 @@
 # Device mode: the session state machine, the pipeline threads and queues, the
 # session recorder, the device configuration and `stridecam run`.
 add_library(stridecam_device STATIC
-  csv_format.cpp
   device_command.cpp
   device_config.cpp
   device_controller.cpp
@@ -17,4 +16,5 @@ add_library(stridecam_device STATIC
 )
 target_link_libraries(stridecam_device PUBLIC stridecam_core stridecam_camera stridecam_gpio
                                               stridecam_storage stridecam_board stridecam_board_devices stridecam_link
-                                              stridecam_gait stridecam_pipeline Threads::Threads)
+                                              stridecam_gait stridecam_pipeline stridecam_contract
+                                              Threads::Threads)

@@ -6,15 +6,15 @@
 #include <iterator>
 #include <string_view>
 
-#include "app/device/csv_format.hpp"
+#include "app/contract/angles_csv.hpp"
+#include "app/contract/events_csv.hpp"
+#include "app/contract/line_builder.hpp"
+#include "app/contract/session_summary_json.hpp"
 #include "app/device/gait_files.hpp"
 
 namespace stridecam::device {
 namespace {
 
-constexpr std::string_view kAnglesHeader =
-    "frame,time_s,valid,trunk,pelvis,r_thigh,l_thigh,r_shank,l_shank,r_foot,l_foot,"
-    "r_hip,l_hip,r_knee,l_knee,r_ankle,l_ankle\n";
 constexpr std::string_view kEventsHeader = "time_s,frame,event,detail\n";
 
 std::unique_ptr<AppendFile> or_posix(std::unique_ptr<AppendFile> file) {
@@ -64,9 +64,9 @@ void SessionRecorder::on_session_start(const SessionStartInfo& info) {
   if (s) s = events_.open(dir_ + "/device_events.csv");
   if (s) s = gait_events_.open(dir_ + "/events.csv");
   if (s) s = strides_.open(dir_ + "/strides.csv");
-  if (s) s = angles_.append(kAnglesHeader);
+  if (s) s = angles_.append(contract::kAnglesCsvHeader);
   if (s) s = events_.append(kEventsHeader);
-  if (s) s = gait_events_.append(kGaitEventsHeader);
+  if (s) s = gait_events_.append(contract::kEventsCsvHeader);
   if (s) s = strides_.append(kStridesHeader);
   if (s) flush_all();
   note(s);
@@ -95,22 +95,9 @@ void SessionRecorder::on_frame(const FrameResult& r) {
     first_sequence_ = r.sequence;
     next_flush_ns_ = r.timestamp_ns + settings_.flush_period_ns;
   }
-  LineBuilder line(line_);
-  line.u64(r.sequence - first_sequence_).ch(',').fixed(seconds_since_start(r.timestamp_ns), 6);
-  line.ch(',').ch(r.valid ? '1' : '0');
-  const JointAngles joints = joint_angles_from(r.angles);
-  const float values[] = {
-      r.angles.trunk_deg,        r.angles.pelvis_deg,        r.angles.thigh_deg[kRight],
-      r.angles.thigh_deg[kLeft], r.angles.shank_deg[kRight], r.angles.shank_deg[kLeft],
-      r.angles.foot_deg[kRight], r.angles.foot_deg[kLeft],   joints.hip_deg[kRight],
-      joints.hip_deg[kLeft],     joints.knee_deg[kRight],    joints.knee_deg[kLeft],
-      joints.ankle_deg[kRight],  joints.ankle_deg[kLeft]};
-  for (float v : values) {
-    line.ch(',');
-    if (r.valid) line.fixed(v, 2);
-  }
-  line.ch('\n');
-  note(angles_.append(line.view()));
+  note(angles_.append(contract::format_live_angles_row(line_, r.sequence - first_sequence_,
+                                                       seconds_since_start(r.timestamp_ns),
+                                                       r.valid ? &r.angles : nullptr)));
   if (r.timestamp_ns >= next_flush_ns_) {
     next_flush_ns_ = r.timestamp_ns + settings_.flush_period_ns;
     flush_all();
@@ -119,7 +106,7 @@ void SessionRecorder::on_frame(const FrameResult& r) {
 
 void SessionRecorder::on_event(const DeviceEvent& e) {
   if (dir_.empty()) return;
-  LineBuilder line(line_);
+  contract::LineBuilder line(line_);
   line.fixed(seconds_since_start(e.time_ns), 6).ch(',');
   line.u64(e.frame >= first_sequence_ ? e.frame - first_sequence_ : 0).ch(',');
   line.text(device_event_name(e.kind)).text(",\"");
@@ -134,7 +121,7 @@ void SessionRecorder::on_event(const DeviceEvent& e) {
 void SessionRecorder::on_gait_event(const GaitEvent& e) {
   if (dir_.empty() || gave_up() || !have_first_) return;
   const double frame = std::floor(e.frame) - static_cast<double>(first_sequence_);
-  note(gait_events_.append(gait_event_row(
+  note(gait_events_.append(contract::format_live_event_row(
       line_, e, frame > 0 ? static_cast<std::uint64_t>(frame) : 0, seconds_since_start(e.time_s))));
 }
 
@@ -181,7 +168,8 @@ void SessionRecorder::on_session_end(const SessionSummary& summary) {
       static_cast<double>(summary.last_timestamp_ns - summary.first_timestamp_ns) * 1e-9,
       summary.storage_full || gave_up() ? "true" : "false", fps_,
       static_cast<unsigned long long>(c.frames_processed));
-  auto committed = store_.commit_session(dir_, json + gait_summary_json(stride_totals_) + "}\n");
+  auto committed = store_.commit_session(
+      dir_, json + contract::session_stride_summary_json(stride_totals_) + "}\n");
   if (committed) {
     last_dir_ = committed.value();
   } else {
@@ -213,7 +201,7 @@ std::string recovered_session_summary(const std::string& session_dir) {
              session_dir.substr(0, session_dir.size() - SessionStore::kPartialSuffix.size())) +
          "\", \"end\": \"interrupted\", \"recovered\": true,\n \"frames_recorded\": " +
          std::to_string(rows) + ", \"duration_s\": " + duration + ",\n " +
-         gait_summary_json(strides_from_csv(stride_rows)) + "}\n";
+         contract::session_stride_summary_json(strides_from_csv(stride_rows)) + "}\n";
 }
 
 }  // namespace stridecam::device

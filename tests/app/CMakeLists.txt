@@ -1,4 +1,5 @@
 add_subdirectory(cli)
+add_subdirectory(contract)
 add_subdirectory(protocol)
 add_subdirectory(device)
 add_subdirectory(analyze)

@@ -1,4 +1,4 @@
-// Allocation-free text formatting for the session files: fixed-point numbers
+// Allocation-free text formatting for the device's files: fixed-point numbers
 // written into a caller's buffer (printf's %f may allocate and is locale-bound).
 #pragma once
 
@@ -7,7 +7,7 @@
 #include <span>
 #include <string_view>
 
-namespace stridecam::device {
+namespace stridecam::contract {
 
 class LineBuilder {
  public:
@@ -28,4 +28,4 @@ class LineBuilder {
   bool overflowed_ = false;
 };
 
-}  // namespace stridecam::device
+}  // namespace stridecam::contract

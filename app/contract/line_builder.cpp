@@ -1,8 +1,8 @@
-#include "app/device/csv_format.hpp"
+#include "app/contract/line_builder.hpp"
 
 #include <cmath>
 
-namespace stridecam::device {
+namespace stridecam::contract {
 
 LineBuilder& LineBuilder::text(std::string_view s) {
   for (char c : s)
@@ -54,4 +54,4 @@ LineBuilder& LineBuilder::fixed(double value, int decimals) {
   return *this;
 }
 
-}  // namespace stridecam::device
+}  // namespace stridecam::contract
