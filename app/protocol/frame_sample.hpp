@@ -6,27 +6,20 @@
 #include <cmath>
 #include <cstdint>
 
+#include "algo/body/body_model.hpp"
 #include "app/protocol/packet_codec.hpp"
 
 namespace stridecam::protocol {
 
-// Contract order (docs/contract.md section 1).
-enum class Segment : std::uint8_t {
-  kTrunk = 0,
-  kPelvis,
-  kRightThigh,
-  kLeftThigh,
-  kRightShank,
-  kLeftShank,
-  kRightFoot,
-  kLeftFoot,
-};
+// The wire's segment order (stridecam_link.proto) is BodySegment's: a
+// segment's angle travels at index_of(segment).
+static_assert(kSegmentCount == kBodySegmentCount);
 
 struct FrameSample {
   std::uint32_t frame = 0;
-  std::uint64_t sensor_time_us = 0;  // from session start
-  bool valid = false;                // angles are ignored when false
-  std::array<float, kSegmentCount> segment_deg{};
+  std::uint64_t sensor_time_us = 0;                // from session start
+  bool valid = false;                              // angles are ignored when false
+  std::array<float, kSegmentCount> segment_deg{};  // indexed by index_of(BodySegment)
 };
 
 // Degrees to centidegrees, wrapped into (-180, 180] as the contract states.

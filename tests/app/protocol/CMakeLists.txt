@@ -13,6 +13,10 @@ stridecam_add_test(NAME protocol_link_budget_test SOURCES link_budget_test.cpp
                    LIBS stridecam_protocol_test_support)
 stridecam_add_test(NAME protocol_frame_packer_test SOURCES frame_packer_test.cpp
                    LIBS stridecam_protocol)
+stridecam_add_test(NAME protocol_wire_segment_order_test SOURCES wire_segment_order_test.cpp
+                   LIBS stridecam_protocol stridecam_body)
+target_compile_definitions(protocol_wire_segment_order_test PRIVATE
+  STRIDECAM_LINK_PROTO="${PROJECT_SOURCE_DIR}/app/protocol/stridecam_link.proto")
 stridecam_add_test(NAME protocol_link_streamer_test SOURCES link_streamer_test.cpp
                    LIBS stridecam_link stridecam_allocation_guard)
 stridecam_add_test(NAME protocol_packet_text_test SOURCES packet_text_test.cpp

@@ -136,8 +136,8 @@ FrameSample GaitSession::frame(std::uint32_t index) const {
   s.sensor_time_us = to_us(t);
   s.valid = true;
   constexpr double kTrunkDeg = 6.0;
-  s.segment_deg[static_cast<int>(Segment::kTrunk)] = static_cast<float>(kTrunkDeg);
-  s.segment_deg[static_cast<int>(Segment::kPelvis)] = 12.0F;
+  s.segment_deg[index_of(BodySegment::kTrunk)] = static_cast<float>(kTrunkDeg);
+  s.segment_deg[index_of(BodySegment::kPelvis)] = 12.0F;
   for (bool right : {true, false}) {
     const double hip = joint_deg(0, right, t);
     const double knee = std::abs(joint_deg(1, right, t));
@@ -145,11 +145,11 @@ FrameSample GaitSession::frame(std::uint32_t index) const {
     const double thigh = hip - kTrunkDeg;
     const double shank = thigh - knee;
     const double foot = ankle + shank + 90.0;
-    s.segment_deg[static_cast<int>(right ? Segment::kRightThigh : Segment::kLeftThigh)] =
+    s.segment_deg[index_of(right ? BodySegment::kRightThigh : BodySegment::kLeftThigh)] =
         static_cast<float>(thigh);
-    s.segment_deg[static_cast<int>(right ? Segment::kRightShank : Segment::kLeftShank)] =
+    s.segment_deg[index_of(right ? BodySegment::kRightShank : BodySegment::kLeftShank)] =
         static_cast<float>(shank);
-    s.segment_deg[static_cast<int>(right ? Segment::kRightFoot : Segment::kLeftFoot)] =
+    s.segment_deg[index_of(right ? BodySegment::kRightFoot : BodySegment::kLeftFoot)] =
         static_cast<float>(foot);
   }
   return s;
