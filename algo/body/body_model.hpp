@@ -47,6 +47,9 @@ enum class Landmark : std::uint8_t {
 inline constexpr int kLandmarkCount = 12;
 
 enum class Facing : std::uint8_t { kRight = 0, kLeft = 1 };
+// The facing a user asks for (--facing, the tracker's configuration); with
+// kAuto the tracker decides, and reports a Facing.
+enum class FacingChoice : std::uint8_t { kAuto, kRight, kLeft };
 
 struct ConvexPolygon {
   static constexpr int kMaxVertices = 10;

@@ -6,9 +6,9 @@
 
 #include <cstdint>
 
-namespace stridecam {
+#include "algo/body/body_model.hpp"
 
-enum class FacingChoice : std::uint8_t { kAuto, kRight, kLeft };
+namespace stridecam {
 
 struct TrackerConfig {
   int width_px = 320;  // processing resolution of the silhouettes

@@ -42,11 +42,11 @@ Result<AnalyzeOptions> parse_analyze_options(int argc, char** argv) {
   }
   if (auto v = p.get("facing")) {
     if (*v == "auto")
-      o.facing = FacingOption::kAuto;
+      o.facing = FacingChoice::kAuto;
     else if (*v == "left")
-      o.facing = FacingOption::kLeft;
+      o.facing = FacingChoice::kLeft;
     else if (*v == "right")
-      o.facing = FacingOption::kRight;
+      o.facing = FacingChoice::kRight;
     else
       return Status::error(StatusCode::kInvalidArgument,
                            "--facing must be auto, left or right, not '%s'", v->c_str());

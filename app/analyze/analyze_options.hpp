@@ -4,11 +4,10 @@
 #include <optional>
 #include <string>
 
+#include "algo/body/body_model.hpp"
 #include "algo/core/status.hpp"
 
 namespace stridecam {
-
-enum class FacingOption { kAuto, kLeft, kRight };
 
 struct AnalyzeOptions {
   std::string video_path;
@@ -19,7 +18,7 @@ struct AnalyzeOptions {
   std::string calibration_path;
   std::string background_path;
   std::string overlay_path;
-  FacingOption facing = FacingOption::kAuto;
+  FacingChoice facing = FacingChoice::kAuto;
 };
 
 // Parses analyze's command line (argv[0] = "analyze").

@@ -19,12 +19,6 @@ void swap_sides(TrackedFrame& t) {
   swap_landmark_sides(t.joints_px);
 }
 
-FacingChoice facing_choice(FacingOption facing) {
-  return facing == FacingOption::kLeft    ? FacingChoice::kLeft
-         : facing == FacingOption::kRight ? FacingChoice::kRight
-                                          : FacingChoice::kAuto;
-}
-
 }  // namespace
 
 Status FrameTracking::configure(const AnalyzeOptions& options, int width_px, int height_px,
@@ -32,7 +26,7 @@ Status FrameTracking::configure(const AnalyzeOptions& options, int width_px, int
   TrackingSetup setup;
   setup.fps = fps;
   setup.tracker_seed = tracker_seed;
-  setup.facing = facing_choice(options.facing);
+  setup.facing = options.facing;
   if (options.subject_height_m)
     setup.subject_height_m = static_cast<float>(*options.subject_height_m);
   return stages_.configure(setup, width_px, height_px);
