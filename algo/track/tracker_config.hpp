@@ -7,9 +7,9 @@
 #include <array>
 #include <cstdint>
 
-namespace stridecam {
+#include "algo/body/body_model.hpp"
 
-enum class FacingChoice : std::uint8_t { kAuto, kRight, kLeft };
+namespace stridecam {
 
 // One stage's search window in an acquisition, relative to the model.
 struct AcquisitionWindow {
