@@ -1,46 +1,43 @@
 // stridecam replay VIDEO --serial PORT [--baud N] [--fps F] [--as-fast-as-possible]
 //                  [--capture FILE]
 //
-// Runs the device's per-frame path on a recorded video and streams it on a
-// serial port exactly as `stridecam run` does with the camera: the same
-// TrackingProcessor (frames before the tracker knows the near leg go out
-// invalid, as live), the same live gait detector and the same LinkSessionSink
-// turning them into session start, frame packets (as the link budget allows),
-// gait events, strides, status once a second and the summary. Only the
-// threads differ: one loop here, so no frame is ever dropped.
+// Runs the device's own SessionPipeline on a recorded video and streams it on
+// a serial port exactly as `stridecam run` does with the camera: the video is
+// the camera (VideoFileDeviceCamera), behind it the same TrackingProcessor,
+// live gait detector and LinkSessionSink turning them into session start,
+// frame packets (as the link budget allows), gait events, strides, status
+// once a second and the summary. A video is not a camera in two ways only: no
+// frame is skipped while exposure settles, and none is dropped when
+// processing is behind (the pipeline waits for the file instead).
 // --capture also writes the exact bytes sent to FILE (or, without --serial,
 // only to FILE, paced as the link would be).
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <memory>
 #include <string>
-#include <string_view>
 #include <thread>
-#include <vector>
 
-#include "algo/gait/live_gait_detector.hpp"
+#include "app/cli/command_table.hpp"
+#include "app/cli/option_parser.hpp"
 #include "app/cli/protocol_commands.hpp"
-#include "app/device/gait_sample.hpp"
 #include "app/device/link_session_sink.hpp"
+#include "app/device/session_pipeline.hpp"
 #include "app/device/tracking_processor.hpp"
 #include "app/protocol/link_streamer.hpp"
 #include "app/protocol/link_writer.hpp"
 #include "drivers/camera/open_video.hpp"
+#include "drivers/camera/video_file_device_camera.hpp"
 #include "drivers/serial/termios_serial_port.hpp"
 
 namespace stridecam::cli {
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitFailure = 1;
-constexpr int kExitUsage = 2;
 constexpr int kDrainTimeoutMs = 60'000;
+constexpr int kSinkFinishTimeoutMs = 60'000;
 
 std::atomic<bool> g_interrupted{false};
 void on_interrupt(int) {
@@ -82,58 +79,66 @@ class CapturingPort final : public drivers::SerialPort {
 };
 
 struct ReplayOptions {
-  const char* video = nullptr;
-  const char* serial = nullptr;
-  const char* capture = nullptr;
+  std::string video;
+  std::string serial;  // empty: --capture only
+  std::string capture;
   std::uint32_t baud = 115200;
-  double fps = 0.0;
+  double fps = 0.0;  // 0: the file's
   bool realtime = true;
 };
 
-bool parse(int argc, char** argv, ReplayOptions& o) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (arg == "--serial" && has_value) {
-      o.serial = argv[++i];
-    } else if (arg == "--capture" && has_value) {
-      o.capture = argv[++i];
-    } else if (arg == "--baud" && has_value) {
-      o.baud = static_cast<std::uint32_t>(std::strtoul(argv[++i], nullptr, 10));
-    } else if (arg == "--fps" && has_value) {
-      o.fps = std::strtod(argv[++i], nullptr);
-      if (!(o.fps > 0.0 && o.fps <= 1000.0)) {
-        std::fprintf(stderr, "stridecam replay: --fps must be in (0, 1000]\n");
-        return false;
-      }
-    } else if (arg == "--as-fast-as-possible") {
-      o.realtime = false;
-    } else if (arg.size() > 1 && arg[0] == '-') {
-      std::fprintf(stderr, "stridecam replay: unknown or incomplete option '%s'\n", argv[i]);
-      return false;
-    } else if (o.video == nullptr) {
-      o.video = argv[i];
-    } else {
-      std::fprintf(stderr, "stridecam replay: only one video may be given\n");
-      return false;
-    }
+void print_message(const char* what, std::string_view message) {
+  std::fprintf(stderr, "stridecam replay: %s%.*s\n", what, static_cast<int>(message.size()),
+               message.data());
+}
+
+// The options' meaning once they parsed; false (and the reason printed) otherwise.
+bool read_options(const ParsedOptions& parsed, ReplayOptions& o) {
+  if (parsed.positional.size() > 1) {
+    print_message("", "only one video may be given");
+    return false;
   }
-  if (o.video == nullptr || (o.serial == nullptr && o.capture == nullptr)) {
+  if (parsed.positional.empty() || (!parsed.has("serial") && !parsed.has("capture"))) {
     std::fprintf(stderr,
                  "stridecam replay: needs a VIDEO and --serial PORT\nusage: stridecam replay %s\n",
                  kReplaySynopsis);
     return false;
   }
+  o.video = parsed.positional.front();
+  o.serial = parsed.get("serial").value_or("");
+  o.capture = parsed.get("capture").value_or("");
+  o.realtime = !parsed.has("as-fast-as-possible");
+  if (const auto fps = parsed.get("fps")) {
+    const Result<double> v = parse_number("fps", *fps, 0.0, 1000.0);
+    if (!v.is_ok() || !(v.value() > 0.0)) {
+      print_message("", "--fps must be in (0, 1000]");
+      return false;
+    }
+    o.fps = v.value();
+  }
+  if (const auto baud = parsed.get("baud")) {
+    const Result<double> v = parse_number("baud", *baud, 0.0, 4294967295.0);
+    o.baud = v.is_ok() ? static_cast<std::uint32_t>(v.value()) : 0;
+  }
   if (!drivers::is_supported_baud(o.baud)) {
-    std::fprintf(stderr, "stridecam replay: --baud must be a standard rate from 9600 to 921600\n");
+    print_message("", "--baud must be a standard rate from 9600 to 921600");
     return false;
   }
   return true;
 }
 
-void print_status(const char* what, const Status& s) {
-  std::fprintf(stderr, "stridecam replay: %s%.*s\n", what, static_cast<int>(s.message().size()),
-               s.message().data());
+int parse(int argc, char** argv, ReplayOptions& o) {
+  const auto parsed = parse_options(argc, argv,
+                                    {{"serial", true},
+                                     {"capture", true},
+                                     {"baud", true},
+                                     {"fps", true},
+                                     {"as-fast-as-possible", false}});
+  if (!parsed.is_ok()) {
+    print_message("", parsed.status().message());
+    return kExitUsage;
+  }
+  return read_options(parsed.value(), o) ? kExitOk : kExitUsage;
 }
 
 const char* mode_text(stridecam_link_FrameMode mode) {
@@ -149,39 +154,7 @@ const char* mode_text(stridecam_link_FrameMode mode) {
   }
 }
 
-}  // namespace
-
-int run_replay_command(int argc, char** argv) {
-  ReplayOptions o;
-  if (!parse(argc, argv, o)) return kExitUsage;
-  auto source = open_video(o.video, o.fps);
-  if (!source.is_ok()) {
-    print_status("", source.status());
-    return kExitFailure;
-  }
-  FrameSource& video = *source.value();
-  const VideoInfo info = video.info();
-  if (!(info.fps > 0.0)) {
-    std::fprintf(stderr, "stridecam replay: '%s' has no frame rate; give --fps\n", o.video);
-    return kExitUsage;
-  }
-
-  std::FILE* capture = nullptr;
-  if (o.capture != nullptr) {
-    capture = std::fopen(o.capture, "wb");
-    if (capture == nullptr) {
-      std::fprintf(stderr, "stridecam replay: cannot write '%s': %s\n", o.capture,
-                   std::strerror(errno));
-      return kExitFailure;
-    }
-  }
-  std::unique_ptr<drivers::TermiosSerialPort> serial;
-  if (o.serial != nullptr) serial = std::make_unique<drivers::TermiosSerialPort>(o.serial, o.baud);
-  CapturingPort port(serial.get(), capture, o.baud);
-
-  auto streamer = std::make_unique<protocol::LinkStreamer>();
-  streamer->configure({.baud = o.baud, .fps = info.fps});
-  const protocol::LinkPlan& plan = streamer->plan();
+void print_plan(const VideoInfo& info, std::uint32_t baud, const protocol::LinkPlan& plan) {
   char frames_text[48];
   if (plan.decimation > 1) {
     std::snprintf(frames_text, sizeof frames_text, "every %u. frame", plan.decimation);
@@ -191,84 +164,134 @@ int run_replay_command(int argc, char** argv) {
   std::fprintf(stderr,
                "stridecam replay: %dx%d at %.3f fps; link %u baud: %s, %s, %u per packet, worst "
                "case %u of %u bytes/s\n",
-               info.width, info.height, info.fps, o.baud, mode_text(plan.mode), frames_text,
+               info.width, info.height, info.fps, baud, mode_text(plan.mode), frames_text,
                plan.frames_per_batch, plan.frame_bytes_per_s + plan.control_reserve_bytes_per_s,
                plan.capacity_bytes_per_s);
+}
 
-  device::TrackingProcessor processor({.fps = info.fps});
-  LiveGaitDetector gait;
-  if (Status s = processor.configure(info.width, info.height); !s) {
-    print_status("", s);
-    return kExitFailure;
+// Where the bytes go: the port (if any), the capture file (if any), both
+// through one CapturingPort that the LinkWriter drains the streamer into.
+struct ReplayLink {
+  std::FILE* capture = nullptr;
+  std::unique_ptr<drivers::TermiosSerialPort> serial;
+  std::unique_ptr<CapturingPort> port;
+  protocol::LinkStreamer streamer;
+  std::unique_ptr<protocol::LinkWriter> writer;
+
+  ~ReplayLink() {
+    if (capture != nullptr) std::fclose(capture);
   }
-  if (Status s = gait.configure({.fps = info.fps}); !s) {
-    print_status("", s);
-    return kExitFailure;
-  }
-  protocol::LinkSessionSink link(*streamer, {.baud = o.baud, .device_id = "replay"});
-
-  protocol::LinkWriter writer(*streamer, port);
-  const Status started = writer.start();
-  if (!started.is_ok()) print_status("waiting for the port: ", started);
-
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
-
-  link.on_session_start(
-      {static_cast<std::uint32_t>(std::time(nullptr)), info.width, info.height, info.fps});
-  std::size_t gait_events = 0, strides = 0;
-  auto forward_gait = [&] {
-    for (const GaitEvent& e : gait.events())
-      link.on_gait_event(e);
-    for (const Stride& s : gait.strides())
-      link.on_stride(s);
-    gait_events += gait.events().size();
-    strides += gait.strides().size();
-  };
-
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  Frame frame;
-  device::FrameResult result;
-  device::SessionSummary summary;
-  std::int64_t first_ns = -1;
-  std::uint64_t last_time_us = 0;
-  int status = kExitOk;
-  while (!g_interrupted.load()) {
-    const Status next = video.next(frame);
-    if (next.code() == StatusCode::kEndOfStream) break;
-    if (!next.is_ok()) {
-      print_status("", next);
-      status = kExitFailure;
-      break;
+  // Opens the capture file; false (and the reason printed) if it cannot.
+  bool open(const ReplayOptions& o, double fps) {
+    if (!o.capture.empty() && (capture = std::fopen(o.capture.c_str(), "wb")) == nullptr) {
+      std::fprintf(stderr, "stridecam replay: cannot write '%s': %s\n", o.capture.c_str(),
+                   std::strerror(errno));
+      return false;
     }
-    if (first_ns < 0) first_ns = frame.timestamp_ns;
-    processor.process(frame, result);
-    last_time_us = static_cast<std::uint64_t>((frame.timestamp_ns - first_ns) / 1000);
-    if (o.realtime) std::this_thread::sleep_until(t0 + std::chrono::microseconds(last_time_us));
-    link.on_frame(result);
-    ++summary.counters.frames_captured;
-    ++summary.counters.frames_processed;
-    summary.counters.valid_frames += result.valid ? 1 : 0;
-    gait.push(device::gait_sample_from(result));
-    forward_gait();
+    if (!o.serial.empty())
+      serial = std::make_unique<drivers::TermiosSerialPort>(o.serial.c_str(), o.baud);
+    port = std::make_unique<CapturingPort>(serial.get(), capture, o.baud);
+    streamer.configure({.baud = o.baud, .fps = fps});
+    writer = std::make_unique<protocol::LinkWriter>(streamer, *port);
+    return true;
   }
-  gait.finish();
-  forward_gait();
-  link.on_session_end(summary);
-  const bool drained = writer.stop(kDrainTimeoutMs);
-  if (capture != nullptr) std::fclose(capture);
+  bool finish() {
+    const bool drained = writer->stop(kDrainTimeoutMs);
+    if (capture != nullptr) std::fclose(capture);
+    capture = nullptr;
+    return drained;
+  }
+};
 
-  const stridecam_link_LinkStatus s = streamer->counters().snapshot(last_time_us);
+// The device's pipeline, with a video for its camera: nothing to skip while
+// exposure settles, and a session number that differs from one replay to the next.
+device::PipelineSettings pipeline_settings(const VideoInfo& info) {
+  return {.width = info.width,
+          .height = info.height,
+          .fps = info.fps,
+          .exposure_settle_frames = 0,
+          .first_session_number = static_cast<std::uint32_t>(std::time(nullptr)),
+          .finite_source = true};
+}
+
+// Streams one session of the whole video; its summary, and the exit status
+// (kExitFailure when the video could not be read to its end).
+int stream_video(device::SessionPipeline& pipeline, device::SessionSummary& summary) {
+  if (Status s = pipeline.start_session(); !s) {
+    print_message("", s.message());
+    return kExitFailure;
+  }
+  device::PipelineProgress progress = pipeline.progress();
+  while (!g_interrupted.load() && !progress.source_ended && !progress.camera_lost &&
+         !progress.failed) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    progress = pipeline.progress();
+  }
+  summary = pipeline.finish_session(device::SessionEnd::kShutdown);
+  if (!progress.camera_lost && !progress.failed) return kExitOk;
+  print_message("", pipeline.failure().message());
+  return kExitFailure;
+}
+
+// The one line every replay ends with; kExitFailure (and why, in one
+// sentence) when nothing at all reached the port.
+int report(const ReplayOptions& o, ReplayLink& link, const protocol::LinkSessionSink& sink,
+           const device::SessionSummary& summary, bool drained) {
+  const std::int64_t span_ns = summary.last_timestamp_ns - summary.first_timestamp_ns;
+  const stridecam_link_LinkStatus s =
+      link.streamer.counters().snapshot(static_cast<std::uint64_t>(span_ns / 1000));
   std::fprintf(stderr,
-               "stridecam replay: %u frames (%llu tracked), %zu gait events, %zu strides: %u sent, "
+               "stridecam replay: %u frames (%llu tracked), %u gait events, %u strides: %u sent, "
                "%u decimated, %u dropped, %u pending; %llu bytes sent, %u link overruns, %u "
                "disconnects%s\n",
                s.frames_captured, static_cast<unsigned long long>(summary.counters.valid_frames),
-               gait_events, strides, s.frames_sent, s.frames_decimated, s.frames_dropped,
-               s.frames_pending, static_cast<unsigned long long>(s.bytes_sent), s.link_overruns,
-               s.link_disconnects, drained ? "" : " (link did not drain in time)");
-  return status;
+               sink.gait_events(), sink.strides(), s.frames_sent, s.frames_decimated,
+               s.frames_dropped, s.frames_pending, static_cast<unsigned long long>(s.bytes_sent),
+               s.link_overruns, s.link_disconnects, drained ? "" : " (link did not drain in time)");
+  if (s.bytes_sent > 0) return kExitOk;
+  std::fprintf(stderr, "stridecam replay: nothing reached '%s': the port never took a byte\n",
+               o.serial.c_str());
+  return kExitFailure;
+}
+
+}  // namespace
+
+int run_replay_command(int argc, char** argv) {
+  ReplayOptions o;
+  if (const int usage = parse(argc, argv, o); usage != kExitOk) return usage;
+  auto video = open_video(o.video, o.fps);
+  if (!video.is_ok()) {
+    print_message("", video.status().message());
+    return kExitFailure;
+  }
+  const VideoInfo info = video.value()->info();
+  if (!(info.fps > 0.0)) {
+    std::fprintf(stderr, "stridecam replay: '%s' has no frame rate; give --fps\n", o.video.c_str());
+    return kExitUsage;
+  }
+  ReplayLink link;
+  if (!link.open(o, info.fps)) return kExitFailure;
+  print_plan(info, o.baud, link.streamer.plan());
+
+  VideoFileDeviceCamera camera(std::move(video.value()), o.realtime);
+  device::TrackingProcessor processor({.fps = info.fps});
+  protocol::LinkSessionSink sink(link.streamer, {.baud = o.baud, .device_id = "replay"});
+  device::NullSessionSink storage;
+  device::SessionPipeline pipeline(camera, processor, sink, storage, pipeline_settings(info));
+  if (Status s = pipeline.configure(); !s) {
+    print_message("", s.message());
+    return kExitFailure;
+  }
+  if (Status s = link.writer->start(); !s) print_message("waiting for the port: ", s.message());
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+
+  device::SessionSummary summary;
+  const int status = stream_video(pipeline, summary);
+  (void)pipeline.wait_sinks_finished(kSinkFinishTimeoutMs);
+  const bool drained = link.finish();
+  const int delivered = report(o, link, sink, summary, drained);
+  return status != kExitOk ? status : delivered;
 }
 
 }  // namespace stridecam::cli

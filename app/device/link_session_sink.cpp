@@ -85,6 +85,7 @@ double LinkSessionSink::session_time_s(double sensor_time_s) const {
 
 void LinkSessionSink::on_gait_event(const GaitEvent& event) {
   if (!have_first_frame_) return;
+  ++gait_events_;
   const double frame = std::floor(event.frame) - static_cast<double>(first_sequence_);
   streamer_.post_gait_event(gait_event_message(event, session_time_s(event.time_s),
                                                frame > 0 ? static_cast<std::uint32_t>(frame) : 0));
@@ -101,7 +102,7 @@ void LinkSessionSink::on_session_start(const device::SessionStartInfo& info) {
   have_first_frame_ = false;
   frames_ = valid_frames_ = 0;
   last_time_us_ = 0;
-  strides_ = 0;
+  gait_events_ = strides_ = 0;
   stride_totals_.clear();
 
   stridecam_link_SessionStart start = stridecam_link_SessionStart_init_zero;

@@ -30,6 +30,11 @@ class LinkSessionSink final : public device::SessionSink {
   void on_gait_event(const GaitEvent& event) override;
   void on_stride(const Stride& stride) override;
 
+  // What this session forwarded; read on another thread only once the sink
+  // finished the session (SessionPipeline::wait_sinks_finished).
+  std::uint32_t gait_events() const { return gait_events_; }
+  std::uint32_t strides() const { return strides_; }
+
  private:
   std::uint64_t session_time_us(std::int64_t timestamp_ns) const;
   double session_time_s(double sensor_time_s) const;
@@ -42,6 +47,7 @@ class LinkSessionSink final : public device::SessionSink {
   std::uint32_t frames_ = 0;
   std::uint32_t valid_frames_ = 0;
   std::uint64_t last_time_us_ = 0;
+  std::uint32_t gait_events_ = 0;
   std::uint32_t strides_ = 0;
   StrideTotals stride_totals_;
 };

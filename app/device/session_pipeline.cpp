@@ -49,6 +49,8 @@ Status SessionPipeline::start_session() {
   }
   while (filled_ready_.try_acquire()) {
   }
+  while (free_ready_.try_acquire()) {
+  }
   for (std::size_t i = 0; i < kFramePoolSize; ++i)
     (void)free_slots_.push(static_cast<std::uint8_t>(i));
   for (auto* c : {&counters_.captured, &counters_.settling, &counters_.dropped_full,
@@ -57,6 +59,7 @@ Status SessionPipeline::start_session() {
     c->store(0);
   stop_ = false;
   capture_done_ = false;
+  source_ended_ = false;
   camera_lost_ = false;
   failed_ = false;
   storage_gave_up_ = false;
@@ -69,15 +72,16 @@ Status SessionPipeline::start_session() {
 
   STRIDECAM_RETURN_IF_ERROR(camera_.start());
   ++sessions_started_;
+  const std::uint32_t session_number = settings_.first_session_number + sessions_started_ - 1;
   SinkRecord start;
   start.kind = SinkRecord::Kind::kStart;
-  start.start = {sessions_started_, settings_.width, settings_.height, settings_.fps};
+  start.start = {session_number, settings_.width, settings_.height, settings_.fps};
   post_both(start);
   SinkRecord started;
   started.kind = SinkRecord::Kind::kEvent;
   started.event =
       make_event(DeviceEventKind::kSessionStarted, 0, 0, "session %u: %dx%d at %.1f fps",
-                 sessions_started_, settings_.width, settings_.height, settings_.fps);
+                 session_number, settings_.width, settings_.height, settings_.fps);
   post_both(started);
   running_ = true;
   capture_thread_ = std::thread([this] { capture_loop(); });
@@ -97,6 +101,7 @@ void SessionPipeline::capture_loop() {
     const Status s = camera_.frames().next(frame);
     if (stop_.load(std::memory_order_acquire)) break;
     if (!s) {
+      if (s.code() == StatusCode::kEndOfStream && settings_.finite_source) break;
       if (s.code() == StatusCode::kEndOfStream) {
         fail(Status::error(StatusCode::kNotFound, "the camera stopped delivering frames"), true);
       } else {
@@ -121,7 +126,8 @@ void SessionPipeline::capture_loop() {
            false);
       break;
     }
-    if (!free_slots_.pop(slot)) {
+    if (!take_free_slot(slot)) {
+      if (settings_.finite_source) break;  // stopped while waiting
       counters_.dropped_full.fetch_add(1, std::memory_order_relaxed);
       continue;
     }
@@ -137,6 +143,15 @@ void SessionPipeline::capture_loop() {
   }
   capture_done_.store(true, std::memory_order_release);
   filled_ready_.release();
+}
+
+bool SessionPipeline::take_free_slot(std::uint8_t& slot) {
+  if (!settings_.finite_source) return free_slots_.pop(slot);
+  while (!free_slots_.pop(slot)) {  // a file waits for the processing thread
+    if (stop_.load(std::memory_order_acquire)) return false;
+    (void)free_ready_.try_acquire_for(std::chrono::milliseconds(50));
+  }
+  return true;
 }
 
 void SessionPipeline::post_both(const SinkRecord& record) {
@@ -176,6 +191,7 @@ void SessionPipeline::processing_loop() {
     }
     processor_.process(slots_[slot].frame, result_);
     (void)free_slots_.push(slot);
+    if (settings_.finite_source) free_ready_.release();
     counters_.processed.fetch_add(1, std::memory_order_relaxed);
     if (result_.valid) counters_.valid.fetch_add(1, std::memory_order_relaxed);
     if (first) {
@@ -212,6 +228,8 @@ void SessionPipeline::processing_loop() {
   }
   gait_.finish();
   post_gait_outputs();
+  if (settings_.finite_source && !camera_lost_.load() && !failed_.load())
+    source_ended_.store(true, std::memory_order_release);
 }
 
 void SessionPipeline::feed_gait(const FrameResult& r) {
@@ -239,6 +257,7 @@ PipelineProgress SessionPipeline::progress() const {
   p.camera_lost = camera_lost_.load(std::memory_order_acquire);
   p.failed = failed_.load(std::memory_order_acquire);
   p.storage_gave_up = storage_gave_up_.load(std::memory_order_acquire);
+  p.source_ended = source_ended_.load(std::memory_order_acquire);
   p.frames_captured = counters_.captured.load(std::memory_order_relaxed);
   p.frames_processed = counters_.processed.load(std::memory_order_relaxed);
   return p;
@@ -299,6 +318,11 @@ SessionSummary SessionPipeline::finish_session(SessionEnd end) {
   post_both(record);
   (void)storage_->wait_sessions_finished(sessions_started_, settings_.storage_finish_timeout_ms);
   return summary;
+}
+
+bool SessionPipeline::wait_sinks_finished(int timeout_ms) const {
+  return storage_->wait_sessions_finished(sessions_started_, timeout_ms) &&
+         link_->wait_sessions_finished(sessions_started_, timeout_ms);
 }
 
 void SessionPipeline::post_idle_event(const DeviceEvent& event) {

@@ -19,11 +19,11 @@
 #include <vector>
 
 #include "algo/gait/live_gait_detector.hpp"
-#include "drivers/camera/device_camera.hpp"
 #include "app/device/frame_processor.hpp"
 #include "app/device/session_runner.hpp"
 #include "app/device/session_sink.hpp"
 #include "app/device/sink_worker.hpp"
+#include "drivers/camera/device_camera.hpp"
 
 namespace stridecam::device {
 
@@ -34,6 +34,12 @@ struct PipelineSettings {
   int exposure_settle_frames = 15;  // skipped, then exposure and white balance are locked
   std::int64_t status_period_ns = 1'000'000'000;
   int storage_finish_timeout_ms = 5000;  // waiting for the recorder's commit
+  // Sessions are numbered from here (`stridecam replay` starts at the wall clock).
+  std::uint32_t first_session_number = 1;
+  // A recorded video instead of a camera (`stridecam replay`): with no free
+  // buffer the capture thread waits instead of dropping the frame, and the
+  // video's end ends capturing normally (progress().source_ended).
+  bool finite_source = false;
 };
 
 class SessionPipeline final : public SessionRunner {
@@ -57,6 +63,9 @@ class SessionPipeline final : public SessionRunner {
   // Stops the camera and the threads, hands the summary to both sinks and
   // waits (bounded) for the recorder to commit. Safe to call in any state.
   SessionSummary finish_session(SessionEnd end) override;
+  // Waits (bounded) until both sinks have handled the last session's end;
+  // false on time-out. For a caller that reads a sink's totals afterwards.
+  bool wait_sinks_finished(int timeout_ms) const;
   // Announces an event outside a session (e.g. entering the safe state).
   void post_idle_event(const DeviceEvent& event) override;
   PipelineCounters counters() const;
@@ -73,6 +82,7 @@ class SessionPipeline final : public SessionRunner {
   };
 
   void capture_loop();
+  bool take_free_slot(std::uint8_t& slot);
   void processing_loop();
   void fail(const Status& status, bool camera);
   void post_both(const SinkRecord& record);
@@ -90,6 +100,7 @@ class SessionPipeline final : public SessionRunner {
   SpscQueue<std::uint8_t, kFramePoolSize> free_slots_;    // processing -> capture
   SpscQueue<std::uint8_t, kFramePoolSize> filled_slots_;  // capture -> processing
   std::counting_semaphore<> filled_ready_{0};
+  std::counting_semaphore<> free_ready_{0};  // finite_source only
   Counters counters_;
   SinkRecord record_;  // the processing thread's scratch record
   FrameResult result_;
@@ -105,6 +116,7 @@ class SessionPipeline final : public SessionRunner {
   std::uint32_t sessions_started_ = 0;
   std::atomic<bool> stop_{false};
   std::atomic<bool> capture_done_{false};
+  std::atomic<bool> source_ended_{false};  // finite_source: every frame processed
   std::atomic<bool> camera_lost_{false};
   std::atomic<bool> failed_{false};
   std::atomic<bool> storage_gave_up_{false};

@@ -15,6 +15,7 @@ struct PipelineProgress {
   bool camera_lost = false;      // the camera failed or went away: finish the session
   bool failed = false;           // another error (wrong frame size): finish into safe state
   bool storage_gave_up = false;  // recording stopped (full disk); tracking goes on
+  bool source_ended = false;     // a recorded video's every frame was processed
   std::uint64_t frames_captured = 0;
   std::uint64_t frames_processed = 0;
 };

@@ -3,6 +3,7 @@ add_library(stridecam_camera STATIC
   libcamera_probe.cpp
   libcamera_source.cpp
   open_video.cpp
+  video_file_device_camera.cpp
   y4m_file_source.cpp
 )
 target_link_libraries(stridecam_camera PUBLIC stridecam_core PRIVATE stridecam::libcamera)

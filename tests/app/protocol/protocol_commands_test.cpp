@@ -114,6 +114,18 @@ TEST(ReplayCommand, StreamsARealVideoOnAPtyAsTheDeviceWould) {
   EXPECT_NE(decoded.err.find("0 CRC errors"), std::string::npos) << decoded.err;
 }
 
+TEST(ReplayCommand, DeliveringNothingIsAFailureSaidInOneSentence) {
+  if (!std::ifstream(kVideo)) GTEST_SKIP() << "no " << kVideo;
+  const auto result = testing::run_command(
+      {kTool, "replay", kVideo, "--serial", "/nonexistent/tty", "--as-fast-as-possible"});
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  EXPECT_NE(result.err.find("47 frames (0 tracked)"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("0 sent, 0 decimated, 47 dropped"), std::string::npos) << result.err;
+  const std::string last = result.err.substr(result.err.rfind('\n', result.err.size() - 2) + 1);
+  EXPECT_EQ(last,
+            "stridecam replay: nothing reached '/nonexistent/tty': the port never took a byte\n");
+}
+
 TEST(ProtocolCommands, BadInputIsOneClearLineAndANonZeroExit) {
   const auto missing = testing::run_command({kTool, "decode", "/nonexistent/capture.bin"});
   EXPECT_EQ(missing.exit_code, 1);
