@@ -1,5 +1,6 @@
 # Thin: CLI sub-commands, the offline analysis, the session state machine
 # (device/), the protocol (protocol/) and the phone viewer (viewer/).
+add_subdirectory(common)
 add_subdirectory(protocol)
 add_subdirectory(device)
 

@@ -15,6 +15,6 @@ add_library(stridecam_device STATIC
   sink_worker.cpp
   tracking_processor.cpp
 )
-target_link_libraries(stridecam_device PUBLIC stridecam_core stridecam_camera stridecam_gpio
+target_link_libraries(stridecam_device PUBLIC stridecam_core stridecam_app_common stridecam_camera stridecam_gpio
                                               stridecam_storage stridecam_board stridecam_board_devices stridecam_link
                                               stridecam_gait stridecam_pipeline Threads::Threads)

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "algo/gait/live_gait_detector.hpp"
+#include "app/common/spsc_queue.hpp"
 #include "app/device/frame_processor.hpp"
 #include "app/device/session_runner.hpp"
 #include "app/device/session_sink.hpp"

@@ -9,8 +9,8 @@
 #include <span>
 #include <thread>
 
+#include "app/common/spsc_queue.hpp"
 #include "app/device/session_sink.hpp"
-#include "app/device/spsc_queue.hpp"
 
 namespace stridecam::device {
 

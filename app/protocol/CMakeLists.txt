@@ -38,7 +38,7 @@ add_library(stridecam_protocol STATIC
   packet_text.cpp
 )
 target_include_directories(stridecam_protocol PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(stridecam_protocol PUBLIC stridecam_core stridecam::nanopb)
+target_link_libraries(stridecam_protocol PUBLIC stridecam_core stridecam_app_common stridecam::nanopb)
 
 add_library(stridecam_link STATIC link_writer.cpp)
 target_link_libraries(stridecam_link PUBLIC stridecam_protocol stridecam_serial Threads::Threads)

@@ -26,15 +26,15 @@ std::optional<std::size_t> LinkStreamer::encode(const stridecam_link_Packet& pac
 void LinkStreamer::post_control(const stridecam_link_Packet& packet, bool after_frames) {
   const auto length = encode(packet);
   if (!length) return;
-  if (!control_queue_.try_push(std::span(scratch_.data(), *length), 0, after_frames)) {
+  if (!push_packet(control_queue_, std::span(scratch_.data(), *length), 0, after_frames)) {
     counters_.control_packets_dropped.fetch_add(1);
   }
 }
 
 void LinkStreamer::post_frames(const stridecam_link_Packet& packet, std::uint32_t frames) {
   const auto length = encode(packet);
-  if (!length || !frame_queue_.try_push(std::span(scratch_.data(), *length),
-                                        static_cast<std::uint16_t>(frames))) {
+  if (!length || !push_packet(frame_queue_, std::span(scratch_.data(), *length),
+                              static_cast<std::uint16_t>(frames))) {
     counters_.frames_dropped.fetch_add(frames);
     if (length) counters_.link_overruns.fetch_add(1);
   }

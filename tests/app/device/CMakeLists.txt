@@ -3,7 +3,6 @@ add_library(stridecam_device_test_support STATIC clip_camera.cpp foreground_coun
                                                   generated_camera.cpp)
 target_link_libraries(stridecam_device_test_support PUBLIC stridecam_device stridecam_serial)
 
-stridecam_add_test(NAME spsc_queue_test SOURCES spsc_queue_test.cpp LIBS stridecam_device)
 stridecam_add_test(NAME session_state_machine_test SOURCES session_state_machine_test.cpp
                    LIBS stridecam_device)
 stridecam_add_test(NAME device_config_test SOURCES device_config_test.cpp LIBS stridecam_device)

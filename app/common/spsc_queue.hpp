@@ -1,15 +1,16 @@
-// A bounded single-producer single-consumer queue, lock-free, storage fixed at
+// A bounded single-producer single-consumer ring, lock-free, storage fixed at
 // compile time (ETL's habit: a full queue is an answer, never a reallocation).
 // One thread pushes, one thread pops; the producer may hand over to another
-// thread only across a synchronising event (thread start or join).
+// thread only across a synchronising event (thread start or join). Both the
+// device pipeline (frame buffers, sink records) and the link (encoded
+// packets, app/protocol/packet_queue.hpp) use it.
 #pragma once
 
 #include <array>
 #include <atomic>
 #include <cstddef>
-#include <new>
 
-namespace stridecam::device {
+namespace stridecam {
 
 template <typename T, std::size_t Capacity>
 class SpscQueue {
@@ -18,25 +19,42 @@ class SpscQueue {
  public:
   static constexpr std::size_t capacity() { return Capacity; }
 
-  bool push(const T& value) {
+  // Producer, in place: the slot the next element goes into (nullptr when
+  // full), published by commit(). For elements too large to copy twice.
+  T* claim() {
     const std::size_t tail = tail_.load(std::memory_order_relaxed);
     if (tail - head_cache_ == Capacity) {
       head_cache_ = head_.load(std::memory_order_acquire);
-      if (tail - head_cache_ == Capacity) return false;
+      if (tail - head_cache_ == Capacity) return nullptr;
     }
-    slots_[tail & (Capacity - 1)] = value;
-    tail_.store(tail + 1, std::memory_order_release);
+    return &slots_[tail & (Capacity - 1)];
+  }
+  void commit() {
+    tail_.store(tail_.load(std::memory_order_relaxed) + 1, std::memory_order_release);
+  }
+  bool push(const T& value) {
+    T* slot = claim();
+    if (slot == nullptr) return false;
+    *slot = value;
+    commit();
     return true;
   }
 
-  bool pop(T& out) {
+  // Consumer, in place: the oldest element (nullptr when empty), valid until pop().
+  const T* front() {
     const std::size_t head = head_.load(std::memory_order_relaxed);
     if (head == tail_cache_) {
       tail_cache_ = tail_.load(std::memory_order_acquire);
-      if (head == tail_cache_) return false;
+      if (head == tail_cache_) return nullptr;
     }
-    out = slots_[head & (Capacity - 1)];
-    head_.store(head + 1, std::memory_order_release);
+    return &slots_[head & (Capacity - 1)];
+  }
+  void pop() { head_.store(head_.load(std::memory_order_relaxed) + 1, std::memory_order_release); }
+  bool pop(T& out) {
+    const T* oldest = front();
+    if (oldest == nullptr) return false;
+    out = *oldest;
+    pop();
     return true;
   }
 
@@ -55,4 +73,4 @@ class SpscQueue {
   alignas(kLine) std::array<T, Capacity> slots_{};
 };
 
-}  // namespace stridecam::device
+}  // namespace stridecam
