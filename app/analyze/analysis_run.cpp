@@ -1,6 +1,7 @@
 #include "app/analyze/analysis_run.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -78,84 +79,140 @@ Status write_model_file(const std::string& dir, const std::string& text) {
   return file.commit();
 }
 
-}  // namespace
+// What the analysis reads, checked before any frame is, in the order a user
+// learns of a problem: the output directory, the calibration, the video, the
+// tracking's set-up, the --background image, the calibration's fit.
+struct AnalysisInputs {
+  std::optional<CameraCalibration> calibration;
+  std::unique_ptr<FrameSource> source;
+  VideoInfo info;
+};
 
-namespace {
-
-Result<AnalysisReport> analyse_once(const AnalyzeOptions& options, bool background_from_clip,
-                                    void (*progress)(void* ctx, std::int64_t done,
-                                                     std::int64_t total),
-                                    void* progress_ctx) {
+Status open_inputs(const AnalyzeOptions& options, AnalysisInputs& in, FrameTracking& tracking) {
   // Output first: a run that cannot write should fail before minutes of work.
   STRIDECAM_RETURN_IF_ERROR(prepare_output_directory(options.out_dir));
-  std::optional<CameraCalibration> calibration;
   if (!options.calibration_path.empty()) {
     auto loaded = load_calibration(options.calibration_path);
     if (!loaded) return loaded.status();
-    calibration = *loaded;
+    in.calibration = *loaded;
   }
   auto opened = open_video(options.video_path, options.fps_override);
   if (!opened) return opened.status();
-  FrameSource& source = *opened.value();
-  const VideoInfo info = source.info();
-
-  FrameTracking tracking;
-  STRIDECAM_RETURN_IF_ERROR(tracking.configure(options, info.width, info.height, info.fps));
+  in.source = std::move(opened.value());
+  in.info = in.source->info();
+  STRIDECAM_RETURN_IF_ERROR(
+      tracking.configure(options, in.info.width, in.info.height, in.info.fps));
   if (!options.background_path.empty()) {
-    STRIDECAM_RETURN_IF_ERROR(load_background(options.background_path, info, tracking));
-  } else if (background_from_clip) {
-    STRIDECAM_RETURN_IF_ERROR(learn_background_from_clip(options, tracking));
+    STRIDECAM_RETURN_IF_ERROR(load_background(options.background_path, in.info, tracking));
   }
-  if (calibration)
-    STRIDECAM_RETURN_IF_ERROR(check_calibration_fits(*calibration, info.width, info.height));
+  if (in.calibration) {
+    STRIDECAM_RETURN_IF_ERROR(
+        check_calibration_fits(*in.calibration, in.info.width, in.info.height));
+  }
+  return Status::ok();
+}
 
-  AnalysisReport report;
-  report.fps = info.fps;
+// The cheap pre-pass that decides where the background comes from: the
+// clip's first frames through the segmentation's learning phase only, until
+// the empty treadmill is learned. Ok when it is (or the video holds no
+// frames: the analysis says so); kFailedPrecondition, with the reason a user
+// is told if a background from the clip fails too, when the clip has no
+// empty lead-in; any other error as reading the video met it.
+Status find_empty_lead_in(const AnalyzeOptions& options, const VideoInfo& info) {
+  auto opened = open_video(options.video_path, options.fps_override);
+  if (!opened) return opened.status();
+  FrameTracking probe;
+  STRIDECAM_RETURN_IF_ERROR(probe.configure(options, info.width, info.height, info.fps));
+  std::vector<TrackedFrame> scratch;
+  Frame frame;
+  long long frames = 0;
+  for (;; ++frames) {
+    const Status s = opened.value()->next(frame);
+    if (s.code() == StatusCode::kEndOfStream) break;
+    if (!s) return s;
+    STRIDECAM_RETURN_IF_ERROR(probe.process(frame.luma, scratch));
+    if (probe.learned_background()) return Status::ok();
+    scratch.clear();
+  }
+  if (frames == 0) return Status::ok();
+  return Status::error(StatusCode::kFailedPrecondition,
+                       "the video ends before the empty background was learned (%lld frames)",
+                       frames);
+}
+
+// Whether a background from the clip let the runner be tracked: below
+// kMinTrackedFractionWithClipBackground of the frames it is taken to hold her.
+bool clip_background_tracks(const std::vector<TrackedFrame>& tracked) {
+  // A runner who stays on the same pixels (a treadmill) is part of the
+  // clip's median: then almost nothing is tracked, and the remedy is an
+  // empty-treadmill image, not a verdict on the runner.
+  const auto valid =
+      std::count_if(tracked.begin(), tracked.end(), [](const TrackedFrame& t) { return t.valid; });
+  return static_cast<double>(valid) >=
+         kMinTrackedFractionWithClipBackground * static_cast<double>(tracked.size());
+}
+
+using ProgressFn = void (*)(void* ctx, std::int64_t done, std::int64_t total);
+
+// Every frame through the tracking, once, with the background already decided.
+Result<std::vector<TrackedFrame>> track_every_frame(const AnalyzeOptions& options,
+                                                    AnalysisInputs& in, FrameTracking& tracking,
+                                                    ProgressFn progress, void* progress_ctx) {
   std::vector<TrackedFrame> tracked;
-  if (info.frame_count > 0) tracked.reserve(static_cast<std::size_t>(info.frame_count));
+  if (in.info.frame_count > 0) tracked.reserve(static_cast<std::size_t>(in.info.frame_count));
   Frame frame;
   for (;;) {
-    const Status s = source.next(frame);
+    const Status s = in.source->next(frame);
     if (s.code() == StatusCode::kEndOfStream) break;
     if (!s) return s;
     STRIDECAM_RETURN_IF_ERROR(tracking.process(frame.luma, tracked));
-    ++report.frames;
-    if (progress) progress(progress_ctx, report.frames, info.frame_count);
+    if (progress)
+      progress(progress_ctx, static_cast<std::int64_t>(tracked.size()), in.info.frame_count);
   }
-  if (report.frames == 0) {
+  if (tracked.empty()) {
     return Status::error(StatusCode::kDataLoss, "video '%s' holds no frames",
                          options.video_path.c_str());
   }
   if (!tracking.learned_background()) {
     return Status::error(StatusCode::kFailedPrecondition,
                          "the video ends before the empty background was learned (%lld frames)",
-                         static_cast<long long>(report.frames));
+                         static_cast<long long>(tracked.size()));
   }
-  if (background_from_clip) {
-    // A runner who stays on the same pixels (a treadmill) is part of the
-    // clip's median: then almost nothing is tracked, and the remedy is an
-    // empty-treadmill image, not a verdict on the runner.
-    const auto valid = std::count_if(tracked.begin(), tracked.end(),
-                                     [](const TrackedFrame& t) { return t.valid; });
-    if (static_cast<double>(valid) <
-        kMinTrackedFractionWithClipBackground * static_cast<double>(report.frames)) {
-      return Status::error(StatusCode::kFailedPrecondition,
-                           "a background from the whole clip tracks the runner in only %lld of "
-                           "%lld frames",
-                           static_cast<long long>(valid), static_cast<long long>(report.frames));
-    }
-  }
+  return tracked;
+}
 
-  AnalysisScene scene = scene_from_options(options, info.fps, info.width, info.height);
-  if (calibration) {
-    undistort_tracked_frames(*calibration, tracking.facing(), tracked);
-    if (calibration->plane_px_per_m) scene.px_per_m = *calibration->plane_px_per_m;
+// The frames tracked against the background decided: the lead-in's (or the
+// --background image) as they come, or, when `no_lead_in` says why the clip
+// has none, one learned first from the whole clip; if that one does not
+// track the runner either, `no_lead_in` is the answer (with its remedy,
+// --background).
+Result<std::vector<TrackedFrame>> track_video(const AnalyzeOptions& options, AnalysisInputs& in,
+                                              FrameTracking& tracking, const Status& no_lead_in,
+                                              ProgressFn progress, void* progress_ctx) {
+  const bool from_clip = !no_lead_in.is_ok();
+  if (from_clip) STRIDECAM_RETURN_IF_ERROR(learn_background_from_clip(options, tracking));
+  auto tracked = track_every_frame(options, in, tracking, progress, progress_ctx);
+  if (tracked && from_clip && !clip_background_tracks(*tracked)) return no_lead_in;
+  return tracked;
+}
+
+// The contract's files from the tracked frames.
+Result<AnalysisReport> write_outputs(const AnalyzeOptions& options, const AnalysisInputs& in,
+                                     const FrameTracking& tracking,
+                                     std::vector<TrackedFrame>& tracked) {
+  AnalysisScene scene = scene_from_options(options, in.info.fps, in.info.width, in.info.height);
+  if (in.calibration) {
+    undistort_tracked_frames(*in.calibration, tracking.facing(), tracked);
+    if (in.calibration->plane_px_per_m) scene.px_per_m = *in.calibration->plane_px_per_m;
   }
   auto gait = write_gait_outputs(
       tracked, scene, options.out_dir,
-      {options.video_path, options.fps_override, options.overlay_path, calibration});
+      {options.video_path, options.fps_override, options.overlay_path, in.calibration});
   if (!gait) return gait.status();
   STRIDECAM_RETURN_IF_ERROR(write_model_file(options.out_dir, tracking.model_text()));
+  AnalysisReport report;
+  report.fps = in.info.fps;
+  report.frames = static_cast<std::int64_t>(tracked.size());
   report.valid_frames = gait->valid_frames;
   report.strides = gait->strides;
   report.steps = gait->steps;
@@ -164,20 +221,23 @@ Result<AnalysisReport> analyse_once(const AnalyzeOptions& options, bool backgrou
 
 }  // namespace
 
-Result<AnalysisReport> run_analysis(const AnalyzeOptions& options,
-                                    void (*progress)(void* ctx, std::int64_t done,
-                                                     std::int64_t total),
+Result<AnalysisReport> run_analysis(const AnalyzeOptions& options, ProgressFn progress,
                                     void* progress_ctx) {
-  auto first = analyse_once(options, false, progress, progress_ctx);
-  if (first || first.status().code() != StatusCode::kFailedPrecondition ||
-      !options.background_path.empty()) {
-    return first;
+  AnalysisInputs in;
+  FrameTracking tracking;
+  STRIDECAM_RETURN_IF_ERROR(open_inputs(options, in, tracking));
+  // Decided first: --background IMAGE, else the clip's empty lead-in, else
+  // (no empty treadmill at the start) frames from across the whole clip.
+  Status no_lead_in = Status::ok();
+  if (options.background_path.empty()) {
+    no_lead_in = find_empty_lead_in(options, in.info);
+    if (!no_lead_in && no_lead_in.code() != StatusCode::kFailedPrecondition) return no_lead_in;
   }
-  // No empty treadmill at the start: learn the background from the whole clip.
-  auto second = analyse_once(options, true, progress, progress_ctx);
-  if (!second && second.status().code() == StatusCode::kFailedPrecondition) return first;
-  if (second) second->background_from_clip = true;
-  return second;
+  auto tracked = track_video(options, in, tracking, no_lead_in, progress, progress_ctx);
+  if (!tracked) return tracked.status();
+  auto report = write_outputs(options, in, tracking, *tracked);
+  if (report) report->background_from_clip = !no_lead_in.is_ok();
+  return report;
 }
 
 }  // namespace stridecam
