@@ -22,12 +22,14 @@ Status TrackingStages::configure(const TrackingSetup& setup, int width_px, int h
   tc.seed = setup.tracker_seed;
   STRIDECAM_RETURN_IF_ERROR(tracker_->configure(tc));
   scale_ = static_cast<float>(width_px) / static_cast<float>(tc.width_px);
+  sides_decided_ = false;
   return Status::ok();
 }
 
 void TrackingStages::restart() {
   segmenter_->restart_learning();
   tracker_->reset();
+  sides_decided_ = false;
 }
 
 Status TrackingStages::set_background(ConstGrayView luma) {
@@ -48,11 +50,14 @@ Result<TrackingStep> TrackingStages::process(ConstGrayView luma) {
   TrackingStep step;
   step.phase = seg->phase;
   step.runner_area_px = seg->runner_area_px;
+  step.sides_decided = sides_decided_;
   if (seg->phase != SegmentationPhase::kTracking) return step;
   Result<PoseEstimate> pose = tracker_->track({seg->silhouette, seg->luma, seg->silhouette_bits});
   if (!pose || !pose->valid) return step;
   pose_ = pose.value();
   step.pose = &pose_;
+  sides_decided_ = sides_decided_ || pose_.sides_decided;
+  step.sides_decided = sides_decided_;
   return step;
 }
 

@@ -36,6 +36,11 @@ struct TrackingStep {
   // Null unless the frame was registered with a valid pose; valid until the
   // next process() call.
   const PoseEstimate* pose = nullptr;
+  // Whether the near leg is known: a pose since configure()/restart() said so
+  // (PoseEstimate::sides_decided, latched). Before, a pose's left/right
+  // labels are a guess: the device reports such frames invalid, analyze
+  // relabels them once the sides are known.
+  bool sides_decided = false;
 };
 
 class TrackingStages {
@@ -64,6 +69,7 @@ class TrackingStages {
   std::unique_ptr<Tracker> tracker_;
   float scale_ = 1;
   PoseEstimate pose_;
+  bool sides_decided_ = false;
 };
 
 // The pose's landmarks with the model's leg chains mapped to anatomical sides

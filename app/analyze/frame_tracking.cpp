@@ -68,15 +68,13 @@ Status FrameTracking::process(ConstGrayView luma, std::vector<TrackedFrame>& out
   const PoseEstimate* pose = step->pose;
   if (pose == nullptr) return Status::ok();
   out.back() = tracked_from(*pose, stages_.scale());
-  if (sides_decided_) return Status::ok();
-  if (!pose->sides_decided) {
+  if (!step->sides_decided) {
     if (provisional_right_is_model_right_.empty()) provisional_begin_ = out.size() - 1;
     provisional_right_is_model_right_.resize(out.size() - provisional_begin_);
     provisional_right_is_model_right_.back() = pose->right_is_model_right;
     return Status::ok();
   }
-  // The near leg is known now: relabel what was output on a guess.
-  sides_decided_ = true;
+  // The near leg is known now: relabel what was output on a guess (once).
   for (std::size_t i = 0; i < provisional_right_is_model_right_.size(); ++i) {
     TrackedFrame& t = out[provisional_begin_ + i];
     if (t.valid && provisional_right_is_model_right_[i] != pose->right_is_model_right)

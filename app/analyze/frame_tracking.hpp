@@ -9,10 +9,10 @@
 
 #include "algo/core/image_view.hpp"
 #include "algo/core/status.hpp"
-#include "algo/track/tracker_config.hpp"
-#include "app/analyze/analyze_options.hpp"
 #include "algo/gait/tracked_frame.hpp"
 #include "algo/pipeline/tracking_stages.hpp"
+#include "algo/track/tracker_config.hpp"
+#include "app/analyze/analyze_options.hpp"
 
 namespace stridecam {
 
@@ -37,7 +37,6 @@ class FrameTracking {
 
  private:
   TrackingStages stages_;
-  bool sides_decided_ = false;
   std::size_t provisional_begin_ = 0;  // first frame labelled before the sides were known
   std::vector<bool> provisional_right_is_model_right_;
 };

@@ -24,7 +24,6 @@ Status TrackingProcessor::configure(int width, int height) {
 void TrackingProcessor::begin_session() {
   if (!configured_) return;
   stages_.restart();
-  sides_decided_ = false;
   undecided_frames_ = 0;
   phase_ = ProcessingPhase::kLearningBackground;
 }
@@ -53,8 +52,7 @@ void TrackingProcessor::process(const Frame& frame, FrameResult& result) {
   result.foreground_px = static_cast<std::uint32_t>(std::max(0, step->runner_area_px));
   const PoseEstimate* pose = step->pose;
   if (pose == nullptr) return;
-  sides_decided_ = sides_decided_ || pose->sides_decided;
-  if (!sides_decided_) {
+  if (!step->sides_decided) {
     ++undecided_frames_;
     return;
   }

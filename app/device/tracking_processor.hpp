@@ -7,15 +7,15 @@
 //   kTracking            the tracker has a model
 //
 // Live mode cannot relabel the past as the offline pipeline does: until the
-// tracker has decided which leg is the near one (PoseEstimate::sides_decided)
+// tracker has decided which leg is the near one (TrackingStep::sides_decided)
 // a pose's left/right labels are a guess, so those frames are reported
 // valid = false; from then on every tracked frame is valid with anatomical
 // sides. configure() sizes everything; process() neither allocates nor throws.
 #pragma once
 
+#include "algo/pipeline/tracking_stages.hpp"
 #include "algo/track/tracker_config.hpp"
 #include "app/device/frame_processor.hpp"
-#include "algo/pipeline/tracking_stages.hpp"
 
 namespace stridecam::device {
 
@@ -45,7 +45,6 @@ class TrackingProcessor final : public FrameProcessor {
   TrackingStages stages_;
   int width_ = 0, height_ = 0;
   bool configured_ = false;
-  bool sides_decided_ = false;
   std::uint64_t undecided_frames_ = 0;
   ProcessingPhase phase_ = ProcessingPhase::kLearningBackground;
 };
