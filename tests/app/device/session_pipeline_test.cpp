@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "drivers/camera/video_file_device_camera.hpp"
 #include "tests/app/device/pipeline_rig.hpp"
 #include "tests/support/allocation_guard.hpp"
 #include "tests/support/run_command.hpp"
@@ -175,6 +176,72 @@ TEST(SessionPipeline, FullDiskStopsRecordingNotTracking) {
   EXPECT_NE(slurp(recorder.last_session_dir() + "/summary.json").find("\"storage_full\": true"),
             std::string::npos);
   EXPECT_EQ(disk.free_bytes(), 0u);
+}
+
+// The first `count` frames of a generated camera, then the end of the "file".
+class GeneratedClip final : public FrameSource {
+ public:
+  GeneratedClip(GeneratedCamera& camera, std::uint64_t count) : camera_(camera), count_(count) {
+    (void)camera_.start();
+  }
+  const VideoInfo& info() const override { return camera_.info(); }
+  Status next(Frame& frame) override {
+    if (delivered_ == count_) return Status::error(StatusCode::kEndOfStream, "end of video");
+    ++delivered_;
+    return camera_.next(frame);
+  }
+
+ private:
+  GeneratedCamera& camera_;
+  std::uint64_t count_;
+  std::uint64_t delivered_ = 0;
+};
+
+// Slower than a file can be read: a camera would lose frames behind it.
+class SlowProcessor final : public FrameProcessor {
+ public:
+  Status configure(int width, int height) override { return inner_.configure(width, height); }
+  void begin_session() override { inner_.begin_session(); }
+  void process(const Frame& frame, FrameResult& result) override {
+    std::this_thread::sleep_for(std::chrono::microseconds(300));
+    inner_.process(frame, result);
+  }
+  std::size_t describe_model(std::span<char> out) const override {
+    return inner_.describe_model(out);
+  }
+
+ private:
+  ForegroundCountProcessor inner_{quick_processor()};
+};
+
+// `stridecam replay`: a recorded video is a finite camera that must not lose
+// a frame, and whose end is the end of the session, not a lost camera.
+TEST(SessionPipeline, AFiniteSourceWaitsForProcessingAndEndsCleanly) {
+  GeneratedCameraSettings cam_settings;
+  GeneratedCamera generated(cam_settings);
+  constexpr std::uint64_t kFrames = 300;
+  VideoFileDeviceCamera camera(std::make_unique<GeneratedClip>(generated, kFrames), false);
+  SlowProcessor processor;
+  CountingSink link, storage;
+  PipelineSettings settings = pipeline_settings_for(cam_settings);
+  settings.exposure_settle_frames = 0;
+  settings.finite_source = true;
+  SessionPipeline pipeline(camera, processor, link, storage, settings);
+  ASSERT_TRUE(pipeline.configure().is_ok());
+  ASSERT_TRUE(pipeline.start_session().is_ok());
+  ASSERT_TRUE(wait_for([&] { return pipeline.progress().source_ended; }));
+  EXPECT_FALSE(pipeline.progress().camera_lost);
+  const SessionSummary summary = pipeline.finish_session(SessionEnd::kShutdown);
+  ASSERT_TRUE(pipeline.wait_sinks_finished(10'000));
+  EXPECT_EQ(summary.counters.frames_captured, kFrames);
+  EXPECT_EQ(summary.counters.frames_processed, kFrames);
+  EXPECT_EQ(summary.counters.frames_dropped_full, 0u);
+  EXPECT_EQ(link.frames.load(), kFrames);
+  EXPECT_EQ(link.last_sequence.load(), kFrames - 1);
+  EXPECT_EQ(link.ends.load(), 1);
+  EXPECT_FALSE(link.event_seen[static_cast<int>(DeviceEventKind::kCameraLost)])
+      << "the video's end is not a lost camera";
+  expect_frames_conserved(summary);
 }
 
 }  // namespace
