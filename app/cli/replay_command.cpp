@@ -172,11 +172,11 @@ void print_plan(const VideoInfo& info, std::uint32_t baud, const protocol::LinkP
 // Where the bytes go: the port (if any), the capture file (if any), both
 // through one CapturingPort that the LinkWriter drains the streamer into.
 struct ReplayLink {
+  protocol::LinkStreamer streamer;
   std::FILE* capture = nullptr;
   std::unique_ptr<drivers::TermiosSerialPort> serial;
   std::unique_ptr<CapturingPort> port;
-  protocol::LinkStreamer streamer;
-  std::unique_ptr<protocol::LinkWriter> writer;
+  std::unique_ptr<protocol::LinkWriter> writer;  // stopped by finish() before the file closes
 
   ~ReplayLink() {
     if (capture != nullptr) std::fclose(capture);
