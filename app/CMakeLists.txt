@@ -1,6 +1,7 @@
 # Thin: CLI sub-commands, the offline analysis, the session state machine
-# (device/), the protocol (protocol/), the contract's files (contract/) and the
-# phone viewer (viewer/).
+# (device/), the protocol (protocol/), the contract's files (contract/), what
+# several of them share (common/) and the phone viewer (viewer/).
+add_subdirectory(common)
 add_subdirectory(contract)
 add_subdirectory(protocol)
 add_subdirectory(device)
