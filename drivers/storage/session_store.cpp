@@ -57,7 +57,11 @@ Status sync_directory(const std::string& dir) {
   return Status::ok();
 }
 
-Result<std::uint64_t> trim_torn_tail(const std::string& path) {
+namespace {
+
+// Cuts the file after its last '\n'. With `header_line`, a file with no '\n'
+// at all is a header torn before its newline: the newline is added instead.
+Result<std::uint64_t> trim_torn(const std::string& path, bool header_line) {
   const int fd = ::open(path.c_str(), O_RDWR | O_CLOEXEC);
   if (fd < 0) {
     return Status::error(StatusCode::kIoError, "cannot open '%s': %s", path.c_str(),
@@ -79,13 +83,29 @@ Result<std::uint64_t> trim_torn_tail(const std::string& path) {
     end = begin;
   }
   Status status;
-  if (keep < size && (::ftruncate(fd, keep) != 0 || ::fsync(fd) != 0)) {
+  if (header_line && keep == 0 && size > 0) {
+    if (::pwrite(fd, "\n", 1, size) != 1 || ::fsync(fd) != 0) {
+      status = Status::error(StatusCode::kIoError, "cannot complete the header of '%s': %s",
+                             path.c_str(), std::strerror(errno));
+    }
+    keep = size;
+  } else if (keep < size && (::ftruncate(fd, keep) != 0 || ::fsync(fd) != 0)) {
     status = Status::error(StatusCode::kIoError, "cannot trim '%s': %s", path.c_str(),
                            std::strerror(errno));
   }
   ::close(fd);
   if (!status) return status;
   return static_cast<std::uint64_t>(size - keep);
+}
+
+}  // namespace
+
+Result<std::uint64_t> trim_torn_tail(const std::string& path) {
+  return trim_torn(path, false);
+}
+
+Result<std::uint64_t> trim_torn_csv(const std::string& path) {
+  return trim_torn(path, true);
 }
 
 std::uint64_t count_csv_rows(const std::string& path) {
@@ -124,7 +144,7 @@ Result<std::vector<RecoveredSession>> SessionStore::recover_interrupted(
     RecoveredSession r;
     for (const auto& file : fs::directory_iterator(dir, ec)) {
       if (file.path().extension() != ".csv") continue;
-      auto cut = trim_torn_tail(file.path().string());
+      auto cut = trim_torn_csv(file.path().string());
       if (!cut) return cut.status();
       r.bytes_cut += cut.value();
       r.csv_rows += count_csv_rows(file.path().string());

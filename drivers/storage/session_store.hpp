@@ -9,7 +9,9 @@
 // and renaming the folder: a folder without ".partial" is always complete. At
 // start-up recover_interrupted() cuts any torn last line off every .csv of an
 // interrupted session, gives it a summary saying it was recovered, and commits
-// it, so nothing that reached the disk before the cut is lost.
+// it, so nothing that reached the disk before the cut is lost. A .csv whose
+// only line is torn keeps it as its header (completed with its newline), so
+// a session cut off right after it began still has valid, header-only files.
 #pragma once
 
 #include <functional>
@@ -63,6 +65,10 @@ class SessionStore {
 // Cuts a file back to just after its last '\n' (a record torn by a crash);
 // returns the bytes removed.
 Result<std::uint64_t> trim_torn_tail(const std::string& path);
+// trim_torn_tail for a CSV with one header line: a file with no complete line
+// is its header torn before its newline; the newline is added, not the header
+// removed. Returns the bytes removed.
+Result<std::uint64_t> trim_torn_csv(const std::string& path);
 // Data rows of a CSV file with one header line.
 std::uint64_t count_csv_rows(const std::string& path);
 // fsync a folder so entries created or renamed in it survive a power cut.

@@ -78,6 +78,35 @@ TEST(SessionStore, RecoveryKeepsWhatWasFlushedCutsTheTornRowAndLeavesOthersAlone
   EXPECT_TRUE(again->empty());
 }
 
+TEST(SessionStore, RecoveryOfAHeaderWithoutItsNewlineKeepsTheHeader) {
+  const std::string root = testing::fresh_test_dir("session_store_recover_header");
+  SessionStore store(root);
+  ASSERT_TRUE(store.prepare().is_ok());
+  auto interrupted = store.begin_session("c\n");
+  ASSERT_TRUE(interrupted.is_ok());
+  const std::string header = "frame,time_s,valid,trunk";
+  append(interrupted.value() + "/angles.csv", header);  // the power cut took its '\n'
+  append(interrupted.value() + "/events.csv", "time_s,event\n0.0,sta");
+  auto recovered = store.recover_interrupted([](const std::string&) { return std::string(); });
+  ASSERT_TRUE(recovered.is_ok()) << recovered.status().message();
+  ASSERT_EQ(recovered->size(), 1u);
+  const RecoveredSession& r = recovered->front();
+  EXPECT_EQ(slurp(r.dir + "/angles.csv"), header + "\n") << "a valid CSV: its header, no rows";
+  EXPECT_EQ(slurp(r.dir + "/events.csv"), "time_s,event\n") << "a torn data row is still cut";
+  EXPECT_EQ(r.csv_rows, 0u);
+  EXPECT_EQ(r.bytes_cut, 7u);
+}
+
+TEST(TrimTornCsv, AnEmptyFileStaysEmptyAndACompleteOneUntouched) {
+  const std::string dir = testing::fresh_test_dir("trim_torn_csv");
+  append(dir + "/empty.csv", "");
+  append(dir + "/whole.csv", "a,b\n1,2\n");
+  EXPECT_EQ(trim_torn_csv(dir + "/empty.csv").value(), 0u);
+  EXPECT_EQ(slurp(dir + "/empty.csv"), "");
+  EXPECT_EQ(trim_torn_csv(dir + "/whole.csv").value(), 0u);
+  EXPECT_EQ(slurp(dir + "/whole.csv"), "a,b\n1,2\n");
+}
+
 TEST(TrimTornTail, FileWithoutNewlineBecomesEmpty) {
   const std::string dir = testing::fresh_test_dir("trim_torn_tail");
   append(dir + "/x.csv", "no newline");
