@@ -47,6 +47,14 @@ const char* event_text(DecodeEvent event) {
       return "unknown protocol version, skipped";
     case DecodeEvent::kDecodeError:
       return "CRC good but not a valid packet, skipped";
+    case DecodeEvent::kDuplicate:
+      return "duplicate of a packet already received, not printed again";
+    case DecodeEvent::kLatePacket:
+      return "packet arrived out of order (late), printed";
+    case DecodeEvent::kSequenceRestart:
+      return "sequence number jumped back: a new stream starts here";
+    case DecodeEvent::kTruncatedFrame:
+      return "input ended inside a frame, dropped";
     default:
       return "";
   }
@@ -107,7 +115,7 @@ class Printer {
   void feed(std::span<const std::uint8_t> bytes) {
     decoder_.feed(
         bytes,
-        [this](const stridecam_link_Packet& packet, std::uint8_t sequence) {
+        [this](const stridecam_link_Packet& packet, std::uint32_t sequence) {
           text_.clear();
           if (json_) {
             text_.append("{\"seq\":%u,\"type\":\"%s\",\"packet\":", sequence,
@@ -126,21 +134,32 @@ class Printer {
     std::fflush(stdout);
   }
 
-  void report() const {
+  // The input has ended: a frame left open is reported, then the counts.
+  void report() {
+    if (decoder_.finish() == DecodeEvent::kTruncatedFrame) {
+      std::fprintf(stderr, "decode: byte %llu: %s\n",
+                   static_cast<unsigned long long>(decoder_.counters().bytes),
+                   event_text(DecodeEvent::kTruncatedFrame));
+    }
     const protocol::DecoderCounters& c = decoder_.counters();
     std::fprintf(stderr,
                  "decode: %llu bytes, %llu packets; %llu CRC errors, %llu malformed, %llu "
-                 "oversize, %llu bad packets, %llu resyncs, %llu bytes skipped, %llu packets "
-                 "missed (sequence gaps)\n",
+                 "oversize, %llu truncated, %llu bad packets, %llu resyncs, %llu bytes skipped, "
+                 "%llu packets missed (sequence gaps), %llu duplicates, %llu late (out of "
+                 "order), %llu sequence restarts\n",
                  static_cast<unsigned long long>(c.bytes),
                  static_cast<unsigned long long>(c.packets),
                  static_cast<unsigned long long>(c.crc_errors),
                  static_cast<unsigned long long>(c.malformed_frames),
                  static_cast<unsigned long long>(c.oversize_frames),
+                 static_cast<unsigned long long>(c.truncated_frames),
                  static_cast<unsigned long long>(c.decode_errors) + c.version_mismatches,
                  static_cast<unsigned long long>(c.resyncs),
                  static_cast<unsigned long long>(c.bytes_skipped),
-                 static_cast<unsigned long long>(c.packets_missed));
+                 static_cast<unsigned long long>(c.packets_missed),
+                 static_cast<unsigned long long>(c.duplicates),
+                 static_cast<unsigned long long>(c.late_packets),
+                 static_cast<unsigned long long>(c.sequence_restarts));
   }
 
  private:

@@ -1,5 +1,7 @@
 #include "app/device/link_session_sink.hpp"
 
+#include "app/protocol/packet_codec.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -105,8 +107,9 @@ void LinkSessionSink::on_session_start(const device::SessionStartInfo& info) {
   stride_totals_.clear();
 
   stridecam_link_SessionStart start = stridecam_link_SessionStart_init_zero;
-  std::snprintf(start.device_id, sizeof start.device_id, "%s", settings_.device_id);
-  std::snprintf(start.firmware_version, sizeof start.firmware_version, "%s", STRIDECAM_VERSION);
+  // Cut to the protocol's 24 bytes at a character boundary, never mid-character.
+  set_wire_string(start.device_id, settings_.device_id);
+  set_wire_string(start.firmware_version, STRIDECAM_VERSION);
   start.fps_milli = static_cast<std::uint32_t>(std::lround(info.fps * 1000.0));
   start.processing_width_px = static_cast<std::uint32_t>(info.width);
   start.processing_height_px = static_cast<std::uint32_t>(info.height);

@@ -14,7 +14,7 @@ namespace stridecam::protocol {
 
 struct LinkSessionSettings {
   std::uint32_t baud = 115200;
-  const char* device_id = "stridecam";
+  const char* device_id = "stridecam";  // UTF-8, up to 24 bytes reach the wire
   std::uint32_t subject_height_mm = 0;  // 0 = not given
 };
 

@@ -12,13 +12,15 @@ namespace {
 constexpr std::uint32_t kWorstFrameNumber = (1U << 21) - 1;  // 4.8 h at 120 fps
 constexpr std::uint64_t kWorstTimeUs = (1ULL << 35) - 1;     // 9.5 h
 constexpr std::int32_t kWorstAngleCdeg = kMaxAbsAngleCdeg - 1;
+constexpr std::uint32_t kWorstSequence = (1U << 28) - 1;  // 23 days at 133 packets/s
 
 std::uint32_t wire_bytes(const stridecam_link_Packet& packet) {
   std::array<std::uint8_t, kMaxPayloadBytes> payload;
   std::array<std::uint8_t, kMaxWireFrameBytes> wire;
   const auto payload_length = encode_packet(packet, payload);
   if (!payload_length) return kMaxWireFrameBytes;
-  const auto wire_length = write_link_frame(0xFF, std::span(payload.data(), *payload_length), wire);
+  const auto wire_length =
+      write_link_frame(kWorstSequence, std::span(payload.data(), *payload_length), wire);
   return wire_length ? static_cast<std::uint32_t>(*wire_length) : kMaxWireFrameBytes;
 }
 

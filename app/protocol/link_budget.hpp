@@ -4,7 +4,8 @@
 // per frame), else batched (up to 8 frames per packet saves the per-packet
 // overhead), else decimated (every n-th frame, batched). Packet sizes are
 // measured by encoding worst-case probe packets, so the plan holds for any
-// real session (frame numbers up to 2^21, times up to 2^35 us, angles +-180).
+// real session (frame numbers up to 2^21, times up to 2^35 us, angles +-180,
+// sequence numbers up to 2^28).
 #pragma once
 
 #include <cstdint>

@@ -6,16 +6,26 @@
 
 namespace stridecam::protocol {
 
-std::optional<std::size_t> write_link_frame(std::uint8_t sequence,
+std::optional<std::size_t> write_link_frame(std::uint32_t sequence,
                                             std::span<const std::uint8_t> payload,
                                             std::span<std::uint8_t> out) {
-  if (payload.size() > kMaxPayloadBytes) return std::nullopt;
+  if (payload.size() + kMaxSequenceFieldBytes > kMaxPayloadBytes) return std::nullopt;
   std::array<std::uint8_t, kMaxRawFrameBytes> raw;
   raw[0] = kProtocolVersion;
-  raw[1] = sequence;
+  raw[1] = static_cast<std::uint8_t>(sequence);
   std::size_t length = kFrameHeaderBytes;
   for (std::uint8_t b : payload)
     raw[length++] = b;
+  // Protobuf fields may come in any order: appending Packet.sequence (varint
+  // wire type) to an encoded Packet is the encoding of the Packet with it set.
+  raw[length++] = static_cast<std::uint8_t>(stridecam_link_Packet_sequence_tag << 3);
+  for (std::uint32_t rest = sequence;; rest >>= 7) {
+    if (rest < 0x80) {
+      raw[length++] = static_cast<std::uint8_t>(rest);
+      break;
+    }
+    raw[length++] = static_cast<std::uint8_t>(0x80 | (rest & 0x7F));
+  }
   const std::uint32_t crc = crc32(std::span(raw.data(), length));
   for (int i = 0; i < 4; ++i)
     raw[length++] = static_cast<std::uint8_t>(crc >> (8 * i));

@@ -59,7 +59,7 @@ class LinkWriter {
   std::atomic<bool> connected_{false};
   Clock::time_point drain_deadline_{};
   Clock::time_point next_open_attempt_{};
-  std::uint8_t sequence_ = 0;
+  std::uint32_t sequence_ = 0;
   bool needs_delimiter_ = true;
   double pace_tokens_ = 0.0;
   Clock::time_point pace_time_{};

@@ -2,6 +2,7 @@
 
 #include <pb_decode.h>
 #include <pb_encode.h>
+#include <algorithm>
 #include <bit>
 #include <cstring>
 
@@ -89,7 +90,55 @@ bool batch_is_well_formed(const stridecam_link_FrameBatch& batch) {
          angles_in_range(batch.segment_cdeg, batch.segment_cdeg_count);
 }
 
+bool session_start_is_well_formed(const stridecam_link_SessionStart& start) {
+  return start.protocol_version == stridecam_link_ProtocolVersion_PROTOCOL_VERSION_CURRENT &&
+         is_utf8(start.device_id) && is_utf8(start.firmware_version);
+}
+
 }  // namespace
+
+bool is_utf8(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    std::size_t length = 1;
+    std::uint32_t code = lead;
+    if (lead >= 0xF0 && lead <= 0xF4) {
+      length = 4;
+      code = lead & 0x07U;
+    } else if (lead >= 0xE0 && lead <= 0xEF) {
+      length = 3;
+      code = lead & 0x0FU;
+    } else if (lead >= 0xC2 && lead <= 0xDF) {
+      length = 2;
+      code = lead & 0x1FU;
+    } else if (lead >= 0x80) {
+      return false;  // a continuation byte, or C0/C1/F5+ (overlong or out of range)
+    }
+    if (text.size() - i < length) return false;
+    for (std::size_t k = 1; k < length; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + k]);
+      if ((next & 0xC0U) != 0x80U) return false;
+      code = (code << 6) | (next & 0x3FU);
+    }
+    const bool overlong = (length == 3 && code < 0x800) || (length == 4 && code < 0x10000);
+    const bool surrogate = code >= 0xD800 && code <= 0xDFFF;
+    if (overlong || surrogate || code > 0x10FFFF) return false;
+    i += length;
+  }
+  return true;
+}
+
+bool set_wire_string(char (&field)[kMaxWireStringBytes + 1], std::string_view text) {
+  field[0] = '\0';
+  if (!is_utf8(text)) return false;
+  std::size_t length = std::min(text.size(), kMaxWireStringBytes);
+  while (length < text.size() && (static_cast<unsigned char>(text[length]) & 0xC0U) == 0x80U)
+    --length;  // do not split a character
+  std::memcpy(field, text.data(), length);
+  field[length] = '\0';
+  return length == text.size();
+}
 
 std::optional<std::size_t> encode_packet(const stridecam_link_Packet& packet,
                                          std::span<std::uint8_t> out) {
@@ -116,8 +165,7 @@ bool decode_packet(std::span<const std::uint8_t> payload, stridecam_link_Packet&
 bool is_well_formed(const stridecam_link_Packet& packet) {
   switch (packet.which_body) {
     case stridecam_link_Packet_session_start_tag:
-      return packet.body.session_start.protocol_version ==
-             stridecam_link_ProtocolVersion_PROTOCOL_VERSION_CURRENT;
+      return session_start_is_well_formed(packet.body.session_start);
     case stridecam_link_Packet_frame_tag:
       return frame_is_well_formed(packet.body.frame);
     case stridecam_link_Packet_frame_batch_tag:

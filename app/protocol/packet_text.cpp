@@ -69,14 +69,32 @@ const char* belt_name(stridecam_link_BeltSpeedSource v) {
   }
 }
 
-// Escapes nothing but quotes and backslashes: the strings are device ids.
+// RFC 8259 escaping; the text is UTF-8 (decode_packet checks it), so every
+// other byte passes through.
 void json_string(TextSink& out, const char* text) {
   out.append("\"");
   for (const char* c = text; *c != '\0'; ++c) {
-    if (*c == '"' || *c == '\\')
-      out.append("\\%c", *c);
-    else if (static_cast<unsigned char>(*c) >= 0x20)
-      out.append("%c", *c);
+    const auto byte = static_cast<unsigned char>(*c);
+    switch (byte) {
+      case '"':
+      case '\\':
+        out.append("\\%c", *c);
+        break;
+      case '\n':
+        out.append("\\n");
+        break;
+      case '\r':
+        out.append("\\r");
+        break;
+      case '\t':
+        out.append("\\t");
+        break;
+      default:
+        if (byte < 0x20)
+          out.append("\\u%04x", byte);
+        else
+          out.append("%c", *c);
+    }
   }
   out.append("\"");
 }
@@ -258,6 +276,23 @@ void append_packet_json(const stridecam_link_Packet& packet, TextSink& out) {
   out.append("}");
 }
 
+CsvField::CsvField(const char* text) {
+  bool quote = false;
+  for (const char* c = text; *c != '\0'; ++c)
+    quote = quote || *c == ',' || *c == '"' || *c == '\n' || *c == '\r';
+  std::size_t length = 0;
+  const auto put = [&](char c) {
+    if (length + 1 < sizeof field_) field_[length++] = c;
+  };
+  if (quote) put('"');
+  for (const char* c = text; *c != '\0'; ++c) {
+    if (*c == '"') put('"');  // a quote inside is doubled
+    put(*c);
+  }
+  if (quote) put('"');
+  field_[length] = '\0';
+}
+
 void CsvPacketWriter::header_once(int index, const char* header, TextSink& out) {
   if (header_written_[index]) return;
   header_written_[index] = true;
@@ -285,9 +320,10 @@ void CsvPacketWriter::append(const stridecam_link_Packet& p, TextSink& out) {
                   out);
       out.append("session_start,%" PRIu32 ",%s,%s,%.3f,%" PRIu32 ",%" PRIu32 ",%" PRIu32
                  ",%s,%" PRIu32 ",%" PRIu32 "\n",
-                 s.protocol_version, s.device_id, s.firmware_version, s.fps_milli / 1000.0,
-                 s.processing_width_px, s.processing_height_px, s.link_baud,
-                 mode_name(s.frame_mode), s.frame_decimation, s.frames_per_batch);
+                 s.protocol_version, CsvField(s.device_id).c_str(),
+                 CsvField(s.firmware_version).c_str(), s.fps_milli / 1000.0, s.processing_width_px,
+                 s.processing_height_px, s.link_baud, mode_name(s.frame_mode), s.frame_decimation,
+                 s.frames_per_batch);
       return;
     }
     case stridecam_link_Packet_frame_tag: {

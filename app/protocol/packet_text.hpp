@@ -13,6 +13,7 @@
 
 #include <cstdint>
 
+#include "app/protocol/packet_codec.hpp"
 #include "app/protocol/stridecam_link.pb.h"
 #include "app/protocol/text_sink.hpp"
 
@@ -21,6 +22,19 @@ namespace stridecam::protocol {
 const char* packet_type_name(const stridecam_link_Packet& packet);  // "frame", "gait_event", ...
 
 void append_packet_json(const stridecam_link_Packet& packet, TextSink& out);
+
+// One CSV field as RFC 4180 writes it: quoted (inner quotes doubled) when it
+// holds a comma, quote, CR or LF, else as it is. Sized for the packets'
+// strings (kMaxWireStringBytes); use it inside the one append that writes
+// the row: CsvField(s.device_id).c_str().
+class CsvField {
+ public:
+  explicit CsvField(const char* text);
+  const char* c_str() const { return field_; }
+
+ private:
+  char field_[2 * kMaxWireStringBytes + 3] = {};  // every byte a quote, plus the outer two
+};
 
 class CsvPacketWriter {
  public:

@@ -3,12 +3,16 @@
 // Same rules as app/protocol/stream_decoder.cpp: a block is believed only if
 // its COBS is well formed, its CRC-32 (zlib) matches and its version is
 // known; anything else is counted and skipped to the next 0x00. Bytes before
-// the first delimiter are a join mid-stream, not an error.
+// the first delimiter are a join mid-stream, not an error. The full sequence
+// number is Packet field 15 (the header byte is its low 8 bits): gaps count
+// the packets lost, a packet seen before is a duplicate and not passed on.
 (function (global) {
   "use strict";
 
   const PROTOCOL_VERSION = 1;
-  const MAX_ENCODED_FRAME_BYTES = 480;  // > kMaxEncodedFrameBytes (473)
+  const MAX_ENCODED_FRAME_BYTES = 480;  // >= kMaxEncodedFrameBytes (479)
+  const SEQUENCE_FIELD = 15;           // Packet.sequence
+  const REORDER_WINDOW = 64;           // as StreamDecoder::kReorderWindow
 
   const CRC_TABLE = (() => {
     const table = new Uint32Array(256);
@@ -40,6 +44,43 @@
     return out.subarray(0, write);
   }
 
+  // Packet.sequence from an encoded Packet (a top-level varint field), or
+  // null when absent (older devices) or the bytes are not protobuf.
+  function packetSequence(payload) {
+    let i = 0;
+    let found = null;
+    const varint = () => {
+      let value = 0;
+      for (let shift = 0; shift < 64; shift += 7) {
+        if (i >= payload.length) return null;
+        const b = payload[i++];
+        if (shift < 35) value += (b & 0x7f) * 2 ** shift;
+        if ((b & 0x80) === 0) return value;
+      }
+      return null;
+    };
+    while (i < payload.length) {
+      const key = varint();
+      if (key === null) return null;
+      const field = Math.floor(key / 8);
+      const wire = key % 8;
+      if (wire === 0) {
+        const value = varint();
+        if (value === null) return null;
+        if (field === SEQUENCE_FIELD) found = value % 2 ** 32;
+      } else if (wire === 1 || wire === 5) {
+        i += wire === 1 ? 8 : 4;
+      } else if (wire === 2) {
+        const length = varint();
+        if (length === null) return null;
+        i += length;
+      } else {
+        return null;
+      }
+    }
+    return i === payload.length ? found : null;
+  }
+
   class LinkDecoder {
     // onPayload(payload: Uint8Array, sequence: number); onError(kind: string)
     constructor(onPayload, onError) {
@@ -49,8 +90,10 @@
       this.length = 0;
       this.overflow = false;
       this.seenDelimiter = false;
-      this.lastSequence = -1;
-      this.counters = { bytes: 0, frames: 0, crcErrors: 0, malformed: 0, resyncs: 0, missed: 0 };
+      this.highest = -1;  // highest sequence number received
+      this.received = [];  // received[i]: highest - i was received (reorder window)
+      this.counters = { bytes: 0, frames: 0, crcErrors: 0, malformed: 0, resyncs: 0, missed: 0,
+                        duplicates: 0, late: 0, restarts: 0 };
     }
 
     feed(bytes) {
@@ -87,16 +130,52 @@
                    (raw[covered + 3] << 24)) >>> 0;
       if (crc32(raw.subarray(0, covered)) !== crc) return this.reject("crc");
       if (raw[0] !== PROTOCOL_VERSION) return this.reject("version");
-      const sequence = raw[1];
-      if (this.lastSequence >= 0) this.counters.missed += (sequence - this.lastSequence - 1) & 0xff;
-      this.lastSequence = sequence;
-      this.counters.frames++;
       // Copy: the block buffer is reused for the next frame.
-      this.onPayload(raw.slice(2, covered), sequence);
+      const payload = raw.slice(2, covered);
+      let sequence = packetSequence(payload);
+      if (sequence === null) {
+        // An older device: the header byte, the smallest step forward.
+        sequence = this.highest < 0 ? raw[1] : this.highest + ((raw[1] - this.highest) & 0xff);
+      } else if ((sequence & 0xff) !== raw[1]) {
+        return this.reject("malformed");
+      }
+      if (!this.track(sequence)) return;
+      this.counters.frames++;
+      this.onPayload(payload, sequence);
+    }
+
+    // Counts gaps, duplicates, late packets and restarts as StreamDecoder
+    // does; false for a duplicate (not passed on).
+    track(sequence) {
+      const c = this.counters;
+      const ahead = (sequence - this.highest + 2 ** 32) % 2 ** 32;
+      const behind = (this.highest - sequence + 2 ** 32) % 2 ** 32;
+      if (this.highest >= 0 && ahead !== 0 && ahead < 2 ** 31) {
+        c.missed += ahead - 1;
+        const gap = Math.min(ahead - 1, REORDER_WINDOW);
+        this.received = [true].concat(new Array(gap).fill(false), this.received)
+                              .slice(0, REORDER_WINDOW);
+        this.highest = sequence;
+        return true;
+      }
+      if (this.highest >= 0 && behind < REORDER_WINDOW) {
+        if (this.received[behind] !== false) {
+          c.duplicates++;
+          return false;
+        }
+        this.received[behind] = true;
+        c.missed--;
+        c.late++;
+        return true;
+      }
+      if (this.highest >= 0) c.restarts++;
+      this.highest = sequence;
+      this.received = [true];  // nothing below the first packet is a known gap
+      return true;
     }
   }
 
-  const api = { LinkDecoder, crc32, cobsDecode, PROTOCOL_VERSION };
+  const api = { LinkDecoder, crc32, cobsDecode, packetSequence, PROTOCOL_VERSION };
   if (typeof module !== "undefined" && module.exports) module.exports = api;
   else global.StridecamLink = api;
 })(typeof window !== "undefined" ? window : globalThis);

@@ -23,7 +23,7 @@ void require(bool condition) {
   if (!condition) std::abort();
 }
 
-void check_accepted(const stridecam_link_Packet& packet, std::uint8_t /*sequence*/) {
+void check_accepted(const stridecam_link_Packet& packet, std::uint32_t /*sequence*/) {
   require(is_well_formed(packet));
   std::array<std::uint8_t, kMaxPayloadBytes> reencoded;
   require(encode_packet(packet, reencoded).has_value());

@@ -131,7 +131,7 @@ void read_phone(int master_fd, Phone& phone) {
     last_byte = Clock::now();
     decoder.feed(
         std::span(chunk, static_cast<std::size_t>(n)),
-        [&](const stridecam_link_Packet& p, std::uint8_t) {
+        [&](const stridecam_link_Packet& p, std::uint32_t) {
           if (p.which_body == stridecam_link_Packet_frame_tag) {
             ++phone.frames;
             phone.valid_frames += p.body.frame.valid ? 1 : 0;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -112,6 +113,35 @@ TEST(GaitRecords, ACrashKeepsTheFlushedStridesInTheRecoveredSummary) {
       << json;
 }
 
+TEST(GaitRecords, APowerCutThatTookTheHeadersNewlineRecoversHeaderOnlyFiles) {
+  const std::string root = stridecam::testing::fresh_test_dir("gait_records_header_cut");
+  SessionStore store(root);
+  ASSERT_TRUE(store.prepare().is_ok());
+  {
+    SessionRecorder recorder(store, RecorderSettings{});
+    recorder.on_session_start({1, 640, 480, 120.0});  // headers written and flushed
+  }
+  const std::string partial = root + "/session-000001.partial";
+  ASSERT_TRUE(std::filesystem::is_directory(partial));
+  std::map<std::string, std::string> headers;
+  for (const auto& f : std::filesystem::directory_iterator(partial)) {
+    if (f.path().extension() != ".csv") continue;
+    const std::string text = read_file(f.path().string());
+    ASSERT_FALSE(text.empty());
+    ASSERT_EQ(text.back(), '\n');
+    headers[f.path().filename().string()] = text;
+    std::filesystem::resize_file(f.path(), text.size() - 1);  // the '\n' never reached the disk
+  }
+  ASSERT_EQ(headers.count("angles.csv"), 1u);
+  auto recovered = store.recover_interrupted(recovered_session_summary);
+  ASSERT_TRUE(recovered.is_ok()) << recovered.status().message();
+  ASSERT_EQ(recovered->size(), 1u);
+  const std::string dir = recovered.value()[0].dir;
+  for (const auto& [name, header] : headers)
+    EXPECT_EQ(read_file(dir + "/" + name), header) << name << ": the header, whole, and no rows";
+  EXPECT_NE(read_file(dir + "/summary.json").find("\"frames_recorded\": 0"), std::string::npos);
+}
+
 TEST(GaitRecords, TheLinkCarriesEventsStridesAndTheirSummary) {
   auto streamer = std::make_unique<protocol::LinkStreamer>();
   protocol::LinkSessionSink sink(*streamer, {.baud = 115200});
@@ -130,7 +160,7 @@ TEST(GaitRecords, TheLinkCarriesEventsStridesAndTheirSummary) {
   std::vector<stridecam_link_StrideParameters> strides;
   stridecam_link_SessionSummary summary = stridecam_link_SessionSummary_init_zero;
   protocol::StreamDecoder decoder;
-  decoder.feed(port.written(), [&](const stridecam_link_Packet& p, std::uint8_t) {
+  decoder.feed(port.written(), [&](const stridecam_link_Packet& p, std::uint32_t) {
     if (p.which_body == stridecam_link_Packet_gait_event_tag) events.push_back(p.body.gait_event);
     if (p.which_body == stridecam_link_Packet_stride_tag) strides.push_back(p.body.stride);
     if (p.which_body == stridecam_link_Packet_summary_tag) summary = p.body.summary;

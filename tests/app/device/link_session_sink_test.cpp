@@ -54,7 +54,7 @@ TEST(LinkSessionSink, StreamsAPipelineSessionFromFrameZero) {
   stridecam_link_SessionStart start = stridecam_link_SessionStart_init_zero;
   stridecam_link_SessionSummary summary = stridecam_link_SessionSummary_init_zero;
   StreamDecoder decoder;
-  decoder.feed(port.written(), [&](const stridecam_link_Packet& p, std::uint8_t) {
+  decoder.feed(port.written(), [&](const stridecam_link_Packet& p, std::uint32_t) {
     if (p.which_body == stridecam_link_Packet_frame_tag) frames.push_back(p.body.frame);
     if (p.which_body == stridecam_link_Packet_session_start_tag) start = p.body.session_start;
     if (p.which_body == stridecam_link_Packet_summary_tag) summary = p.body.summary;

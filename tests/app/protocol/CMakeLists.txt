@@ -47,7 +47,7 @@ if(NOT CMAKE_CROSSCOMPILING)
 endif()
 
 stridecam_add_test(NAME protocol_commands_test SOURCES protocol_commands_test.cpp
-                   LIBS stridecam_protocol util OFFLINE)
+                   LIBS stridecam_protocol_test_support util OFFLINE)
 if(TARGET protocol_commands_test)
   target_compile_definitions(protocol_commands_test PRIVATE
     PROTOCOL_COMMANDS_TOOL="$<TARGET_FILE:stridecam>")

@@ -106,19 +106,29 @@ def main():
     failures = []
     if len(frames) != len(expected):
         failures.append(f"{len(frames)} frames in the stream, {len(expected)} packets sent")
-    if [seq for seq, _ in frames] != list(range(len(frames))):
+    if [seq for seq, _ in frames] != [i & 0xFF for i in range(len(frames))]:
         failures.append("sequence numbers are not 0, 1, 2, ...")
 
     types_seen = set()
-    for i, ((_, payload), want) in enumerate(zip(frames, expected)):
+    for i, ((header_sequence, payload), want) in enumerate(zip(frames, expected)):
         packet = pb.Packet.FromString(payload)
         types_seen.add(packet.WhichOneof("body"))
+        # The link writer appends the full sequence number (Packet field 15);
+        # the header byte is its low 8 bits.
+        if not packet.HasField("sequence") or packet.sequence != i or \
+                header_sequence != packet.sequence & 0xFF:
+            failures.append(f"python packet {i}: sequence field {packet.sequence}, "
+                            f"header byte {header_sequence}")
+        packet.ClearField("sequence")
         check(f"python packet {i}", as_dict(packet), want, failures)
 
         text = subprocess.run(
             [args.protoc, "-I", proto_dir, "--decode=stridecam.link.Packet", proto_name],
             input=payload, capture_output=True, check=True, cwd=proto_dir).stdout.decode()
         from_protoc = text_format.Parse(text, pb.Packet())
+        if from_protoc.sequence != i:
+            failures.append(f"protoc packet {i}: sequence {from_protoc.sequence}")
+        from_protoc.ClearField("sequence")
         check(f"protoc packet {i}", as_dict(from_protoc), want, failures)
 
     every_type = {f.name for f in pb.Packet.DESCRIPTOR.oneofs_by_name["body"].fields}

@@ -57,7 +57,7 @@ void read_phone_side(int master_fd, std::atomic<bool>& stop, PhoneSide& phone) {
     phone.last_byte = last_activity = now;
     phone.bytes += static_cast<std::uint64_t>(n);
     decoder.feed(std::span(chunk, static_cast<std::size_t>(n)), [&](const stridecam_link_Packet& p,
-                                                                    std::uint8_t) {
+                                                                    std::uint32_t) {
       switch (p.which_body) {
         case stridecam_link_Packet_frame_tag:
           phone.frames.insert(p.body.frame.frame);

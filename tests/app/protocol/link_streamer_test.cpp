@@ -39,7 +39,7 @@ struct Received {
 Received decode(std::span<const std::uint8_t> bytes) {
   Received r;
   StreamDecoder decoder;
-  decoder.feed(bytes, [&](const stridecam_link_Packet& p, std::uint8_t) {
+  decoder.feed(bytes, [&](const stridecam_link_Packet& p, std::uint32_t) {
     switch (p.which_body) {
       case stridecam_link_Packet_frame_tag:
         ++r.frames;

@@ -1,5 +1,7 @@
 #include "app/protocol/packet_text.hpp"
 
+#include "app/protocol/packet_codec.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -53,6 +55,38 @@ TEST(PacketCsv, ExpandsABatchIntoFrameRowsLikeAnglesCsv) {
   out.clear();
   csv.append(fixture_of(stridecam_link_Packet_frame_tag), out);
   EXPECT_EQ(out.view().substr(0, 5), "frame") << "the header is written once";
+}
+
+stridecam_link_Packet session_start_with(const char* device_id, const char* firmware) {
+  stridecam_link_Packet p = fixture_of(stridecam_link_Packet_session_start_tag);
+  EXPECT_EQ(p.which_body, stridecam_link_Packet_session_start_tag);
+  EXPECT_TRUE(set_wire_string(p.body.session_start.device_id, device_id));
+  EXPECT_TRUE(set_wire_string(p.body.session_start.firmware_version, firmware));
+  return p;
+}
+
+TEST(PacketJson, EscapesControlCharactersInStrings) {
+  TextSink out;
+  append_packet_json(session_start_with("a\nb\x01"
+                                        "c\t\"\\",
+                                        "v\r1"),
+                     out);
+  EXPECT_NE(out.view().find(R"("device_id":"a\nb\u0001c\t\"\\")"), std::string_view::npos)
+      << out.view();
+  EXPECT_NE(out.view().find(R"("firmware_version":"v\r1")"), std::string_view::npos) << out.view();
+  for (char c : out.view())
+    EXPECT_GE(static_cast<unsigned char>(c), 0x20) << "no raw control character in JSON";
+}
+
+TEST(PacketCsv, QuotesStringsWithCommasQuotesAndNewlines) {
+  CsvPacketWriter csv;
+  TextSink out;
+  csv.append(session_start_with("rig, left", "say \"hi\"\nnow"), out);
+  const std::string text(out.view());
+  const std::string row = text.substr(text.find("\nsession_start,") + 1);
+  EXPECT_EQ(row.substr(0, row.find(",\"say")), "session_start,1,\"rig, left\"");
+  EXPECT_NE(row.find(",\"say \"\"hi\"\"\nnow\","), std::string::npos) << row;
+  EXPECT_EQ(std::string(CsvField("plain-id").c_str()), "plain-id") << "quoted only when needed";
 }
 
 }  // namespace

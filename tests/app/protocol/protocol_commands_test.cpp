@@ -13,10 +13,13 @@
 #include <chrono>
 #include <fstream>
 #include <iterator>
+#include <string>
 #include <thread>
 #include <vector>
 
 #include "app/protocol/stream_decoder.hpp"
+#include "tests/app/protocol/protocol_fixture.hpp"
+#include "tests/app/protocol/stream_builder.hpp"
 #include "tests/support/run_command.hpp"
 
 namespace stridecam::protocol {
@@ -35,14 +38,14 @@ TEST(ReplayCommand, StreamsARealVideoOnAPtyAsTheDeviceWould) {
   int master = -1, slave = -1;
   char slave_path[128] = {};
   ASSERT_EQ(::openpty(&master, &slave, slave_path, nullptr, nullptr), 0);
-  const std::string dir = testing::fresh_test_dir("replay_command");
+  const std::string dir = stridecam::testing::fresh_test_dir("replay_command");
   const std::string capture = dir + "/capture.bin";
 
   std::atomic<bool> done{false};
-  testing::CommandResult result;
+  stridecam::testing::CommandResult result;
   std::thread replay([&] {
-    result = testing::run_command({kTool, "replay", kVideo, "--serial", slave_path, "--baud",
-                                   "115200", "--capture", capture});
+    result = stridecam::testing::run_command({kTool, "replay", kVideo, "--serial", slave_path,
+                                              "--baud", "115200", "--capture", capture});
     done.store(true);
   });
   std::vector<std::uint8_t> received;
@@ -66,7 +69,7 @@ TEST(ReplayCommand, StreamsARealVideoOnAPtyAsTheDeviceWould) {
   std::uint32_t frames = 0, valid = 0, starts = 0, events = 0, summaries = 0;
   stridecam_link_SessionStart start = stridecam_link_SessionStart_init_zero;
   stridecam_link_SessionSummary summary = stridecam_link_SessionSummary_init_zero;
-  decoder.feed(received, [&](const stridecam_link_Packet& p, std::uint8_t) {
+  decoder.feed(received, [&](const stridecam_link_Packet& p, std::uint32_t) {
     switch (p.which_body) {
       case stridecam_link_Packet_session_start_tag:
         ++starts;
@@ -106,7 +109,7 @@ TEST(ReplayCommand, StreamsARealVideoOnAPtyAsTheDeviceWould) {
   EXPECT_EQ(summary.link.frames_sent + summary.link.frames_pending, 47U);
   EXPECT_EQ(read_file(capture), received) << "--capture holds exactly the bytes sent";
 
-  const auto decoded = testing::run_command({kTool, "decode", capture});
+  const auto decoded = stridecam::testing::run_command({kTool, "decode", capture});
   EXPECT_EQ(decoded.exit_code, 0);
   EXPECT_NE(decoded.out.find("\nframe,46,1.53"), std::string::npos) << decoded.out;
   EXPECT_EQ(decoded.out.rfind("summary,"), decoded.out.rfind('\n', decoded.out.size() - 2) + 1)
@@ -114,17 +117,84 @@ TEST(ReplayCommand, StreamsARealVideoOnAPtyAsTheDeviceWould) {
   EXPECT_NE(decoded.err.find("0 CRC errors"), std::string::npos) << decoded.err;
 }
 
+void write_file(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
+}
+
+// Frame packets numbered `sequences`, each carrying its number as its frame.
+std::vector<std::uint8_t> numbered_frames(const std::vector<std::uint32_t>& sequences) {
+  stridecam_link_Packet p = protocol::testing::make_fixture_packets()[1];
+  protocol::testing::StreamBuilder stream;
+  for (std::uint32_t sequence : sequences) {
+    stream.set_sequence(sequence);
+    p.body.frame.frame = sequence;
+    stream.append(p);
+  }
+  return stream.bytes();
+}
+
+TEST(DecodeCommand, ReportsLostDuplicatedAndLatePacketsExactly) {
+  const std::string dir = stridecam::testing::fresh_test_dir("decode_sequence");
+  for (std::uint32_t lost : {1U, 255U, 256U, 300U, 70'000U}) {
+    const std::string path = dir + "/lost.bin";
+    write_file(path, numbered_frames({0, 1, 2 + lost, 3 + lost}));
+    const auto decoded = stridecam::testing::run_command({kTool, "decode", path});
+    EXPECT_EQ(decoded.exit_code, 0);
+    EXPECT_NE(decoded.err.find(", " + std::to_string(lost) +
+                               " packets missed (sequence gaps), 0 duplicates, 0 late"),
+              std::string::npos)
+        << lost << " lost: " << decoded.err;
+  }
+  // One duplicate straight after itself, one later, and one packet late.
+  const std::string path = dir + "/duplicates.bin";
+  write_file(path, numbered_frames({0, 1, 1, 2, 4, 5, 3, 0, 6}));
+  const auto decoded = stridecam::testing::run_command({kTool, "decode", path, "--format", "json"});
+  EXPECT_EQ(decoded.exit_code, 0);
+  EXPECT_NE(decoded.err.find(" 7 packets;"), std::string::npos) << decoded.err;
+  EXPECT_NE(decoded.err.find(", 0 packets missed (sequence gaps), 2 duplicates, 1 late (out of "
+                             "order), 0 sequence restarts"),
+            std::string::npos)
+      << decoded.err;
+  EXPECT_NE(decoded.err.find("duplicate of a packet already received, not printed again"),
+            std::string::npos);
+  std::string frames;
+  const std::string key = "{\"frame\":{\"frame\":";
+  for (std::size_t at = decoded.out.find(key); at != std::string::npos;
+       at = decoded.out.find(key, at + 1)) {
+    const std::size_t value = at + key.size();
+    frames += decoded.out.substr(value, decoded.out.find(',', value) - value) + " ";
+  }
+  EXPECT_EQ(frames, "0 1 2 4 5 3 6 ") << "each packet printed once, the late one where it came";
+}
+
+TEST(DecodeCommand, CountsAFrameCutOffByTheEndOfTheInput) {
+  auto bytes = numbered_frames({0, 1});
+  bytes.pop_back();  // the last frame's delimiter never arrived
+  bytes.pop_back();
+  const std::string path = stridecam::testing::fresh_test_dir("decode_truncated") + "/cut.bin";
+  write_file(path, bytes);
+  const auto decoded = stridecam::testing::run_command({kTool, "decode", path});
+  EXPECT_EQ(decoded.exit_code, 0);
+  EXPECT_NE(decoded.err.find("input ended inside a frame, dropped"), std::string::npos)
+      << decoded.err;
+  EXPECT_NE(decoded.err.find(" 1 packets;"), std::string::npos) << decoded.err;
+  EXPECT_NE(decoded.err.find(", 1 truncated,"), std::string::npos) << decoded.err;
+}
+
 TEST(ProtocolCommands, BadInputIsOneClearLineAndANonZeroExit) {
-  const auto missing = testing::run_command({kTool, "decode", "/nonexistent/capture.bin"});
+  const auto missing =
+      stridecam::testing::run_command({kTool, "decode", "/nonexistent/capture.bin"});
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_EQ(missing.err, "stridecam decode: '/nonexistent/capture.bin' does not exist\n");
-  const auto format = testing::run_command({kTool, "decode", "x", "--format", "xml"});
+  const auto format = stridecam::testing::run_command({kTool, "decode", "x", "--format", "xml"});
   EXPECT_EQ(format.exit_code, 2);
-  const auto no_video =
-      testing::run_command({kTool, "replay", "/nonexistent.mp4", "--serial", "/dev/null"});
+  const auto no_video = stridecam::testing::run_command(
+      {kTool, "replay", "/nonexistent.mp4", "--serial", "/dev/null"});
   EXPECT_EQ(no_video.exit_code, 1);
   EXPECT_NE(no_video.err.find("does not exist"), std::string::npos) << no_video.err;
-  const auto bad_baud = testing::run_command(
+  const auto bad_baud = stridecam::testing::run_command(
       {kTool, "replay", "/nonexistent.mp4", "--serial", "/dev/null", "--baud", "1234"});
   EXPECT_EQ(bad_baud.exit_code, 2);
 }

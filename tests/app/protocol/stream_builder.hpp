@@ -33,13 +33,16 @@ class StreamBuilder {
     bytes_.insert(bytes_.end(), wire.begin(), wire.end());
     return wire;
   }
+  // The next frame gets this sequence number (a gap, a repeat, a restart).
+  void set_sequence(std::uint32_t sequence) { sequence_ = sequence; }
+  std::uint32_t next_sequence() const { return sequence_; }
   void append_raw(const std::vector<std::uint8_t>& bytes) {
     bytes_.insert(bytes_.end(), bytes.begin(), bytes.end());
   }
   const std::vector<std::uint8_t>& bytes() const { return bytes_; }
 
  private:
-  std::uint8_t sequence_ = 0;
+  std::uint32_t sequence_ = 0;
   std::vector<std::uint8_t> bytes_{kFrameDelimiter};  // the writer opens with a delimiter
 };
 

@@ -4,8 +4,11 @@
 
 #include <random>
 #include <set>
+#include <string>
 #include <vector>
 
+#include "app/protocol/cobs.hpp"
+#include "app/protocol/crc32.hpp"
 #include "tests/app/protocol/protocol_fixture.hpp"
 #include "tests/app/protocol/stream_builder.hpp"
 
@@ -19,7 +22,7 @@ using testing::StreamBuilder;
 std::vector<std::vector<std::uint8_t>> decode_all(StreamDecoder& decoder,
                                                   const std::vector<std::uint8_t>& bytes) {
   std::vector<std::vector<std::uint8_t>> payloads;
-  decoder.feed(bytes, [&](const stridecam_link_Packet& p, std::uint8_t) {
+  decoder.feed(bytes, [&](const stridecam_link_Packet& p, std::uint32_t) {
     payloads.push_back(payload_of(p));
   });
   return payloads;
@@ -95,6 +98,209 @@ TEST(StreamDecoder, SkipsAnOversizeRunOfNonZeroBytes) {
   EXPECT_EQ(decoder.counters().oversize_frames, 1U);
 }
 
+// Frames numbered `sequences` in that order, each a distinct frame packet.
+struct NumberedStream {
+  std::vector<std::uint8_t> bytes;
+  std::vector<std::uint32_t> frame_numbers;  // the packet content of each frame sent
+};
+
+NumberedStream numbered_stream(const std::vector<std::uint32_t>& sequences) {
+  stridecam_link_Packet p = make_fixture_packets()[1];
+  EXPECT_EQ(p.which_body, stridecam_link_Packet_frame_tag);
+  StreamBuilder stream;
+  NumberedStream out;
+  for (std::uint32_t sequence : sequences) {
+    stream.set_sequence(sequence);
+    p.body.frame.frame = sequence;  // content tells the frames apart
+    stream.append(p);
+    out.frame_numbers.push_back(sequence);
+  }
+  out.bytes = stream.bytes();
+  return out;
+}
+
+struct Decoded {
+  std::vector<std::uint32_t> sequences;  // as handed to on_packet
+  std::vector<std::uint32_t> frames;     // the packets' frame numbers
+  DecoderCounters counters;
+};
+
+Decoded decode_numbered(const std::vector<std::uint8_t>& bytes) {
+  StreamDecoder decoder;
+  Decoded d;
+  decoder.feed(bytes, [&](const stridecam_link_Packet& p, std::uint32_t sequence) {
+    d.sequences.push_back(sequence);
+    d.frames.push_back(p.body.frame.frame);
+    EXPECT_FALSE(p.has_sequence) << "the sequence field is framing, not content";
+  });
+  d.counters = decoder.counters();
+  return d;
+}
+
+TEST(StreamDecoderSequence, CountsEveryGapExactlyInTheFullWidth) {
+  for (std::uint32_t lost : {1U, 255U, 256U, 257U, 300U, 65'536U, 70'000U, 1'000'000U}) {
+    const auto stream = numbered_stream({0, 1, 2, 3 + lost, 4 + lost});
+    const Decoded d = decode_numbered(stream.bytes);
+    EXPECT_EQ(d.counters.packets_missed, lost) << lost << " lost";
+    EXPECT_EQ(d.counters.packets, 5U);
+    EXPECT_EQ(d.counters.duplicates + d.counters.late_packets + d.counters.sequence_restarts, 0U);
+    EXPECT_EQ(d.sequences, (std::vector<std::uint32_t>{0, 1, 2, 3 + lost, 4 + lost}));
+  }
+}
+
+TEST(StreamDecoderSequence, CountsGapsAcrossThe32BitWrap) {
+  const Decoded d = decode_numbered(numbered_stream({0xFFFFFFFEU, 0xFFFFFFFFU, 4}).bytes);
+  EXPECT_EQ(d.counters.packets_missed, 4U);  // 0, 1, 2, 3
+  EXPECT_EQ(d.counters.sequence_restarts, 0U);
+}
+
+TEST(StreamDecoderSequence, ADuplicateIsCountedAndNeverHandedOutAgain) {
+  const Decoded d = decode_numbered(numbered_stream({0, 1, 2, 2, 3, 1, 4}).bytes);
+  EXPECT_EQ(d.counters.duplicates, 2U);
+  EXPECT_EQ(d.counters.packets_missed, 0U) << "a duplicate is not 255 packets missed";
+  EXPECT_EQ(d.counters.packets, 5U);
+  EXPECT_EQ(d.frames, (std::vector<std::uint32_t>{0, 1, 2, 3, 4}));
+}
+
+TEST(StreamDecoderSequence, ALatePacketFillsItsGapAndIsHandedOut) {
+  const Decoded d = decode_numbered(numbered_stream({0, 1, 3, 4, 2, 5, 2}).bytes);
+  EXPECT_EQ(d.counters.late_packets, 1U);
+  EXPECT_EQ(d.counters.packets_missed, 0U);
+  EXPECT_EQ(d.counters.duplicates, 1U) << "the late packet's second copy";
+  EXPECT_EQ(d.frames, (std::vector<std::uint32_t>{0, 1, 3, 4, 2, 5}));
+}
+
+Decoded decode_twice(const std::vector<std::uint32_t>& sequences) {
+  auto twice = numbered_stream(sequences).bytes;
+  const auto again = twice;
+  twice.insert(twice.end(), again.begin() + 1, again.end());
+  return decode_numbered(twice);
+}
+
+TEST(StreamDecoderSequence, AStreamFedTwiceIsARestartNotAGap) {
+  std::vector<std::uint32_t> sequences;
+  for (std::uint32_t i = 0; i < 300; ++i)
+    sequences.push_back(i);
+  const Decoded d = decode_twice(sequences);
+  EXPECT_EQ(d.counters.sequence_restarts, 1U);
+  EXPECT_EQ(d.counters.packets_missed, 0U);
+  EXPECT_EQ(d.counters.packets, 600U);
+
+  // A short one fed twice lies inside the reorder window: all duplicates.
+  const Decoded s = decode_twice({0, 1, 2, 3, 4});
+  EXPECT_EQ(s.counters.duplicates, 5U);
+  EXPECT_EQ(s.counters.packets, 5U);
+  EXPECT_EQ(s.counters.packets_missed, 0U);
+}
+
+// A wire frame of `payload` as it is, header byte `header` (no sequence field
+// appended: as a device older than Packet.sequence framed its packets).
+std::vector<std::uint8_t> frame_by_hand(std::uint8_t header,
+                                        const std::vector<std::uint8_t>& payload) {
+  std::vector<std::uint8_t> raw{kProtocolVersion, header};
+  raw.insert(raw.end(), payload.begin(), payload.end());
+  const std::uint32_t crc = crc32(raw);
+  for (int i = 0; i < 4; ++i)
+    raw.push_back(static_cast<std::uint8_t>(crc >> (8 * i)));
+  std::vector<std::uint8_t> wire(kMaxEncodedFrameBytes);
+  wire.resize(cobs_encode(raw, wire).value());
+  wire.push_back(kFrameDelimiter);
+  return wire;
+}
+
+TEST(StreamDecoderSequence, AFrameWhoseHeaderByteDisagreesWithItsSequenceFieldIsRejected) {
+  stridecam_link_Packet p = make_fixture_packets()[1];
+  p.has_sequence = true;
+  p.sequence = 300;  // low byte 44
+  std::vector<std::uint8_t> bytes{kFrameDelimiter};
+  for (std::uint8_t header : std::initializer_list<std::uint8_t>{44, 45}) {
+    const auto wire = frame_by_hand(header, payload_of(p));
+    bytes.insert(bytes.end(), wire.begin(), wire.end());
+  }
+  StreamDecoder decoder;
+  EXPECT_EQ(decode_all(decoder, bytes).size(), 1U);
+  EXPECT_EQ(decoder.sequence(), 300U);
+  EXPECT_EQ(decoder.counters().decode_errors, 1U);
+}
+
+TEST(StreamDecoderSequence, AnOlderDeviceWithoutTheFieldCountsGapsModulo256AndDuplicates) {
+  const auto payload = payload_of(make_fixture_packets()[1]);
+  std::vector<std::uint8_t> bytes{kFrameDelimiter};
+  for (std::uint8_t header : std::initializer_list<std::uint8_t>{250, 251, 251, 3}) {
+    const auto wire = frame_by_hand(header, payload);
+    bytes.insert(bytes.end(), wire.begin(), wire.end());
+  }
+  StreamDecoder decoder;
+  EXPECT_EQ(decode_all(decoder, bytes).size(), 3U);
+  EXPECT_EQ(decoder.counters().duplicates, 1U);
+  EXPECT_EQ(decoder.counters().packets_missed, 7U);  // 252 ... 255, 0, 1, 2
+}
+
+TEST(StreamDecoder, APartialFrameAtTheEndOfTheInputIsCountedByFinish) {
+  StreamBuilder stream;
+  stream.append(make_fixture_packets()[1]);
+  auto bytes = stream.bytes();
+  const auto second = StreamBuilder().append(make_fixture_packets()[2]);
+  bytes.insert(bytes.end(), second.begin(), second.begin() + 7);  // cut off, no delimiter
+  StreamDecoder decoder;
+  EXPECT_EQ(decode_all(decoder, bytes).size(), 1U);
+  EXPECT_EQ(decoder.finish(), DecodeEvent::kTruncatedFrame);
+  EXPECT_EQ(decoder.counters().truncated_frames, 1U);
+  EXPECT_EQ(decoder.counters().bytes_skipped, 7U);
+  EXPECT_EQ(decoder.finish(), DecodeEvent::kNone) << "counted once";
+}
+
+// A SessionStart payload encoded by hand (protocol_version 1, device_id),
+// so any bytes can be put in the string.
+std::vector<std::uint8_t> session_start_payload(const std::string& device_id) {
+  std::vector<std::uint8_t> inner{0x08, 0x01, 0x12, static_cast<std::uint8_t>(device_id.size())};
+  inner.insert(inner.end(), device_id.begin(), device_id.end());
+  std::vector<std::uint8_t> payload{0x0a, static_cast<std::uint8_t>(inner.size())};
+  payload.insert(payload.end(), inner.begin(), inner.end());
+  return payload;
+}
+
+TEST(StreamDecoder, AStringThatIsNotUtf8IsABadPacket) {
+  for (const std::string id : {"\xff\xfe", "ab\xc3", "\xc0\xaf", "\xed\xa0\x80"}) {
+    StreamBuilder stream;
+    stream.append_payload(session_start_payload(id));
+    StreamDecoder decoder;
+    EXPECT_TRUE(decode_all(decoder, stream.bytes()).empty()) << "accepted a non-UTF-8 device_id";
+    EXPECT_EQ(decoder.counters().decode_errors, 1U);
+  }
+  StreamBuilder stream;
+  stream.append_payload(
+      session_start_payload("r\xc3\xa4"
+                            "d-\xe2\x82\xac-\xf0\x9f\x8f\x83"));
+  StreamDecoder decoder;
+  EXPECT_EQ(decode_all(decoder, stream.bytes()).size(), 1U) << "UTF-8 of 2, 3 and 4 bytes";
+}
+
+TEST(StreamDecoder, ADeviceIdOf24BytesIsAcceptedAndOf25Rejected) {
+  const std::string id24 = "abcdefghijklmnopqrstuvwx";
+  StreamBuilder stream;
+  stream.append_payload(session_start_payload(id24));
+  stream.append_payload(session_start_payload(id24 + "y"));
+  StreamDecoder decoder;
+  std::vector<std::string> ids;
+  decoder.feed(stream.bytes(), [&](const stridecam_link_Packet& p, std::uint32_t) {
+    ids.emplace_back(p.body.session_start.device_id);
+  });
+  EXPECT_EQ(ids, std::vector<std::string>{id24});
+  EXPECT_EQ(decoder.counters().decode_errors, 1U);
+}
+
+TEST(WireString, CutsALongTextAtACharacterBoundaryAndRefusesNonUtf8) {
+  stridecam_link_SessionStart s = stridecam_link_SessionStart_init_zero;
+  EXPECT_TRUE(set_wire_string(s.device_id, "abcdefghijklmnopqrstuvwx"));
+  EXPECT_STREQ(s.device_id, "abcdefghijklmnopqrstuvwx");
+  // 23 ASCII bytes and a 2-byte character: the character does not fit whole.
+  EXPECT_FALSE(set_wire_string(s.device_id, "abcdefghijklmnopqrstuvw\xc3\xa4"));
+  EXPECT_STREQ(s.device_id, "abcdefghijklmnopqrstuvw");
+  EXPECT_FALSE(set_wire_string(s.device_id, "\xff\xfe"));
+  EXPECT_STREQ(s.device_id, "");
+}
+
 // 10^6 bytes of corruption (overwritten runs, inserted bursts, bit flips,
 // deleted runs) in a ~4 MB stream: no crash, and every packet the decoder
 // accepts is byte-for-byte one that was sent.
@@ -152,7 +358,7 @@ TEST(StreamDecoder, RandomCorruptionYieldsNoMessageThatWasNotSent) {
 
   StreamDecoder decoder;
   std::size_t accepted = 0;
-  decoder.feed(dirty, [&](const stridecam_link_Packet& p, std::uint8_t) {
+  decoder.feed(dirty, [&](const stridecam_link_Packet& p, std::uint32_t) {
     ++accepted;
     ASSERT_EQ(sent.count(payload_of(p)), 1U) << "decoded a packet that was never sent";
   });

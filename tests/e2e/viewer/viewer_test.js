@@ -5,7 +5,7 @@
 // a damaged capture. Saves screenshots to OUT_DIR.
 "use strict";
 const { chromium } = require("playwright-core");
-const { execFileSync } = require("child_process");
+const { execFileSync, spawnSync } = require("child_process");
 const fs = require("fs");
 const http = require("http");
 const path = require("path");
@@ -131,6 +131,24 @@ async function main() {
     expectEqual("damaged: device decimated", await text2("device-decimated"),
                 String(wantDamaged.status.frames_decimated));
     await page.screenshot({ path: path.join(args.out, "viewer-9600-damaged.png"), fullPage: true });
+
+    // 351 frames cut out (more than the header byte's 256) and one repeated:
+    // the viewer counts what the C++ decoder counts.
+    const frames = [];
+    const whole = fs.readFileSync(args.capture);
+    for (let start = 1, end; (end = whole.indexOf(0, start)) >= 0; start = end + 1)
+      frames.push(whole.subarray(start, end + 1));
+    const gapped = Buffer.concat([Buffer.from([0]), ...frames.slice(0, 100), ...frames.slice(451, 500),
+                                  frames[499], ...frames.slice(500)]);
+    const gappedPath = path.join(args.out, "session-115200-gapped.bin");
+    fs.writeFileSync(gappedPath, gapped);
+    const report = spawnSync(args.decoder, ["decode", gappedPath], { encoding: "utf8" }).stderr;
+    const missed = /(\d+) packets missed/.exec(report);
+    expectEqual("gapped: decoder's missed", missed && missed[1], "351");
+    expectEqual("gapped: decoder's duplicates", (/(\d+) duplicates/.exec(report) || [])[1], "1");
+    const text3 = await loadCapture(page, url, gappedPath);
+    expectEqual("gapped: missed", await text3("missed"), "351");
+    expectEqual("gapped: packets", await text3("packets"), String(frames.length - 351));
 
     if (consoleErrors.length) failures.push(`page errors: ${consoleErrors.join("; ")}`);
   } finally {
