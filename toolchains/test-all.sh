@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # The project's whole test run (README: "run the tests"; CI calls it):
 # host build + tests, sanitizer build + tests, arm64 cross build + tests under
-# qemu-aarch64 -cpu cortex-a72, and the clang-format check.
+# qemu-aarch64 -cpu cortex-a72 (each replays the fuzz corpus), every fuzz
+# target under libFuzzer for STRIDECAM_FUZZ_SECONDS each (default 45; 6
+# targets, about 5 minutes with the clang build; 0 skips), and the
+# clang-format check.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -26,6 +29,14 @@ for preset in "${presets[@]}"; do
   ctest --preset "$preset" -j "$jobs"
   echo "=== $preset: done in $((SECONDS - start)) s"
 done
+
+fuzz_seconds=${STRIDECAM_FUZZ_SECONDS:-45}
+if [ "$fuzz_seconds" -gt 0 ]; then
+  echo "=== fuzz: every target for $fuzz_seconds s (clang, libFuzzer, ASan + UBSan)"
+  start=$SECONDS
+  STRIDECAM_FUZZ_JOBS=$jobs ./tests/fuzz/run_fuzzers.sh "$fuzz_seconds"
+  echo "=== fuzz: done in $((SECONDS - start)) s"
+fi
 
 echo "=== clang-format"
 files=$(git ls-files '*.cpp' '*.hpp' '*.h' '*.cc')

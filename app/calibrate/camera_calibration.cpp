@@ -21,6 +21,14 @@ Status corrupt(const std::string& name, const char* what) {
 }
 
 // Reads exactly `count` finite numbers from the rest of a line.
+// A size or count read as a number (truncated toward zero); false outside
+// int's range, where the conversion would be undefined.
+bool to_int(double value, int& out) {
+  if (!(value > -2147483649.0 && value < 2147483648.0)) return false;
+  out = static_cast<int>(value);
+  return true;
+}
+
 bool numbers(std::istringstream& in, std::vector<double>& out, std::size_t count) {
   out.clear();
   double v = 0;
@@ -80,16 +88,16 @@ Result<CameraCalibration> parse_calibration(std::string_view text, const std::st
       return corrupt(name, ("'" + key + "' is missing").c_str());
   }
   CameraCalibration c;
-  c.width_px = static_cast<int>(values["image_size"][0]);
-  c.height_px = static_cast<int>(values["image_size"][1]);
+  if (!to_int(values["image_size"][0], c.width_px) ||
+      !to_int(values["image_size"][1], c.height_px) || !to_int(values["views"][0], c.views) ||
+      !to_int(values["board"][0], c.board_cols) || !to_int(values["board"][1], c.board_rows)) {
+    return corrupt(name, "its values are out of range");
+  }
   const auto& k = values["camera_matrix"];
   c.fx = k[0], c.fy = k[1], c.cx = k[2], c.cy = k[3];
   const auto& d = values["distortion"];
   c.k1 = d[0], c.k2 = d[1], c.p1 = d[2], c.p2 = d[3], c.k3 = d[4];
   c.reprojection_error_px = values["reprojection_error_px"][0];
-  c.views = static_cast<int>(values["views"][0]);
-  c.board_cols = static_cast<int>(values["board"][0]);
-  c.board_rows = static_cast<int>(values["board"][1]);
   c.square_mm = values["board"][2];
   if (values.count("plane_px_per_m")) c.plane_px_per_m = values["plane_px_per_m"][0];
   if (c.width_px <= 0 || c.height_px <= 0 || c.fx <= 0 || c.fy <= 0 || c.cx < 0 ||

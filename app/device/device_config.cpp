@@ -1,5 +1,6 @@
 #include "app/device/device_config.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <fstream>
@@ -91,7 +92,12 @@ Result<DeviceConfig> parse_device_config(std::string_view text, const std::strin
     const std::string_view key = trim(line.substr(0, eq));
     const std::string_view value = trim(line.substr(eq + 1));
     bool unknown = false;
-    if (!set_key(config, key, value, unknown)) {
+    // A control character (a NUL above all) would cut the path the program
+    // opens, and the config.txt recorded with a session, short of the value.
+    const bool control = std::any_of(value.begin(), value.end(), [](char ch) {
+      return (static_cast<unsigned char>(ch) < 0x20 && ch != '\t') || ch == 0x7F;
+    });
+    if (control || !set_key(config, key, value, unknown)) {
       return Status::error(StatusCode::kInvalidArgument, "%s:%d: %s '%.*s'", source.c_str(),
                            line_number, unknown ? "unknown key" : "bad value for",
                            static_cast<int>(key.size()), key.data());
@@ -121,20 +127,26 @@ void apply_board_defaults(DeviceConfig& c, const board::BoardProfile& p) {
 }
 
 std::string format_device_config(const DeviceConfig& c) {
-  char text[2048];
-  std::snprintf(text, sizeof text,
-                "board = %s\nsession_dir = %s\nflush_period_ms = %d\ncamera_width = %d\n"
-                "camera_height = %d\ncamera_fps = %g\nexposure_settle_frames = %d\n"
-                "gpio_chip = %s\nbutton_line = %d\nbutton_active_low = %s\nled_line = %d\n"
-                "led_active_low = %s\ndebounce_ms = %d\nlong_press_ms = %d\nserial_device = %s\n"
-                "serial_baud = %d\nbackground_frames = %d\nmodel_frames = %d\n"
-                "camera_stall_ms = %d\n",
-                c.board.c_str(), c.session_dir.c_str(), c.flush_period_ms, c.camera_width,
-                c.camera_height, c.camera_fps, c.exposure_settle_frames, c.gpio_chip.c_str(),
-                c.button_line, c.button_active_low ? "true" : "false", c.led_line,
-                c.led_active_low ? "true" : "false", c.debounce_ms, c.long_press_ms,
-                c.serial_device.c_str(), c.serial_baud, c.background_frames, c.model_frames,
-                c.camera_stall_ms);
+  // Sized by a first pass: a long path is recorded whole, never cut.
+  const auto print = [&c](char* out, std::size_t capacity) {
+    return std::snprintf(
+        out, capacity,
+        "board = %s\nsession_dir = %s\nflush_period_ms = %d\ncamera_width = %d\n"
+        "camera_height = %d\ncamera_fps = %g\nexposure_settle_frames = %d\n"
+        "gpio_chip = %s\nbutton_line = %d\nbutton_active_low = %s\nled_line = %d\n"
+        "led_active_low = %s\ndebounce_ms = %d\nlong_press_ms = %d\nserial_device = %s\n"
+        "serial_baud = %d\nbackground_frames = %d\nmodel_frames = %d\n"
+        "camera_stall_ms = %d\n",
+        c.board.c_str(), c.session_dir.c_str(), c.flush_period_ms, c.camera_width, c.camera_height,
+        c.camera_fps, c.exposure_settle_frames, c.gpio_chip.c_str(), c.button_line,
+        c.button_active_low ? "true" : "false", c.led_line, c.led_active_low ? "true" : "false",
+        c.debounce_ms, c.long_press_ms, c.serial_device.c_str(), c.serial_baud, c.background_frames,
+        c.model_frames, c.camera_stall_ms);
+  };
+  const int length = print(nullptr, 0);
+  if (length <= 0) return {};
+  std::string text(static_cast<std::size_t>(length), '\0');
+  print(text.data(), text.size() + 1);
   return text;
 }
 

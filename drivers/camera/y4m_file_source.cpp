@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string_view>
+#include <utility>
 
 namespace stridecam {
 namespace {
@@ -27,13 +28,19 @@ bool read_line(std::FILE* f, char* buf, std::size_t cap, std::size_t& len) {
 }  // namespace
 
 Result<std::unique_ptr<Y4mFileSource>> Y4mFileSource::open(const std::string& path) {
-  std::unique_ptr<Y4mFileSource> source(new Y4mFileSource());
-  source->path_ = path;
-  source->file_ = std::fopen(path.c_str(), "rb");
-  if (source->file_ == nullptr) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) {
     return Status::error(StatusCode::kNotFound, "cannot open '%s': %s", path.c_str(),
                          std::strerror(errno));
   }
+  return open_stream(file, path);
+}
+
+Result<std::unique_ptr<Y4mFileSource>> Y4mFileSource::open_stream(std::FILE* file,
+                                                                  std::string name) {
+  std::unique_ptr<Y4mFileSource> source(new Y4mFileSource());
+  source->path_ = std::move(name);
+  source->file_ = file;
   STRIDECAM_RETURN_IF_ERROR(source->parse_header());
   return source;
 }
@@ -75,10 +82,11 @@ Status Y4mFileSource::parse_header() {
   if (info_.width <= 0 || info_.height <= 0 || info_.width > 8192 || info_.height > 8192) {
     return Status::error(StatusCode::kDataLoss, "'%s' has an invalid frame size", path_.c_str());
   }
-  if (fps_num <= 0 || fps_den <= 0) {
+  info_.fps = static_cast<double>(fps_num) / static_cast<double>(fps_den);
+  // 0.001 fps at least, so frame timestamps (ns, 64 bits) cannot overflow.
+  if (fps_num <= 0 || fps_den <= 0 || info_.fps < 1e-3 || info_.fps > 1e6) {
     return Status::error(StatusCode::kDataLoss, "'%s' has an invalid frame rate", path_.c_str());
   }
-  info_.fps = static_cast<double>(fps_num) / static_cast<double>(fps_den);
   const std::size_t luma =
       static_cast<std::size_t>(info_.width) * static_cast<std::size_t>(info_.height);
   const std::size_t cw = static_cast<std::size_t>((info_.width + 1) / 2);

@@ -15,6 +15,9 @@ namespace stridecam {
 class Y4mFileSource final : public FrameSource {
  public:
   static Result<std::unique_ptr<Y4mFileSource>> open(const std::string& path);
+  // Reads an already open stream (a file, a pipe, fmemopen'd bytes for the
+  // fuzzer), which it closes; `name` stands for it in messages.
+  static Result<std::unique_ptr<Y4mFileSource>> open_stream(std::FILE* file, std::string name);
   ~Y4mFileSource() override;
 
   const VideoInfo& info() const override { return info_; }
