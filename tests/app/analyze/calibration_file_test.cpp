@@ -68,6 +68,9 @@ TEST(CalibrationFile, CorruptFilesAreRejectedWithTheReason) {
       {replace("camera_matrix 1001.5", "camera_matrix -1001.5"), "out of range"},
       {replace("camera_matrix 1001.5", "camera_matrix nan"), "'camera_matrix' needs 4"},
       {good + "views 3\n", "'views' appears twice"},
+      // Past int: the conversion was undefined (found by tests/fuzz/calibration_file_fuzz).
+      {replace("views 14", "views 6e22"), "out of range"},
+      {replace("image_size 1280", "image_size 1e300"), "out of range"},
       {good.substr(0, good.size() / 2), "is corrupt"},  // cut mid-line or before an entry
   };
   for (const auto& [text, reason] : cases) {

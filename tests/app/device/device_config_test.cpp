@@ -58,5 +58,25 @@ TEST(DeviceConfig, FormattedConfigReadsBackTheSame) {
   EXPECT_EQ(format_device_config(again.value()), format_device_config(c));
 }
 
+// Both found by tests/fuzz/device_config_fuzz.
+TEST(DeviceConfig, AValueWithAControlCharacterIsABadValue) {
+  const std::string with_nul("session_dir = /var/lib/st\0ridecam\n", 34);
+  auto c = parse_device_config(with_nul, "x.conf");
+  ASSERT_FALSE(c.is_ok()) << "the path opened would stop at the NUL";
+  EXPECT_NE(c.status().message().find("x.conf:1: bad value for 'session_dir'"), std::string::npos)
+      << c.status().message();
+  EXPECT_FALSE(parse_device_config("gpio_chip = chip\x1b[0m\n", "x.conf").is_ok());
+  EXPECT_TRUE(parse_device_config("session_dir = /srv/run\tlog\n", "x.conf").is_ok());
+}
+
+TEST(DeviceConfig, ALongPathIsRecordedWhole) {
+  DeviceConfig c;
+  apply_board_defaults(c, board::rpi5::kProfile);
+  c.session_dir = "/srv/" + std::string(3000, 's');
+  auto again = parse_device_config(format_device_config(c), "formatted");
+  ASSERT_TRUE(again.is_ok()) << again.status().message();
+  EXPECT_EQ(again->session_dir, c.session_dir);
+}
+
 }  // namespace
 }  // namespace stridecam::device

@@ -68,7 +68,10 @@ TEST(Y4mFileSource, TruncatedLastFrameIsDataLoss) {
 
 TEST(Y4mFileSource, RejectsBadHeaders) {
   for (const char* header : {"YUV4MPEG2 W0 H4 F30:1", "YUV4MPEG2 W8 H4 F0:1",
-                             "YUV4MPEG2 W8 H4 F30:1 C444", "NOTAY4M W8 H4"}) {
+                             "YUV4MPEG2 W8 H4 F30:1 C444", "NOTAY4M W8 H4",
+                             // So slow that frame timestamps (ns) would overflow (found by
+                             // tests/fuzz/y4m_reader_fuzz).
+                             "YUV4MPEG2 W8 H4 F1:2000000000"}) {
     const auto path = write_clip("bad", header, 1, 48);
     EXPECT_FALSE(Y4mFileSource::open(path).is_ok()) << header;
   }
