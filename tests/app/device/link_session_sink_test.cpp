@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "app/protocol/link_writer.hpp"
@@ -27,6 +28,31 @@ TEST(FrameSampleFrom, PutsTheSegmentsInContractOrder) {
     EXPECT_EQ(s.segment_deg[i], static_cast<float>(i + 1));
   EXPECT_EQ(s.frame, 9U);
   EXPECT_EQ(s.sensor_time_us, 10U);
+}
+
+// The session start's device_id as a phone decodes it.
+std::string device_id_received(const char* device_id) {
+  auto streamer = std::make_unique<LinkStreamer>();
+  LinkSessionSink sink(*streamer, {.baud = 115200, .device_id = device_id});
+  drivers::FakeSerialPort port(115200, 1 << 20, 1 << 20);
+  LinkWriter writer(*streamer, port, {.pace_to_baud = false});
+  sink.on_session_start({.session_number = 1, .width = 640, .height = 480, .fps = 120.0});
+  EXPECT_TRUE(writer.start().is_ok());
+  EXPECT_TRUE(writer.stop(2000));
+  std::string id = "(no session start)";
+  StreamDecoder decoder;
+  decoder.feed(port.written(), [&](const stridecam_link_Packet& p, std::uint32_t) {
+    if (p.which_body == stridecam_link_Packet_session_start_tag)
+      id = p.body.session_start.device_id;
+  });
+  return id;
+}
+
+TEST(LinkSessionSink, SendsA24ByteDeviceIdWholeAndCutsLongerOnesBetweenCharacters) {
+  EXPECT_EQ(device_id_received("treadmill-lab-3-camera-A"), "treadmill-lab-3-camera-A");
+  // 22 ASCII bytes and two 2-byte characters: the second does not fit.
+  EXPECT_EQ(device_id_received("laufband-links-kamera-\xc3\xa4\xc3\xb6"),
+            "laufband-links-kamera-\xc3\xa4");
 }
 
 TEST(LinkSessionSink, StreamsAPipelineSessionFromFrameZero) {
