@@ -3,8 +3,8 @@
 # tests render their clips under qemu too); mp4 output, contact sheets, the
 # tool and its tests need the host-only OpenCV videoio/imgcodecs.
 add_library(stridecam_synth STATIC
-  angles.cpp body.cpp bvh.cpp clip_renderer.cpp fukuchi.cpp generator.cpp
-  loop.cpp motion.cpp motion_csv.cpp scenarios.cpp scene.cpp truth_files.cpp upper_body.cpp
+  angles.cpp body.cpp bvh.cpp clip_renderer.cpp domain.cpp fukuchi.cpp generator.cpp
+  loop.cpp motion.cpp motion_csv.cpp scenarios.cpp scene.cpp scene_domain.cpp truth_files.cpp upper_body.cpp
   validate.cpp y4m_writer.cpp)
 target_link_libraries(stridecam_synth PUBLIC stridecam_core Eigen3::Eigen stridecam::opencv_core
   stridecam::opencv_imgproc)
@@ -12,7 +12,7 @@ target_compile_definitions(stridecam_synth PRIVATE STRIDECAM_SHARED_DIR="${STRID
 if(NOT STRIDECAM_OFFLINE_TOOLS)
   return()
 endif()
-target_sources(stridecam_synth PRIVATE contact_sheet.cpp)
+target_sources(stridecam_synth PRIVATE contact_sheet.cpp domain_clips.cpp)
 target_link_libraries(stridecam_synth PUBLIC stridecam::opencv_videoio stridecam::opencv_imgcodecs)
 
 add_executable(stridecam-synth main.cpp)

@@ -17,12 +17,28 @@ Eigen::Vector2d perp(const Eigen::Vector2d& d) {
 }  // namespace
 
 void BodyPainter::configure(const SceneGeometry* geometry, const Colors* colors, BodyStyle style,
-                            Side near_side, double subject_height_m) {
+                            Side near_side, double subject_height_m, const DomainLook* look) {
   g_ = geometry;
   c_ = colors;
   style_ = style;
   near_ = near_side;
   s_ = subject_height_m / 1.81;
+  if (look && look->enabled) {
+    limb_w_ = look->limb_width;
+    torso_w_ = look->torso_width;
+    far_shade_ = look->far_shade;
+    tights_ = look->legs == LegWear::kTights;
+    shorts_len_ = look->legs == LegWear::kShortShorts ? 0.42
+                  : look->legs == LegWear::kTights    ? 1.0
+                                                      : 0.72;
+    if (look->legs == LegWear::kLooseShorts) shorts_hip_r_ = 0.115, shorts_knee_r_ = 0.1;
+    if (tights_) shorts_hip_r_ = 0.088, shorts_knee_r_ = 0.058;
+    sleeve_len_ = look->top == TopWear::kShortSleeves  ? 0.38
+                  : look->top == TopWear::kLongSleeves ? 2.0
+                                                       : 0.0;
+    bald_ = look->hair == HairStyle::kBald;
+    long_hair_ = look->hair == HairStyle::kLong;
+  }
   poly_.reserve(64);
   px_.reserve(64);
 }
@@ -30,7 +46,7 @@ void BodyPainter::configure(const SceneGeometry* geometry, const Colors* colors,
 void BodyPainter::fill(const cv::Scalar& color) {
   px_.clear();
   for (const auto& p : poly_) {
-    const cv::Point2d c = g_->to_canvas(p);
+    const cv::Point2d c = far_pass_ ? g_->to_canvas_far(p) : g_->to_canvas(p);
     px_.emplace_back(cvRound(c.x * 16), cvRound(c.y * 16));
   }
   cv::fillConvexPoly(*canvas_, px_, color, cv::LINE_AA, 4);
@@ -81,10 +97,13 @@ void BodyPainter::leg(const PointSet& p, Side s, double shade) {
     capsule(heel, toe, 0.03, 0.03, c_->shoe * shade);
     return;
   }
-  capsule(hip, knee, 0.085, 0.056, c_->skin * shade);
-  capsule(lerp(knee, ankle, 0.3), ankle, 0.058, 0.033, c_->skin * shade);  // calf
-  capsule(knee, lerp(knee, ankle, 0.3), 0.052, 0.058, c_->skin * shade);
-  capsule(hip, lerp(hip, knee, 0.42), 0.094, 0.075, c_->shorts * shade);  // shorts leg
+  const double w = limb_w_;
+  const cv::Scalar shank_colour = tights_ ? c_->shorts : c_->skin;
+  capsule(hip, knee, 0.085 * w, 0.056 * w, c_->skin * shade);
+  capsule(lerp(knee, ankle, 0.3), ankle, 0.058 * w, 0.033 * w, shank_colour * shade);  // calf
+  capsule(knee, lerp(knee, ankle, 0.3), 0.052 * w, 0.058 * w, shank_colour * shade);
+  capsule(hip, lerp(hip, knee, shorts_len_), shorts_hip_r_ * w, shorts_knee_r_ * w,
+          c_->shorts * shade);  // shorts leg
   // Shoe in the sole frame: sole line heel -> toe, `n` pointing out of the sole.
   const double len = (toe - heel).norm();
   const Eigen::Vector2d d = (toe - heel) / std::max(len, 1e-9), n = perp(d);
@@ -100,9 +119,12 @@ void BodyPainter::leg(const PointSet& p, Side s, double shade) {
 void BodyPainter::arm(const PointSet& p, Side s, double shade) {
   const int b = s == kRight ? kRShoulder : kLShoulder;
   const Eigen::Vector2d sh = p[b], el = p[b + 1], wr = p[b + 2];
-  capsule(sh, el, 0.045, 0.037, c_->skin * shade);
-  capsule(sh, lerp(sh, el, 0.38), 0.052, 0.047, c_->shirt * shade);  // sleeve
-  capsule(el, wr, 0.036, 0.027, c_->skin * shade);
+  const double w = limb_w_;
+  capsule(sh, el, 0.045 * w, 0.037 * w, c_->skin * shade);
+  if (sleeve_len_ > 0.0)
+    capsule(sh, lerp(sh, el, std::min(sleeve_len_, 1.0)), 0.052 * w, 0.047 * w,
+            c_->shirt * shade);  // sleeve
+  capsule(el, wr, 0.036 * w, 0.027 * w, (sleeve_len_ > 1.0 ? c_->shirt : c_->skin) * shade);
   const Eigen::Vector2d d = (wr - el).normalized();
   ellipse(wr + 0.04 * s_ * d, perp(d), 0.045, 0.032, c_->skin * shade);
 }
@@ -114,7 +136,7 @@ void BodyPainter::torso(const PointSet& p) {
   const Eigen::Vector2d u = axis / std::max(len, 1e-9), f(u.y(), -u.x());
   const double k = len / 0.54;  // profile in metres of a 0.54 m trunk
   const auto at = [&](double fw, double up) {
-    return Eigen::Vector2d(hip + s_ * fw * f + k * up * u);
+    return Eigen::Vector2d(hip + s_ * torso_w_ * fw * f + k * up * u);
   };
   if (style_ == BodyStyle::kSimple) {
     capsule(hip, p[kNeck], 0.12, 0.12, c_->shirt);
@@ -134,7 +156,10 @@ void BodyPainter::torso(const PointSet& p) {
   const Eigen::Vector2d head_up = p[kHead] - p[kNeck];
   capsule(p[kNeck] - 0.02 * u, lerp(p[kNeck], p[kHead], 0.5), 0.05, 0.048, c_->skin);
   const Eigen::Vector2d hu = head_up.normalized(), hf(hu.y(), -hu.x());
-  ellipse(p[kHead] + s_ * (0.012 * hu - 0.012 * hf), head_up, 0.1, 0.118, c_->hair);
+  if (long_hair_)  // down the back of the neck
+    capsule(p[kHead] - s_ * 0.06 * hf, p[kNeck] - s_ * (0.07 * hf + 0.06 * hu), 0.07, 0.045,
+            c_->hair);
+  if (!bald_) ellipse(p[kHead] + s_ * (0.012 * hu - 0.012 * hf), head_up, 0.1, 0.118, c_->hair);
   ellipse(p[kHead] + s_ * (0.018 * hf - 0.014 * hu), head_up, 0.088, 0.1, c_->skin);
 }
 
@@ -142,21 +167,28 @@ cv::Rect BodyPainter::draw(const PointSet& p, cv::Mat& canvas, cv::Mat& mask) {
   canvas_ = &canvas;
   mask_ = &mask;
   const Side far = near_ == kRight ? kLeft : kRight;
-  const double far_shade = 0.68;
+  const double far_shade = far_shade_;
+  far_pass_ = true;
   if (style_ == BodyStyle::kFull) arm(p, far, far_shade);
   leg(p, far, style_ == BodyStyle::kFull ? far_shade : 1.0);
+  far_pass_ = false;
   torso(p);
   leg(p, near_, 1.0);
   if (style_ == BodyStyle::kFull) arm(p, near_, 1.0);
+  return bounds(p, canvas.size());
+}
+
+cv::Rect BodyPainter::bounds(const PointSet& p, const cv::Size& canvas) const {
   double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
   for (const auto& q : p) {
-    const cv::Point2d c = g_->to_canvas(q);
-    x0 = std::min(x0, c.x), x1 = std::max(x1, c.x), y0 = std::min(y0, c.y), y1 = std::max(y1, c.y);
+    for (const cv::Point2d& c : {g_->to_canvas(q), g_->to_canvas_far(q)})
+      x0 = std::min(x0, c.x), x1 = std::max(x1, c.x), y0 = std::min(y0, c.y),
+      y1 = std::max(y1, c.y);
   }
-  const double pad = 0.2 * s_ * g_->ppm + 3;
+  const double pad = 0.2 * s_ * std::max(1.0, std::max(limb_w_, torso_w_)) * g_->ppm + 3;
   const cv::Rect r(cvFloor(x0 - pad), cvFloor(y0 - pad), cvCeil(x1 - x0 + 2 * pad),
                    cvCeil(y1 - y0 + 2 * pad));
-  return r & cv::Rect(0, 0, canvas.cols, canvas.rows);
+  return r & cv::Rect(0, 0, canvas.width, canvas.height);
 }
 
 }  // namespace stridecam::synth

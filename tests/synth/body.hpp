@@ -13,8 +13,11 @@ namespace stridecam::synth {
 
 class BodyPainter {
  public:
+  // `look` (optional) varies widths, clothing, hair and the far-side shade.
   void configure(const SceneGeometry* geometry, const Colors* colors, BodyStyle style,
-                 Side near_side, double subject_height_m);
+                 Side near_side, double subject_height_m, const DomainLook* look = nullptr);
+  // The canvas rectangle a pose may touch (what draw() returns).
+  cv::Rect bounds(const PointSet& pose, const cv::Size& canvas) const;
   // Draws the body into the canvas (anti-aliased) and the mask (255 = body);
   // returns the canvas rectangle it may have touched.
   cv::Rect draw(const PointSet& pose, cv::Mat& canvas, cv::Mat& mask);
@@ -35,6 +38,11 @@ class BodyPainter {
   BodyStyle style_ = BodyStyle::kFull;
   Side near_ = kRight;
   double s_ = 1.0;  // body scale: subject height / 1.81 m
+  double limb_w_ = 1.0, torso_w_ = 1.0, far_shade_ = 0.68;
+  double shorts_len_ = 0.42, shorts_hip_r_ = 0.094, shorts_knee_r_ = 0.075;
+  double sleeve_len_ = 0.38;  // of the upper arm; > 1 covers the forearm too
+  bool tights_ = false, bald_ = false, long_hair_ = false;
+  bool far_pass_ = false;  // drawing a far-side limb (perspective)
   cv::Mat* canvas_ = nullptr;
   cv::Mat* mask_ = nullptr;
   std::vector<Eigen::Vector2d> poly_;  // reused: no allocation per part

@@ -37,9 +37,17 @@ class ClipRenderer {
   void render(int i, FrameTruth* truth);
   const cv::Mat& frame() const { return frame_; }    // BGR, image size
   const cv::Mat& mask() const { return mask_out_; }  // 0 / 255
+  // Domain clips: 255 where the contact shadow darkens the belt by 5 % or
+  // more and the runner is not in front of it; empty otherwise.
+  const cv::Mat& shadow_mask() const { return shadow_out_; }
 
  private:
   cv::Rect image_rect_of(const cv::Rect& canvas_rect) const;
+  void configure_shadow(double strength, double softness);
+  cv::Rect apply_shadow(const PointSet& pose);  // darkens canvas_; returns the canvas rect
+  // Motion blur: the runner averaged over the exposure, `blur_samples_` poses.
+  cv::Rect draw_blurred(double loop_time_s, const PointSet& centre, const cv::Rect& shadow_rect);
+  void update_shadow_mask(const cv::Rect& shadow_rect);
 
   ClipOptions options_;
   const Motion* motion_ = nullptr;
@@ -52,6 +60,12 @@ class ClipRenderer {
   cv::Mat background_out_, out_, mask_out_;    // image size (distorted)
   cv::Mat map_x_, map_y_, noise_, shadow_keep_, frame_;
   cv::Rect dirty_canvas_, dirty_out_;
+  // Domain clips only.
+  int blur_samples_ = 1;
+  cv::Mat shadow_keep1_, shadow_canvas_, shadow_out_, blur_acc_, blur_scratch_, blur_mask_;
+  cv::Mat balanced_;
+  cv::Rect shadow_dirty_, shadow_keep_rect_;
+  double flicker_phase_ = 0.0;
 };
 
 }  // namespace stridecam::synth

@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -182,16 +183,73 @@ Status read_events(const std::filesystem::path& file, std::vector<GaitEvent>* ev
   return Status::ok();
 }
 
-}  // namespace
+// Everything that differs between the dataset's trials.
+struct TrialFiles {
+  std::filesystem::path run, static_trial;
+  char run_sep = ',';
+  const char* run_axis_sep = "_";
+  std::vector<GaitEvent> events;  // empty: from the force plate or the kinematics
+  std::filesystem::path forces;   // vertical force (RBDS0041 layout), optional
+  double belt_speed_mps = 0.0;
+  double subject_height_m = 0.0;
+  std::string source;
+  KinematicEvents kinematic_events = KinematicEvents::kSoleHeight;
+  double strike_offset_s = 0.0, toe_off_offset_s = 0.0;
+};
 
-Status load_fukuchi_trial(const std::filesystem::path& dir, Motion* out) {
+// Contacts from the vertical force: above 50 N for at least 0.1 s (the
+// baseline noise reaches ~50 N, so short excursions are not steps). The side
+// is the foot whose sole is lower at mid-contact.
+Status force_plate_events(const std::filesystem::path& file,
+                          const std::vector<std::vector<double>>& channels, double marker_rate_hz,
+                          std::vector<GaitEvent>* events) {
+  Table t;
+  std::size_t rows = 0;
+  STRIDECAM_RETURN_IF_ERROR(read_table(file, '\t', &t, &rows));
+  if (!t.count("Fy") || rows < 2)
+    return Status::error(StatusCode::kDataLoss, "'%s' has no Fy column", file.c_str());
+  const std::vector<double>& fy = t.at("Fy");
+  constexpr double kRateHz = 300.0, kThresholdN = 50.0, kMinContactS = 0.1;
+  const auto crossing = [&](std::size_t i) {  // between samples i-1 and i
+    const double a = fy[i - 1] - kThresholdN, b = fy[i] - kThresholdN;
+    return (static_cast<double>(i - 1) + a / (a - b)) / kRateHz;
+  };
+  const auto lowest_sole = [&](Side s, double time_s) {
+    const std::size_t i = std::min(channels[0].size() - 1,
+                                   static_cast<std::size_t>(std::lround(time_s * marker_rate_hz)));
+    return std::min(channels[2 * leg_point(s, kHeelOff) + 1][i],
+                    channels[2 * leg_point(s, kToeOff) + 1][i]);
+  };
+  bool on = fy[0] > kThresholdN;
+  double start = -1.0;  // a contact under way at sample 0 is truncated
+  for (std::size_t i = 1; i < rows; ++i) {
+    const bool now = fy[i] > kThresholdN;
+    if (now == on) continue;
+    on = now;
+    if (on) {
+      start = crossing(i);
+      continue;
+    }
+    const double end = crossing(i);
+    if (start >= 0.0 && end - start >= kMinContactS) {
+      const double mid = 0.5 * (start + end);
+      const Side s = lowest_sole(kRight, mid) < lowest_sole(kLeft, mid) ? kRight : kLeft;
+      events->push_back({s, true, start});
+      events->push_back({s, false, end});
+    }
+  }
+  if (events->empty())
+    return Status::error(StatusCode::kDataLoss, "no contacts in '%s'", file.c_str());
+  return Status::ok();
+}
+
+Status load_marker_trial(TrialFiles files, Motion* out) {
   Trial run, st;
   st.axis_sep = "";
-  STRIDECAM_RETURN_IF_ERROR(
-      read_table(dir / "RBDS001runT35_markers.csv", ',', &run.table, &run.rows));
-  STRIDECAM_RETURN_IF_ERROR(read_table(dir / "RBDS001static.txt", '\t', &st.table, &st.rows));
-  std::vector<GaitEvent> events;
-  STRIDECAM_RETURN_IF_ERROR(read_events(dir / "RBDS001runT35_events.csv", &events));
+  run.axis_sep = files.run_axis_sep;
+  STRIDECAM_RETURN_IF_ERROR(read_table(files.run, files.run_sep, &run.table, &run.rows));
+  STRIDECAM_RETURN_IF_ERROR(read_table(files.static_trial, '\t', &st.table, &st.rows));
+  std::vector<GaitEvent> events = std::move(files.events);
   for (const char* m : {"R.ASIS", "L.ASIS", "R.PSIS", "L.PSIS", "R.Knee", "R.Ankle", "R.MT2"})
     if (!st.has(m)) return Status::error(StatusCode::kDataLoss, "static trial lacks marker %s", m);
 
@@ -315,15 +373,65 @@ Status load_fukuchi_trial(const std::filesystem::path& dir, Motion* out) {
       out->frames[i][p] = {channels[2 * p][i], channels[2 * p + 1][i]};
   out->has_lumbosacral = true;
   out->has_upper_body = false;
+  if (!files.forces.empty())
+    STRIDECAM_RETURN_IF_ERROR(force_plate_events(files.forces, channels, rate, &events));
   std::sort(events.begin(), events.end(),
             [](const GaitEvent& a, const GaitEvent& b) { return a.time_s < b.time_s; });
+  // Without a force plate prepare_motion() detects the events from the soles.
+  out->events_from_force_plate = !events.empty();
   out->events = std::move(events);
-  out->events_from_force_plate = true;
-  out->belt_speed_mps = 3.5;  // the trial's treadmill speed (dataset README)
+  out->kinematic_events = files.kinematic_events;
+  out->strike_offset_s = files.strike_offset_s;
+  out->toe_off_offset_s = files.toe_off_offset_s;
+  out->belt_speed_mps = files.belt_speed_mps;
   out->belt_speed_source = "dataset";
-  out->subject_height_m = 1.81;
-  out->source = "Fukuchi et al. 2017 RBDS001 3.5 m/s treadmill trial";
+  out->subject_height_m = files.subject_height_m;
+  out->source = files.source;
   return Status::ok();
+}
+
+}  // namespace
+
+Status load_fukuchi_trial(const std::filesystem::path& dir, Motion* out) {
+  TrialFiles f;
+  f.run = dir / "RBDS001runT35_markers.csv";
+  f.static_trial = dir / "RBDS001static.txt";
+  STRIDECAM_RETURN_IF_ERROR(read_events(dir / "RBDS001runT35_events.csv", &f.events));
+  f.belt_speed_mps = 3.5;  // the trial's treadmill speed (dataset README)
+  f.subject_height_m = 1.81;
+  f.source = "Fukuchi et al. 2017 RBDS001 3.5 m/s treadmill trial";
+  return load_marker_trial(std::move(f), out);
+}
+
+Status load_fukuchi_rbds0041(const std::filesystem::path& run_file, Motion* out) {
+  const std::string name = run_file.filename().string();  // RBDS0041runT<speed>2.txt
+  const std::size_t at = name.find("runT");
+  if (at == std::string::npos || at + 6 > name.size())
+    return Status::error(StatusCode::kInvalidArgument, "'%s' is not an RBDS0041 running trial",
+                         run_file.c_str());
+  TrialFiles f;
+  f.run = run_file;
+  f.static_trial = run_file.parent_path() / "RBDS0041static.txt";
+  f.run_sep = '\t';
+  f.run_axis_sep = "";
+  const std::string code = name.substr(at + 4, 2);  // "25", "35", "45"
+  f.belt_speed_mps = std::strtod(code.c_str(), nullptr) / 10.0;
+  const std::filesystem::path forces =
+      run_file.parent_path() / (run_file.stem().string() + "forces.txt");
+  std::error_code ec;
+  if (std::filesystem::exists(forces, ec)) f.forces = forces;
+  // Without a force plate (3.5, 4.5 m/s): heel reach and toe lift, shifted by
+  // their mean offsets from this runner's force-plate events at 2.5 m/s.
+  f.kinematic_events = KinematicEvents::kHeelReachToeLift;
+  f.strike_offset_s = 0.0247;
+  f.toe_off_offset_s = -0.0100;
+  // Not in the dataset's subject table: from the static trial's ASIS height (data README).
+  f.subject_height_m = 1.87;
+  char source[96];
+  std::snprintf(source, sizeof source, "Fukuchi et al. 2017 RBDS0041 %.1f m/s treadmill trial",
+                f.belt_speed_mps);
+  f.source = source;
+  return load_marker_trial(std::move(f), out);
 }
 
 }  // namespace stridecam::synth

@@ -10,6 +10,7 @@
 #endif
 
 #include "tests/synth/clip_renderer.hpp"
+#include "tests/synth/domain.hpp"
 #include "tests/synth/truth_files.hpp"
 #include "tests/synth/y4m_writer.hpp"
 
@@ -52,7 +53,9 @@ Status load_prepared_motion(const ClipOptions& o, Motion* m) {
                          "the Fukuchi trial is not in '%s' (set --data DIR or STRIDECAM_DATA_DIR)",
                          src.c_str());
   STRIDECAM_RETURN_IF_ERROR(load_motion(src, m));
-  return prepare_motion(m);
+  STRIDECAM_RETURN_IF_ERROR(prepare_motion(m));
+  if (o.look.enabled) apply_body_shape(o.look, m);
+  return Status::ok();
 }
 
 namespace {
@@ -98,7 +101,7 @@ Status generate_clip(const ClipOptions& o, const std::filesystem::path& dir, Cli
     if (o.format != VideoFormat::kY4m)
       return Status::error(StatusCode::kUnavailable, "this build writes y4m clips only");
 #endif
-    Y4mWriter y4m, masks;
+    Y4mWriter y4m, masks, shadows;
 #if defined(STRIDECAM_OFFLINE_TOOLS)
     if (o.format != VideoFormat::kY4m) {
       mp4.open((dir / "video.mp4").string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), o.fps,
@@ -117,6 +120,11 @@ Status generate_clip(const ClipOptions& o, const std::filesystem::path& dir, Cli
       STRIDECAM_RETURN_IF_ERROR(masks.open(dir / "masks.y4m", o.width, o.height, o.fps, true));
       files.push_back("masks.y4m");
     }
+    const bool write_shadows = o.write_masks && o.look.enabled;
+    if (write_shadows) {
+      STRIDECAM_RETURN_IF_ERROR(shadows.open(dir / "shadows.y4m", o.width, o.height, o.fps, true));
+      files.push_back("shadows.y4m");
+    }
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> angles(
         std::fopen((dir / "angles.csv").c_str(), "w"), &std::fclose);
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> joints(
@@ -132,6 +140,12 @@ Status generate_clip(const ClipOptions& o, const std::filesystem::path& dir, Cli
       std::fprintf(joints.get(), ",%s_x,%s_y", point_name(p), point_name(p));
     std::fprintf(joints.get(), "\n");
     const SceneGeometry& g = renderer.geometry();
+    const Side far = o.facing == Facing::kRight ? kLeft : kRight;
+    const auto is_far = [far](Point q) {
+      return (q >= leg_point(far, kHipOff) && q <= leg_point(far, kToeOff)) ||
+             (far == kRight ? (q >= kRShoulder && q <= kRWrist)
+                            : (q >= kLShoulder && q <= kLWrist));
+    };
     FrameTruth truth;
     int valid = 0;
     for (int i = 0; i < renderer.frame_count(); ++i) {
@@ -139,6 +153,7 @@ Status generate_clip(const ClipOptions& o, const std::filesystem::path& dir, Cli
       if (mp4.isOpened()) mp4.write(renderer.frame());
       if (o.format != VideoFormat::kMp4) STRIDECAM_RETURN_IF_ERROR(y4m.write(renderer.frame()));
       if (o.write_masks) STRIDECAM_RETURN_IF_ERROR(masks.write(renderer.mask()));
+      if (write_shadows) STRIDECAM_RETURN_IF_ERROR(shadows.write(renderer.shadow_mask()));
       const double t = i / o.fps;
       std::fprintf(angles.get(), "%d,%.6f,%d", i, t, truth.valid ? 1 : 0);
       std::fprintf(joints.get(), "%d,%.6f,%d", i, t, truth.valid ? 1 : 0);
@@ -150,7 +165,7 @@ Status generate_clip(const ClipOptions& o, const std::filesystem::path& dir, Cli
         print_point(joints.get(), g.to_image(p[kNeck]));
         print_point(joints.get(), g.to_image(0.5 * (p[kRHip] + p[kLHip])));
         for (Point q : order)
-          print_point(joints.get(), g.to_image(p[q]));
+          print_point(joints.get(), is_far(q) ? g.to_image_far(p[q]) : g.to_image(p[q]));
       } else {
         for (int k = 0; k < kNumAngles; ++k)
           std::fputc(',', angles.get());
@@ -163,6 +178,7 @@ Status generate_clip(const ClipOptions& o, const std::filesystem::path& dir, Cli
     mp4.release();
     STRIDECAM_RETURN_IF_ERROR(y4m.close());
     STRIDECAM_RETURN_IF_ERROR(masks.close());
+    STRIDECAM_RETURN_IF_ERROR(shadows.close());
     if (std::fclose(angles.release()) != 0 || std::fclose(joints.release()) != 0)
       return Status::error(StatusCode::kIoError, "cannot finish the CSV files in '%s'",
                            dir.c_str());

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "algo/core/status.hpp"
+#include "tests/synth/look.hpp"
 
 namespace stridecam::synth {
 
@@ -52,6 +53,7 @@ struct ClipOptions {
   double runner_scale = 0.62;   // subject height / image height
   double phase_offset_s = 0.1;  // where in the loop the runner starts
   double belt_speed_mps = 0.0;  // 0: from the motion source
+  DomainLook look;              // the randomised domain's clips only (domain.hpp)
 };
 
 struct Scenario {

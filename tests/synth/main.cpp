@@ -1,10 +1,12 @@
 // stridecam-synth: thin command line over the stridecam_synth library.
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 #include <string_view>
 
+#include "tests/synth/domain.hpp"
 #include "tests/synth/generator.hpp"
 
 namespace synth = stridecam::synth;
@@ -15,6 +17,9 @@ constexpr const char* kUsage = R"(usage: stridecam-synth --scenario NAME --out D
        stridecam-synth --scenario list
        stridecam-synth --validate [--data DIR]
        stridecam-synth --scenario NAME --contact-sheet FILE.png [options]
+       stridecam-synth --set dev|holdout --out DIR [--only CLIP]
+       stridecam-synth --set dev|holdout --contact-sheet FILE.png
+       stridecam-synth --set dev|holdout --list
 
 Renders a synthetic side-view treadmill video with exact truth from real
 running kinematics (default: Fukuchi et al. 2017 RBDS001, PeerJ 5:e3298, CC BY 4.0).
@@ -35,6 +40,8 @@ summary.json (contract formats), joints.csv and scene.json.
   --contact-sheet PNG write 8 frames over one stride instead of a clip
   --export-motion CSV write the prepared 2D motion in the --motion CSV format
   --validate          print the truth-vs-dataset validation figures
+  --set NAME          the randomised domain's fixed sets (README): renders each
+                      clip into DIR/<clip> (cached by seed), or its contact sheet
 realism switches:
   --empty-seconds S   empty treadmill at the start (default 2)
   --noise SIGMA       sensor noise in grey levels (0 = off)
@@ -94,9 +101,72 @@ int validate(const std::filesystem::path& data) {
   return 0;
 }
 
+int run_set(int argc, char** argv) {
+  std::string name, only;
+  std::filesystem::path out, sheet;
+  bool list = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
+    if (a == "--list") {
+      list = true;
+      continue;
+    }
+    if (!v) return usage_error("missing value for", argv[i]);
+    ++i;
+    if (a == "--set")
+      name = v;
+    else if (a == "--out")
+      out = v;
+    else if (a == "--only")
+      only = v;
+    else if (a == "--contact-sheet")
+      sheet = v;
+    else
+      return usage_error("unknown option with --set:", argv[i - 1]);
+  }
+  auto set = synth::domain_set(name);
+  if (!set) return usage_error("unknown set", name.c_str());
+  if (list) {
+    for (const synth::DomainClip& c : set.value()) {
+      const synth::ClipOptions& o = c.options;
+      std::printf("%s seed %llu %s %dx%d %.0f fps %.1f s %s %s %s facing %s\n", c.name.c_str(),
+                  static_cast<unsigned long long>(o.seed), synth::trial_name(c.trial), o.width,
+                  o.height, o.fps, o.seconds, synth::encoding_name(o.look.encoding),
+                  o.look.scene_kind.c_str(), o.look.body_kind.c_str(),
+                  o.facing == synth::Facing::kRight ? "right" : "left");
+    }
+    return 0;
+  }
+  stridecam::Status s = stridecam::Status::ok();
+  if (!sheet.empty()) {
+    s = synth::write_set_contact_sheet(set.value(), sheet);
+  } else {
+    if (out.empty()) return usage_error("--out DIR is required", nullptr);
+    for (const synth::DomainClip& c : set.value()) {
+      if (!only.empty() && c.name != only) continue;
+      const auto start = std::chrono::steady_clock::now();
+      bool rendered = false;
+      s = synth::ensure_domain_clip(c, out / c.name, &rendered);
+      if (!s) break;
+      std::fprintf(stderr, "stridecam-synth: %s: %s in %.1f s\n", c.name.c_str(),
+                   rendered ? "rendered" : "cached",
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+  }
+  if (!s) {
+    std::fprintf(stderr, "stridecam-synth: %.*s\n", static_cast<int>(s.message().size()),
+                 s.message().data());
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--set") == 0) return run_set(argc, argv);
   std::string scenario = "nominal";
   for (int i = 1; i + 1 < argc; ++i)
     if (std::strcmp(argv[i], "--scenario") == 0) scenario = argv[i + 1];

@@ -80,8 +80,13 @@ Status load_motion(const std::filesystem::path& path, Motion* out) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
     return Status::error(StatusCode::kNotFound, "motion file '%s' does not exist", path.c_str());
-  if (std::filesystem::is_directory(path, ec)) return load_fukuchi_trial(path, out);
+  if (std::filesystem::is_directory(path, ec)) {
+    if (std::filesystem::exists(path / "RBDS0041runT352.txt", ec))
+      return load_fukuchi_rbds0041(path / "RBDS0041runT352.txt", out);
+    return load_fukuchi_trial(path, out);
+  }
   const std::string name = path.filename().string();
+  if (name.rfind("RBDS0041run", 0) == 0) return load_fukuchi_rbds0041(path, out);
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return std::tolower(c); });
@@ -113,6 +118,36 @@ void detect_events_from_kinematics(Motion* m) {
       if ((a > 0) == (b > 0)) continue;
       const double t = (static_cast<double>(i - 1) + a / (a - b)) / m->rate_hz;
       m->events.push_back({s, a > 0, t});
+    }
+  }
+  std::sort(m->events.begin(), m->events.end(),
+            [](const GaitEvent& x, const GaitEvent& y) { return x.time_s < y.time_s; });
+}
+
+// Strike at the heel's most anterior reach relative to the hip midpoint (a
+// parabola through the peak sample), toe-off where the toe tip rises through 1 cm.
+void detect_events_from_reach(Motion* m) {
+  m->events.clear();
+  const std::size_t n = m->frames.size();
+  for (Side s : {kRight, kLeft}) {
+    const auto reach = [&](std::size_t i) {
+      const PointSet& p = m->frames[i];
+      return p[leg_point(s, kHeelOff)].x() - 0.5 * (p[kRHip].x() + p[kLHip].x());
+    };
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      const double a = reach(i - 1), b = reach(i), c = reach(i + 1);
+      if (b > a && b >= c && m->frames[i][leg_point(s, kHeelOff)].y() < 0.1) {
+        const double curvature = a - 2 * b + c;
+        const double off = curvature != 0.0 ? 0.5 * (a - c) / curvature : 0.0;
+        m->events.push_back(
+            {s, true, (static_cast<double>(i) + off) / m->rate_hz + m->strike_offset_s});
+      }
+      const double y0 = m->frames[i - 1][leg_point(s, kToeOff)].y() - 0.01;
+      const double y1 = m->frames[i][leg_point(s, kToeOff)].y() - 0.01;
+      if (y0 <= 0.0 && y1 > 0.0) {
+        const double t = (static_cast<double>(i - 1) + y0 / (y0 - y1)) / m->rate_hz;
+        m->events.push_back({s, false, t + m->toe_off_offset_s});
+      }
     }
   }
   std::sort(m->events.begin(), m->events.end(),
@@ -161,7 +196,12 @@ Status prepare_motion(Motion* m) {
   for (PointSet& p : m->frames)
     for (auto& q : p)
       q.y() -= ground;
-  if (m->events.empty()) detect_events_from_kinematics(m);
+  if (m->events.empty()) {
+    if (m->kinematic_events == KinematicEvents::kHeelReachToeLift)
+      detect_events_from_reach(m);
+    else
+      detect_events_from_kinematics(m);
+  }
   int strikes_r = 0;
   for (const GaitEvent& e : m->events)
     strikes_r += (e.side == kRight && e.foot_strike);

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -61,6 +62,14 @@ struct GaitEvent {
   double time_s = 0.0;
 };
 
+// How prepare_motion() finds the events of a source without a force plate.
+enum class KinematicEvents : std::uint8_t {
+  kSoleHeight,        // the sole's lowest point crossing 2 cm
+  kHeelReachToeLift,  // strike: the heel's most anterior position relative to the
+                      // hips (Zeni et al. 2008); toe-off: the toe tip rising through
+                      // 1 cm; each shifted by a constant offset
+};
+
 struct Motion {
   double rate_hz = 0.0;
   std::vector<PointSet> frames;  // frames[i] at time i / rate_hz
@@ -68,6 +77,8 @@ struct Motion {
   bool has_upper_body = false;    // neck, head, arms
   std::vector<GaitEvent> events;  // sorted by time
   bool events_from_force_plate = false;
+  KinematicEvents kinematic_events = KinematicEvents::kSoleHeight;
+  double strike_offset_s = 0.0, toe_off_offset_s = 0.0;  // kHeelReachToeLift only
   double belt_speed_mps = 0.0;
   std::string belt_speed_source;  // "dataset", "file", "removed velocity", ...
   double subject_height_m = 1.75;
@@ -89,6 +100,10 @@ PointSet sample_motion(const Motion& motion, double t_s);
 // Loaders. Each returns a Motion with at least the leg points; the pipeline
 // then completes it with prepare_motion().
 Status load_fukuchi_trial(const std::filesystem::path& data_dir, Motion* out);
+// A running trial of the dataset's second runner (RBDS0041runT252.txt, ...):
+// tab-separated markers, the static trial beside it, force-plate events when
+// a <trial>forces.txt exists (2.5 m/s), else none (prepare_motion() detects them).
+Status load_fukuchi_rbds0041(const std::filesystem::path& run_file, Motion* out);
 Status load_motion_csv(const std::filesystem::path& file, Motion* out);
 Status save_motion_csv(const Motion& motion, const std::filesystem::path& file);
 Status load_bvh(const std::filesystem::path& file, Motion* out);

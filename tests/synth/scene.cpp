@@ -36,6 +36,22 @@ Colors palette_colors(Palette p) {  // BGR
   return c;
 }
 
+Colors look_colors(const DomainLook& l) {
+  Colors c = palette_colors(Palette::kNormal);
+  const auto bgr = [](const Bgr& v) { return cv::Scalar(v[0], v[1], v[2]); };
+  c.wall = bgr(l.wall);
+  c.floor = bgr(l.floor);
+  c.deck = bgr(l.deck);
+  c.belt = bgr(l.belt);
+  c.shirt = bgr(l.shirt);
+  c.shorts = bgr(l.shorts);
+  c.skin = bgr(l.skin);
+  c.hair = bgr(l.hair_color);
+  c.shoe = bgr(l.shoe);
+  c.sole = c.shoe * 0.45 + cv::Scalar(30, 30, 30);
+  return c;
+}
+
 void SceneGeometry::configure(const ClipOptions& o, double subject_height_m) {
   width = o.width;
   height = o.height;
@@ -44,6 +60,15 @@ void SceneGeometry::configure(const ClipOptions& o, double subject_height_m) {
   belt_y_px = 0.84 * height;
   // Centre the treadmill (deck from 1.0 m behind to 1.45 m ahead of the hips).
   origin_x_px = 0.5 * width - sign * 0.22 * ppm;
+  if (o.look.enabled) {
+    belt_y_px = o.look.belt_y_fraction * height;
+    origin_x_px += o.look.offset_x_fraction * width;
+    tilted = o.look.tilt_deg != 0.0;
+    tilt_cos = std::cos(o.look.tilt_deg * M_PI / 180.0);
+    tilt_sin = std::sin(o.look.tilt_deg * M_PI / 180.0);
+    if (o.look.far_depth_m > 0.0 && o.look.camera_distance_m > 0.0)
+      far_scale = o.look.camera_distance_m / (o.look.camera_distance_m + o.look.far_depth_m);
+  }
   k1 = o.k1;
   k2 = o.k2;
   f_px = 0.5 * width;
@@ -95,9 +120,8 @@ void SceneGeometry::build_maps(cv::Mat* map_x, cv::Mat* map_y) const {
   }
 }
 
-namespace {
-
-std::vector<cv::Point> to_px(const SceneGeometry& g, std::initializer_list<Eigen::Vector2d> pts) {
+std::vector<cv::Point> world_polygon_px(const SceneGeometry& g,
+                                        std::initializer_list<Eigen::Vector2d> pts) {
   std::vector<cv::Point> out;
   for (const auto& p : pts) {
     const cv::Point2d c = g.to_canvas(p);
@@ -106,13 +130,11 @@ std::vector<cv::Point> to_px(const SceneGeometry& g, std::initializer_list<Eigen
   return out;
 }
 
-void quad(cv::Mat& img, const SceneGeometry& g, double x0, double y0, double x1, double y1,
-          const cv::Scalar& c) {
-  const auto p = to_px(g, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
+void fill_world_rect(cv::Mat& img, const SceneGeometry& g, double x0, double y0, double x1,
+                     double y1, const cv::Scalar& c) {
+  const auto p = world_polygon_px(g, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
   cv::fillConvexPoly(img, p, c, cv::LINE_AA, 4);
 }
-
-}  // namespace
 
 void render_background(const SceneGeometry& g, const ClipOptions& o, const Colors& c,
                        cv::Mat* out) {
@@ -126,13 +148,13 @@ void render_background(const SceneGeometry& g, const ClipOptions& o, const Color
     const double m = g.ppm;
     // Wall furniture: skirting board, a door frame, a poster, panel joints.
     const double door_x = rng.uniform(-3.5, -1.8), poster_x = rng.uniform(1.6, 2.6);
-    quad(*out, g, -20, -0.24, 20, -0.14, c.wall * 0.8);
-    quad(*out, g, door_x, -0.24, door_x + 0.95, 2.1, c.wall * 0.88);
-    quad(*out, g, door_x + 0.06, -0.14, door_x + 0.89, 2.04, c.wall * 0.95);
-    quad(*out, g, poster_x, 1.05, poster_x + 0.6, 1.85, cv::Scalar(80, 140, 170));
-    quad(*out, g, poster_x + 0.05, 1.1, poster_x + 0.55, 1.45, cv::Scalar(160, 110, 60));
+    fill_world_rect(*out, g, -20, -0.24, 20, -0.14, c.wall * 0.8);
+    fill_world_rect(*out, g, door_x, -0.24, door_x + 0.95, 2.1, c.wall * 0.88);
+    fill_world_rect(*out, g, door_x + 0.06, -0.14, door_x + 0.89, 2.04, c.wall * 0.95);
+    fill_world_rect(*out, g, poster_x, 1.05, poster_x + 0.6, 1.85, cv::Scalar(80, 140, 170));
+    fill_world_rect(*out, g, poster_x + 0.05, 1.1, poster_x + 0.55, 1.45, cv::Scalar(160, 110, 60));
     for (double y = 0.6; y < 4.0; y += 1.2)
-      quad(*out, g, -20, y, 20, y + 0.012, c.wall * 0.9);
+      fill_world_rect(*out, g, -20, y, 20, y + 0.012, c.wall * 0.9);
     // Low-frequency blotches plus fine grain, so the wall is not flat.
     cv::Mat low(h / 24 + 2, w / 24 + 2, CV_32FC1), fine(h, w, CV_32FC1), tex;
     rng.fill(low, cv::RNG::NORMAL, 0.0, 5.0);
@@ -147,22 +169,31 @@ void render_background(const SceneGeometry& g, const ClipOptions& o, const Color
     base.convertTo(*out, CV_8UC3);
     (void)m;
   }
+  draw_treadmill(g, c, out);
+}
+
+void draw_treadmill(const SceneGeometry& g, const Colors& c, cv::Mat* out) {
   // Treadmill: deck rail, belt, motor hood, uprights, console (front = ahead).
-  quad(*out, g, -1.02, -0.24, -0.94, -0.2, c.deck * 0.6);
-  quad(*out, g, 1.3, -0.24, 1.38, -0.2, c.deck * 0.6);
-  quad(*out, g, -1.0, -0.2, 1.1, -0.02, c.deck);
-  quad(*out, g, -1.0, -0.02, 1.1, 0.028, c.belt);
-  quad(*out, g, -1.0, -0.12, 1.1, -0.1, c.deck * 1.25);
+  fill_world_rect(*out, g, -1.02, -0.24, -0.94, -0.2, c.deck * 0.6);
+  fill_world_rect(*out, g, 1.3, -0.24, 1.38, -0.2, c.deck * 0.6);
+  fill_world_rect(*out, g, -1.0, -0.2, 1.1, -0.02, c.deck);
+  fill_world_rect(*out, g, -1.0, -0.02, 1.1, 0.028, c.belt);
+  fill_world_rect(*out, g, -1.0, -0.12, 1.1, -0.1, c.deck * 1.25);
   cv::fillConvexPoly(
-      *out, to_px(g, {{1.05, -0.22}, {1.48, -0.22}, {1.5, 0.05}, {1.4, 0.14}, {1.05, 0.12}}),
+      *out,
+      world_polygon_px(g, {{1.05, -0.22}, {1.48, -0.22}, {1.5, 0.05}, {1.4, 0.14}, {1.05, 0.12}}),
       c.deck * 0.85, cv::LINE_AA, 4);
-  cv::fillConvexPoly(*out, to_px(g, {{1.32, 0.1}, {1.39, 0.1}, {1.1, 1.18}, {1.04, 1.18}}),
+  cv::fillConvexPoly(*out,
+                     world_polygon_px(g, {{1.32, 0.1}, {1.39, 0.1}, {1.1, 1.18}, {1.04, 1.18}}),
                      c.console, cv::LINE_AA, 4);
-  cv::fillConvexPoly(*out, to_px(g, {{0.55, 1.0}, {1.08, 1.03}, {1.08, 1.065}, {0.55, 1.035}}),
+  cv::fillConvexPoly(*out,
+                     world_polygon_px(g, {{0.55, 1.0}, {1.08, 1.03}, {1.08, 1.065}, {0.55, 1.035}}),
                      c.console * 1.2, cv::LINE_AA, 4);
-  cv::fillConvexPoly(*out, to_px(g, {{0.86, 1.12}, {1.2, 1.08}, {1.26, 1.36}, {0.94, 1.42}}),
+  cv::fillConvexPoly(*out,
+                     world_polygon_px(g, {{0.86, 1.12}, {1.2, 1.08}, {1.26, 1.36}, {0.94, 1.42}}),
                      c.console, cv::LINE_AA, 4);
-  cv::fillConvexPoly(*out, to_px(g, {{0.93, 1.18}, {1.16, 1.15}, {1.2, 1.31}, {0.98, 1.35}}),
+  cv::fillConvexPoly(*out,
+                     world_polygon_px(g, {{0.93, 1.18}, {1.16, 1.15}, {1.2, 1.31}, {0.98, 1.35}}),
                      c.screen, cv::LINE_AA, 4);
 }
 

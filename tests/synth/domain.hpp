@@ -1,0 +1,62 @@
+// The randomised domain (issue 22): clips drawn from runners, bodies,
+// clothing, scenes, cameras and encodings, each fully determined by its seed,
+// and the two fixed sets drawn from it: `dev` (for tuning) and `holdout`
+// (never used to choose a threshold or a design; only to report).
+//
+//   auto set = stridecam::synth::domain_set("holdout");
+//   for (const DomainClip& c : set.value()) ensure_domain_clip(c, cache / c.name);
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "algo/core/status.hpp"
+#include "tests/synth/generator.hpp"
+#include "tests/synth/motion.hpp"
+
+namespace stridecam::synth {
+
+// A motion-capture trial of the shared data (Fukuchi, Fukuchi & Duarte 2017,
+// PeerJ 5:e3298, CC BY 4.0).
+enum class DomainTrial : std::uint8_t { kRbds001At35, kRbds0041At25, kRbds0041At35, kRbds0041At45 };
+const char* trial_name(DomainTrial t);  // "rbds001-3.5", ...
+// The trial's motion path under the shared data folder (data/ of STRIDECAM_SHARED_DIR).
+std::filesystem::path trial_motion_path(DomainTrial t);
+
+struct DomainClip {
+  std::string name;  // "dev-03"
+  DomainTrial trial = DomainTrial::kRbds001At35;
+  ClipOptions options;
+};
+
+// One clip of the domain: everything drawn from `seed`; `slot` strides the
+// categorical axes (encoding, scene kind, clothing, frame rate, size) so a
+// set of 16 consecutive slots covers each of them.
+ClipOptions draw_domain_clip(std::uint64_t seed, int slot, DomainTrial trial);
+
+// "dev" or "holdout": 16 clips each.
+Result<std::vector<DomainClip>> domain_set(std::string_view name);
+
+// Renders the clip into dir unless dir already holds it (scene.json with the
+// same seed and a summary.json). The y4m is what the camera delivered: for
+// MJPEG/H.264 clips, the encoded file decoded again.
+Status ensure_domain_clip(const DomainClip& clip, const std::filesystem::path& dir,
+                          bool* rendered = nullptr);
+
+// One frame from the middle of each clip, tiled, labelled, written as PNG.
+Status write_set_contact_sheet(const std::vector<DomainClip>& set,
+                               const std::filesystem::path& png);
+
+// Applies options.look's stature and segment proportions to a prepared
+// motion (segment angles unchanged), and puts the belt back under the soles.
+void apply_body_shape(const DomainLook& look, Motion* motion);
+
+// Encodes dir/video.y4m with ffmpeg (libx264 -preset medium, yuv420p, CRF
+// 18/23/28, or MJPEG) into video.mp4 / video.avi, single-threaded so the bytes
+// are reproducible, and replaces video.y4m by the decoded frames.
+Status encode_clip_video(Encoding encoding, const std::filesystem::path& dir,
+                         std::vector<std::string>* files);
+
+}  // namespace stridecam::synth

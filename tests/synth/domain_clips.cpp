@@ -1,0 +1,120 @@
+// Rendering a domain set on demand: generate, encode through ffmpeg, decode
+// back to y4m, cache by seed; and the set's contact sheet. Host only (ffmpeg,
+// imgcodecs).
+#include <cstdlib>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <string>
+
+#include "tests/synth/clip_renderer.hpp"
+#include "tests/synth/domain.hpp"
+#include "tests/synth/loop.hpp"
+
+namespace stridecam::synth {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string quoted(const fs::path& p) {
+  std::string out = "'";
+  for (char c : p.string())
+    out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+Status run(const std::string& command) {
+  if (std::system(command.c_str()) != 0)
+    return Status::error(StatusCode::kInternal, "failed: %s", command.c_str());
+  return Status::ok();
+}
+
+bool has_clip(const DomainClip& clip, const fs::path& dir) {
+  std::ifstream in(dir / "scene.json");
+  if (!in || !fs::exists(dir / "summary.json") || !fs::exists(dir / "video.y4m")) return false;
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str().find("\"seed\": " + std::to_string(clip.options.seed) + ",") !=
+         std::string::npos;
+}
+
+}  // namespace
+
+Status encode_clip_video(Encoding e, const fs::path& dir, std::vector<std::string>* files) {
+  if (e == Encoding::kRaw) return Status::ok();
+  const fs::path raw = dir / "video.y4m", decoded = dir / "decoded.y4m";
+  const bool h264 = e != Encoding::kMjpeg;
+  const fs::path encoded = dir / (h264 ? "video.mp4" : "video.avi");
+  const int crf = e == Encoding::kH264Crf18 ? 18 : e == Encoding::kH264Crf23 ? 23 : 28;
+  // -threads 1 and bitexact flags: the same input gives the same bytes.
+  const std::string common = "ffmpeg -nostdin -v error -y -threads 1 ";
+  const std::string exact = " -fflags +bitexact -flags:v +bitexact -map_metadata -1 ";
+  std::string codec = h264 ? "-c:v libx264 -preset medium -crf " + std::to_string(crf) +
+                                 " -pix_fmt yuv420p -x264-params threads=1"
+                           : "-c:v mjpeg -q:v 4 -pix_fmt yuvj420p";
+  STRIDECAM_RETURN_IF_ERROR(
+      run(common + "-i " + quoted(raw) + " " + codec + exact + quoted(encoded)));
+  STRIDECAM_RETURN_IF_ERROR(run(common + "-i " + quoted(encoded) +
+                                " -pix_fmt yuv420p -f yuv4mpegpipe" + exact + quoted(decoded)));
+  std::error_code ec;
+  fs::rename(decoded, raw, ec);
+  if (ec) return Status::error(StatusCode::kIoError, "cannot replace '%s'", raw.c_str());
+  if (files) files->push_back(encoded.filename().string());
+  return Status::ok();
+}
+
+Status ensure_domain_clip(const DomainClip& clip, const fs::path& dir, bool* rendered) {
+  if (rendered) *rendered = false;
+  if (has_clip(clip, dir)) return Status::ok();
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  STRIDECAM_RETURN_IF_ERROR(generate_clip(clip.options, dir));
+  // summary.json last: a clip interrupted while encoding is rendered again.
+  fs::rename(dir / "summary.json", dir / "summary.partial", ec);
+  STRIDECAM_RETURN_IF_ERROR(encode_clip_video(clip.options.look.encoding, dir, nullptr));
+  fs::rename(dir / "summary.partial", dir / "summary.json", ec);
+  if (ec) return Status::error(StatusCode::kIoError, "cannot finish '%s'", dir.c_str());
+  if (rendered) *rendered = true;
+  return Status::ok();
+}
+
+Status write_set_contact_sheet(const std::vector<DomainClip>& set, const fs::path& png) {
+  constexpr int kTileW = 400, kTileH = 240, kColumns = 4;
+  const int rows = (static_cast<int>(set.size()) + kColumns - 1) / kColumns;
+  cv::Mat sheet(rows * kTileH, kColumns * kTileW, CV_8UC3, cv::Scalar(32, 32, 32));
+  try {
+    for (std::size_t k = 0; k < set.size(); ++k) {
+      const ClipOptions& o = set[k].options;
+      Motion motion;
+      STRIDECAM_RETURN_IF_ERROR(load_prepared_motion(o, &motion));
+      MotionLoop loop;
+      STRIDECAM_RETURN_IF_ERROR(loop.configure(&motion));
+      ClipRenderer r;
+      STRIDECAM_RETURN_IF_ERROR(r.configure(o, &motion, &loop));
+      FrameTruth truth;
+      r.render(r.empty_frames() + (r.frame_count() - r.empty_frames()) / 2, &truth);
+      const double s = std::min(static_cast<double>(kTileW) / o.width,
+                                static_cast<double>(kTileH - 28) / o.height);
+      cv::Mat tile;
+      cv::resize(r.frame(), tile, cv::Size(), s, s, cv::INTER_AREA);
+      const int x = static_cast<int>(k % kColumns) * kTileW,
+                y = static_cast<int>(k / kColumns) * kTileH;
+      tile.copyTo(sheet(cv::Rect(x, y, tile.cols, tile.rows)));
+      char label[160];
+      std::snprintf(label, sizeof label, "%s %s %dx%d@%.0f %s %s %s", set[k].name.c_str(),
+                    trial_name(set[k].trial), o.width, o.height, o.fps,
+                    encoding_name(o.look.encoding), o.look.scene_kind.c_str(),
+                    o.look.body_kind.c_str());
+      cv::putText(sheet, label, cv::Point(x + 4, y + kTileH - 10), cv::FONT_HERSHEY_SIMPLEX, 0.36,
+                  cv::Scalar(235, 235, 235), 1, cv::LINE_AA);
+    }
+    if (!cv::imwrite(png.string(), sheet))
+      return Status::error(StatusCode::kIoError, "cannot write '%s'", png.c_str());
+  } catch (const cv::Exception& e) {
+    return Status::error(StatusCode::kInternal, "OpenCV failed: %s", e.what());
+  }
+  return Status::ok();
+}
+
+}  // namespace stridecam::synth
