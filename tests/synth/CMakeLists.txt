@@ -24,3 +24,5 @@ stridecam_add_test(NAME synth_clip_test SOURCES synth_clip_test.cpp
                    LIBS stridecam_synth OFFLINE)
 stridecam_add_test(NAME synth_motion_test SOURCES synth_motion_test.cpp
                    LIBS stridecam_synth OFFLINE)
+stridecam_add_test(NAME synth_domain_test SOURCES synth_domain_test.cpp
+                   LIBS stridecam_synth OFFLINE)

@@ -246,4 +246,47 @@ void apply_body_shape(const DomainLook& l, Motion* m) {
   m->subject_height_m *= k;
 }
 
+Status validate_domain_trial(DomainTrial t, ValidationReport* rep) {
+  Motion m;
+  STRIDECAM_RETURN_IF_ERROR(load_motion(trial_motion_path(t), &m));
+  STRIDECAM_RETURN_IF_ERROR(prepare_motion(&m));
+  char code[8];
+  std::snprintf(code, sizeof code, "%.0f", 10.0 * m.belt_speed_mps);
+  return validate_prepared_motion(
+      m, default_data_dir().parent_path() / "fukuchi-rbds001" / "RBDS001processed.txt", code, rep);
+}
+
+Status check_kinematic_events(DomainTrial t, KinematicEventCheck* c) {
+  *c = KinematicEventCheck{};
+  Motion plate;
+  STRIDECAM_RETURN_IF_ERROR(load_motion(trial_motion_path(t), &plate));
+  STRIDECAM_RETURN_IF_ERROR(prepare_motion(&plate));
+  if (!plate.events_from_force_plate)
+    return Status::error(StatusCode::kInvalidArgument, "%s has no force plate", trial_name(t));
+  Motion detected = plate;
+  detected.events.clear();
+  detected.events_from_force_plate = false;
+  STRIDECAM_RETURN_IF_ERROR(prepare_motion(&detected));  // prepared already: detects only
+  double sum[2] = {0, 0}, sum2[2] = {0, 0};
+  int n[2] = {0, 0};
+  for (const GaitEvent& e : plate.events) {
+    ++c->force_plate_events;
+    double best = 1e9;
+    for (const GaitEvent& d : detected.events)
+      if (d.side == e.side && d.foot_strike == e.foot_strike &&
+          std::fabs(d.time_s - e.time_s) < std::fabs(best))
+        best = d.time_s - e.time_s;
+    if (std::fabs(best) > 0.06) continue;
+    const int k = e.foot_strike ? 0 : 1;
+    sum[k] += best, sum2[k] += best * best, ++n[k], ++c->matched;
+  }
+  const auto mean = [&](int k) { return n[k] ? sum[k] / n[k] : 0.0; };
+  const auto sd = [&](int k) {
+    return n[k] ? std::sqrt(std::max(0.0, sum2[k] / n[k] - mean(k) * mean(k))) : 0.0;
+  };
+  c->strike_mean_s = mean(0), c->strike_sd_s = sd(0);
+  c->toe_off_mean_s = mean(1), c->toe_off_sd_s = sd(1);
+  return Status::ok();
+}
+
 }  // namespace stridecam::synth

@@ -59,4 +59,21 @@ void apply_body_shape(const DomainLook& look, Motion* motion);
 Status encode_clip_video(Encoding encoding, const std::filesystem::path& dir,
                          std::vector<std::string>* files);
 
+// A trial's truth against the dataset's processed mean cycles at its speed
+// (RBDS001processed.txt, *AngZ25/35/45: RBDS001's curves, so for RBDS0041 a
+// different runner's, a plausibility check) and its events carried through
+// the loop against the source's.
+Status validate_prepared_motion(const Motion& motion, const std::filesystem::path& processed,
+                                const std::string& speed_code, ValidationReport* report);
+Status validate_domain_trial(DomainTrial trial, ValidationReport* report);
+
+// The kinematic event detector of a trial without a force plate, run on a
+// trial that has one, against it.
+struct KinematicEventCheck {
+  int force_plate_events = 0, matched = 0;       // within 60 ms, same side and kind
+  double strike_mean_s = 0, toe_off_mean_s = 0;  // detected - force plate
+  double strike_sd_s = 0, toe_off_sd_s = 0;
+};
+Status check_kinematic_events(DomainTrial trial, KinematicEventCheck* check);
+
 }  // namespace stridecam::synth

@@ -98,6 +98,33 @@ int validate(const std::filesystem::path& data) {
   std::printf(" belt speed %.3f m/s (dataset), %.3f m/s from the stance foot's velocity\n",
               v.belt_speed_mps, v.belt_speed_stance_mps);
   std::printf(" README: ~0.233 s contact, ~0.116 s flight, ~2.86 steps/s, 3.5 m/s\n");
+  std::printf(
+      "Domain trials vs RBDS001processed.txt at their speed (RBDS0041 is another runner: a "
+      "plausibility check)\n");
+  for (synth::DomainTrial t :
+       {synth::DomainTrial::kRbds001At35, synth::DomainTrial::kRbds0041At25,
+        synth::DomainTrial::kRbds0041At35, synth::DomainTrial::kRbds0041At45}) {
+    const stridecam::Status d = synth::validate_domain_trial(t, &v);
+    if (!d) {
+      std::printf(" %s: %.*s\n", synth::trial_name(t), static_cast<int>(d.message().size()),
+                  d.message().data());
+      continue;
+    }
+    std::printf(
+        " %-13s knee r %.3f/%.3f (peak %.1f/%.1f vs %.1f/%.1f deg), hip r %.3f/%.3f, ankle r "
+        "%.3f/%.3f, cycles %d/%d, contact %.4f s, flight %.4f s, looped events max error %.6f s\n",
+        synth::trial_name(t), v.knee[0].r, v.knee[1].r, v.knee[0].peak_truth_deg,
+        v.knee[1].peak_truth_deg, v.knee[0].peak_ref_deg, v.knee[1].peak_ref_deg, v.hip[0].r,
+        v.hip[1].r, v.ankle[0].r, v.ankle[1].r, v.cycles[0], v.cycles[1], v.contact_s, v.flight_s,
+        v.max_event_error_s);
+  }
+  synth::KinematicEventCheck k;
+  if (synth::check_kinematic_events(synth::DomainTrial::kRbds0041At25, &k))
+    std::printf(
+        " RBDS0041 2.5 m/s, the 3.5/4.5 m/s event detector vs the force plate: %d/%d matched, "
+        "strikes %+.1f ms (sd %.1f), toe-offs %+.1f ms (sd %.1f)\n",
+        k.matched, k.force_plate_events, 1e3 * k.strike_mean_s, 1e3 * k.strike_sd_s,
+        1e3 * k.toe_off_mean_s, 1e3 * k.toe_off_sd_s);
   return 0;
 }
 

@@ -64,17 +64,15 @@ void compare(CycleComparison* c) {
 
 }  // namespace
 
-Status validate_trial(const std::filesystem::path& data_dir, ValidationReport* rep) {
+Status validate_prepared_motion(const Motion& m, const std::filesystem::path& processed,
+                                const std::string& speed_code, ValidationReport* rep) {
   *rep = ValidationReport{};
-  Motion m;
-  STRIDECAM_RETURN_IF_ERROR(load_fukuchi_trial(data_dir, &m));
-  STRIDECAM_RETURN_IF_ERROR(prepare_motion(&m));
-  const std::filesystem::path processed = data_dir / "RBDS001processed.txt";
   for (Side s : {kRight, kLeft}) {
     const std::string p = s == kRight ? "R" : "L";
-    STRIDECAM_RETURN_IF_ERROR(read_processed(processed, p + "kneeAngZ35", &rep->knee[s].ref));
-    STRIDECAM_RETURN_IF_ERROR(read_processed(processed, p + "hipAngZ35", &rep->hip[s].ref));
-    STRIDECAM_RETURN_IF_ERROR(read_processed(processed, p + "ankleAngZ35", &rep->ankle[s].ref));
+    const std::string z = "AngZ" + speed_code;
+    STRIDECAM_RETURN_IF_ERROR(read_processed(processed, p + "knee" + z, &rep->knee[s].ref));
+    STRIDECAM_RETURN_IF_ERROR(read_processed(processed, p + "hip" + z, &rep->hip[s].ref));
+    STRIDECAM_RETURN_IF_ERROR(read_processed(processed, p + "ankle" + z, &rep->ankle[s].ref));
     std::vector<double> strikes;
     for (const GaitEvent& e : m.events)
       if (e.side == s && e.foot_strike && e.time_s <= m.duration_s()) strikes.push_back(e.time_s);
@@ -133,6 +131,13 @@ Status validate_trial(const std::filesystem::path& data_dir, ValidationReport* r
   rep->clip_contact_s = clip.contact_time_s;
   rep->clip_flight_s = clip.flight_time_s;
   return Status::ok();
+}
+
+Status validate_trial(const std::filesystem::path& data_dir, ValidationReport* rep) {
+  Motion m;
+  STRIDECAM_RETURN_IF_ERROR(load_fukuchi_trial(data_dir, &m));
+  STRIDECAM_RETURN_IF_ERROR(prepare_motion(&m));
+  return validate_prepared_motion(m, data_dir / "RBDS001processed.txt", "35", rep);
 }
 
 }  // namespace stridecam::synth
