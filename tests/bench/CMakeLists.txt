@@ -7,6 +7,7 @@ add_executable(stridecam-bench
   segmentation_bench.cpp
   segmentation_report.cpp
   segmentation_scenarios.cpp
+  domain_sets.cpp
 )
 target_link_libraries(stridecam-bench PRIVATE
   stridecam_segment stridecam_synth stridecam_camera stridecam_allocation_guard

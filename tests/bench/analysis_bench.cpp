@@ -26,6 +26,7 @@
 #include "tests/bench/analysis_bench_live.hpp"
 #include "tests/bench/analysis_bench_tracker.hpp"
 #include "tests/bench/bench_commands.hpp"
+#include "tests/bench/domain_sets.hpp"
 #include "tests/synth/generator.hpp"
 
 namespace stridecam::bench {
@@ -41,6 +42,8 @@ struct BenchOptions {
   unsigned seed = 1;
   std::uint64_t tracker_seed = TrackerConfig{}.seed;
   bool tracker_input = true;  // --input truth: the clip's truth joints with simulated noise
+  std::string set;            // the domain's dev or holdout set instead of a scenario
+  fs::path clip_dir;          // a set's clip (already rendered)
 };
 
 struct ScenarioResult {
@@ -141,7 +144,7 @@ void print_uncalibrated(const std::vector<TrackedFrame>& tracked, const Analysis
 }
 
 Result<ScenarioResult> run_scenario(const BenchOptions& o) {
-  auto dir = clip_for(o);
+  auto dir = o.clip_dir.empty() ? clip_for(o) : Result<fs::path>(o.clip_dir);
   if (!dir) return dir.status();
   AnalysisTruth truth;
   STRIDECAM_RETURN_IF_ERROR(load_analysis_truth(dir.value(), &truth));
@@ -255,7 +258,7 @@ int usage() {
       stderr,
       "usage: stridecam-bench analysis [--scenario NAME|all] [--seconds S] "
       "[--input tracker|truth] [--joint-noise-px X] [--angle-noise-deg X] [--seed N]\n"
-      "                                [--tracker-seed S]\n"
+      "                                [--tracker-seed S] [--set dev|holdout]\n"
       "  --seed N          the simulated noise's seed (--input truth)\n"
       "  --tracker-seed S  the tracker's random sequence (--input tracker; default %llu)\n",
       static_cast<unsigned long long>(TrackerConfig{}.seed));
@@ -272,6 +275,8 @@ int run_analysis_bench(int argc, char** argv) {
     const char* v = argv[++i];
     if (a == "--scenario")
       o.scenario = v;
+    else if (a == "--set")
+      o.set = v;
     else if (a == "--seconds")
       o.seconds = std::atof(v);
     else if (a == "--joint-noise-px")
@@ -300,7 +305,19 @@ int run_analysis_bench(int argc, char** argv) {
         o.joint_noise_px, o.angle_noise_deg);
   }
   std::vector<std::string> names;
-  if (o.scenario == "all") {
+  std::vector<SetClip> set_clips;
+  if (!o.set.empty()) {
+    auto clips = prepare_set(o.set);
+    if (!clips) {
+      std::fprintf(stderr, "stridecam-bench analysis: %.*s\n",
+                   static_cast<int>(clips.status().message().size()),
+                   clips.status().message().data());
+      return 1;
+    }
+    set_clips = clips.value();
+    for (const SetClip& c : set_clips)
+      names.push_back(c.name);
+  } else if (o.scenario == "all") {
     for (const auto& s : synth::scenarios())
       names.push_back(s.name);
   } else {
@@ -309,9 +326,11 @@ int run_analysis_bench(int argc, char** argv) {
   ScenarioResult worst;
   int count = 0;
   double mae_sum = 0;
+  std::vector<ScenarioResult> results;
   for (const std::string& name : names) {
     BenchOptions one = o;
     one.scenario = name;
+    if (!set_clips.empty()) one.clip_dir = set_clips[results.size()].dir;
     auto r = run_scenario(one);
     if (!r) {
       std::fprintf(stderr, "stridecam-bench analysis: %s: %.*s\n", name.c_str(),
@@ -319,6 +338,7 @@ int run_analysis_bench(int argc, char** argv) {
       return 1;
     }
     ++count;
+    results.push_back(r.value());
     mae_sum += r->event_mae_ms;
     worst.missed += r->missed;
     worst.false_events += r->false_events;
@@ -329,6 +349,21 @@ int run_analysis_bench(int argc, char** argv) {
     worst.stride_len_err_pct = std::max(worst.stride_len_err_pct, r->stride_len_err_pct);
     worst.stride_len_est_err_pct =
         std::max(worst.stride_len_est_err_pct, r->stride_len_est_err_pct);
+  }
+  if (!set_clips.empty()) {
+    std::printf("set %s:\n  %-11s %-13s %-11s %-6s %-12s %8s %6s %6s %9s %9s\n", o.set.c_str(),
+                "clip", "trial", "encoding", "scene", "body", "mae_ms", "missed", "false",
+                "contact_%", "flight_%");
+    std::vector<double> mae;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      const SetClip& c = set_clips[i];
+      const ScenarioResult& r = results[i];
+      std::printf("  %-11s %-13s %-11s %-6s %-12s %8.2f %6d %6d %9.2f %9.2f\n", c.name.c_str(),
+                  c.trial.c_str(), c.encoding.c_str(), c.scene_kind.c_str(), c.body_kind.c_str(),
+                  r.event_mae_ms, r.missed, r.false_events, r.contact_err_pct, r.flight_err_pct);
+      mae.push_back(r.event_mae_ms);
+    }
+    print_axis_breakdown(set_clips, mae, "event_mae_ms", false);
   }
   if (count > 1) {
     std::printf("(all scenarios: mean MAE, summed counts, worst errors; duty factor %.2f%%)\n",

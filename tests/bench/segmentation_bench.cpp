@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tests/bench/bench_commands.hpp"
+#include "tests/bench/domain_sets.hpp"
 #include "tests/bench/segmentation_bench_parts.hpp"
 
 namespace stridecam::bench {
@@ -19,7 +20,7 @@ namespace {
 
 constexpr const char* kUsage =
     R"(usage: stridecam-bench segmentation [--scenario NAME] [--seconds S]
-                                    [--clip DIR] [--instructions FILE]
+                                    [--clip DIR] [--instructions FILE] [--set dev|holdout]
 
 Runs our segmenter and OpenCV MOG2 side by side on each scenario (rendered in
 memory by the synthetic generator) and on the real clip, and prints F1/IoU
@@ -30,6 +31,7 @@ has no OpenCV videoio: valgrind 3.19 cannot load it).
                    1080p-wide long-presence real (default: all)
   --seconds S      clip length for the synthetic scenarios (default per scenario)
   --clip DIR       a generated clip directory (video.y4m + masks.y4m) instead
+  --set NAME       the randomised domain's dev or holdout set (rendered on first use)
 )";
 
 const char* const kAllScenarios[] = {"nominal", "low-contrast", "lighting-drift", "facing-left",
@@ -38,7 +40,7 @@ const char* const kAllScenarios[] = {"nominal", "low-contrast", "lighting-drift"
 }  // namespace
 
 int run_segmentation_bench(int argc, char** argv) {
-  std::string only, clip_dir;
+  std::string only, clip_dir, set;
   std::filesystem::path instructions_file =
       std::filesystem::path(STRIDECAM_BENCH_CACHE_DIR) / "segmentation_instructions.txt";
   double seconds = 0.0;
@@ -50,6 +52,8 @@ int run_segmentation_bench(int argc, char** argv) {
       seconds = std::atof(argv[++i]);
     } else if (!std::strcmp(argv[i], "--clip") && has_value) {
       clip_dir = argv[++i];
+    } else if (!std::strcmp(argv[i], "--set") && has_value) {
+      set = argv[++i];
     } else if (!std::strcmp(argv[i], "--instructions") && has_value) {
       instructions_file = argv[++i];
     } else {
@@ -73,7 +77,27 @@ int run_segmentation_bench(int argc, char** argv) {
     return true;
   };
   bool ok = true;
-  if (!clip_dir.empty()) {
+  std::vector<SetClip> set_clips;
+  if (!set.empty()) {
+    auto prepared = prepare_set(set);
+    if (!prepared) {
+      std::fprintf(stderr, "stridecam-bench: %.*s\n",
+                   static_cast<int>(prepared.status().message().size()),
+                   prepared.status().message().data());
+      return 1;
+    }
+    set_clips = prepared.value();
+    for (const SetClip& c : set_clips) {
+      Result<ScenarioRow> row = run_clip_directory(c.dir);
+      if (!row) {
+        std::fprintf(stderr, "stridecam-bench: %s: %.*s\n", c.name.c_str(),
+                     static_cast<int>(row.status().message().size()),
+                     row.status().message().data());
+        return 1;
+      }
+      rows.push_back(row.value());
+    }
+  } else if (!clip_dir.empty()) {
     ok = run_one(clip_dir);
   } else if (!only.empty()) {
     ok = run_one(only);
@@ -82,6 +106,13 @@ int run_segmentation_bench(int argc, char** argv) {
       ok = run_one(name) && ok;
   }
   const InstructionCounts instructions = read_instruction_counts(instructions_file);
+  if (!set_clips.empty()) {
+    std::vector<double> f1;
+    for (const ScenarioRow& r : rows)
+      f1.push_back(r.ours.f1());
+    std::printf("set %s:\n", set.c_str());
+    print_axis_breakdown(set_clips, f1, "F1", true);
+  }
   print_table(rows, instructions);
   return ok ? 0 : 1;
 }

@@ -34,6 +34,7 @@
 #include "app/analyze/tracked_undistortion.hpp"
 #include "app/tracking/tracking_stages.hpp"
 #include "tests/bench/analysis_bench_io.hpp"
+#include "tests/bench/domain_sets.hpp"
 #include "tests/synth/generator.hpp"
 #endif
 
@@ -47,6 +48,7 @@ using Clock = std::chrono::steady_clock;
 
 struct Options {
   std::string scenario;  // empty: every scenario with masks
+  std::string set;       // the domain's dev or holdout set instead
   bool truth_input = false;
   int max_frames = 0;
 #ifdef STRIDECAM_BENCH_CACHE_DIR
@@ -141,9 +143,8 @@ PoseEstimate through_lens(const CameraCalibration& lens, Facing facing, float sc
 }
 #endif
 
-Status run_scenario(const std::string& name, const Options& o, ScenarioScore* score) {
-  const std::filesystem::path dir = o.clips / name;
-  STRIDECAM_RETURN_IF_ERROR(ensure_clip(name, dir));
+Status run_clip(const std::string& name, const std::filesystem::path& dir, const Options& o,
+                ScenarioScore* score) {
   SceneInfo scene;
   STRIDECAM_RETURN_IF_ERROR(read_scene_json(dir / "scene.json", &scene));
   std::vector<AngleRow> truth;
@@ -231,6 +232,55 @@ Status run_scenario(const std::string& name, const Options& o, ScenarioScore* sc
   return Status::ok();
 }
 
+Status run_scenario(const std::string& name, const Options& o, ScenarioScore* score) {
+  const std::filesystem::path dir = o.clips / name;
+  STRIDECAM_RETURN_IF_ERROR(ensure_clip(name, dir));
+  return run_clip(name, dir, o, score);
+}
+
+#if !STRIDECAM_TRACKING_BENCH_NO_SYNTH
+int run_set(const Options& o) {
+  auto clips = prepare_set(o.set);
+  if (!clips) {
+    std::fprintf(stderr, "tracking bench: %.*s\n",
+                 static_cast<int>(clips.status().message().size()),
+                 clips.status().message().data());
+    return 1;
+  }
+  std::vector<ScenarioScore> scores;
+  std::vector<double> r_min, valid, swaps;
+  for (const SetClip& c : clips.value()) {
+    ScenarioScore s;
+    const Status status = run_clip(c.name, c.dir, o, &s);
+    if (!status.is_ok()) {
+      std::fprintf(stderr, "tracking bench: %s: %.*s\n", c.name.c_str(),
+                   static_cast<int>(status.message().size()), status.message().data());
+      return 1;
+    }
+    print_scenario(s, o.truth_input ? "truth masks" : "segmentation");
+    r_min.push_back(lowest_limb_r(s));
+    valid.push_back(s.valid_pct);
+    swaps.push_back(s.swap_episodes);
+    scores.push_back(s);
+  }
+  std::printf("set %s (%s):\n", o.set.c_str(), o.truth_input ? "truth masks" : "segmentation");
+  std::printf("  %-11s %-13s %-11s %-6s %-12s %8s %6s %8s %9s\n", "clip", "trial", "encoding",
+              "scene", "body", "valid_%", "swaps", "r_min", "joint_max");
+  for (std::size_t i = 0; i < scores.size(); ++i) {
+    const SetClip& c = clips.value()[i];
+    std::printf("  %-11s %-13s %-11s %-6s %-12s %8.1f %6d %8.4f %9.2f\n", c.name.c_str(),
+                c.trial.c_str(), c.encoding.c_str(), c.scene_kind.c_str(), c.body_kind.c_str(),
+                scores[i].valid_pct, scores[i].swap_episodes, r_min[i],
+                largest_joint_rmse_deg(scores[i]));
+  }
+  print_axis_breakdown(clips.value(), r_min, "r_min", true);
+  print_axis_breakdown(clips.value(), valid, "valid_%", true);
+  print_axis_breakdown(clips.value(), swaps, "swaps", false);
+  print_final_line(scores, o.instr_per_frame);
+  return 0;
+}
+#endif
+
 bool parse(int argc, char** argv, Options* o) {
   for (int i = 1; i < argc; ++i) {  // argv[0] is "tracking"
     const std::string a = argv[i];
@@ -251,6 +301,8 @@ bool parse(int argc, char** argv, Options* o) {
     ++i;
     if (a == "--scenario")
       o->scenario = v;
+    else if (a == "--set")
+      o->set = v;
     else if (a == "--input")
       o->truth_input = std::strcmp(v, "truth") == 0;
     else if (a == "--frames")
@@ -306,9 +358,13 @@ int run_tracking_bench(int argc, char** argv) {
                  "[--trunk-particles P] [--trunk-iterations I] "
                  "[--foot-particles P] [--foot-iterations I] [--fixed-budget] "
                  "[--prior-px X] [--floor-weight W] [--pelvis-window D] [--calibration-frames N] "
-                 "[--seed S] [--facing auto|right|left] [--instr-per-frame N]\n");
+                 "[--seed S] [--facing auto|right|left] [--instr-per-frame N] "
+                 "[--set dev|holdout]\n");
     return 2;
   }
+#if !STRIDECAM_TRACKING_BENCH_NO_SYNTH
+  if (!o.set.empty() && !o.callgrind) return run_set(o);
+#endif
   std::vector<std::string> names;
   if (o.callgrind) {
     names = {o.scenario.empty() ? "nominal" : o.scenario};

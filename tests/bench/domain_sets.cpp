@@ -1,0 +1,63 @@
+#include "tests/bench/domain_sets.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+
+#include "tests/synth/domain.hpp"
+
+namespace stridecam::bench {
+
+Result<std::vector<SetClip>> prepare_set(std::string_view set) {
+  auto clips = synth::domain_set(set);
+  if (!clips) return clips.status();
+  const std::filesystem::path root =
+      std::filesystem::path(STRIDECAM_BENCH_CACHE_DIR) / "sets" / std::string(set);
+  std::vector<SetClip> out;
+  double rendered_s = 0;
+  int rendered = 0;
+  for (const synth::DomainClip& c : clips.value()) {
+    const auto start = std::chrono::steady_clock::now();
+    bool fresh = false;
+    STRIDECAM_RETURN_IF_ERROR(synth::ensure_domain_clip(c, root / c.name, &fresh));
+    if (fresh) {
+      const double s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::fprintf(stderr, "set %.*s: rendered %s in %.1f s\n", static_cast<int>(set.size()),
+                   set.data(), c.name.c_str(), s);
+      rendered_s += s;
+      ++rendered;
+    }
+    const synth::DomainLook& l = c.options.look;
+    out.push_back({c.name, root / c.name, synth::trial_name(c.trial),
+                   synth::encoding_name(l.encoding), l.scene_kind, l.body_kind});
+  }
+  if (rendered > 0)
+    std::fprintf(stderr, "set %.*s: %d clips rendered in %.1f s\n", static_cast<int>(set.size()),
+                 set.data(), rendered, rendered_s);
+  return out;
+}
+
+void print_axis_breakdown(const std::vector<SetClip>& clips, const std::vector<double>& figure,
+                          const char* name, bool higher_is_better) {
+  const auto worse = [&](double a, double b) { return higher_is_better ? a < b : a > b; };
+  const auto axis = [&](const char* title, std::string SetClip::*key) {
+    std::map<std::string, std::pair<double, std::string>> worst;  // value, clip
+    for (std::size_t i = 0; i < clips.size() && i < figure.size(); ++i) {
+      const std::string& k = clips[i].*key;
+      auto it = worst.find(k);
+      if (it == worst.end() || worse(figure[i], it->second.first))
+        worst[k] = {figure[i], clips[i].name};
+    }
+    std::printf("  worst %s by %-8s", name, title);
+    for (const auto& [k, v] : worst)
+      std::printf("  %s %.4g (%s)", k.c_str(), v.first, v.second.c_str());
+    std::printf("\n");
+  };
+  axis("encoding", &SetClip::encoding);
+  axis("scene", &SetClip::scene_kind);
+  axis("body", &SetClip::body_kind);
+}
+
+}  // namespace stridecam::bench
