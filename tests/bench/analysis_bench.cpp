@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -330,8 +331,13 @@ int run_analysis_bench(int argc, char** argv) {
   for (const std::string& name : names) {
     BenchOptions one = o;
     one.scenario = name;
-    if (!set_clips.empty()) one.clip_dir = set_clips[results.size()].dir;
-    auto r = run_scenario(one);
+    std::optional<UnpackedClip> unpacked;
+    if (!set_clips.empty()) {
+      one.clip_dir = set_clips[results.size()].dir;
+      unpacked.emplace(set_clips[results.size()]);
+    }
+    auto r = unpacked && !unpacked->status().is_ok() ? Result<ScenarioResult>(unpacked->status())
+                                                     : run_scenario(one);
     if (!r) {
       std::fprintf(stderr, "stridecam-bench analysis: %s: %.*s\n", name.c_str(),
                    static_cast<int>(r.status().message().size()), r.status().message().data());

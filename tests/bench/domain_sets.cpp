@@ -39,6 +39,14 @@ Result<std::vector<SetClip>> prepare_set(std::string_view set) {
   return out;
 }
 
+UnpackedClip::UnpackedClip(const SetClip& clip) : dir_(clip.dir) {
+  status_ = synth::unpack_domain_clip(dir_);
+}
+
+UnpackedClip::~UnpackedClip() {
+  synth::remove_unpacked(dir_);
+}
+
 void print_axis_breakdown(const std::vector<SetClip>& clips, const std::vector<double>& figure,
                           const char* name, bool higher_is_better) {
   const auto worse = [&](double a, double b) { return higher_is_better ? a < b : a > b; };

@@ -22,6 +22,21 @@ struct SetClip {
 // Renders what is missing; prints to stderr what it rendered and how long it took.
 Result<std::vector<SetClip>> prepare_set(std::string_view set);
 
+// The clip's video.y4m and masks.y4m while a benchmark reads it (a set is
+// cached packed: tests/synth/domain.hpp), then removed again.
+class UnpackedClip {
+ public:
+  explicit UnpackedClip(const SetClip& clip);
+  ~UnpackedClip();
+  UnpackedClip(const UnpackedClip&) = delete;
+  UnpackedClip& operator=(const UnpackedClip&) = delete;
+  const Status& status() const { return status_; }
+
+ private:
+  std::filesystem::path dir_;
+  Status status_ = Status::ok();
+};
+
 // The worst value of `figure` among the clips of each encoding, scene kind
 // and body kind (lowest when higher is better).
 void print_axis_breakdown(const std::vector<SetClip>& clips, const std::vector<double>& figure,

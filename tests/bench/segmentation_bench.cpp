@@ -88,7 +88,9 @@ int run_segmentation_bench(int argc, char** argv) {
     }
     set_clips = prepared.value();
     for (const SetClip& c : set_clips) {
-      Result<ScenarioRow> row = run_clip_directory(c.dir);
+      const UnpackedClip unpacked(c);
+      Result<ScenarioRow> row =
+          unpacked.status().is_ok() ? run_clip_directory(c.dir) : unpacked.status();
       if (!row) {
         std::fprintf(stderr, "stridecam-bench: %s: %.*s\n", c.name.c_str(),
                      static_cast<int>(row.status().message().size()),

@@ -251,7 +251,9 @@ int run_set(const Options& o) {
   std::vector<double> r_min, valid, swaps;
   for (const SetClip& c : clips.value()) {
     ScenarioScore s;
-    const Status status = run_clip(c.name, c.dir, o, &s);
+    const UnpackedClip unpacked(c);
+    const Status status =
+        unpacked.status().is_ok() ? run_clip(c.name, c.dir, o, &s) : unpacked.status();
     if (!status.is_ok()) {
       std::fprintf(stderr, "tracking bench: %s: %.*s\n", c.name.c_str(),
                    static_cast<int>(status.message().size()), status.message().data());

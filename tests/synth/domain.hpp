@@ -40,10 +40,17 @@ ClipOptions draw_domain_clip(std::uint64_t seed, int slot, DomainTrial trial);
 Result<std::vector<DomainClip>> domain_set(std::string_view name);
 
 // Renders the clip into dir unless dir already holds it (scene.json with the
-// same seed and a summary.json). The y4m is what the camera delivered: for
-// MJPEG/H.264 clips, the encoded file decoded again.
+// same seed and a summary.json), and packs it: the video as the camera
+// delivered it (video.mp4 / video.avi, or lossless FFV1 video.mkv for raw
+// clips), masks.mkv and shadows.mkv (FFV1 gray, lossless). Packed, a set
+// takes a fraction of its y4m size.
 Status ensure_domain_clip(const DomainClip& clip, const std::filesystem::path& dir,
                           bool* rendered = nullptr);
+Status pack_domain_clip(const std::filesystem::path& dir);
+// video.y4m (for MJPEG/H.264, the encoded file decoded) and masks.y4m, for
+// the readers; remove_unpacked() deletes them again.
+Status unpack_domain_clip(const std::filesystem::path& dir);
+void remove_unpacked(const std::filesystem::path& dir);
 
 // One frame from the middle of each clip, tiled, labelled, written as PNG.
 Status write_set_contact_sheet(const std::vector<DomainClip>& set,

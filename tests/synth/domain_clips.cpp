@@ -30,13 +30,43 @@ Status run(const std::string& command) {
   return Status::ok();
 }
 
-bool has_clip(const DomainClip& clip, const fs::path& dir) {
+bool seed_matches(const DomainClip& clip, const fs::path& dir) {
   std::ifstream in(dir / "scene.json");
-  if (!in || !fs::exists(dir / "summary.json") || !fs::exists(dir / "video.y4m")) return false;
+  if (!in || !fs::exists(dir / "summary.json")) return false;
   std::stringstream text;
   text << in.rdbuf();
   return text.str().find("\"seed\": " + std::to_string(clip.options.seed) + ",") !=
          std::string::npos;
+}
+
+fs::path packed_video(const fs::path& dir) {
+  for (const char* name : {"video.mkv", "video.mp4", "video.avi"})
+    if (fs::exists(dir / name)) return dir / name;
+  return {};
+}
+
+bool is_packed(const fs::path& dir) {
+  return !packed_video(dir).empty() && fs::exists(dir / "masks.mkv") &&
+         !fs::exists(dir / "video.y4m");
+}
+
+const std::string kFfmpeg = "ffmpeg -nostdin -v error -y -threads 1 ";
+const std::string kExact = " -fflags +bitexact -flags:v +bitexact -map_metadata -1 ";
+
+// Lossless FFV1 (the pixel format kept), single-threaded: reproducible bytes.
+Status to_ffv1(const fs::path& y4m, const fs::path& mkv) {
+  STRIDECAM_RETURN_IF_ERROR(
+      run(kFfmpeg + "-i " + quoted(y4m) + " -c:v ffv1 -level 3 -threads 1" + kExact + quoted(mkv)));
+  std::error_code ec;
+  fs::remove(y4m, ec);
+  return Status::ok();
+}
+
+// Encoded video comes back as limited-range yuv420p, what encode_clip_video() decodes to.
+Status to_y4m(const fs::path& video, const fs::path& y4m) {
+  const bool lossless = video.extension() == ".mkv";
+  return run(kFfmpeg + "-i " + quoted(video) + (lossless ? "" : " -pix_fmt yuv420p") +
+             " -f yuv4mpegpipe -strict -1" + kExact + quoted(y4m));
 }
 
 }  // namespace
@@ -64,15 +94,51 @@ Status encode_clip_video(Encoding e, const fs::path& dir, std::vector<std::strin
   return Status::ok();
 }
 
+Status pack_domain_clip(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir / "video.y4m")) {
+    if (fs::exists(dir / "video.mp4") || fs::exists(dir / "video.avi"))
+      fs::remove(dir / "video.y4m", ec);  // the decoded copy: made again on use
+    else
+      STRIDECAM_RETURN_IF_ERROR(to_ffv1(dir / "video.y4m", dir / "video.mkv"));
+  }
+  for (const char* name : {"masks", "shadows"})
+    if (fs::exists(dir / (std::string(name) + ".y4m")))
+      STRIDECAM_RETURN_IF_ERROR(
+          to_ffv1(dir / (std::string(name) + ".y4m"), dir / (std::string(name) + ".mkv")));
+  return Status::ok();
+}
+
+Status unpack_domain_clip(const fs::path& dir) {
+  const fs::path video = packed_video(dir);
+  if (video.empty() || !fs::exists(dir / "masks.mkv"))
+    return Status::error(StatusCode::kNotFound, "'%s' holds no packed clip", dir.c_str());
+  if (!fs::exists(dir / "video.y4m")) STRIDECAM_RETURN_IF_ERROR(to_y4m(video, dir / "video.y4m"));
+  if (!fs::exists(dir / "masks.y4m"))
+    STRIDECAM_RETURN_IF_ERROR(to_y4m(dir / "masks.mkv", dir / "masks.y4m"));
+  return Status::ok();
+}
+
+void remove_unpacked(const fs::path& dir) {
+  std::error_code ec;
+  if (!packed_video(dir).empty()) fs::remove(dir / "video.y4m", ec);
+  if (fs::exists(dir / "masks.mkv")) fs::remove(dir / "masks.y4m", ec);
+}
+
 Status ensure_domain_clip(const DomainClip& clip, const fs::path& dir, bool* rendered) {
   if (rendered) *rendered = false;
-  if (has_clip(clip, dir)) return Status::ok();
+  if (seed_matches(clip, dir)) {
+    if (is_packed(dir)) return Status::ok();
+    if (fs::exists(dir / "video.y4m") && fs::exists(dir / "masks.y4m"))
+      return pack_domain_clip(dir);  // rendered, not yet packed
+  }
   std::error_code ec;
   fs::remove_all(dir, ec);
   STRIDECAM_RETURN_IF_ERROR(generate_clip(clip.options, dir));
   // summary.json last: a clip interrupted while encoding is rendered again.
   fs::rename(dir / "summary.json", dir / "summary.partial", ec);
   STRIDECAM_RETURN_IF_ERROR(encode_clip_video(clip.options.look.encoding, dir, nullptr));
+  STRIDECAM_RETURN_IF_ERROR(pack_domain_clip(dir));
   fs::rename(dir / "summary.partial", dir / "summary.json", ec);
   if (ec) return Status::error(StatusCode::kIoError, "cannot finish '%s'", dir.c_str());
   if (rendered) *rendered = true;

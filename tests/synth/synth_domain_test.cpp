@@ -67,9 +67,17 @@ TEST(SynthDomain, SmokeClipThroughH264HasItsTruth) {
   const DomainClip c = smoke_clip();
   const fs::path dir = testing::tmp_dir("domain-smoke");
   ASSERT_TRUE(ensure_domain_clip(c, dir));
-  for (const char* f : {"video.y4m", "video.mp4", "masks.y4m", "shadows.y4m", "angles.csv",
-                        "events.csv", "joints.csv", "scene.json", "summary.json"})
+  for (const char* f : {"video.mp4", "masks.mkv", "shadows.mkv", "angles.csv", "events.csv",
+                        "joints.csv", "scene.json", "summary.json"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
+  EXPECT_FALSE(fs::exists(dir / "video.y4m")) << "packed: no decoded copy kept";
+  ASSERT_TRUE(unpack_domain_clip(dir));
+  // The lossless shadow masks decoded back.
+  ASSERT_EQ(std::system(("ffmpeg -nostdin -v error -y -i '" + (dir / "shadows.mkv").string() +
+                         "' -pix_fmt gray -strict -1 -f yuv4mpegpipe '" +
+                         (dir / "shadows.y4m").string() + "'")
+                            .c_str()),
+            0);
   const std::string video = slurp(dir / "video.y4m");
   EXPECT_EQ(video.rfind("YUV4MPEG2 W320 H240 F60:1", 0), 0u) << video.substr(0, 60);
   const std::size_t frame_bytes = 320 * 240 * 3 / 2;
@@ -137,15 +145,44 @@ TEST(SynthDomain, SameSeedSameBytesThroughTheEncoder) {
   const fs::path a = testing::tmp_dir("domain-repro-a"), b = testing::tmp_dir("domain-repro-b");
   ASSERT_TRUE(ensure_domain_clip(c, a));
   ASSERT_TRUE(ensure_domain_clip(c, b));
-  for (const char* f : {"video.mp4", "video.y4m", "masks.y4m", "shadows.y4m", "angles.csv",
-                        "events.csv", "joints.csv", "scene.json", "summary.json"})
+  ASSERT_TRUE(unpack_domain_clip(a));
+  ASSERT_TRUE(unpack_domain_clip(b));
+  for (const char* f : {"video.mp4", "video.y4m", "masks.mkv", "masks.y4m", "shadows.mkv",
+                        "angles.csv", "events.csv", "joints.csv", "scene.json", "summary.json"})
     EXPECT_TRUE(slurp(a / f) == slurp(b / f)) << f << " differs between two renders";
   c.options.look.encoding = Encoding::kMjpeg;
   const fs::path m1 = testing::tmp_dir("domain-repro-m1"), m2 = testing::tmp_dir("domain-repro-m2");
   ASSERT_TRUE(ensure_domain_clip(c, m1));
   ASSERT_TRUE(ensure_domain_clip(c, m2));
   EXPECT_TRUE(slurp(m1 / "video.avi") == slurp(m2 / "video.avi"));
-  EXPECT_TRUE(slurp(m1 / "video.y4m") == slurp(m2 / "video.y4m"));
+  // Unpacked, the MJPEG clip is the frames encode_clip_video() decoded, close to the render.
+  const fs::path m3 = testing::tmp_dir("domain-repro-m3");
+  ASSERT_TRUE(generate_clip(c.options, m3));
+  ASSERT_TRUE(unpack_domain_clip(m1));
+  const std::string raw = slurp(m3 / "video.y4m"), mjpeg = slurp(m1 / "video.y4m");
+  ASSERT_EQ(raw.size() - raw.find("FRAME"), mjpeg.size() - mjpeg.find("FRAME"));
+  double diff = 0;
+  const std::size_t r0 = raw.find("FRAME"), j0 = mjpeg.find("FRAME");
+  for (std::size_t i = 0; i < 320 * 240; ++i)
+    diff += std::abs(static_cast<unsigned char>(raw[r0 + 6 + i]) -
+                     static_cast<unsigned char>(mjpeg[j0 + 6 + i]));
+  EXPECT_LT(diff / (320 * 240), 3.0) << "mean luma difference of the first frame";
+  // Raw: stored losslessly; unpacked, exactly the frames the renderer wrote.
+  c.options.look.encoding = Encoding::kRaw;
+  const fs::path r1 = testing::tmp_dir("domain-repro-r1"), r2 = testing::tmp_dir("domain-repro-r2");
+  ASSERT_TRUE(generate_clip(c.options, r1));
+  ASSERT_TRUE(ensure_domain_clip(c, r2));
+  EXPECT_TRUE(fs::exists(r2 / "video.mkv"));
+  ASSERT_TRUE(unpack_domain_clip(r2));
+  const std::string rendered = slurp(r1 / "video.y4m"), unpacked = slurp(r2 / "video.y4m");
+  ASSERT_GT(rendered.size(), 1000u);
+  EXPECT_TRUE(rendered.substr(rendered.find("FRAME")) == unpacked.substr(unpacked.find("FRAME")));
+  remove_unpacked(r2);
+  EXPECT_FALSE(fs::exists(r2 / "video.y4m"));
+  EXPECT_TRUE(ensure_domain_clip(c, r2));  // cached: nothing rendered
+  bool rendered_again = true;
+  ASSERT_TRUE(ensure_domain_clip(c, r2, &rendered_again));
+  EXPECT_FALSE(rendered_again);
   // Another seed, other bytes.
   DomainClip other = smoke_clip();
   other.options = draw_domain_clip(4243, 3, other.trial);
