@@ -328,6 +328,7 @@ int run_analysis_bench(int argc, char** argv) {
   int count = 0;
   double mae_sum = 0;
   std::vector<ScenarioResult> results;
+  int failed_clips = 0;
   for (const std::string& name : names) {
     BenchOptions one = o;
     one.scenario = name;
@@ -341,11 +342,24 @@ int run_analysis_bench(int argc, char** argv) {
     if (!r) {
       std::fprintf(stderr, "stridecam-bench analysis: %s: %.*s\n", name.c_str(),
                    static_cast<int>(r.status().message().size()), r.status().message().data());
-      return 1;
+      AnalysisTruth truth;
+      if (set_clips.empty() || !load_analysis_truth(one.clip_dir, &truth)) return 1;
+      // A set's clip the pipeline gives up on: every event missed, no MAE.
+      ScenarioResult failed;
+      failed.event_mae_ms = std::nan("");
+      failed.missed = static_cast<int>(truth.events.size());
+      results.push_back(failed);
+      worst.missed += failed.missed;
+      ++failed_clips;
+      continue;
     }
-    ++count;
     results.push_back(r.value());
-    mae_sum += r->event_mae_ms;
+    if (set_clips.empty() || std::isfinite(r->event_mae_ms)) {  // NaN: no event matched
+      ++count;
+      mae_sum += r->event_mae_ms;
+    } else {
+      ++failed_clips;
+    }
     worst.missed += r->missed;
     worst.false_events += r->false_events;
     worst.stride_freq_err_pct = std::max(worst.stride_freq_err_pct, r->stride_freq_err_pct);
@@ -370,6 +384,10 @@ int run_analysis_bench(int argc, char** argv) {
       mae.push_back(r.event_mae_ms);
     }
     print_axis_breakdown(set_clips, mae, "event_mae_ms", false);
+    std::printf(
+        "  %d of %zu clips gave no analysis or matched no event (their events count as missed; "
+        "MAE is the mean over the others)\n",
+        failed_clips, set_clips.size());
   }
   if (count > 1) {
     std::printf("(all scenarios: mean MAE, summed counts, worst errors; duty factor %.2f%%)\n",
@@ -379,9 +397,9 @@ int run_analysis_bench(int argc, char** argv) {
       "analysis event_mae_ms=%.2f missed=%d false=%d stride_freq_err_pct=%.2f "
       "contact_err_pct=%.2f flight_err_pct=%.2f stride_len_err_pct=%.2f "
       "stride_len_est_err_pct=%.2f\n",
-      mae_sum / count, worst.missed, worst.false_events, worst.stride_freq_err_pct,
-      worst.contact_err_pct, worst.flight_err_pct, worst.stride_len_err_pct,
-      worst.stride_len_est_err_pct);
+      count > 0 ? mae_sum / count : std::nan(""), worst.missed, worst.false_events,
+      worst.stride_freq_err_pct, worst.contact_err_pct, worst.flight_err_pct,
+      worst.stride_len_err_pct, worst.stride_len_est_err_pct);
   return 0;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -49,7 +50,11 @@ UnpackedClip::~UnpackedClip() {
 
 void print_axis_breakdown(const std::vector<SetClip>& clips, const std::vector<double>& figure,
                           const char* name, bool higher_is_better) {
-  const auto worse = [&](double a, double b) { return higher_is_better ? a < b : a > b; };
+  // NaN (a clip the pipeline gave up on) is worse than any number.
+  const auto worse = [&](double a, double b) {
+    if (std::isnan(b)) return false;
+    return std::isnan(a) || (higher_is_better ? a < b : a > b);
+  };
   const auto axis = [&](const char* title, std::string SetClip::*key) {
     std::map<std::string, std::pair<double, std::string>> worst;  // value, clip
     for (std::size_t i = 0; i < clips.size() && i < figure.size(); ++i) {
