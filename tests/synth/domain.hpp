@@ -25,6 +25,10 @@ const char* trial_name(DomainTrial t);  // "rbds001-3.5", ...
 // The trial's motion path under the shared data folder (data/ of STRIDECAM_SHARED_DIR).
 std::filesystem::path trial_motion_path(DomainTrial t);
 
+// Part of a domain clip's cache key with its seed: raise it with any change
+// to what a seed renders, so cached sets are rendered again.
+inline constexpr int kDomainGeneratorVersion = 1;
+
 struct DomainClip {
   std::string name;  // "dev-03"
   DomainTrial trial = DomainTrial::kRbds001At35;

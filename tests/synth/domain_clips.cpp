@@ -35,8 +35,11 @@ bool seed_matches(const DomainClip& clip, const fs::path& dir) {
   if (!in || !fs::exists(dir / "summary.json")) return false;
   std::stringstream text;
   text << in.rdbuf();
+  const std::string version =
+      "\"generator_version\": " + std::to_string(kDomainGeneratorVersion) + ",";
   return text.str().find("\"seed\": " + std::to_string(clip.options.seed) + ",") !=
-         std::string::npos;
+             std::string::npos &&
+         text.str().find(version) != std::string::npos;
 }
 
 fs::path packed_video(const fs::path& dir) {

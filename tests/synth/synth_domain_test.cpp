@@ -95,6 +95,8 @@ TEST(SynthDomain, SmokeClipThroughH264HasItsTruth) {
   const double stature = json_number(scene, "stature_m");
   EXPECT_NEAR(json_number(scene, "belt_speed_mps"), 3.5 * stature / 1.87, 1e-3);
   EXPECT_NE(scene.find("\"encoding\": \"h264-crf23\""), std::string::npos);
+  EXPECT_NE(scene.find("\"generator_version\": " + std::to_string(kDomainGeneratorVersion) + ","),
+            std::string::npos);
 
   const auto events = csv_rows(dir / "events.csv");
   std::set<std::string> kinds;

@@ -1,5 +1,7 @@
 #include "tests/synth/truth_files.hpp"
 
+#include "tests/synth/domain.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -150,15 +152,16 @@ Status write_scene_json(const std::filesystem::path& file, const ClipOptions& o,
       o.drift_amplitude, o.drift_period_s, o.runner_scale);
   if (o.look.enabled) {
     const DomainLook& l = o.look;
-    std::fprintf(f,
-                 "  \"domain\": {\"encoding\": \"%s\", \"scene_kind\": \"%s\", "
-                 "\"body_kind\": \"%s\", \"stature_m\": %.3f, \"tilt_deg\": %.3f, "
-                 "\"far_depth_m\": %.3f, \"far_scale\": %.5f, \"exposure_s\": %.6f, "
-                 "\"contact_shadow\": %.3f, \"flicker_amplitude\": %.4f, "
-                 "\"flicker_hz\": %.1f, \"far_shade\": %.3f, \"gain\": %.3f},\n",
-                 encoding_name(l.encoding), l.scene_kind.c_str(), l.body_kind.c_str(),
-                 m.subject_height_m, l.tilt_deg, l.far_depth_m, g.far_scale, l.exposure_s,
-                 l.contact_shadow, l.flicker_amplitude, l.flicker_hz, l.far_shade, l.gain);
+    std::fprintf(
+        f,
+        "  \"domain\": {\"generator_version\": %d, \"encoding\": \"%s\", \"scene_kind\": \"%s\", "
+        "\"body_kind\": \"%s\", \"stature_m\": %.3f, \"tilt_deg\": %.3f, "
+        "\"far_depth_m\": %.3f, \"far_scale\": %.5f, \"exposure_s\": %.6f, "
+        "\"contact_shadow\": %.3f, \"flicker_amplitude\": %.4f, "
+        "\"flicker_hz\": %.1f, \"far_shade\": %.3f, \"gain\": %.3f},\n",
+        kDomainGeneratorVersion, encoding_name(l.encoding), l.scene_kind.c_str(),
+        l.body_kind.c_str(), m.subject_height_m, l.tilt_deg, l.far_depth_m, g.far_scale,
+        l.exposure_s, l.contact_shadow, l.flicker_amplitude, l.flicker_hz, l.far_shade, l.gain);
   }
   std::fprintf(f, "  \"files\": [");
   for (std::size_t i = 0; i < files.size(); ++i)
