@@ -149,7 +149,7 @@ Status ensure_domain_clip(const DomainClip& clip, const fs::path& dir, bool* ren
 }
 
 Status write_set_contact_sheet(const std::vector<DomainClip>& set, const fs::path& png) {
-  constexpr int kTileW = 400, kTileH = 240, kColumns = 4;
+  constexpr int kTileW = 400, kTileH = 250, kColumns = 4;
   const int rows = (static_cast<int>(set.size()) + kColumns - 1) / kColumns;
   cv::Mat sheet(rows * kTileH, kColumns * kTileW, CV_8UC3, cv::Scalar(32, 32, 32));
   try {
@@ -163,19 +163,21 @@ Status write_set_contact_sheet(const std::vector<DomainClip>& set, const fs::pat
       STRIDECAM_RETURN_IF_ERROR(r.configure(o, &motion, &loop));
       FrameTruth truth;
       r.render(r.empty_frames() + (r.frame_count() - r.empty_frames()) / 2, &truth);
-      const double s = std::min(static_cast<double>(kTileW) / o.width,
-                                static_cast<double>(kTileH - 28) / o.height);
+      const double s = std::min(static_cast<double>(kTileW - 4) / o.width,
+                                static_cast<double>(kTileH - 34) / o.height);
       cv::Mat tile;
       cv::resize(r.frame(), tile, cv::Size(), s, s, cv::INTER_AREA);
       const int x = static_cast<int>(k % kColumns) * kTileW,
                 y = static_cast<int>(k / kColumns) * kTileH;
       tile.copyTo(sheet(cv::Rect(x, y, tile.cols, tile.rows)));
       char label[160];
-      std::snprintf(label, sizeof label, "%s %s %dx%d@%.0f %s %s %s", set[k].name.c_str(),
-                    trial_name(set[k].trial), o.width, o.height, o.fps,
-                    encoding_name(o.look.encoding), o.look.scene_kind.c_str(),
-                    o.look.body_kind.c_str());
-      cv::putText(sheet, label, cv::Point(x + 4, y + kTileH - 10), cv::FONT_HERSHEY_SIMPLEX, 0.36,
+      std::snprintf(label, sizeof label, "%s %s %dx%d@%.0f", set[k].name.c_str(),
+                    trial_name(set[k].trial), o.width, o.height, o.fps);
+      cv::putText(sheet, label, cv::Point(x + 4, y + kTileH - 16), cv::FONT_HERSHEY_SIMPLEX, 0.34,
+                  cv::Scalar(235, 235, 235), 1, cv::LINE_AA);
+      std::snprintf(label, sizeof label, "%s %s %s", encoding_name(o.look.encoding),
+                    o.look.scene_kind.c_str(), o.look.body_kind.c_str());
+      cv::putText(sheet, label, cv::Point(x + 4, y + kTileH - 4), cv::FONT_HERSHEY_SIMPLEX, 0.34,
                   cv::Scalar(235, 235, 235), 1, cv::LINE_AA);
     }
     if (!cv::imwrite(png.string(), sheet))

@@ -177,7 +177,7 @@ int run_set(int argc, char** argv) {
       s = synth::ensure_domain_clip(c, out / c.name, &rendered);
       if (!s) break;
       std::fprintf(stderr, "stridecam-synth: %s: %s in %.1f s\n", c.name.c_str(),
-                   rendered ? "rendered" : "cached",
+                   rendered ? "rendered" : "cached (or packed)",
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
   }
