@@ -270,12 +270,13 @@ int usage() {
 
 int run_analysis_bench(int argc, char** argv) {
   BenchOptions o;
+  bool scenario_given = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (i + 1 >= argc) return usage();
     const char* v = argv[++i];
     if (a == "--scenario")
-      o.scenario = v;
+      o.scenario = v, scenario_given = true;
     else if (a == "--set")
       o.set = v;
     else if (a == "--seconds")
@@ -294,6 +295,8 @@ int run_analysis_bench(int argc, char** argv) {
     else
       return usage();
   }
+  // Neither a scenario nor a set: the domain's holdout set (issue 22).
+  if (!scenario_given && o.set.empty()) o.set = "holdout";
   if (o.tracker_input) {
     std::printf(
         "input: the generator's video through the segmenter and the tracker (real "

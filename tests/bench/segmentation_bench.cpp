@@ -28,10 +28,11 @@ against truth, ns/frame and, from FILE (written by callgrind_segmentation.sh),
 instructions/frame (callgrind runs stridecam-bench-segmentation-cg, which
 has no OpenCV videoio: valgrind 3.19 cannot load it).
   --scenario NAME  one of: nominal low-contrast lighting-drift facing-left 60fps
-                   1080p-wide long-presence real (default: all)
+                   1080p-wide long-presence real, or all
   --seconds S      clip length for the synthetic scenarios (default per scenario)
   --clip DIR       a generated clip directory (video.y4m + masks.y4m) instead
-  --set NAME       the randomised domain's dev or holdout set (rendered on first use)
+  --set NAME       the randomised domain's dev or holdout set (rendered on first use;
+                   default: holdout when neither --scenario nor --clip is given)
 )";
 
 const char* const kAllScenarios[] = {"nominal", "low-contrast", "lighting-drift", "facing-left",
@@ -61,6 +62,8 @@ int run_segmentation_bench(int argc, char** argv) {
       return std::strcmp(argv[i], "--help") == 0 ? 0 : 2;
     }
   }
+  // Neither a scenario nor a clip: the domain's holdout set (issue 22).
+  if (set.empty() && only.empty() && clip_dir.empty()) set = "holdout";
   cv::setNumThreads(1);  // one core each: the device gives segmentation one core
 
   std::vector<ScenarioRow> rows;
@@ -101,7 +104,7 @@ int run_segmentation_bench(int argc, char** argv) {
     }
   } else if (!clip_dir.empty()) {
     ok = run_one(clip_dir);
-  } else if (!only.empty()) {
+  } else if (!only.empty() && only != "all") {
     ok = run_one(only);
   } else {
     for (const char* name : kAllScenarios)

@@ -365,12 +365,14 @@ int run_tracking_bench(int argc, char** argv) {
     return 2;
   }
 #if !STRIDECAM_TRACKING_BENCH_NO_SYNTH
+  // Neither a scenario nor a set: the domain's holdout set (issue 22).
+  if (o.set.empty() && o.scenario.empty() && !o.callgrind) o.set = "holdout";
   if (!o.set.empty() && !o.callgrind) return run_set(o);
 #endif
   std::vector<std::string> names;
   if (o.callgrind) {
     names = {o.scenario.empty() ? "nominal" : o.scenario};
-  } else if (!o.scenario.empty()) {
+  } else if (!o.scenario.empty() && o.scenario != "all") {
     names = {o.scenario};
   } else {
     names = {"nominal", "low-contrast", "lighting-drift", "facing-left", "60fps", "1080p-wide"};
