@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -26,6 +27,7 @@
 #include "tests/bench/analysis_bench_live.hpp"
 #include "tests/bench/analysis_bench_tracker.hpp"
 #include "tests/bench/bench_commands.hpp"
+#include "tests/bench/domain_sets.hpp"
 #include "tests/synth/generator.hpp"
 
 namespace stridecam::bench {
@@ -41,6 +43,8 @@ struct BenchOptions {
   unsigned seed = 1;
   std::uint64_t tracker_seed = TrackerConfig{}.seed;
   bool tracker_input = true;  // --input truth: the clip's truth joints with simulated noise
+  std::string set;            // the domain's dev or holdout set instead of a scenario
+  fs::path clip_dir;          // a set's clip (already rendered)
 };
 
 struct ScenarioResult {
@@ -141,7 +145,7 @@ void print_uncalibrated(const std::vector<TrackedFrame>& tracked, const Analysis
 }
 
 Result<ScenarioResult> run_scenario(const BenchOptions& o) {
-  auto dir = clip_for(o);
+  auto dir = o.clip_dir.empty() ? clip_for(o) : Result<fs::path>(o.clip_dir);
   if (!dir) return dir.status();
   AnalysisTruth truth;
   STRIDECAM_RETURN_IF_ERROR(load_analysis_truth(dir.value(), &truth));
@@ -255,7 +259,7 @@ int usage() {
       stderr,
       "usage: stridecam-bench analysis [--scenario NAME|all] [--seconds S] "
       "[--input tracker|truth] [--joint-noise-px X] [--angle-noise-deg X] [--seed N]\n"
-      "                                [--tracker-seed S]\n"
+      "                                [--tracker-seed S] [--set dev|holdout]\n"
       "  --seed N          the simulated noise's seed (--input truth)\n"
       "  --tracker-seed S  the tracker's random sequence (--input tracker; default %llu)\n",
       static_cast<unsigned long long>(TrackerConfig{}.seed));
@@ -266,12 +270,15 @@ int usage() {
 
 int run_analysis_bench(int argc, char** argv) {
   BenchOptions o;
+  bool scenario_given = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (i + 1 >= argc) return usage();
     const char* v = argv[++i];
     if (a == "--scenario")
-      o.scenario = v;
+      o.scenario = v, scenario_given = true;
+    else if (a == "--set")
+      o.set = v;
     else if (a == "--seconds")
       o.seconds = std::atof(v);
     else if (a == "--joint-noise-px")
@@ -288,6 +295,8 @@ int run_analysis_bench(int argc, char** argv) {
     else
       return usage();
   }
+  // Neither a scenario nor a set: the domain's holdout set (issue 22).
+  if (!scenario_given && o.set.empty()) o.set = "holdout";
   if (o.tracker_input) {
     std::printf(
         "input: the generator's video through the segmenter and the tracker (real "
@@ -300,7 +309,19 @@ int run_analysis_bench(int argc, char** argv) {
         o.joint_noise_px, o.angle_noise_deg);
   }
   std::vector<std::string> names;
-  if (o.scenario == "all") {
+  std::vector<SetClip> set_clips;
+  if (!o.set.empty()) {
+    auto clips = prepare_set(o.set);
+    if (!clips) {
+      std::fprintf(stderr, "stridecam-bench analysis: %.*s\n",
+                   static_cast<int>(clips.status().message().size()),
+                   clips.status().message().data());
+      return 1;
+    }
+    set_clips = clips.value();
+    for (const SetClip& c : set_clips)
+      names.push_back(c.name);
+  } else if (o.scenario == "all") {
     for (const auto& s : synth::scenarios())
       names.push_back(s.name);
   } else {
@@ -309,17 +330,39 @@ int run_analysis_bench(int argc, char** argv) {
   ScenarioResult worst;
   int count = 0;
   double mae_sum = 0;
+  std::vector<ScenarioResult> results;
+  int failed_clips = 0;
   for (const std::string& name : names) {
     BenchOptions one = o;
     one.scenario = name;
-    auto r = run_scenario(one);
+    std::optional<UnpackedClip> unpacked;
+    if (!set_clips.empty()) {
+      one.clip_dir = set_clips[results.size()].dir;
+      unpacked.emplace(set_clips[results.size()]);
+    }
+    auto r = unpacked && !unpacked->status().is_ok() ? Result<ScenarioResult>(unpacked->status())
+                                                     : run_scenario(one);
     if (!r) {
       std::fprintf(stderr, "stridecam-bench analysis: %s: %.*s\n", name.c_str(),
                    static_cast<int>(r.status().message().size()), r.status().message().data());
-      return 1;
+      AnalysisTruth truth;
+      if (set_clips.empty() || !load_analysis_truth(one.clip_dir, &truth)) return 1;
+      // A set's clip the pipeline gives up on: every event missed, no MAE.
+      ScenarioResult failed;
+      failed.event_mae_ms = std::nan("");
+      failed.missed = static_cast<int>(truth.events.size());
+      results.push_back(failed);
+      worst.missed += failed.missed;
+      ++failed_clips;
+      continue;
     }
-    ++count;
-    mae_sum += r->event_mae_ms;
+    results.push_back(r.value());
+    if (set_clips.empty() || std::isfinite(r->event_mae_ms)) {  // NaN: no event matched
+      ++count;
+      mae_sum += r->event_mae_ms;
+    } else {
+      ++failed_clips;
+    }
     worst.missed += r->missed;
     worst.false_events += r->false_events;
     worst.stride_freq_err_pct = std::max(worst.stride_freq_err_pct, r->stride_freq_err_pct);
@@ -330,6 +373,25 @@ int run_analysis_bench(int argc, char** argv) {
     worst.stride_len_est_err_pct =
         std::max(worst.stride_len_est_err_pct, r->stride_len_est_err_pct);
   }
+  if (!set_clips.empty()) {
+    std::printf("set %s:\n  %-11s %-13s %-11s %-6s %-12s %8s %6s %6s %9s %9s\n", o.set.c_str(),
+                "clip", "trial", "encoding", "scene", "body", "mae_ms", "missed", "false",
+                "contact_%", "flight_%");
+    std::vector<double> mae;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      const SetClip& c = set_clips[i];
+      const ScenarioResult& r = results[i];
+      std::printf("  %-11s %-13s %-11s %-6s %-12s %8.2f %6d %6d %9.2f %9.2f\n", c.name.c_str(),
+                  c.trial.c_str(), c.encoding.c_str(), c.scene_kind.c_str(), c.body_kind.c_str(),
+                  r.event_mae_ms, r.missed, r.false_events, r.contact_err_pct, r.flight_err_pct);
+      mae.push_back(r.event_mae_ms);
+    }
+    print_axis_breakdown(set_clips, mae, "event_mae_ms", false);
+    std::printf(
+        "  %d of %zu clips gave no analysis or matched no event (their events count as missed; "
+        "MAE is the mean over the others)\n",
+        failed_clips, set_clips.size());
+  }
   if (count > 1) {
     std::printf("(all scenarios: mean MAE, summed counts, worst errors; duty factor %.2f%%)\n",
                 worst.duty_err_pct);
@@ -338,9 +400,9 @@ int run_analysis_bench(int argc, char** argv) {
       "analysis event_mae_ms=%.2f missed=%d false=%d stride_freq_err_pct=%.2f "
       "contact_err_pct=%.2f flight_err_pct=%.2f stride_len_err_pct=%.2f "
       "stride_len_est_err_pct=%.2f\n",
-      mae_sum / count, worst.missed, worst.false_events, worst.stride_freq_err_pct,
-      worst.contact_err_pct, worst.flight_err_pct, worst.stride_len_err_pct,
-      worst.stride_len_est_err_pct);
+      count > 0 ? mae_sum / count : std::nan(""), worst.missed, worst.false_events,
+      worst.stride_freq_err_pct, worst.contact_err_pct, worst.flight_err_pct,
+      worst.stride_len_err_pct, worst.stride_len_est_err_pct);
   return 0;
 }
 
