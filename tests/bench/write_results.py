@@ -8,7 +8,7 @@ benchmarks' own output, so no figure in either is typed by hand.
 With --set NAME (repeatable, e.g. --set dev --set holdout) every benchmark
 runs with `--set NAME`, and files are read as seg-NAME.txt etc.; each set gets
 its own sections and its own column in the README's table. Without --set the
-benchmarks run as they are (one unnamed set). A missing output file is
+benchmarks run over the generator's fixed scenarios (`--scenario all`). A missing output file is
 reported in results.md and skipped, not an error.
 
 The parsers read the lines the benchmarks print (tests/bench/*_report.cpp,
@@ -26,7 +26,7 @@ import sys
 BENCHES = [  # (name, file stem, bench arguments)
     ("segmentation", "seg", ["segmentation"]),
     ("tracking", "tracking", ["tracking"]),
-    ("analysis", "analysis", ["analysis", "--scenario", "all"]),
+    ("analysis", "analysis", ["analysis"]),
 ]
 PROGRESS_RE = re.compile(r"[a-z-]+ bench: rendering \S+ \.\.\.\n")
 BEGIN = "<!-- results:begin -->"
@@ -315,12 +315,20 @@ PARSERS = {"segmentation": (parse_segmentation, segmentation_md),
 
 COMMANDS = {"segmentation": "stridecam-bench segmentation",
             "tracking": "stridecam-bench tracking",
-            "analysis": "stridecam-bench analysis --scenario all"}
+            "analysis": "stridecam-bench analysis"}
+
+
+def set_arguments(set_name):
+    """A set of the randomised domain (dev, holdout); "scenarios" (or none):
+    the generator's fixed scenarios."""
+    if set_name in ("", "scenarios"):
+        return ["--scenario", "all"]
+    return ["--set", set_name]
 
 
 def load(args, set_name, stem, bench_args):
     if args.bench:
-        cmd = [args.bench] + bench_args + (["--set", set_name] if set_name else [])
+        cmd = [args.bench] + bench_args + set_arguments(set_name)
         print("running: " + " ".join(cmd), file=sys.stderr)
         run = subprocess.run(cmd, stdout=subprocess.PIPE, text=True)  # progress stays on stderr
         if run.returncode != 0:
@@ -387,7 +395,7 @@ def main():
     for set_name, res in results.items():
         prefix = f"{set_name}: " if set_name else ""
         for name, _, _ in BENCHES:
-            cmd = COMMANDS[name] + (f" --set {set_name}" if set_name else "")
+            cmd = " ".join([COMMANDS[name]] + set_arguments(set_name))
             md.append(f"## {prefix}{name} (`{cmd}`)")
             md.append("")
             p = res[name]
