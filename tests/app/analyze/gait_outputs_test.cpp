@@ -19,13 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 double json_number(const std::string& text, const std::string& key) {
   const auto at = text.find("\"" + key + "\": ");
   if (at == std::string::npos) return NAN;
@@ -93,7 +86,7 @@ TEST(GaitOutputs, WritesTheContractFilesAndAReport) {
   for (const auto& e : fs::directory_iterator(dir))
     EXPECT_NE(e.path().filename().string()[0], '.') << "left over: " << e.path();
 
-  std::istringstream angles(slurp(fs::path(dir) / "angles.csv"));
+  std::istringstream angles(stridecam::testing::read_file(fs::path(dir) / "angles.csv"));
   std::string line;
   std::getline(angles, line);
   EXPECT_EQ(line,
@@ -104,13 +97,13 @@ TEST(GaitOutputs, WritesTheContractFilesAndAReport) {
     ++rows;
   EXPECT_EQ(rows, static_cast<int>(clip.frames.size()));
 
-  const std::string events = slurp(fs::path(dir) / "events.csv");
+  const std::string events = stridecam::testing::read_file(fs::path(dir) / "events.csv");
   EXPECT_EQ(events.rfind("side,event,frame,time_s\n", 0), 0U);
   EXPECT_NE(events.find("r,foot_strike,"), std::string::npos);
   EXPECT_NE(events.find("l,toe_off,"), std::string::npos);
   EXPECT_EQ(r->events, static_cast<int>(std::count(events.begin(), events.end(), '\n')) - 1);
 
-  const std::string summary = slurp(fs::path(dir) / "summary.json");
+  const std::string summary = stridecam::testing::read_file(fs::path(dir) / "summary.json");
   for (const char* key :
        {"fps", "frames", "valid_frames", "strides", "stride_frequency_hz", "cadence_spm",
         "stride_length_m", "contact_time_s", "flight_time_s", "duty_factor", "stride_angle_deg",
@@ -134,7 +127,7 @@ TEST(GaitOutputs, WritesTheContractFilesAndAReport) {
               std::atan(4 * h / json_number(summary, "step_length_m")) * 180 / M_PI, 0.01);
   EXPECT_NEAR(json_number(summary, "contact_time_s"), 0.233, 0.233 * 0.05);
 
-  const std::string html = slurp(fs::path(dir) / "report.html");
+  const std::string html = stridecam::testing::read_file(fs::path(dir) / "report.html");
   EXPECT_NE(html.find("<table id=\"parameters\">"), std::string::npos);
   EXPECT_EQ(html.find("<script"), std::string::npos);
   EXPECT_NE(html.find("<svg xmlns=\"http://www.w3.org/2000/svg\""), std::string::npos);
@@ -209,7 +202,7 @@ TEST(GaitOutputs, AWholeStepWithoutACompleteStrideGivesItsTimingAgainstTheForceP
   auto r = write_gait_outputs(clip.frames, scene_for(clip), dir);
   ASSERT_TRUE(r.is_ok()) << r.status().message();
   EXPECT_EQ(r->strides, 0);
-  const std::string summary = slurp(fs::path(dir) / "summary.json");
+  const std::string summary = stridecam::testing::read_file(fs::path(dir) / "summary.json");
   EXPECT_EQ(json_number(summary, "strides"), 0);
   EXPECT_EQ(json_number(summary, "steps"), 1);
   // The markers put this trial's right strikes 19 ms before the plate's
@@ -225,7 +218,7 @@ TEST(GaitOutputs, AWholeStepWithoutACompleteStrideGivesItsTimingAgainstTheForceP
               json_number(summary, "contact_time_s") / json_number(summary, "stride_time_s"), 1e-3);
   EXPECT_NE(summary.find("no complete stride in the video"), std::string::npos);
   EXPECT_NE(summary.find("\"per_stride\": []"), std::string::npos);
-  const std::string html = slurp(fs::path(dir) / "report.html");
+  const std::string html = stridecam::testing::read_file(fs::path(dir) / "report.html");
   EXPECT_NE(html.find("<td>Whole steps</td><td>1</td><td>0</td><td>1</td>"), std::string::npos);
   EXPECT_NE(html.find("over whole steps"), std::string::npos);
   EXPECT_NE(html.find("id=\"no-curves\""), std::string::npos);
@@ -240,7 +233,7 @@ TEST(GaitOutputs, OvergroundRunningReportsNoTreadmillParameters) {
   scene.px_per_m = clip.px_per_m;
   auto r = write_gait_outputs(clip.frames, scene, dir);
   ASSERT_TRUE(r.is_ok()) << r.status().message();
-  const std::string summary = slurp(fs::path(dir) / "summary.json");
+  const std::string summary = stridecam::testing::read_file(fs::path(dir) / "summary.json");
   EXPECT_NE(summary.find("\"treadmill\": false"), std::string::npos);
   EXPECT_NE(summary.find("\"belt_speed_mps\": null"), std::string::npos);
   EXPECT_NE(summary.find("\"stride_length_m\": null"), std::string::npos);

@@ -21,13 +21,6 @@ using namespace stridecam::device::testing;
 using stridecam::testing::fresh_test_dir;
 constexpr std::int64_t kMs = 1'000'000;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 TEST(DeviceSession, CameraLostMidSessionIsSavedAndTheDeviceReturnsToIdle) {
   GeneratedCameraSettings cam_settings;
   cam_settings.fps = 500;
@@ -63,11 +56,12 @@ TEST(DeviceSession, CameraLostMidSessionIsSavedAndTheDeviceReturnsToIdle) {
 
   const auto sessions = store.committed_sessions();
   ASSERT_EQ(sessions.size(), 1u) << recorder.last_error().message();
-  const std::string events = slurp(sessions[0] + "/device_events.csv");
+  const std::string events = stridecam::testing::read_file(sessions[0] + "/device_events.csv");
   EXPECT_NE(events.find("camera_lost,\"the camera was disconnected\""), std::string::npos)
       << events;
-  EXPECT_NE(slurp(sessions[0] + "/summary.json").find("\"end\": \"camera_lost\""),
-            std::string::npos);
+  EXPECT_NE(
+      stridecam::testing::read_file(sessions[0] + "/summary.json").find("\"end\": \"camera_lost\""),
+      std::string::npos);
   ASSERT_TRUE(wait_for([&] { return link.ends.load() == 1; }));
   EXPECT_TRUE(link.event_seen[static_cast<int>(DeviceEventKind::kCameraLost)].load());
 

@@ -56,10 +56,6 @@ constexpr double kPace = 1.0;
 // made 12 s long: 10 s of running, 26 complete strides (13 of each foot).
 constexpr double kClipSeconds = 12.0;
 
-std::string slurp(const std::filesystem::path& path) {
-  return stridecam::testing::read_file(path.string());
-}
-
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
   std::stringstream ss(text);
@@ -98,13 +94,13 @@ const Clip& clip() {
     out->empty_frames = static_cast<int>(std::lround(options->empty_s * options->fps));
     out->status = synth::generate_clip(options.value(), out->dir);
     if (!out->status) return out;
-    const std::string summary = slurp(out->dir / "summary.json");
+    const std::string summary = stridecam::testing::read_file(out->dir / "summary.json");
     // The generator's top-level "strides" counts gait cycles (the fewer of the
     // two sides); the device, like `analyze`, counts every stride of either foot.
     out->truth_strides = json_number(summary.substr(summary.find("\"r\": {")), "strides") +
                          json_number(summary.substr(summary.find("\"l\": {")), "strides");
     out->truth_frequency_hz = json_number(summary, "stride_frequency_hz");
-    out->truth_events = lines_of(slurp(out->dir / "events.csv"));
+    out->truth_events = lines_of(stridecam::testing::read_file(out->dir / "events.csv"));
     return out;
   }();
   return *c;
@@ -250,17 +246,19 @@ TEST(DeviceTracking, PressLearnTrackPressStreamsAndStoresTheStrides) {
   const auto sessions = store.committed_sessions();
   ASSERT_EQ(sessions.size(), 1u) << recorder.last_error().message();
   const std::filesystem::path dir = sessions[0];
-  const auto events = lines_of(slurp(dir / "events.csv"));
+  const auto events = lines_of(stridecam::testing::read_file(dir / "events.csv"));
   ASSERT_FALSE(events.empty());
   EXPECT_EQ(events[0], "side,event,frame,time_s");
   EXPECT_EQ(events.size() - 1, phone.gait_events);
-  const auto strides = lines_of(slurp(dir / "strides.csv"));
+  const auto strides = lines_of(stridecam::testing::read_file(dir / "strides.csv"));
   EXPECT_EQ(strides.size() - 1, phone.strides);
-  const std::string json = slurp(dir / "summary.json");
+  const std::string json = stridecam::testing::read_file(dir / "summary.json");
   EXPECT_EQ(json_number(json, "strides"), phone.strides) << json;
   EXPECT_NEAR(json_number(json, "stride_frequency_hz"), phone_hz, 1e-3) << json;
-  EXPECT_NE(slurp(dir / "device_events.csv").find("model_ready"), std::string::npos);
-  EXPECT_NE(slurp(dir / "model.txt").find("stridecam-body-model 1"), std::string::npos);
+  EXPECT_NE(stridecam::testing::read_file(dir / "device_events.csv").find("model_ready"),
+            std::string::npos);
+  EXPECT_NE(stridecam::testing::read_file(dir / "model.txt").find("stridecam-body-model 1"),
+            std::string::npos);
 
   // Every stored strike lies near a truth strike of the same side.
   int matched = 0, strikes = 0;

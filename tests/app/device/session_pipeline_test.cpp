@@ -20,13 +20,6 @@ namespace {
 using namespace stridecam::device::testing;
 using stridecam::testing::fresh_test_dir;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 std::uint64_t lines_of(const std::string& text) {
   std::uint64_t n = 0;
   for (char c : text)
@@ -80,10 +73,12 @@ TEST(SessionPipeline, SteadyStateAllocatesNothingOver1200Frames) {
   EXPECT_EQ(recorder.frames_recorded() + summary.counters.storage_frames_dropped,
             summary.counters.frames_processed);
   EXPECT_FALSE(recorder.last_session_dir().empty()) << recorder.last_error().message();
-  const std::string angles = slurp(recorder.last_session_dir() + "/angles.csv");
+  const std::string angles =
+      stridecam::testing::read_file(recorder.last_session_dir() + "/angles.csv");
   EXPECT_EQ(lines_of(angles), recorder.frames_recorded() + 1);
   EXPECT_EQ(angles.substr(0, 20), "frame,time_s,valid,t");
-  EXPECT_NE(slurp(recorder.last_session_dir() + "/device_events.csv").find("model_ready"),
+  EXPECT_NE(stridecam::testing::read_file(recorder.last_session_dir() + "/device_events.csv")
+                .find("model_ready"),
             std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(recorder.last_session_dir() + "/model.txt"));
   EXPECT_EQ(camera.exposure_locks(), 1);
@@ -168,12 +163,14 @@ TEST(SessionPipeline, FullDiskStopsRecordingNotTracking) {
       << "the phone is told";
   EXPECT_EQ(recorder.last_error().code(), StatusCode::kResourceExhausted);
   ASSERT_FALSE(recorder.last_session_dir().empty()) << "the summary still commits the folder";
-  const std::string angles = slurp(recorder.last_session_dir() + "/angles.csv");
+  const std::string angles =
+      stridecam::testing::read_file(recorder.last_session_dir() + "/angles.csv");
   ASSERT_FALSE(angles.empty());
   EXPECT_EQ(angles.back(), '\n') << "the file ends on a whole row";
   EXPECT_EQ(lines_of(angles), recorder.frames_recorded() + 1);
   EXPECT_LT(recorder.frames_recorded(), summary.counters.frames_processed);
-  EXPECT_NE(slurp(recorder.last_session_dir() + "/summary.json").find("\"storage_full\": true"),
+  EXPECT_NE(stridecam::testing::read_file(recorder.last_session_dir() + "/summary.json")
+                .find("\"storage_full\": true"),
             std::string::npos);
   EXPECT_EQ(disk.free_bytes(), 0u);
 }

@@ -11,28 +11,21 @@
 namespace stridecam {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 TEST(BufferedAppender, RecordsReachTheFileOnlyOnFlush) {
   const std::string dir = testing::fresh_test_dir("buffered_appender_flush");
   BufferedAppender out(std::make_unique<PosixAppendFile>(), 64);
   ASSERT_TRUE(out.open(dir + "/a.csv").is_ok());
   ASSERT_TRUE(out.append("one\n").is_ok());
-  EXPECT_EQ(slurp(dir + "/a.csv"), "");
+  EXPECT_EQ(stridecam::testing::read_file(dir + "/a.csv"), "");
   ASSERT_TRUE(out.flush().is_ok());
-  EXPECT_EQ(slurp(dir + "/a.csv"), "one\n");
+  EXPECT_EQ(stridecam::testing::read_file(dir + "/a.csv"), "one\n");
   // A record that does not fit the buffer's rest flushes what is there first.
   const std::string big(61, 'x');
   ASSERT_TRUE(out.append("two\n").is_ok());
   ASSERT_TRUE(out.append(big).is_ok());
-  EXPECT_EQ(slurp(dir + "/a.csv"), "one\ntwo\n");
+  EXPECT_EQ(stridecam::testing::read_file(dir + "/a.csv"), "one\ntwo\n");
   ASSERT_TRUE(out.close().is_ok());
-  EXPECT_EQ(slurp(dir + "/a.csv"), "one\ntwo\n" + big);
+  EXPECT_EQ(stridecam::testing::read_file(dir + "/a.csv"), "one\ntwo\n" + big);
   EXPECT_EQ(out.records_written(), 3u);
 }
 
@@ -53,7 +46,7 @@ TEST(BufferedAppender, FullDiskStopsAtARecordBoundaryAndRefusesTheRest) {
   }
   (void)out.close();
   EXPECT_TRUE(out.disk_full());
-  const std::string text = slurp(dir + "/a.csv");
+  const std::string text = stridecam::testing::read_file(dir + "/a.csv");
   EXPECT_EQ(text.size() % 4, 0u) << "the torn record was cut off";
   EXPECT_EQ(text.size(), 24u);
   EXPECT_EQ(out.records_written(), 6u);

@@ -11,13 +11,6 @@
 namespace stridecam {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 void append(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary | std::ios::app) << text;
 }
@@ -28,12 +21,12 @@ TEST(SessionStore, CommitRenamesThePartialFolderWithItsSummary) {
   auto dir = store.begin_session("board = rpi4\n");
   ASSERT_TRUE(dir.is_ok()) << dir.status().message();
   EXPECT_EQ(std::filesystem::path(dir.value()).filename(), "session-000001.partial");
-  EXPECT_EQ(slurp(dir.value() + "/config.txt"), "board = rpi4\n");
+  EXPECT_EQ(stridecam::testing::read_file(dir.value() + "/config.txt"), "board = rpi4\n");
   EXPECT_TRUE(store.committed_sessions().empty()) << "an open session is not complete";
   auto done = store.commit_session(dir.value(), "{}\n");
   ASSERT_TRUE(done.is_ok()) << done.status().message();
   EXPECT_EQ(std::filesystem::path(done.value()).filename(), "session-000001");
-  EXPECT_EQ(slurp(done.value() + "/summary.json"), "{}\n");
+  EXPECT_EQ(stridecam::testing::read_file(done.value() + "/summary.json"), "{}\n");
   EXPECT_FALSE(std::filesystem::exists(dir.value()));
   auto second = store.begin_session("");
   ASSERT_TRUE(second.is_ok());
@@ -49,7 +42,7 @@ TEST(SessionStore, RecoveryKeepsWhatWasFlushedCutsTheTornRowAndLeavesOthersAlone
   append(first.value() + "/angles.csv", "frame,x\n0,1\n1,2\n");
   auto committed = store.commit_session(first.value(), "{\"ok\": 1}\n");
   ASSERT_TRUE(committed.is_ok());
-  const std::string first_angles = slurp(committed.value() + "/angles.csv");
+  const std::string first_angles = stridecam::testing::read_file(committed.value() + "/angles.csv");
 
   auto interrupted = store.begin_session("b\n");
   ASSERT_TRUE(interrupted.is_ok());
@@ -68,10 +61,10 @@ TEST(SessionStore, RecoveryKeepsWhatWasFlushedCutsTheTornRowAndLeavesOthersAlone
   EXPECT_EQ(std::filesystem::path(r.dir).filename(), "session-000002");
   EXPECT_EQ(r.bytes_cut, 2u);
   EXPECT_EQ(r.csv_rows, 4u);  // 3 angle rows + 1 event row
-  EXPECT_EQ(slurp(r.dir + "/angles.csv"), "frame,x\n0,1\n1,2\n2,3\n");
-  EXPECT_EQ(slurp(r.dir + "/summary.json"), "{\"recovered\": true}\n");
-  EXPECT_EQ(slurp(committed.value() + "/angles.csv"), first_angles);
-  EXPECT_EQ(slurp(committed.value() + "/summary.json"), "{\"ok\": 1}\n");
+  EXPECT_EQ(stridecam::testing::read_file(r.dir + "/angles.csv"), "frame,x\n0,1\n1,2\n2,3\n");
+  EXPECT_EQ(stridecam::testing::read_file(r.dir + "/summary.json"), "{\"recovered\": true}\n");
+  EXPECT_EQ(stridecam::testing::read_file(committed.value() + "/angles.csv"), first_angles);
+  EXPECT_EQ(stridecam::testing::read_file(committed.value() + "/summary.json"), "{\"ok\": 1}\n");
   EXPECT_EQ(store.committed_sessions().size(), 2u);
   auto again = store.recover_interrupted([](const std::string&) { return std::string(); });
   ASSERT_TRUE(again.is_ok());
@@ -91,8 +84,10 @@ TEST(SessionStore, RecoveryOfAHeaderWithoutItsNewlineKeepsTheHeader) {
   ASSERT_TRUE(recovered.is_ok()) << recovered.status().message();
   ASSERT_EQ(recovered->size(), 1u);
   const RecoveredSession& r = recovered->front();
-  EXPECT_EQ(slurp(r.dir + "/angles.csv"), header + "\n") << "a valid CSV: its header, no rows";
-  EXPECT_EQ(slurp(r.dir + "/events.csv"), "time_s,event\n") << "a torn data row is still cut";
+  EXPECT_EQ(stridecam::testing::read_file(r.dir + "/angles.csv"), header + "\n")
+      << "a valid CSV: its header, no rows";
+  EXPECT_EQ(stridecam::testing::read_file(r.dir + "/events.csv"), "time_s,event\n")
+      << "a torn data row is still cut";
   EXPECT_EQ(r.csv_rows, 0u);
   EXPECT_EQ(r.bytes_cut, 7u);
 }
@@ -102,9 +97,9 @@ TEST(TrimTornCsv, AnEmptyFileStaysEmptyAndACompleteOneUntouched) {
   append(dir + "/empty.csv", "");
   append(dir + "/whole.csv", "a,b\n1,2\n");
   EXPECT_EQ(trim_torn_csv(dir + "/empty.csv").value(), 0u);
-  EXPECT_EQ(slurp(dir + "/empty.csv"), "");
+  EXPECT_EQ(stridecam::testing::read_file(dir + "/empty.csv"), "");
   EXPECT_EQ(trim_torn_csv(dir + "/whole.csv").value(), 0u);
-  EXPECT_EQ(slurp(dir + "/whole.csv"), "a,b\n1,2\n");
+  EXPECT_EQ(stridecam::testing::read_file(dir + "/whole.csv"), "a,b\n1,2\n");
 }
 
 TEST(TrimTornTail, FileWithoutNewlineBecomesEmpty) {
@@ -113,7 +108,7 @@ TEST(TrimTornTail, FileWithoutNewlineBecomesEmpty) {
   auto cut = trim_torn_tail(dir + "/x.csv");
   ASSERT_TRUE(cut.is_ok());
   EXPECT_EQ(cut.value(), 10u);
-  EXPECT_EQ(slurp(dir + "/x.csv"), "");
+  EXPECT_EQ(stridecam::testing::read_file(dir + "/x.csv"), "");
 }
 
 }  // namespace
