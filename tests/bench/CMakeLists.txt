@@ -21,10 +21,9 @@ target_compile_definitions(stridecam-bench PRIVATE
 add_executable(stridecam-bench-segmentation-cg
   segmentation_callgrind.cpp
   side_by_side.cpp
-  y4m_luma_reader.cpp
 )
 target_link_libraries(stridecam-bench-segmentation-cg PRIVATE
-  stridecam_segment stridecam_allocation_guard stridecam::opencv_video)
+  stridecam_segment stridecam_y4m stridecam_allocation_guard stridecam::opencv_video)
 
 include(analysis_bench.cmake)
 include(tracking_bench.cmake)

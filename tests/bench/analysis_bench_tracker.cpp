@@ -1,6 +1,7 @@
 #include "tests/bench/analysis_bench_tracker.hpp"
 
 #include "app/analyze/frame_tracking.hpp"
+#include "drivers/camera/y4m_file_source.hpp"
 #include "tests/bench/tracking_bench_io.hpp"
 
 namespace stridecam::bench {
@@ -9,13 +10,13 @@ namespace stridecam::bench {
 // the clip's y4m.
 Result<TrackedClip> track_clip(const std::filesystem::path& dir, double fps, int width, int height,
                                std::uint64_t tracker_seed) {
-  tracking::Y4mLumaReader video;  // the tracking benchmark's reader
-  STRIDECAM_RETURN_IF_ERROR(video.open(dir / "video.y4m"));
+  auto video = Y4mFileSource::open((dir / "video.y4m").string());
+  if (!video) return video.status();
   FrameTracking tracking;
   STRIDECAM_RETURN_IF_ERROR(tracking.configure(AnalyzeOptions{}, width, height, fps, tracker_seed));
   TrackedClip out;
   ConstGrayView luma;
-  while (video.next(&luma))
+  while (tracking::next_luma(*video.value(), &luma))
     STRIDECAM_RETURN_IF_ERROR(tracking.process(luma, out.frames));
   out.facing = tracking.facing();
   return out;

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "drivers/camera/y4m_file_source.hpp"
 #include "tests/bench/side_by_side.hpp"
-#include "tests/bench/y4m_luma_reader.hpp"
 
 namespace stridecam::bench {
 namespace {
@@ -23,27 +23,31 @@ constexpr const char* kUsage =
     "  generator's clips), then measures N frames (default 120)\n";
 
 int measure(const std::string& path, bool mog2, int frames) {
-  Y4mLumaReader reader;
-  if (const Status s = reader.open(path); !s.is_ok()) {
+  auto opened = Y4mFileSource::open(path);
+  if (!opened) {
     std::fprintf(stderr, "stridecam-bench-segmentation-cg: %.*s\n",
-                 static_cast<int>(s.message().size()), s.message().data());
+                 static_cast<int>(opened.status().message().size()),
+                 opened.status().message().data());
     return 1;
   }
+  Y4mFileSource& reader = *opened.value();
+  const VideoInfo& info = reader.info();
   SegmenterConfig config;
-  config.frame_rate_hz = static_cast<float>(reader.fps());
+  config.frame_rate_hz = static_cast<float>(info.fps);
   config.learning_s = 1.5F;
   SideBySide both;
-  if (!both.configure(config, reader.width(), reader.height()).is_ok()) return 1;
+  if (!both.configure(config, info.width, info.height).is_ok()) return 1;
   Segmenter& seg = both.segmenter();
   const int w = seg.processing_width(), h = seg.processing_height();
-  const int in_w = reader.width(), in_h = reader.height();
-  const int warmup = static_cast<int>(2.0 * reader.fps());
+  const int in_w = info.width, in_h = info.height;
+  const int warmup = static_cast<int>(2.0 * info.fps);
   LumaDownsampler downsampler;
   if (!downsampler.configure(in_w, in_h, w, h).is_ok()) return 1;
   std::vector<std::vector<std::uint8_t>> input, small;
   for (int i = 0; i < warmup + frames; ++i) {
-    ConstGrayView luma;
-    if (!reader.next(luma).is_ok()) break;
+    Frame frame;
+    if (!reader.next(frame).is_ok()) break;
+    const ConstGrayView& luma = frame.luma;
     auto& in = input.emplace_back(luma.data, luma.data + static_cast<std::size_t>(in_w) * in_h);
     auto& s = small.emplace_back(static_cast<std::size_t>(w) * h);
     downsampler.run({in.data(), in_w, in_h, in_w}, {s.data(), w, h, w});

@@ -27,6 +27,7 @@
 
 #include "algo/segment/segmenter.hpp"
 #include "algo/track/tracker.hpp"
+#include "drivers/camera/y4m_file_source.hpp"
 #include "tests/bench/bench_commands.hpp"
 #include "tests/bench/tracking_bench_io.hpp"
 #include "tests/bench/tracking_bench_score.hpp"
@@ -149,10 +150,10 @@ Status run_clip(const std::string& name, const std::filesystem::path& dir, const
   STRIDECAM_RETURN_IF_ERROR(read_scene_json(dir / "scene.json", &scene));
   std::vector<AngleRow> truth;
   STRIDECAM_RETURN_IF_ERROR(read_angles_csv(dir / "angles.csv", &truth));
-  Y4mLumaReader video;
-  Y4mLumaReader masks;
-  STRIDECAM_RETURN_IF_ERROR(video.open(dir / "video.y4m"));
-  STRIDECAM_RETURN_IF_ERROR(masks.open(dir / "masks.y4m"));
+  auto video = Y4mFileSource::open((dir / "video.y4m").string());
+  if (!video) return video.status();
+  auto masks = Y4mFileSource::open((dir / "masks.y4m").string());
+  if (!masks) return masks.status();
 
   auto pipeline = std::make_unique<Pipeline>();
   SegmenterConfig seg_config;
@@ -181,7 +182,9 @@ Status run_clip(const std::string& name, const std::filesystem::path& dir, const
   int timed = 0;
   ConstGrayView luma;
   ConstGrayView mask;
-  for (std::size_t f = 0; f < truth.size() && video.next(&luma) && masks.next(&mask); ++f) {
+  for (std::size_t f = 0;
+       f < truth.size() && next_luma(*video.value(), &luma) && next_luma(*masks.value(), &mask);
+       ++f) {
     // Under callgrind: no clock reads (valgrind cannot run the vDSO's rdtscp),
     // and instructions are counted from the runner's first frame on.
     if (o.callgrind && static_cast<int>(f) == scene.empty_frames) CALLGRIND_START_INSTRUMENTATION;

@@ -7,48 +7,10 @@
 
 namespace stridecam::bench::tracking {
 
-Y4mLumaReader::~Y4mLumaReader() {
-  if (file_ != nullptr) std::fclose(file_);
-}
-
-Status Y4mLumaReader::open(const std::filesystem::path& file) {
-  file_ = std::fopen(file.c_str(), "rb");
-  if (file_ == nullptr) {
-    return Status::error(StatusCode::kNotFound, "cannot open %s", file.c_str());
-  }
-  char header[512];
-  if (std::fgets(header, sizeof header, file_) == nullptr ||
-      std::strncmp(header, "YUV4MPEG2", 9) != 0) {
-    return Status::error(StatusCode::kDataLoss, "%s is not a YUV4MPEG2 file", file.c_str());
-  }
-  bool mono = false;
-  for (char* tok = std::strtok(header + 9, " \n"); tok != nullptr;
-       tok = std::strtok(nullptr, " \n")) {
-    if (tok[0] == 'W') width_ = std::atoi(tok + 1);
-    if (tok[0] == 'H') height_ = std::atoi(tok + 1);
-    if (tok[0] == 'C') mono = std::strncmp(tok, "Cmono", 5) == 0;
-  }
-  if (width_ <= 0 || height_ <= 0) {
-    return Status::error(StatusCode::kDataLoss, "%s has no frame size", file.c_str());
-  }
-  const auto pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
-  chroma_bytes_ = mono ? 0
-                       : 2 * (static_cast<std::size_t>((width_ + 1) / 2) *
-                              static_cast<std::size_t>((height_ + 1) / 2));
-  luma_.resize(pixels);
-  skip_.resize(chroma_bytes_);
-  return Status::ok();
-}
-
-bool Y4mLumaReader::next(ConstGrayView* luma) {
-  char line[256];
-  if (file_ == nullptr || std::fgets(line, sizeof line, file_) == nullptr) return false;
-  if (std::strncmp(line, "FRAME", 5) != 0) return false;
-  if (std::fread(luma_.data(), 1, luma_.size(), file_) != luma_.size()) return false;
-  if (chroma_bytes_ > 0 && std::fread(skip_.data(), 1, chroma_bytes_, file_) != chroma_bytes_) {
-    return false;
-  }
-  *luma = {luma_.data(), width_, height_, width_};
+bool next_luma(FrameSource& source, ConstGrayView* luma) {
+  Frame frame;
+  if (!source.next(frame).is_ok()) return false;
+  *luma = frame.luma;
   return true;
 }
 

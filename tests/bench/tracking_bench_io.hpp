@@ -11,30 +11,13 @@
 
 #include "algo/core/image_view.hpp"
 #include "algo/core/status.hpp"
+#include "drivers/camera/frame_source.hpp"
 
 namespace stridecam::bench::tracking {
 
-class Y4mLumaReader {
- public:
-  Y4mLumaReader() = default;
-  Y4mLumaReader(const Y4mLumaReader&) = delete;
-  Y4mLumaReader& operator=(const Y4mLumaReader&) = delete;
-  ~Y4mLumaReader();
-
-  Status open(const std::filesystem::path& file);
-  // Reads the next frame's Y plane; false at the end of the file.
-  bool next(ConstGrayView* luma);
-  int width() const { return width_; }
-  int height() const { return height_; }
-
- private:
-  std::FILE* file_ = nullptr;
-  int width_ = 0;
-  int height_ = 0;
-  std::size_t chroma_bytes_ = 0;
-  std::vector<std::uint8_t> luma_;
-  std::vector<std::uint8_t> skip_;
-};
+// The next frame's Y plane from a clip's .y4m; false at its end (or on a
+// corrupt frame, which ends the clip as the benchmarks read it).
+bool next_luma(FrameSource& source, ConstGrayView* luma);
 
 // One row of angles.csv: valid flag and the 14 angle columns in file order
 // (trunk, pelvis, r_thigh, l_thigh, r_shank, l_shank, r_foot, l_foot, r_hip,
