@@ -27,11 +27,6 @@ const char* angle_name(AngleColumn c) {
   return kNames[c];
 }
 
-const char* angles_csv_header() {
-  return "frame,time_s,valid,trunk,pelvis,r_thigh,l_thigh,r_shank,l_shank,r_foot,l_foot,r_hip,"
-         "l_hip,r_knee,l_knee,r_ankle,l_ankle";
-}
-
 Angles compute_angles(const PointSet& p) {
   Angles a{};
   const Eigen::Vector2d hip_mid = 0.5 * (p[kRHip] + p[kLHip]);

@@ -32,7 +32,4 @@ const char* angle_name(AngleColumn c);
 
 Angles compute_angles(const PointSet& p);
 
-// The contract's angles.csv header line (without newline).
-const char* angles_csv_header();
-
 }  // namespace stridecam::synth

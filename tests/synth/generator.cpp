@@ -9,6 +9,7 @@
 #include <opencv2/videoio.hpp>
 #endif
 
+#include "app/contract/angles_csv.hpp"
 #include "tests/synth/clip_renderer.hpp"
 #include "tests/synth/domain.hpp"
 #include "tests/synth/truth_files.hpp"
@@ -131,7 +132,8 @@ Status generate_clip(const ClipOptions& o, const std::filesystem::path& dir, Cli
         std::fopen((dir / "joints.csv").c_str(), "w"), &std::fclose);
     if (!angles || !joints)
       return Status::error(StatusCode::kIoError, "cannot write into '%s'", dir.c_str());
-    std::fprintf(angles.get(), "%s\n", angles_csv_header());
+    std::fwrite(contract::kAnglesCsvHeader.data(), 1, contract::kAnglesCsvHeader.size(),
+                angles.get());
     std::fprintf(joints.get(), "frame,time_s,valid,neck_x,neck_y,hip_x,hip_y");
     const Point order[] = {kRHip,      kRKnee,  kRAnkle, kRHeel,     kRToe,        kLHip,
                            kLKnee,     kLAnkle, kLHeel,  kLToe,      kLumbosacral, kHead,

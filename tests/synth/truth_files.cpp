@@ -1,5 +1,6 @@
 #include "tests/synth/truth_files.hpp"
 
+#include "app/contract/events_csv.hpp"
 #include "tests/synth/domain.hpp"
 
 #include <cmath>
@@ -70,7 +71,7 @@ Status write_events_csv(const std::filesystem::path& file, const std::vector<Gai
                         double fps) {
   std::FILE* f = std::fopen(file.c_str(), "w");
   if (!f) return Status::error(StatusCode::kIoError, "cannot write '%s'", file.c_str());
-  std::fprintf(f, "side,event,frame,time_s\n");
+  std::fwrite(contract::kEventsCsvHeader.data(), 1, contract::kEventsCsvHeader.size(), f);
   for (const GaitEvent& e : ev)
     std::fprintf(f, "%c,%s,%ld,%.6f\n", e.side == kRight ? 'r' : 'l',
                  e.foot_strike ? "foot_strike" : "toe_off", std::lround(e.time_s * fps), e.time_s);
