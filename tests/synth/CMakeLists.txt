@@ -6,7 +6,7 @@ add_library(stridecam_synth STATIC
   angles.cpp body.cpp bvh.cpp clip_renderer.cpp domain.cpp fukuchi.cpp generator.cpp
   loop.cpp motion.cpp motion_csv.cpp scenarios.cpp scene.cpp scene_domain.cpp truth_files.cpp upper_body.cpp
   validate.cpp y4m_writer.cpp)
-target_link_libraries(stridecam_synth PUBLIC stridecam_core stridecam_contract Eigen3::Eigen stridecam::opencv_core
+target_link_libraries(stridecam_synth PUBLIC stridecam_core stridecam_body stridecam_contract Eigen3::Eigen stridecam::opencv_core
   stridecam::opencv_imgproc)
 target_compile_definitions(stridecam_synth PRIVATE STRIDECAM_SHARED_DIR="${STRIDECAM_SHARED_DIR}")
 if(NOT STRIDECAM_OFFLINE_TOOLS)

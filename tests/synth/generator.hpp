@@ -18,12 +18,14 @@
 #include <string_view>
 #include <vector>
 
+#include "algo/body/body_model.hpp"
 #include "algo/core/status.hpp"
 #include "tests/synth/look.hpp"
 
 namespace stridecam::synth {
 
-enum class Facing : std::uint8_t { kRight, kLeft };
+// The runner faces the way the product names it (algo/body): right or left.
+using stridecam::Facing;
 enum class VideoFormat : std::uint8_t { kMp4, kY4m, kBoth };
 enum class Palette : std::uint8_t { kNormal, kLowContrast };
 enum class BodyStyle : std::uint8_t { kFull, kSimple };  // simple: sticks, no arms/shoes
