@@ -14,6 +14,8 @@ jobs=$(nproc)
 # Compiler cache outside the clone, so a second CI run on the same machine is quick.
 if command -v ccache >/dev/null; then
   export CCACHE_DIR=${CCACHE_DIR:-/var/cache/stridecam/ccache}
+  # Paths below the checkout hash relative to it: a fresh clone elsewhere hits the same cache.
+  export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(pwd)}
   mkdir -p "$CCACHE_DIR"
   launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 else
