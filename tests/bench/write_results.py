@@ -248,7 +248,7 @@ def readme_rows(results):
         worst = min(f1)[1] if f1 else ""
         return f"{kv['f1_min']} ({worst})"
 
-    add("segmentation F1, lowest scenario", "segmentation", seg_min)
+    add("segmentation F1, lowest clip", "segmentation", seg_min)
     def where(p, pattern, col, value):
         """'scenario angle' whose `col` prints as `value`, among angles matching pattern."""
         for s in p["scenarios"]:
@@ -272,9 +272,9 @@ def readme_rows(results):
 
     add("tracking: lowest Pearson r of thigh, shank, foot", "tracking",
         tr_where("r_min", r"thigh|shank|foot", "r"))
-    add("tracking: worst hip / knee / ankle RMSE, first scenario (deg)", "tracking",
+    add("tracking: worst hip / knee / ankle RMSE, first clip (deg)", "tracking",
         first_joints)
-    add("tracking: worst joint RMSE, any scenario (deg)", "tracking",
+    add("tracking: worst joint RMSE, any clip (deg)", "tracking",
         tr_where("joint_rmse_max_deg", r"hip|knee|ankle", "rmse_deg"))
     add("tracking: left/right swaps, lowest valid %", "tracking",
         lambda p: f"{key_values(p['final'])['swaps']}, {key_values(p['final'])['valid_pct']} %")
@@ -375,9 +375,12 @@ def main():
           "",
           "Every figure below is parsed from the benchmarks' output by "
           "`tests/bench/write_results.py`; regenerate with the command in the first line. "
-          "The clips are the generator's (`tests/synth/`), rendered from the RBDS001 "
-          "motion-capture trial with exact truth; `stridecam-synth --scenario list` names "
-          "them. How each stage works: [design/](design/); what was tried and not kept: "
+          "The clips are the generator's (`tests/synth/`), rendered from real "
+          "motion-capture trials with exact truth. **holdout** is the randomised domain's "
+          "held-out set (its own runner speed, bodies, scenes, cameras and encodings; never "
+          "used to choose a threshold or a design): the product's figures. **dev** is the "
+          "set that tuning may use. `stridecam-synth --set holdout --list` names the clips. "
+          "How each stage works: [design/](design/); what was tried and not kept: "
           "[experiments.md](experiments.md).",
           "",
           "- `segmentation`: each scenario's silhouettes against the truth masks (F1, IoU, "
