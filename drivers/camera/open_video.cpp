@@ -38,26 +38,6 @@ Sniffed sniff(const std::string& path) {
   return text ? Sniffed::kText : Sniffed::kOther;
 }
 
-// A Y4M frame rate can be overridden like a container's.
-class FpsOverride final : public FrameSource {
- public:
-  FpsOverride(std::unique_ptr<FrameSource> inner, double fps) : inner_(std::move(inner)) {
-    info_ = inner_->info();
-    info_.fps = fps;
-  }
-  const VideoInfo& info() const override { return info_; }
-  Status next(Frame& frame) override {
-    STRIDECAM_RETURN_IF_ERROR(inner_->next(frame));
-    frame.timestamp_ns =
-        static_cast<std::int64_t>(static_cast<double>(frame.sequence) * 1e9 / info_.fps);
-    return Status::ok();
-  }
-
- private:
-  std::unique_ptr<FrameSource> inner_;
-  VideoInfo info_;
-};
-
 }  // namespace
 
 Result<std::unique_ptr<FrameSource>> open_video(const std::string& path, double fps_override) {
@@ -82,11 +62,9 @@ Result<std::unique_ptr<FrameSource>> open_video(const std::string& path, double 
                          path.c_str());
   }
   if (kind == Sniffed::kY4m) {
-    auto y4m = Y4mFileSource::open(path);
+    auto y4m = Y4mFileSource::open(path, fps_override);
     if (!y4m) return y4m.status();
-    std::unique_ptr<FrameSource> source = std::move(y4m.value());
-    if (fps_override > 0) source = std::make_unique<FpsOverride>(std::move(source), fps_override);
-    return source;
+    return std::unique_ptr<FrameSource>(std::move(y4m.value()));
   }
 #if defined(STRIDECAM_OFFLINE_TOOLS)
   auto video = OpenCvVideoSource::open(path, fps_override);

@@ -26,7 +26,8 @@ bool read_line(std::FILE* f, char* buf, std::size_t cap, std::size_t& len) {
 
 }  // namespace
 
-Result<std::unique_ptr<Y4mFileSource>> Y4mFileSource::open(const std::string& path) {
+Result<std::unique_ptr<Y4mFileSource>> Y4mFileSource::open(const std::string& path,
+                                                           double fps_override) {
   std::unique_ptr<Y4mFileSource> source(new Y4mFileSource());
   source->path_ = path;
   source->file_ = std::fopen(path.c_str(), "rb");
@@ -34,7 +35,7 @@ Result<std::unique_ptr<Y4mFileSource>> Y4mFileSource::open(const std::string& pa
     return Status::error(StatusCode::kNotFound, "cannot open '%s': %s", path.c_str(),
                          std::strerror(errno));
   }
-  STRIDECAM_RETURN_IF_ERROR(source->parse_header());
+  STRIDECAM_RETURN_IF_ERROR(source->parse_header(fps_override));
   return source;
 }
 
@@ -42,7 +43,7 @@ Y4mFileSource::~Y4mFileSource() {
   if (file_ != nullptr) std::fclose(file_);
 }
 
-Status Y4mFileSource::parse_header() {
+Status Y4mFileSource::parse_header(double fps_override) {
   char line[kMaxHeaderBytes];
   std::size_t len = 0;
   if (!read_line(file_, line, sizeof line, len) ||
@@ -75,10 +76,15 @@ Status Y4mFileSource::parse_header() {
   if (info_.width <= 0 || info_.height <= 0 || info_.width > 8192 || info_.height > 8192) {
     return Status::error(StatusCode::kDataLoss, "'%s' has an invalid frame size", path_.c_str());
   }
-  if (fps_num <= 0 || fps_den <= 0) {
-    return Status::error(StatusCode::kDataLoss, "'%s' has an invalid frame rate", path_.c_str());
+  if (fps_override > 0) {
+    info_.fps = fps_override;
+  } else if (fps_num <= 0 || fps_den <= 0) {
+    return Status::error(StatusCode::kDataLoss,
+                         "'%s' has an invalid frame rate (F%ld:%ld): give it with --fps",
+                         path_.c_str(), fps_num, fps_den);
+  } else {
+    info_.fps = static_cast<double>(fps_num) / static_cast<double>(fps_den);
   }
-  info_.fps = static_cast<double>(fps_num) / static_cast<double>(fps_den);
   const std::size_t luma =
       static_cast<std::size_t>(info_.width) * static_cast<std::size_t>(info_.height);
   const std::size_t cw = static_cast<std::size_t>((info_.width + 1) / 2);

@@ -14,7 +14,10 @@ namespace stridecam {
 
 class Y4mFileSource final : public FrameSource {
  public:
-  static Result<std::unique_ptr<Y4mFileSource>> open(const std::string& path);
+  // fps_override > 0 replaces the header's rate, so a file whose F field is
+  // missing or broken still opens when the user gives the rate.
+  static Result<std::unique_ptr<Y4mFileSource>> open(const std::string& path,
+                                                     double fps_override = 0.0);
   ~Y4mFileSource() override;
 
   const VideoInfo& info() const override { return info_; }
@@ -22,7 +25,7 @@ class Y4mFileSource final : public FrameSource {
 
  private:
   Y4mFileSource() = default;
-  Status parse_header();
+  Status parse_header(double fps_override);
 
   std::string path_;
   std::FILE* file_ = nullptr;

@@ -31,9 +31,9 @@ const std::string kHeader =
 
 // A small 4:2:0 YUV4MPEG2 clip: a bright square moving over grey.
 void write_y4m(const std::string& path, int frames, std::size_t cut_bytes = 0,
-               bool with_square = true) {
+               bool with_square = true, const std::string& rate_field = "F120:1") {
   const int w = 64, h = 48;
-  std::string data = "YUV4MPEG2 W64 H48 F120:1 Ip A1:1 C420jpeg\n";
+  std::string data = "YUV4MPEG2 W64 H48 " + rate_field + " Ip A1:1 C420jpeg\n";
   for (int f = 0; f < frames; ++f) {
     data += "FRAME\n";
     std::string y(static_cast<std::size_t>(w * h), '\x50');
@@ -100,6 +100,24 @@ TEST(Analyze, ACalibrationForAnotherImageSizeIsRefused) {
   const auto r = run_command({STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/out",
                               "--calibration", dir + "/cam.txt"});
   expect_clean_failure(r, 1, "the calibration is for 1920x1080 images but the video is 64x48",
+                       dir + "/out");
+}
+
+TEST(Analyze, ACalibrationWithAnImpossibleValueIsRefusedByName) {
+  const std::string dir = fresh_test_dir("analyze_impossible_calibration");
+  write_y4m(dir + "/clip.y4m", 50);
+  std::ofstream(dir + "/cam.txt") << "stridecam-calibration 1\n"
+                                     "image_size 64 48\n"
+                                     "camera_matrix 60 60 32 24\n"
+                                     "distortion 1e30 0.04 0 0 0\n"
+                                     "reprojection_error_px 0.2\n"
+                                     "views 10\n"
+                                     "board 9 6 25\n";
+  const auto r = run_command({STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/out",
+                              "--calibration", dir + "/cam.txt"});
+  expect_clean_failure(r, 1,
+                       "calibration file 'cam.txt' is corrupt: k1 = 1e+30 is impossible (-1000 to "
+                       "1000)",
                        dir + "/out");
 }
 
@@ -242,6 +260,20 @@ TEST(Analyze, TruncatedMp4Fails) {
   expect_clean_failure(r, 1, "truncated", dir + "/out");
 }
 #endif
+
+// The contract: --fps overrides the container's rate, a broken one included.
+TEST(Analyze, FpsOverridesABrokenY4mFrameRate) {
+  const std::string dir = fresh_test_dir("analyze_broken_rate");
+  write_y4m(dir + "/clip.y4m", 200, 0, /*with_square=*/false, "F0:1");
+  const auto plain =
+      run_command({STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/plain"});
+  expect_clean_failure(plain, 1, "has an invalid frame rate (F0:1): give it with --fps",
+                       dir + "/plain");
+  const auto given = run_command(
+      {STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/given", "--fps", "60"});
+  // The video now opens and is read to its end: what stops it is the empty clip.
+  expect_clean_failure(given, 1, "no runner", dir + "/given");
+}
 
 TEST(Analyze, UnwritableOutputDirectoryFailsBeforeReading) {
   const std::string dir = fresh_test_dir("analyze_unwritable");

@@ -74,6 +74,23 @@ TEST(Y4mFileSource, RejectsBadHeaders) {
   }
 }
 
+TEST(Y4mFileSource, AGivenRateReplacesABrokenHeaderRate) {
+  for (const char* header : {"YUV4MPEG2 W8 H4 F0:1", "YUV4MPEG2 W8 H4 F30:0", "YUV4MPEG2 W8 H4"}) {
+    const auto path = write_clip("rate", header, 2, 48);
+    const auto refused = Y4mFileSource::open(path);
+    ASSERT_FALSE(refused.is_ok()) << header;
+    EXPECT_NE(refused.status().message().find("invalid frame rate"), std::string_view::npos);
+    EXPECT_NE(refused.status().message().find("give it with --fps"), std::string_view::npos);
+    auto src = Y4mFileSource::open(path, 60.0);
+    ASSERT_TRUE(src.is_ok()) << header << ": " << src.status().message();
+    EXPECT_DOUBLE_EQ((*src)->info().fps, 60.0);
+    Frame frame;
+    ASSERT_TRUE((*src)->next(frame).is_ok());
+    ASSERT_TRUE((*src)->next(frame).is_ok());
+    EXPECT_EQ(frame.timestamp_ns, 16666666);
+  }
+}
+
 TEST(Y4mFileSource, MissingFileIsNotFound) {
   EXPECT_EQ(Y4mFileSource::open("/nonexistent/clip.y4m").status().code(), StatusCode::kNotFound);
 }
