@@ -1,10 +1,13 @@
 #include "app/calibrate/camera_calibration.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
+#include <span>
 #include <sstream>
 #include <vector>
 
@@ -33,7 +36,111 @@ bool numbers(std::istringstream& in, std::vector<double>& out, std::size_t count
   return true;
 }
 
+// What no real camera's calibration holds. Wide on purpose: a value outside
+// these is a damaged or hand-edited file, not an unusual lens.
+constexpr double kMaxImageSidePx = 16384;
+constexpr double kMinFocalPerWidth = 0.02;  // a 175-degree field of view
+constexpr double kMaxFocalPerWidth = 100;   // a 0.6-degree field of view
+constexpr double kMaxPixelAspect = 2;       // fy / fx, and fx / fy
+constexpr double kMaxRadialTerm = 1000;     // |k1|, |k2|, |k3|
+constexpr double kMaxTangentialTerm = 1;    // |p1|, |p2|
+constexpr double kMaxFileReprojectionErrorPx = 100;
+constexpr double kMaxViews = 100000;
+constexpr double kMinBoardCorners = 2, kMaxBoardCorners = 100;
+constexpr double kMaxSquareMm = 1000;
+constexpr double kMaxPlanePxPerM = 1e6;
+
+enum class Range { kClosed, kAboveLow, kWholeNumbers };
+
+struct Bound {
+  const char* what;
+  double value, lo, hi;
+  const char* unit;
+  Range range = Range::kClosed;
+};
+
+// The first value outside its bound, as "fx = 1e-09 px is impossible (...)".
+std::string first_impossible(std::span<const Bound> bounds) {
+  for (const Bound& b : bounds) {
+    const bool inside = (b.range == Range::kAboveLow ? b.value > b.lo : b.value >= b.lo) &&
+                        b.value <= b.hi &&
+                        (b.range != Range::kWholeNumbers || b.value == std::floor(b.value));
+    if (inside) continue;
+    const char* range = b.range == Range::kWholeNumbers ? "a whole number from %g to %g"
+                        : b.range == Range::kAboveLow   ? "above %g and at most %g"
+                                                        : "%g to %g";
+    char limits[80];
+    std::snprintf(limits, sizeof limits, range, b.lo, b.hi);
+    const char* space = *b.unit ? " " : "";
+    char text[200];
+    std::snprintf(text, sizeof text, "%s = %g%s%s is impossible (%s%s%s)", b.what, b.value, space,
+                  b.unit, limits, space, b.unit);
+    return text;
+  }
+  return "";
+}
+
+std::array<Bound, 5> count_bounds(double width, double height, double views, double cols,
+                                  double rows) {
+  constexpr Range kWhole = Range::kWholeNumbers;
+  return {{{"image width", width, 1, kMaxImageSidePx, "px", kWhole},
+           {"image height", height, 1, kMaxImageSidePx, "px", kWhole},
+           {"views", views, 1, kMaxViews, "", kWhole},
+           {"board columns", cols, kMinBoardCorners, kMaxBoardCorners, "corners", kWhole},
+           {"board rows", rows, kMinBoardCorners, kMaxBoardCorners, "corners", kWhole}}};
+}
+
+// Field of view across the image width, in degrees.
+double horizontal_fov_deg(const CameraCalibration& c) {
+  return 2 * std::atan(c.width_px / (2 * c.fx)) * 180 / std::numbers::pi;
+}
+
 }  // namespace
+
+std::string impossible_calibration_value(const CameraCalibration& c) {
+  const auto counts = count_bounds(c.width_px, c.height_px, c.views, c.board_cols, c.board_rows);
+  if (std::string why = first_impossible(counts); !why.empty()) return why;
+  const double w = c.width_px, h = c.height_px;
+  const Bound values[] = {
+      {"fx", c.fx, kMinFocalPerWidth * w, kMaxFocalPerWidth * w, "px"},
+      {"fy", c.fy, c.fx / kMaxPixelAspect, c.fx * kMaxPixelAspect, "px"},
+      {"cx", c.cx, 0, w, "px"},
+      {"cy", c.cy, 0, h, "px"},
+      {"k1", c.k1, -kMaxRadialTerm, kMaxRadialTerm, ""},
+      {"k2", c.k2, -kMaxRadialTerm, kMaxRadialTerm, ""},
+      {"p1", c.p1, -kMaxTangentialTerm, kMaxTangentialTerm, ""},
+      {"p2", c.p2, -kMaxTangentialTerm, kMaxTangentialTerm, ""},
+      {"k3", c.k3, -kMaxRadialTerm, kMaxRadialTerm, ""},
+      {"reprojection_error_px", c.reprojection_error_px, 0, kMaxFileReprojectionErrorPx, "px"},
+      {"square size", c.square_mm, 0, kMaxSquareMm, "mm", Range::kAboveLow},
+      {"plane_px_per_m", c.plane_px_per_m.value_or(1), 0, kMaxPlanePxPerM, "px/m",
+       Range::kAboveLow}};
+  return first_impossible(values);
+}
+
+std::string implausible_calibration_fit(const CameraCalibration& c) {
+  std::string why;
+  char text[200];
+  const double fov_deg = horizontal_fov_deg(c);
+  if (fov_deg < kMinPlausibleFovDeg || fov_deg > kMaxPlausibleFovDeg) {
+    std::snprintf(text, sizeof text,
+                  "fx %.0f px on a %d px wide image is a %.0f-degree field of view (a camera "
+                  "beside a treadmill sees %.0f to %.0f degrees)",
+                  c.fx, c.width_px, fov_deg, kMinPlausibleFovDeg, kMaxPlausibleFovDeg);
+    why = text;
+  }
+  const struct {
+    const char* name;
+    double value, limit;
+  } terms[] = {
+      {"k1", c.k1, kMaxPlausibleK1}, {"k2", c.k2, kMaxPlausibleK2}, {"k3", c.k3, kMaxPlausibleK3}};
+  for (const auto& t : terms) {
+    if (std::abs(t.value) <= t.limit) continue;
+    std::snprintf(text, sizeof text, "%s %.1f is beyond +-%.0f", t.name, t.value, t.limit);
+    why += (why.empty() ? "" : ", ") + std::string(text);
+  }
+  return why;
+}
 
 std::string format_calibration(const CameraCalibration& c) {
   char buf[1024];
@@ -79,6 +186,11 @@ Result<CameraCalibration> parse_calibration(std::string_view text, const std::st
     if (key != "plane_px_per_m" && !values.count(key))
       return corrupt(name, ("'" + key + "' is missing").c_str());
   }
+  // Checked as read: a double beyond int's range is undefined to cast.
+  const auto counts = count_bounds(values["image_size"][0], values["image_size"][1],
+                                   values["views"][0], values["board"][0], values["board"][1]);
+  if (const std::string why = first_impossible(counts); !why.empty())
+    return corrupt(name, why.c_str());
   CameraCalibration c;
   c.width_px = static_cast<int>(values["image_size"][0]);
   c.height_px = static_cast<int>(values["image_size"][1]);
@@ -92,11 +204,8 @@ Result<CameraCalibration> parse_calibration(std::string_view text, const std::st
   c.board_rows = static_cast<int>(values["board"][1]);
   c.square_mm = values["board"][2];
   if (values.count("plane_px_per_m")) c.plane_px_per_m = values["plane_px_per_m"][0];
-  if (c.width_px <= 0 || c.height_px <= 0 || c.fx <= 0 || c.fy <= 0 || c.cx < 0 ||
-      c.cx > c.width_px || c.cy < 0 || c.cy > c.height_px || c.views < 1 ||
-      c.reprojection_error_px < 0 || (c.plane_px_per_m && *c.plane_px_per_m <= 0)) {
-    return corrupt(name, "its values are out of range");
-  }
+  if (const std::string why = impossible_calibration_value(c); !why.empty())
+    return corrupt(name, why.c_str());
   return c;
 }
 

@@ -22,6 +22,23 @@
 
 namespace stridecam {
 
+// Bounds of a plausible fit for a camera filming a runner beside a treadmill:
+// outside them `calibrate` warns (the file is still written: an unusual lens
+// far from the belt can be right, and the reprojection error already says
+// whether the fit matches the photos).
+inline constexpr double kMinPlausibleFovDeg = 20;
+inline constexpr double kMaxPlausibleFovDeg = 150;
+inline constexpr double kMaxPlausibleK1 = 2;
+inline constexpr double kMaxPlausibleK2 = 10;
+inline constexpr double kMaxPlausibleK3 = 50;
+
+// The first value no camera can have, as "k1 = 1e+30 is impossible (-1000 to
+// 1000)"; empty when every value is possible.
+std::string impossible_calibration_value(const CameraCalibration& calibration);
+// Why a possible fit is unlikely for this product's cameras ("fx 3508 px on a
+// 640 px wide image is a 10-degree field of view ..."); empty when plausible.
+std::string implausible_calibration_fit(const CameraCalibration& calibration);
+
 std::string format_calibration(const CameraCalibration& calibration);
 // `name` is used in messages ("calibration file 'cam.txt' ...").
 Result<CameraCalibration> parse_calibration(std::string_view text, const std::string& name);

@@ -55,7 +55,14 @@ int run_calibrate_command(int argc, char** argv) {
   auto run = calibrate_from_images(p.positional, board, p.get("plane").value_or(""));
   if (!run) return fail(kExitFailure, run.status().message());
   const CameraCalibration& c = run->calibration;
+  if (const std::string why = impossible_calibration_value(c); !why.empty())
+    return fail(kExitFailure, "calibration failed: the fit's " + why);
   if (Status s = save_calibration(c, *p.get("out")); !s) return fail(kExitFailure, s.message());
+  if (const std::string why = implausible_calibration_fit(c); !why.empty()) {
+    print_error("calibrate", "warning: the fit is implausible: " + why +
+                                 "; retake the views with the board tilted and filling more "
+                                 "of the image");
+  }
   for (const std::string& u : run->unusable)
     std::printf("skipped %s\n", u.c_str());
   std::printf(

@@ -3,7 +3,10 @@
 // Packets go to stdout, one JSON object per line or CSV rows (see
 // app/protocol/packet_text.hpp); every rejected frame is one line on stderr
 // ("CRC error at byte N, resynced"), and a closing line counts them all.
+#include <fcntl.h>
+#include <poll.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -165,17 +168,48 @@ class Printer {
   protocol::TextSink text_;
 };
 
-int decode_file(std::FILE* file, Printer& printer) {
+using Clock = std::chrono::steady_clock;
+
+bool idle_too_long(const DecodeOptions& options, Clock::time_point last_byte) {
+  return options.idle_exit_s > 0 &&
+         std::chrono::duration<double>(Clock::now() - last_byte).count() > options.idle_exit_s;
+}
+
+void say_idle_exit(const DecodeOptions& options) {
+  std::fprintf(stderr, "stridecam decode: no bytes for %g s (--idle-exit), stopped\n",
+               options.idle_exit_s);
+}
+
+// Files, pipes and FIFOs: read to the end, or until --idle-exit seconds pass
+// without a byte (a pipe or FIFO whose writer stays open never ends).
+int decode_stream(int fd, const DecodeOptions& options, Printer& printer) {
+  auto last_byte = Clock::now();
   std::uint8_t chunk[4096];
-  while (!g_interrupted.load()) {
-    const std::size_t n = std::fread(chunk, 1, sizeof chunk, file);
-    if (n == 0) break;
-    printer.feed(std::span(chunk, n));
+  pollfd readable{fd, POLLIN, 0};
+  int read_error = 0;
+  while (!g_interrupted.load() && read_error == 0) {
+    const int ready = ::poll(&readable, 1, 100);
+    if (ready < 0 && errno != EINTR) {
+      read_error = errno;
+      break;
+    }
+    if (ready <= 0) {
+      if (!idle_too_long(options, last_byte)) continue;
+      say_idle_exit(options);
+      break;
+    }
+    const ssize_t n = ::read(fd, chunk, sizeof chunk);
+    if (n == 0) break;  // the end of the file, or the writer closed the pipe
+    if (n < 0) {
+      if (errno != EAGAIN && errno != EINTR) read_error = errno;
+      continue;
+    }
+    last_byte = Clock::now();
+    printer.feed(std::span(chunk, static_cast<std::size_t>(n)));
   }
-  const bool failed = std::ferror(file) != 0;
   printer.report();
-  if (failed) {
-    std::fprintf(stderr, "stridecam decode: read error: %s\n", std::strerror(errno));
+  if (read_error != 0) {
+    std::fprintf(stderr, "stridecam decode: read error: %s\n", std::strerror(read_error));
     return kExitFailure;
   }
   return kExitOk;
@@ -189,7 +223,6 @@ int decode_port(const DecodeOptions& options, Printer& printer) {
                  opened.message().data());
     return kExitFailure;
   }
-  using Clock = std::chrono::steady_clock;
   auto last_byte = Clock::now();
   std::uint8_t chunk[4096];
   int status = kExitOk;
@@ -205,9 +238,8 @@ int decode_port(const DecodeOptions& options, Printer& printer) {
     if (got.value() > 0) {
       last_byte = Clock::now();
       printer.feed(std::span(chunk, got.value()));
-    } else if (options.idle_exit_s > 0 &&
-               std::chrono::duration<double>(Clock::now() - last_byte).count() >
-                   options.idle_exit_s) {
+    } else if (idle_too_long(options, last_byte)) {
+      say_idle_exit(options);
       break;
     }
   }
@@ -224,21 +256,23 @@ int run_decode_command(int argc, char** argv) {
   std::signal(SIGTERM, on_interrupt);
   auto printer = std::make_unique<Printer>(options.json);
 
-  if (options.input == "-") return decode_file(stdin, *printer);
+  if (options.input == "-") return decode_stream(STDIN_FILENO, options, *printer);
   struct stat st {};
   if (::stat(options.input.c_str(), &st) != 0) {
     std::fprintf(stderr, "stridecam decode: '%s' does not exist\n", options.input.c_str());
     return kExitFailure;
   }
   if (S_ISCHR(st.st_mode)) return decode_port(options, *printer);
-  std::FILE* file = std::fopen(options.input.c_str(), "rb");
-  if (file == nullptr) {
+  // Non-blocking, so that a FIFO nobody writes to yet is idle rather than a
+  // hang in open(); poll() then waits for its first writer.
+  const int fd = ::open(options.input.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
     std::fprintf(stderr, "stridecam decode: cannot open '%s': %s\n", options.input.c_str(),
                  std::strerror(errno));
     return kExitFailure;
   }
-  const int status = decode_file(file, *printer);
-  std::fclose(file);
+  const int status = decode_stream(fd, options, *printer);
+  ::close(fd);
   return status;
 }
 

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -101,11 +102,19 @@ Result<DeviceConfig> parse_device_config(std::string_view text, const std::strin
 }
 
 Result<DeviceConfig> load_device_config(const std::string& path) {
+  // An ifstream opens a directory and reads it as an empty file: the defaults.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    return Status::error(StatusCode::kNotFound, "config file '%s' is a directory, not a file",
+                         path.c_str());
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in)
     return Status::error(StatusCode::kNotFound, "cannot read config file '%s'", path.c_str());
   std::stringstream text;
   text << in.rdbuf();
+  if (in.bad())
+    return Status::error(StatusCode::kIoError, "cannot read config file '%s'", path.c_str());
   return parse_device_config(text.str(), path);
 }
 

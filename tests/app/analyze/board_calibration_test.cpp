@@ -22,12 +22,14 @@ const cv::Vec<double, 5> kDistortion(-0.15, 0.05, 0, 0, 0);
 constexpr int kCols = 9, kRows = 6;  // inner corners
 constexpr double kSquareM = 0.03;
 
-// The board (10 x 7 squares and a white margin) seen from pose (rvec, tvec).
-cv::Mat render_board(const cv::Vec3d& rvec, const cv::Vec3d& tvec) {
+// The board (10 x 7 squares and a white margin) seen from pose (rvec, tvec)
+// through `camera`.
+cv::Mat render_board(const cv::Vec3d& rvec, const cv::Vec3d& tvec,
+                     const cv::Matx33d& camera = kCamera) {
   cv::Mat img(480, 640, CV_8UC1, cv::Scalar(90));
   auto project = [&](const std::vector<cv::Point3d>& pts) {
     std::vector<cv::Point2d> out;
-    cv::projectPoints(pts, rvec, tvec, kCamera, kDistortion, out);
+    cv::projectPoints(pts, rvec, tvec, camera, kDistortion, out);
     std::vector<cv::Point> px;
     for (const auto& p : out)
       px.emplace_back(cvRound(p.x * 16), cvRound(p.y * 16));  // 4 fractional bits
@@ -66,7 +68,8 @@ cv::Mat render_board(const cv::Vec3d& rvec, const cv::Vec3d& tvec) {
 }
 
 // Eight views around the board, and one fronto-parallel at 0.8 m (the plane).
-std::vector<std::string> write_views(const std::string& dir, int count) {
+// A camera `zoom` times longer sees them from `zoom` times as far.
+std::vector<std::string> write_views(const std::string& dir, int count, double zoom = 1) {
   const cv::Vec3d poses[][2] = {
       {{0.3, -0.3, 0.05}, {-0.12, -0.08, 0.55}}, {{-0.3, 0.35, -0.05}, {-0.15, -0.06, 0.6}},
       {{0.45, 0.1, 0.1}, {-0.14, -0.1, 0.65}},   {{-0.1, -0.5, 0.0}, {-0.1, -0.07, 0.6}},
@@ -76,7 +79,10 @@ std::vector<std::string> write_views(const std::string& dir, int count) {
   std::vector<std::string> paths;
   for (int i = 0; i < count; ++i) {
     const std::string p = dir + "/view" + std::to_string(i) + ".png";
-    cv::imwrite(p, render_board(poses[i][0], poses[i][1]));
+    const cv::Matx33d camera(kCamera(0, 0) * zoom, 0, kCamera(0, 2), 0, kCamera(1, 1) * zoom,
+                             kCamera(1, 2), 0, 0, 1);
+    const cv::Vec3d t = poses[i][1];
+    cv::imwrite(p, render_board(poses[i][0], {t[0], t[1], t[2] * zoom}, camera));
     paths.push_back(p);
   }
   return paths;
@@ -175,6 +181,28 @@ TEST(CalibrateCommand, WritesTheFileOrSaysWhyNot) {
       {STRIDECAM_BINARY, "calibrate", views[0], "--square", "30", "--board", "9by6", "--out", "x"});
   EXPECT_EQ(board.exit_code, 2);
   EXPECT_NE(board.err.find("COLSxROWS"), std::string::npos);
+}
+
+// A long lens (a 13-degree field of view) fits well but is not a camera
+// beside a treadmill: the file is written, and a warning says why it is
+// suspect.
+TEST(CalibrateCommand, WarnsAboutAnImplausibleFit) {
+  const std::string dir = testing::fresh_test_dir("calibrate_command_implausible");
+  const auto views = write_views(dir, 8, 4.5);
+  std::vector<std::string> argv = {STRIDECAM_BINARY, "calibrate"};
+  argv.insert(argv.end(), views.begin(), views.end());
+  argv.insert(argv.end(), {"--square", "30", "--out", dir + "/cam.txt"});
+  const auto r = testing::run_command(argv);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("stridecam calibrate: warning: the fit is implausible: fx ", 0), 0U)
+      << r.err;
+  EXPECT_NE(r.err.find("px on a 640 px wide image is a "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("-degree field of view (a camera beside a treadmill sees 20 to 150 "
+                       "degrees)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/cam.txt"));
 }
 
 }  // namespace

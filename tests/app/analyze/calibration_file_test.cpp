@@ -65,7 +65,8 @@ TEST(CalibrationFile, CorruptFilesAreRejectedWithTheReason) {
       {replace("distortion -0.21", "distortion"), "'distortion' needs 5 numbers"},
       {replace("views 14", "views many"), "'views' needs 1 numbers"},
       {replace("image_size 1280 720\n", ""), "'image_size' is missing"},
-      {replace("camera_matrix 1001.5", "camera_matrix -1001.5"), "out of range"},
+      {replace("camera_matrix 1001.5", "camera_matrix -1001.5"),
+       "fx = -1001.5 px is impossible (25.6 to 128000 px)"},
       {replace("camera_matrix 1001.5", "camera_matrix nan"), "'camera_matrix' needs 4"},
       {good + "views 3\n", "'views' appears twice"},
       {good.substr(0, good.size() / 2), "is corrupt"},  // cut mid-line or before an entry
@@ -77,6 +78,53 @@ TEST(CalibrationFile, CorruptFilesAreRejectedWithTheReason) {
               std::string::npos);
     EXPECT_NE(r.status().message().find(reason), std::string::npos) << r.status().message();
   }
+}
+
+// The issue's files: each refused in one sentence naming the value.
+TEST(CalibrationFile, ImpossibleValuesAreRefusedByName) {
+  const std::string good = format_calibration(example());
+  auto replace = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  const std::pair<std::string, std::string> cases[] = {
+      {replace("distortion -0.21", "distortion 1e30"), "k1 = 1e+30 is impossible (-1000 to 1000)"},
+      {replace("camera_matrix 1001.500000 1000.250000", "camera_matrix 1e-9 1e-9"),
+       "fx = 1e-09 px is impossible (25.6 to 128000 px)"},
+      {replace("board 9 6 25.0000", "board 9 6 -25"),
+       "square size = -25 mm is impossible (above 0 and at most 1000 mm)"},
+      {replace("image_size 1280 720", "image_size 1e30 720"),
+       "image width = 1e+30 px is impossible (a whole number from 1 to 16384 px)"},
+      {replace("views 14", "views 2.5"), "views = 2.5 is impossible (a whole number from 1 to"},
+      {replace("0.0001 -0.0002", "5 -0.0002"), "p1 = 5 is impossible (-1 to 1)"},
+  };
+  for (const auto& [text, reason] : cases) {
+    auto r = parse_calibration(text, "cam.txt");
+    ASSERT_FALSE(r.is_ok()) << text;
+    EXPECT_EQ(std::string(r.status().message()).rfind("calibration file 'cam.txt' is corrupt: ", 0),
+              0U)
+        << r.status().message();
+    EXPECT_NE(r.status().message().find(reason), std::string::npos) << r.status().message();
+  }
+}
+
+// The fit the issue reported (fx 3508, k2 39.7 on a 640-wide image) is
+// possible but implausible; the example camera is plausible.
+TEST(CalibrationFile, AnImplausibleFitIsNamed) {
+  EXPECT_EQ(implausible_calibration_fit(example()), "");
+  CameraCalibration c = example();
+  c.width_px = 640;
+  c.height_px = 480;
+  c.fx = 3508;
+  c.fy = 3500;
+  c.cx = 320;
+  c.cy = 240;
+  c.k2 = 39.7;
+  EXPECT_EQ(impossible_calibration_value(c), "");
+  EXPECT_EQ(implausible_calibration_fit(c),
+            "fx 3508 px on a 640 px wide image is a 10-degree field of view (a camera beside a "
+            "treadmill sees 20 to 150 degrees), k2 39.7 is beyond +-10");
 }
 
 TEST(CalibrationFile, SavesAtomicallyAndLoads) {

@@ -8,3 +8,7 @@ endif()
 stridecam_add_test(NAME option_parser_test SOURCES option_parser_test.cpp LIBS stridecam_cli_options)
 target_compile_definitions(option_parser_test PRIVATE STRIDECAM_BINARY="$<TARGET_FILE:stridecam>")
 add_dependencies(option_parser_test stridecam)
+
+stridecam_add_test(NAME decode_command_test SOURCES decode_command_test.cpp LIBS stridecam_app)
+target_compile_definitions(decode_command_test PRIVATE STRIDECAM_BINARY="$<TARGET_FILE:stridecam>")
+add_dependencies(decode_command_test stridecam)

@@ -50,6 +50,13 @@ TEST(DeviceConfig, TheShippedConfigFileParsesToTheBuiltInDefaults) {
   EXPECT_EQ(format_device_config(shipped.value()), format_device_config(DeviceConfig{}));
 }
 
+TEST(DeviceConfig, ADirectoryIsRefusedNotReadAsEmpty) {
+  auto dir = load_device_config(STRIDECAM_SOURCE_DIR "/board");
+  ASSERT_FALSE(dir.is_ok());
+  EXPECT_EQ(std::string(dir.status().message()),
+            "config file '" STRIDECAM_SOURCE_DIR "/board' is a directory, not a file");
+}
+
 TEST(DeviceConfig, FormattedConfigReadsBackTheSame) {
   DeviceConfig c;
   apply_board_defaults(c, board::rpi5::kProfile);

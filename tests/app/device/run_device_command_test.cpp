@@ -52,5 +52,12 @@ TEST(RunDeviceCommand, ConfigErrorsAndUsage) {
   EXPECT_NE(r.err.find("cannot read config file"), std::string::npos) << r.err;
 }
 
+TEST(RunDeviceCommand, ADirectoryIsNotAConfigFile) {
+  const std::string dir = fresh_test_dir("run_config_dir");
+  const auto r = run_command({STRIDECAM_BINARY, "run", "--config", dir});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.err, "stridecam run: config file '" + dir + "' is a directory, not a file\n");
+}
+
 }  // namespace
 }  // namespace stridecam::device
