@@ -1,16 +1,18 @@
 #include "app/analyze/analysis_run.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include "algo/pipeline/tracked_undistortion.hpp"
 #include "app/analyze/frame_tracking.hpp"
 #include "app/analyze/gait_outputs.hpp"
-#include "algo/pipeline/tracked_undistortion.hpp"
 #include "app/calibrate/camera_calibration.hpp"
 #include "drivers/camera/open_video.hpp"
 #include "drivers/storage/atomic_file.hpp"
+#include "drivers/storage/staged_directory.hpp"
 #if defined(STRIDECAM_OFFLINE_TOOLS)
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -71,10 +73,12 @@ Status learn_background_from_clip(const AnalyzeOptions& options, FrameTracking& 
   return tracking.set_background_from_samples();
 }
 
+constexpr const char* kBodyModelFile = "body_model.txt";
+
 Status write_model_file(const std::string& dir, const std::string& text) {
   if (text.empty()) return Status::ok();
   AtomicFile file;
-  STRIDECAM_RETURN_IF_ERROR(file.open(dir, "body_model.txt"));
+  STRIDECAM_RETURN_IF_ERROR(file.open(dir, kBodyModelFile));
   STRIDECAM_RETURN_IF_ERROR(file.write(text));
   return file.commit();
 }
@@ -86,11 +90,37 @@ struct AnalysisInputs {
   std::optional<CameraCalibration> calibration;
   std::unique_ptr<FrameSource> source;
   VideoInfo info;
+  // The whole result set is written here and replaces --out's content at once.
+  StagedDirectory out;
+  std::string overlay_path;  // --overlay, moved into the staged set when it is inside --out
 };
+
+bool same_directory(const std::filesystem::path& a, const std::filesystem::path& b) {
+  std::error_code ec;
+  return std::filesystem::weakly_canonical(std::filesystem::absolute(a, ec), ec) ==
+         std::filesystem::weakly_canonical(std::filesystem::absolute(b, ec), ec);
+}
+
+// The staged output directory: --out may hold only what analyze writes there
+// (the previous run's set), which the new set replaces whole.
+Status open_output(const AnalyzeOptions& options, AnalysisInputs& in) {
+  std::vector<std::string_view> own(std::begin(kGaitOutputFiles), std::end(kGaitOutputFiles));
+  own.push_back(kBodyModelFile);
+  const std::filesystem::path overlay(options.overlay_path);
+  const std::string overlay_name = overlay.filename().string();
+  const bool overlay_inside =
+      !options.overlay_path.empty() &&
+      same_directory(overlay.parent_path().empty() ? "." : overlay.parent_path(), options.out_dir);
+  if (overlay_inside) own.push_back(overlay_name);
+  STRIDECAM_RETURN_IF_ERROR(in.out.open(options.out_dir, own));
+  in.overlay_path =
+      overlay_inside ? in.out.staging_path() + "/" + overlay_name : options.overlay_path;
+  return Status::ok();
+}
 
 Status open_inputs(const AnalyzeOptions& options, AnalysisInputs& in, FrameTracking& tracking) {
   // Output first: a run that cannot write should fail before minutes of work.
-  STRIDECAM_RETURN_IF_ERROR(prepare_output_directory(options.out_dir));
+  STRIDECAM_RETURN_IF_ERROR(open_output(options, in));
   if (!options.calibration_path.empty()) {
     auto loaded = load_calibration(options.calibration_path);
     if (!loaded) return loaded.status();
@@ -197,7 +227,7 @@ Result<std::vector<TrackedFrame>> track_video(const AnalyzeOptions& options, Ana
 }
 
 // The contract's files from the tracked frames.
-Result<AnalysisReport> write_outputs(const AnalyzeOptions& options, const AnalysisInputs& in,
+Result<AnalysisReport> write_outputs(const AnalyzeOptions& options, AnalysisInputs& in,
                                      const FrameTracking& tracking,
                                      std::vector<TrackedFrame>& tracked) {
   AnalysisScene scene = scene_from_options(options, in.info.fps, in.info.width, in.info.height);
@@ -206,10 +236,11 @@ Result<AnalysisReport> write_outputs(const AnalyzeOptions& options, const Analys
     if (in.calibration->plane_px_per_m) scene.px_per_m = *in.calibration->plane_px_per_m;
   }
   auto gait = write_gait_outputs(
-      tracked, scene, options.out_dir,
-      {options.video_path, options.fps_override, options.overlay_path, in.calibration});
+      tracked, scene, in.out.staging_path(),
+      {options.video_path, options.fps_override, in.overlay_path, in.calibration});
   if (!gait) return gait.status();
-  STRIDECAM_RETURN_IF_ERROR(write_model_file(options.out_dir, tracking.model_text()));
+  STRIDECAM_RETURN_IF_ERROR(write_model_file(in.out.staging_path(), tracking.model_text()));
+  STRIDECAM_RETURN_IF_ERROR(in.out.commit());
   AnalysisReport report;
   report.fps = in.info.fps;
   report.frames = static_cast<std::int64_t>(tracked.size());

@@ -40,10 +40,10 @@ Result<GaitOutputsReport> write_gait_outputs(std::span<const TrackedFrame> frame
           "no belt speed: give --belt-speed, or --calibration or --subject-height to estimate it";
 
   AtomicFile angles, events, summary, report;
-  STRIDECAM_RETURN_IF_ERROR(angles.open(out_dir, "angles.csv"));
-  STRIDECAM_RETURN_IF_ERROR(events.open(out_dir, "events.csv"));
-  STRIDECAM_RETURN_IF_ERROR(summary.open(out_dir, "summary.json"));
-  STRIDECAM_RETURN_IF_ERROR(report.open(out_dir, "report.html"));
+  STRIDECAM_RETURN_IF_ERROR(angles.open(out_dir, kGaitOutputFiles[0]));
+  STRIDECAM_RETURN_IF_ERROR(events.open(out_dir, kGaitOutputFiles[1]));
+  STRIDECAM_RETURN_IF_ERROR(summary.open(out_dir, kGaitOutputFiles[2]));
+  STRIDECAM_RETURN_IF_ERROR(report.open(out_dir, kGaitOutputFiles[3]));
 
   STRIDECAM_RETURN_IF_ERROR(angles.write(contract::kAnglesCsvHeader));
   char row[contract::kAnglesRowCapacity];
@@ -59,7 +59,6 @@ Result<GaitOutputsReport> write_gait_outputs(std::span<const TrackedFrame> frame
   STRIDECAM_RETURN_IF_ERROR(summary.write(contract::format_summary_json(a)));
   STRIDECAM_RETURN_IF_ERROR(report.write(format_report_html(a, scene)));
   if (!overlay.out_path.empty()) STRIDECAM_RETURN_IF_ERROR(write_overlay_video(overlay, frames, a));
-  // summary.json last: its presence says the run is complete.
   STRIDECAM_RETURN_IF_ERROR(angles.commit());
   STRIDECAM_RETURN_IF_ERROR(events.commit());
   STRIDECAM_RETURN_IF_ERROR(report.commit());

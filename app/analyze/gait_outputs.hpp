@@ -1,19 +1,24 @@
 // The analysis step after the frame loop of `stridecam analyze`: smooths and
 // analyses the tracked frames and writes angles.csv, events.csv, summary.json
-// and report.html into the output directory. Every file is written beside
-// its final name and renamed only when all four are complete, so a failure
-// (no runner, no complete stride, a full disk) leaves none of them behind.
+// and report.html into a directory: the staged folder that replaces --out
+// whole (app/analyze/analysis_run.cpp), so a failure (no runner, no complete
+// stride, a full disk) leaves the previous set as it was.
 #pragma once
 
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "algo/core/status.hpp"
+#include "algo/gait/tracked_frame.hpp"
 #include "app/analyze/analyze_options.hpp"
 #include "app/analyze/overlay_video.hpp"
-#include "algo/gait/tracked_frame.hpp"
 
 namespace stridecam {
+
+// The files write_gait_outputs() writes.
+inline constexpr std::string_view kGaitOutputFiles[] = {"angles.csv", "events.csv", "summary.json",
+                                                        "report.html"};
 
 struct GaitOutputsReport {
   std::int64_t valid_frames = 0;

@@ -5,5 +5,6 @@ add_library(stridecam_storage STATIC
   append_file.cpp
   buffered_appender.cpp
   session_store.cpp
+  staged_directory.cpp
 )
 target_link_libraries(stridecam_storage PUBLIC stridecam_core)

@@ -12,3 +12,10 @@ add_dependencies(option_parser_test stridecam)
 stridecam_add_test(NAME decode_command_test SOURCES decode_command_test.cpp LIBS stridecam_app)
 target_compile_definitions(decode_command_test PRIVATE STRIDECAM_BINARY="$<TARGET_FILE:stridecam>")
 add_dependencies(decode_command_test stridecam)
+
+if(STRIDECAM_OFFLINE_TOOLS)
+  stridecam_add_test(NAME analyze_rerun_test SOURCES analyze_rerun_test.cpp
+                     LIBS stridecam_app stridecam_synth)
+  target_compile_definitions(analyze_rerun_test PRIVATE STRIDECAM_BINARY="$<TARGET_FILE:stridecam>")
+  add_dependencies(analyze_rerun_test stridecam)
+endif()
