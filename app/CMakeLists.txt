@@ -36,8 +36,12 @@ target_link_libraries(stridecam_app PUBLIC stridecam_core stridecam_camera strid
 # which only the host (offline) build has; reading a calibration file and
 # undistorting frames work everywhere.
 if(STRIDECAM_OFFLINE_TOOLS)
+  # libpng directly for PNG photos: its simplified API reports a damaged file
+  # as a value, where OpenCV's decoder lets libpng print to stderr.
+  find_package(PNG REQUIRED)
   target_sources(stridecam_app PRIVATE calibrate/board_calibration.cpp)
-  target_link_libraries(stridecam_app PUBLIC stridecam::opencv_calib3d stridecam::opencv_imgcodecs)
+  target_link_libraries(stridecam_app PUBLIC stridecam::opencv_calib3d stridecam::opencv_imgcodecs
+                                             PNG::PNG)
 endif()
 
 add_executable(stridecam main.cpp)

@@ -10,7 +10,7 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 HOST_PACKAGES=(
   build-essential cmake ninja-build pkg-config git file ca-certificates
   clang-format clang-tidy cppcheck valgrind ccache
-  libopencv-dev libcamera-dev libcamera-tools libeigen3-dev libgpiod-dev gpiod
+  libopencv-dev libpng-dev libcamera-dev libcamera-tools libeigen3-dev libgpiod-dev gpiod
   nanopb libnanopb-dev libsimde-dev libgtest-dev libgmock-dev libbenchmark-dev
   protobuf-compiler python3 python3-protobuf ffmpeg
   clang libclang-rt-14-dev chromium nodejs socat

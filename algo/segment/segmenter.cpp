@@ -90,6 +90,7 @@ void Segmenter::restart_learning() {
   background_sample_count_ = 0;
   learning_seen_ = 0;
   moving_frames_ = 0;
+  first_moving_frame_ = -1;
   frame_index_ = 0;
   std::fill(gate_.begin(), gate_.end(), kGateOpen);
   runner_found_ = false;
@@ -177,7 +178,10 @@ void Segmenter::learn(ConstGrayView small) {
       moving += std::abs(luma_[i] - previous_luma_[i]) > config_.presence_change_luma;
     }
     const auto limit = config_.presence_moving_pixels_fraction * static_cast<float>(luma_.size());
-    if (static_cast<float>(moving) > limit) ++moving_frames_;
+    if (static_cast<float>(moving) > limit) {
+      if (first_moving_frame_ < 0) first_moving_frame_ = learning_seen_;
+      ++moving_frames_;
+    }
   }
   std::copy(luma_.begin(), luma_.end(), previous_luma_.begin());
   model_.accumulate(small);

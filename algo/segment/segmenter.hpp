@@ -88,6 +88,12 @@ class Segmenter {
   int processing_width() const { return width_; }
   int processing_height() const { return height_; }
   int learning_frames() const { return learning_frames_; }
+  // Learning frames that showed no motion before the first one that did (all
+  // seen so far when none did): a background that failed after many still
+  // frames had an empty lead-in too short for learning_frames().
+  int still_frames_before_motion() const {
+    return first_moving_frame_ < 0 ? learning_seen_ : first_moving_frame_;
+  }
   const SegmenterConfig& config() const { return config_; }
   // For diagnostics and tests: the model and the gate the next frame will use.
   const BackgroundModel& model() const { return model_; }
@@ -163,6 +169,7 @@ class Segmenter {
   // Learning and presence detection.
   int learning_seen_ = 0;
   int moving_frames_ = 0;
+  int first_moving_frame_ = -1;
   // Tracking state.
   std::int64_t frame_index_ = 0;
   bool runner_found_ = false;

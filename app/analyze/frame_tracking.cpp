@@ -1,5 +1,7 @@
 #include "app/analyze/frame_tracking.hpp"
 
+#include <algorithm>
+
 #include "algo/body/model_text_format.hpp"
 #include "algo/track/contract_angles.hpp"
 
@@ -23,6 +25,8 @@ void swap_sides(TrackedFrame& t) {
 
 Status FrameTracking::configure(const AnalyzeOptions& options, int width_px, int height_px,
                                 double fps, std::uint64_t tracker_seed) {
+  fps_ = fps;
+  fps_given_ = options.fps_override > 0;
   TrackingSetup setup;
   setup.fps = fps;
   setup.tracker_seed = tracker_seed;
@@ -51,11 +55,8 @@ bool FrameTracking::learned_background() const {
 Status FrameTracking::process(ConstGrayView luma, std::vector<TrackedFrame>& out) {
   Result<TrackingStep> step = stages_.process(luma);
   if (!step) {
-    if (stages_.segmenter().phase() == SegmentationPhase::kNoEmptyBackground) {
-      return Status::error(StatusCode::kFailedPrecondition,
-                           "the runner is in view from the first frame, so no empty background "
-                           "can be learned: give an empty-treadmill image with --background IMAGE");
-    }
+    if (stages_.segmenter().phase() == SegmentationPhase::kNoEmptyBackground)
+      return no_empty_background();
     return step.status();
   }
   out.emplace_back();
@@ -76,6 +77,26 @@ Status FrameTracking::process(ConstGrayView luma, std::vector<TrackedFrame>& out
   }
   provisional_right_is_model_right_.clear();
   return Status::ok();
+}
+
+// What the learning saw: motion from the start (the runner in view), or a
+// still lead-in that ended before the background's learning frames did
+// (a short empty start, or an --fps that makes the learning span more frames).
+Status FrameTracking::no_empty_background() const {
+  const Segmenter& segmenter = stages_.segmenter();
+  const int still = segmenter.still_frames_before_motion();
+  const int needed = segmenter.learning_frames();
+  if (still < std::max(kMinStillFramesForShortLeadIn, needed / 10)) {
+    return Status::error(StatusCode::kFailedPrecondition,
+                         "the runner is in view from the first frame, so no empty background "
+                         "can be learned: give an empty-treadmill image with --background IMAGE");
+  }
+  return Status::error(StatusCode::kFailedPrecondition,
+                       "the treadmill is empty for only %d frames, fewer than the %d (%.2g s at "
+                       "%g fps) the background is learned from: %sgive an empty-treadmill image "
+                       "with --background IMAGE",
+                       still, needed, needed / fps_, fps_,
+                       fps_given_ ? "check --fps, or " : "start with a longer empty lead-in, or ");
 }
 
 std::string FrameTracking::model_text() const {

@@ -36,7 +36,13 @@ class FrameTracking {
   Facing facing() const { return stages_.tracker().facing(); }
 
  private:
+  // Fewer still frames than this before motion: the runner was in view.
+  static constexpr int kMinStillFramesForShortLeadIn = 3;
+  Status no_empty_background() const;
+
   TrackingStages stages_;
+  double fps_ = 0;
+  bool fps_given_ = false;
   std::size_t provisional_begin_ = 0;  // first frame labelled before the sides were known
   std::vector<bool> provisional_right_is_model_right_;
 };

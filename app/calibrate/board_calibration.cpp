@@ -1,11 +1,16 @@
 #include "app/calibrate/board_calibration.hpp"
 
+#include <png.h>
+
 #include <opencv2/calib3d.hpp>
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 
 namespace stridecam {
 namespace {
@@ -14,8 +19,46 @@ std::string base_name(const std::string& path) {
   return std::filesystem::path(path).filename().string();
 }
 
+// OpenCV's own log lines ("[ WARN:0@0.02] ... imread_(...)") stay off the
+// terminal while calibrating: every problem reaches the user as a message.
+class SilentOpenCvLog {
+ public:
+  SilentOpenCvLog()
+      : previous_(cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT)) {}
+  ~SilentOpenCvLog() { cv::utils::logging::setLogLevel(previous_); }
+  SilentOpenCvLog(const SilentOpenCvLog&) = delete;
+  SilentOpenCvLog& operator=(const SilentOpenCvLog&) = delete;
+
+ private:
+  cv::utils::logging::LogLevel previous_;
+};
+
+bool is_png(const std::string& path) {
+  char head[8] = {};
+  std::ifstream(path, std::ios::binary).read(head, sizeof head);
+  return std::memcmp(head, "\x89PNG\r\n\x1a\n", sizeof head) == 0;
+}
+
+// A PNG through libpng's simplified API, which returns its errors instead of
+// printing "libpng error: ..." as OpenCV's decoder lets it.
+cv::Mat read_png_gray(const std::string& path) {
+  png_image image;
+  std::memset(&image, 0, sizeof image);
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str())) return {};
+  image.format = PNG_FORMAT_GRAY;
+  cv::Mat gray(static_cast<int>(image.height), static_cast<int>(image.width), CV_8UC1);
+  if (!png_image_finish_read(&image, nullptr, gray.data, static_cast<png_int_32>(gray.step[0]),
+                             nullptr)) {
+    png_image_free(&image);
+    return {};
+  }
+  return gray;
+}
+
 // Gray image or empty; OpenCV's exceptions stop here.
 cv::Mat read_gray(const std::string& path) {
+  if (is_png(path)) return read_png_gray(path);
   try {
     return cv::imread(path, cv::IMREAD_GRAYSCALE);
   } catch (const cv::Exception&) {
@@ -158,6 +201,7 @@ Result<CalibrationRun> calibrate_from_images(std::span<const std::string> images
     return Status::error(StatusCode::kInvalidArgument,
                          "the board needs at least 3x3 inner corners and a positive square size");
   }
+  const SilentOpenCvLog quiet;
   CalibrationRun run;
   std::vector<std::vector<cv::Point2f>> image_points;
   cv::Size size;

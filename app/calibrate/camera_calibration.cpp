@@ -23,6 +23,25 @@ Status corrupt(const std::string& name, const char* what) {
                        what);
 }
 
+// At most kExcerptChars of `text` fit to print: other bytes as \xNN, and
+// "..." when cut, so a binary file's bytes never reach the terminal raw.
+std::string printable_excerpt(std::string_view text) {
+  constexpr std::size_t kExcerptChars = 24;
+  std::string out;
+  for (std::size_t i = 0; i < text.size() && i < kExcerptChars; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7F && c != '\\') {
+      out += static_cast<char>(c);
+    } else {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02X", c);
+      out += hex;
+    }
+  }
+  if (text.size() > kExcerptChars) out += "...";
+  return out;
+}
+
 // Reads exactly `count` finite numbers from the rest of a line.
 bool numbers(std::istringstream& in, std::vector<double>& out, std::size_t count) {
   out.clear();
@@ -174,7 +193,8 @@ Result<CameraCalibration> parse_calibration(std::string_view text, const std::st
     std::string key;
     in >> key;
     const auto it = arity.find(key);
-    if (it == arity.end()) return corrupt(name, ("unknown entry '" + key + "'").c_str());
+    if (it == arity.end())
+      return corrupt(name, ("unknown entry '" + printable_excerpt(key) + "'").c_str());
     if (values.count(key)) return corrupt(name, ("'" + key + "' appears twice").c_str());
     std::vector<double> v;
     if (!numbers(in, v, it->second))

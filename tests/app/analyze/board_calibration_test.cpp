@@ -183,6 +183,29 @@ TEST(CalibrateCommand, WritesTheFileOrSaysWhyNot) {
   EXPECT_NE(board.err.find("COLSxROWS"), std::string::npos);
 }
 
+// Damaged and missing photos reach the user as the tool's own lines only:
+// no "libpng error" from the PNG decoder, no "[ WARN ]" from OpenCV's log.
+TEST(CalibrateCommand, LibraryMessagesStayOffStderr) {
+  const std::string dir = testing::fresh_test_dir("calibrate_command_quiet");
+  auto views = write_views(dir, 5);
+  const std::string png = testing::read_file(views[0]);
+  std::ofstream(dir + "/cut.png", std::ios::binary) << png.substr(0, png.size() / 3);
+  std::ofstream(dir + "/notes.png") << "not an image";
+  std::vector<std::string> argv = {STRIDECAM_BINARY, "calibrate"};
+  argv.insert(argv.end(), views.begin(), views.end());
+  argv.insert(argv.end(),
+              {dir + "/cut.png", dir + "/notes.png", "--square", "30", "--out", dir + "/cam.txt"});
+  const auto r = testing::run_command(argv);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_NE(r.out.find("skipped cut.png (not an image)"), std::string::npos) << r.out;
+  const auto missing =
+      testing::run_command({STRIDECAM_BINARY, "calibrate", views[0], dir + "/missing.png",
+                            "--square", "30", "--out", dir + "/cam2.txt"});
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_EQ(missing.err, "stridecam calibrate: image '" + dir + "/missing.png' does not exist\n");
+}
+
 // A long lens (a 13-degree field of view) fits well but is not a camera
 // beside a treadmill: the file is written, and a warning says why it is
 // suspect.

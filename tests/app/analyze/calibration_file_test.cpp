@@ -80,6 +80,24 @@ TEST(CalibrationFile, CorruptFilesAreRejectedWithTheReason) {
   }
 }
 
+// A binary file behind a valid first line: the message shows a short escaped
+// excerpt of the entry, never its raw bytes.
+TEST(CalibrationFile, BinaryBytesAreEscapedInTheMessage) {
+  std::string text = "stridecam-calibration 1\n\x89PNG\x01\x02\\";
+  for (int i = 0; i < 100; ++i)
+    text += static_cast<char>(0xA0 + i % 32);
+  auto r = parse_calibration(text + "\n", "cam.txt");
+  ASSERT_FALSE(r.is_ok());
+  const std::string message(r.status().message());
+  EXPECT_EQ(
+      message,
+      "calibration file 'cam.txt' is corrupt: unknown entry "
+      "'\\x89PNG\\x01\\x02\\x5C\\xA0\\xA1\\xA2\\xA3\\xA4\\xA5\\xA6\\xA7\\xA8\\xA9\\xAA\\xAB\\xAC"
+      "\\xAD\\xAE\\xAF\\xB0...'");
+  for (char c : message)
+    EXPECT_TRUE(c >= 0x20 && c < 0x7F) << static_cast<int>(static_cast<unsigned char>(c));
+}
+
 // The files: each refused in one sentence naming the value.
 TEST(CalibrationFile, ImpossibleValuesAreRefusedByName) {
   const std::string good = format_calibration(example());

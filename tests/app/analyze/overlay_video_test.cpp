@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/analyze/gait_outputs.hpp"
 #include "algo/pipeline/tracked_undistortion.hpp"
+#include "app/analyze/gait_outputs.hpp"
 #include "tests/algo/gait/fukuchi_trial.hpp"
 #include "tests/app/analyze/mocap_frames.hpp"
 #include "tests/support/run_command.hpp"

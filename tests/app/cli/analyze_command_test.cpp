@@ -121,6 +121,19 @@ TEST(Analyze, ACalibrationWithAnImpossibleValueIsRefusedByName) {
                        dir + "/out");
 }
 
+TEST(Analyze, ABinaryCalibrationFileIsNamedWithoutItsRawBytes) {
+  const std::string dir = fresh_test_dir("analyze_binary_calibration");
+  write_y4m(dir + "/clip.y4m", 50);
+  std::ofstream(dir + "/cam.txt", std::ios::binary)
+      << "stridecam-calibration 1\n\x1b[31m\xFF\xFE\x01\x7F 1 2\n";
+  const auto r = run_command({STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/out",
+                              "--calibration", dir + "/cam.txt"});
+  expect_clean_failure(r, 1,
+                       "calibration file 'cam.txt' is corrupt: unknown entry "
+                       "'\\x1B[31m\\xFF\\xFE\\x01\\x7F'",
+                       dir + "/out");
+}
+
 #if defined(STRIDECAM_OFFLINE_TOOLS)
 // A real (synthetic) runner: every frame gets a row, tracked rows carry
 // numbers, untracked rows none, and time_s follows --fps.
@@ -170,6 +183,27 @@ TEST(Analyze, ATreadmillClipWithoutEmptyFramesAsksForABackgroundImage) {
   const auto r =
       run_command({STRIDECAM_BINARY, "analyze", dir + "/clip/video.y4m", "--out", dir + "/out"});
   expect_clean_failure(r, 1, "give an empty-treadmill image with --background IMAGE", dir + "/out");
+}
+
+// A 60 fps clip read with --fps 240: the one second of learning now spans
+// 240 frames, more than its 120 empty ones. The message says what was seen,
+// not that the runner was in view from the start.
+TEST(Analyze, AnEmptyLeadInTooShortForTheGivenFpsIsNamed) {
+  const std::string dir = fresh_test_dir("analyze_short_lead_in");
+  auto clip = synth::scenario_by_name("quick");
+  ASSERT_TRUE(clip.is_ok());
+  clip->fps = 60;
+  clip->seconds = 5;
+  ASSERT_TRUE(synth::generate_clip(*clip, dir + "/clip").is_ok());
+  const auto r = run_command({STRIDECAM_BINARY, "analyze", dir + "/clip/video.y4m", "--out",
+                              dir + "/out", "--fps", "240"});
+  expect_clean_failure(r, 1, "the treadmill is empty for only ", dir + "/out");
+  EXPECT_NE(r.err.find(" frames, fewer than the 240 (1 s at 240 fps) the background is learned "
+                       "from: check --fps, or give an empty-treadmill image with --background "
+                       "IMAGE"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("from the first frame"), std::string::npos) << r.err;
 }
 
 // Real footage (Sports2D's demo clip, ../shared/data/video): a runner passing
