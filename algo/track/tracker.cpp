@@ -92,6 +92,7 @@ void Tracker::reset() {
   typical_deficit_px_ = -1;
   floor_row_ = -1;
   calibrated_ = false;
+  facing_evidence_ = {};
   kept_ = 0;
   tracked_since_model_ = 0;
   identity_.reset();

@@ -56,6 +56,20 @@ struct PoseEstimate {
   TrackState state = TrackState::kNoModel;
 };
 
+// With a facing given (not kAuto), model generation also screens the mirrored
+// facing, for evidence only: the given one is used either way, and the
+// random sequence is rewound so tracking is what it would be without it.
+struct FacingEvidence {
+  bool screened = false;  // a facing was given and its mirror screened
+  Facing given = Facing::kRight;
+  float given_cost = 0;     // screening mismatch of the given facing's model
+  float mirrored_cost = 0;  // ... and of the mirrored one
+  // The mirrored model fits clearly better: the given facing is likely wrong.
+  bool contradicts_given(float margin) const {
+    return screened && mirrored_cost < (1.0F - margin) * given_cost;
+  }
+};
+
 class Tracker {
  public:
   Tracker() : search_(cost_) {}
@@ -81,6 +95,7 @@ class Tracker {
   // the fitted one); 0 for a given model.
   float generated_stature_px() const { return model_given_ ? 0.0F : model_spec_.stature_px; }
   bool calibrated() const { return calibrated_; }
+  const FacingEvidence& facing_evidence() const { return facing_evidence_; }
 
  private:
   void load_silhouette(const SilhouetteFrame& frame);
@@ -99,6 +114,7 @@ class Tracker {
   };
   bool generate_model();
   void screen_facings(float stature_px, float scale, ModelCandidate* best);
+  void screen_mirrored_facing(Facing given, float stature_px, float given_cost);
   float screen_model(Facing facing, float stature_px, const BodyPose* from, ModelCandidate* best);
   SearchWindow acquisition_window(const AcquisitionWindow& w) const;
   float acquire(BodyPose* pose);
@@ -124,6 +140,7 @@ class Tracker {
   static SearchWindow calibration_window();
 
   TrackerConfig config_;
+  FacingEvidence facing_evidence_;
   // Per-frame stage budgets: the configuration's, grown for a slow camera.
   StageBudget trunk_budget_, leg_budget_, foot_budget_;
   bool configured_ = false;

@@ -133,6 +133,7 @@ void Tracker::screen_facings(float stature_px, float scale, ModelCandidate* best
   float facing_cost[2] = {0, 0};
   for (int f = 0; f < facing_count; ++f)
     facing_cost[f] = screen_model(facings[f], stature_px * scale, nullptr, best);
+  if (facing_count == 1) screen_mirrored_facing(facings[0], stature_px * scale, facing_cost[0]);
   // A screening swarm now and then misses the pose, and the mirrored model
   // wins. A close call is screened once more; each facing keeps its better
   // fit (both are screened again: the winner's second try also gives the
@@ -142,6 +143,17 @@ void Tracker::screen_facings(float stature_px, float scale, ModelCandidate* best
     for (int f = 0; f < facing_count; ++f)
       screen_model(facings[f], stature_px * scale, nullptr, best);
   }
+}
+
+// The given facing's mirror, screened like it and kept out of *best; the
+// random sequence rewound, so the tracking that follows is unchanged.
+void Tracker::screen_mirrored_facing(Facing given, float stature_px, float given_cost) {
+  const std::uint64_t rng = search_.rng_state();
+  const Facing mirror = given == Facing::kRight ? Facing::kLeft : Facing::kRight;
+  ModelCandidate unused;
+  const float mirrored_cost = screen_model(mirror, stature_px, nullptr, &unused);
+  search_.reseed(rng);
+  facing_evidence_ = {true, given, given_cost, mirrored_cost};
 }
 
 // Candidates (facing x scale) are screened with a small budget; only the

@@ -1,6 +1,7 @@
 #include "app/analyze/analysis_run.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -226,6 +227,29 @@ Result<std::vector<TrackedFrame>> track_video(const AnalyzeOptions& options, Ana
   return tracked;
 }
 
+// The mirrored model must fit this much better than the given facing's for
+// --facing to count as contradicted: a single screening is noisy, and the
+// automatic choice already rechecks calls closer than 20%.
+constexpr float kFacingContradictionMargin = 0.3F;
+
+const char* facing_name(Facing facing) {
+  return facing == Facing::kRight ? "right" : "left";
+}
+
+// A sentence when the video contradicts --facing; empty otherwise.
+std::string facing_contradiction(const FacingEvidence& e) {
+  if (!e.contradicts_given(kFacingContradictionMargin)) return "";
+  const Facing other = e.given == Facing::kRight ? Facing::kLeft : Facing::kRight;
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "--facing %s contradicts the video: a %s-facing body model fits the runner's "
+                "outline with %.0f%% less mismatch, so the angles are likely mirrored; check "
+                "--facing or leave it at auto",
+                facing_name(e.given), facing_name(other),
+                100.0 * (1.0 - e.mirrored_cost / e.given_cost));
+  return text;
+}
+
 // The contract's files from the tracked frames.
 Result<AnalysisReport> write_outputs(const AnalyzeOptions& options, AnalysisInputs& in,
                                      const FrameTracking& tracking,
@@ -235,9 +259,12 @@ Result<AnalysisReport> write_outputs(const AnalyzeOptions& options, AnalysisInpu
     undistort_tracked_frames(*in.calibration, tracking.facing(), tracked);
     if (in.calibration->plane_px_per_m) scene.px_per_m = *in.calibration->plane_px_per_m;
   }
+  std::vector<std::string> warnings;
+  if (std::string facing = facing_contradiction(tracking.facing_evidence()); !facing.empty())
+    warnings.push_back(std::move(facing));
   auto gait = write_gait_outputs(
       tracked, scene, in.out.staging_path(),
-      {options.video_path, options.fps_override, in.overlay_path, in.calibration});
+      {options.video_path, options.fps_override, in.overlay_path, in.calibration}, warnings);
   if (!gait) return gait.status();
   STRIDECAM_RETURN_IF_ERROR(write_model_file(in.out.staging_path(), tracking.model_text()));
   STRIDECAM_RETURN_IF_ERROR(in.out.commit());
@@ -247,6 +274,7 @@ Result<AnalysisReport> write_outputs(const AnalyzeOptions& options, AnalysisInpu
   report.valid_frames = gait->valid_frames;
   report.strides = gait->strides;
   report.steps = gait->steps;
+  report.warnings = std::move(warnings);
   return report;
 }
 

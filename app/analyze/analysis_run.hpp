@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "algo/core/status.hpp"
 #include "app/analyze/analyze_options.hpp"
@@ -18,6 +20,8 @@ struct AnalysisReport {
   // from frames across it.
   bool background_from_clip = false;
   double fps = 0;
+  // Sentences the user should see on stderr (also in summary.json's notes).
+  std::vector<std::string> warnings;
 };
 
 // progress(done, total) is called as frames are read (total < 0 if unknown).

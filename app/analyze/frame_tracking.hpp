@@ -34,6 +34,8 @@ class FrameTracking {
   std::string model_text() const;
   // Which way the tracked runner faces (meaningful once a frame was tracked).
   Facing facing() const { return stages_.tracker().facing(); }
+  // With --facing given: how its model and the mirrored one fitted the runner.
+  const FacingEvidence& facing_evidence() const { return stages_.tracker().facing_evidence(); }
 
  private:
   // Fewer still frames than this before motion: the runner was in view.

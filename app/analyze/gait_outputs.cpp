@@ -25,7 +25,8 @@ AnalysisScene scene_from_options(const AnalyzeOptions& options, double fps, int 
 
 Result<GaitOutputsReport> write_gait_outputs(std::span<const TrackedFrame> frames,
                                              const AnalysisScene& scene, const std::string& out_dir,
-                                             const OverlayRequest& overlay) {
+                                             const OverlayRequest& overlay,
+                                             std::span<const std::string> extra_notes) {
   auto analyzed = analyze_gait(frames, scene);
   if (!analyzed) {
     if (!(scene.fps > 0))
@@ -38,6 +39,7 @@ Result<GaitOutputsReport> write_gait_outputs(std::span<const TrackedFrame> frame
     if (note == kNoteNoBeltSpeedNorScale)
       note =
           "no belt speed: give --belt-speed, or --calibration or --subject-height to estimate it";
+  a.notes.insert(a.notes.end(), extra_notes.begin(), extra_notes.end());
 
   AtomicFile angles, events, summary, report;
   STRIDECAM_RETURN_IF_ERROR(angles.open(out_dir, kGaitOutputFiles[0]));

@@ -33,9 +33,11 @@ AnalysisScene scene_from_options(const AnalyzeOptions& options, double fps, int 
                                  int height_px);
 
 // overlay.out_path empty: no overlay video. The overlay draws the frames
-// as given (the tracker's joints).
+// as given (the tracker's joints). `extra_notes` join the analysis's notes
+// (summary.json, report.html).
 Result<GaitOutputsReport> write_gait_outputs(std::span<const TrackedFrame> frames,
                                              const AnalysisScene& scene, const std::string& out_dir,
-                                             const OverlayRequest& overlay = {});
+                                             const OverlayRequest& overlay = {},
+                                             std::span<const std::string> extra_notes = {});
 
 }  // namespace stridecam

@@ -25,6 +25,8 @@ int run_analyze_command(int argc, char** argv) {
     print_error("analyze", report.status().message());
     return kExitFailure;
   }
+  for (const std::string& warning : report->warnings)
+    print_error("analyze", "warning: " + warning);
   if (report->background_from_clip) {
     std::printf(
         "no empty background at the start of the video: learned it from frames across the "

@@ -179,6 +179,29 @@ TEST(Tracker, DetectsFacingLeftAndTracksIt) {
   EXPECT_LT(e.foot_rms_deg, 11.0F);
 }
 
+// A given facing is used as given, with the mirrored model's fit as
+// evidence: a wrong one is contradicted, a right one is not, and automatic
+// facing screens no extra model.
+TEST(Tracker, AGivenFacingIsCheckedAgainstItsMirror) {
+  Renderer renderer(truth_model(Facing::kRight));
+  const ConstGrayView first = renderer.render(cycle_pose(0, Facing::kRight));
+  for (FacingChoice given : {FacingChoice::kLeft, FacingChoice::kRight, FacingChoice::kAuto}) {
+    Tracker tracker;
+    ASSERT_TRUE(tracker.configure(config_for(given)).is_ok());
+    ASSERT_TRUE(tracker.track({first, {}}).is_ok());
+    const FacingEvidence& e = tracker.facing_evidence();
+    if (given == FacingChoice::kAuto) {
+      EXPECT_FALSE(e.screened);
+      continue;
+    }
+    ASSERT_TRUE(e.screened);
+    const bool wrong = given == FacingChoice::kLeft;
+    EXPECT_EQ(tracker.facing(), wrong ? Facing::kLeft : Facing::kRight) << "used as given";
+    EXPECT_EQ(e.contradicts_given(0.3F), wrong)
+        << "given " << e.given_cost << ", mirrored " << e.mirrored_cost;
+  }
+}
+
 TEST(Tracker, EmptyFramesAreInvalidAndTrackingRecovers) {
   Renderer renderer(truth_model(Facing::kRight));
   Tracker tracker;

@@ -206,6 +206,38 @@ TEST(Analyze, AnEmptyLeadInTooShortForTheGivenFpsIsNamed) {
   EXPECT_EQ(r.err.find("from the first frame"), std::string::npos) << r.err;
 }
 
+// A runner facing right analysed with --facing left: the mirrored model fits
+// far better, so analyze warns and says so in summary.json's notes; with the
+// right facing given, neither.
+TEST(Analyze, AFacingTheVideoContradictsIsWarnedAboutAndNoted) {
+  const std::string dir = fresh_test_dir("analyze_wrong_facing");
+  auto clip = synth::scenario_by_name("quick");
+  ASSERT_TRUE(clip.is_ok());
+  clip->facing = synth::Facing::kRight;
+  clip->seconds = 4;
+  ASSERT_TRUE(synth::generate_clip(*clip, dir + "/clip").is_ok());
+  const std::string video = dir + "/clip/video.y4m";
+  const auto wrong = run_command(
+      {STRIDECAM_BINARY, "analyze", video, "--out", dir + "/wrong", "--facing", "left"});
+  EXPECT_EQ(wrong.exit_code, 0) << wrong.err;
+  const std::string sentence =
+      "--facing left contradicts the video: a right-facing body model fits the runner's outline "
+      "with ";
+  EXPECT_EQ(wrong.err.rfind("stridecam analyze: warning: " + sentence, 0), 0U) << wrong.err;
+  EXPECT_NE(wrong.err.find("% less mismatch, so the angles are likely mirrored; check --facing or "
+                           "leave it at auto\n"),
+            std::string::npos)
+      << wrong.err;
+  const std::string summary = testing::read_file(dir + "/wrong/summary.json");
+  EXPECT_NE(summary.find("\"" + sentence), std::string::npos) << summary;
+
+  const auto right = run_command(
+      {STRIDECAM_BINARY, "analyze", video, "--out", dir + "/right", "--facing", "right"});
+  EXPECT_EQ(right.exit_code, 0) << right.err;
+  EXPECT_EQ(right.err.find("warning"), std::string::npos) << right.err;
+  EXPECT_EQ(testing::read_file(dir + "/right/summary.json").find("contradicts"), std::string::npos);
+}
+
 // Real footage (Sports2D's demo clip, ../shared/data/video): a runner passing
 // an outdoor fence, in view from the first frame, out of it for the last 12.
 // The background comes from the whole clip, she is tracked, and the summary
