@@ -40,13 +40,34 @@ std::string fresh_test_dir(const std::string& name) {
   return dir.string();
 }
 
-CommandResult run_command(const std::vector<std::string>& argv) {
-  std::vector<std::string> full = emulator_prefix();
-  full.insert(full.end(), argv.begin(), argv.end());
+// argv behind the emulator's words, as exec wants it (pointing into *full).
+std::vector<char*> exec_args(const std::vector<std::string>& argv, std::vector<std::string>* full) {
+  *full = emulator_prefix();
+  full->insert(full->end(), argv.begin(), argv.end());
   std::vector<char*> args;
-  for (auto& a : full)
+  for (auto& a : *full)
     args.push_back(a.data());
   args.push_back(nullptr);
+  return args;
+}
+
+int start_command(const std::vector<std::string>& argv) {
+  std::vector<std::string> full;
+  std::vector<char*> args = exec_args(argv, &full);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  for (int fd : {STDIN_FILENO, STDOUT_FILENO, STDERR_FILENO})
+    posix_spawn_file_actions_addopen(&actions, fd, "/dev/null",
+                                     fd == STDIN_FILENO ? O_RDONLY : O_WRONLY, 0);
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+CommandResult run_command(const std::vector<std::string>& argv) {
+  std::vector<std::string> full;
+  std::vector<char*> args = exec_args(argv, &full);
 
   const std::string base = fresh_test_dir("run_command_" + std::to_string(::getpid()));
   const std::string out_path = base + "/out", err_path = base + "/err";

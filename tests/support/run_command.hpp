@@ -15,6 +15,10 @@ struct CommandResult {
 
 CommandResult run_command(const std::vector<std::string>& argv);
 
+// Starts the program without waiting (its output discarded): the pid to
+// signal and wait for, or -1.
+int start_command(const std::vector<std::string>& argv);
+
 // The whole file as bytes ("" if it cannot be read).
 std::string read_file(const std::string& path);
 

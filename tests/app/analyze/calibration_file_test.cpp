@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <span>
+#include <utility>
 
 #include "tests/support/run_command.hpp"
 
@@ -33,6 +35,24 @@ CameraCalibration example() {
   return c;
 }
 
+// `text` with its first `from` replaced by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
+// Each text refused, with the file named and `reason` in the message.
+void expect_refusals(std::span<const std::pair<std::string, std::string>> cases) {
+  for (const auto& [text, reason] : cases) {
+    auto r = parse_calibration(text, "cam.txt");
+    ASSERT_FALSE(r.is_ok()) << text;
+    EXPECT_EQ(std::string(r.status().message()).rfind("calibration file 'cam.txt' is corrupt", 0),
+              0U)
+        << r.status().message();
+    EXPECT_NE(r.status().message().find(reason), std::string::npos) << r.status().message();
+  }
+}
+
 TEST(CalibrationFile, RoundTripsThroughItsTextForm) {
   const std::string text = format_calibration(example());
   EXPECT_EQ(text.rfind("stridecam-calibration 1\n", 0), 0U);
@@ -54,9 +74,7 @@ TEST(CalibrationFile, RoundTripsThroughItsTextForm) {
 TEST(CalibrationFile, CorruptFilesAreRejectedWithTheReason) {
   const std::string good = format_calibration(example());
   auto replace = [&](const std::string& from, const std::string& to) {
-    std::string s = good;
-    s.replace(s.find(from), from.size(), to);
-    return s;
+    return replaced(good, from, to);
   };
   const std::pair<std::string, std::string> cases[] = {
       {"", "does not start with"},
@@ -71,13 +89,7 @@ TEST(CalibrationFile, CorruptFilesAreRejectedWithTheReason) {
       {good + "views 3\n", "'views' appears twice"},
       {good.substr(0, good.size() / 2), "is corrupt"},  // cut mid-line or before an entry
   };
-  for (const auto& [text, reason] : cases) {
-    auto r = parse_calibration(text, "cam.txt");
-    ASSERT_FALSE(r.is_ok()) << text;
-    EXPECT_NE(r.status().message().find("calibration file 'cam.txt' is corrupt"),
-              std::string::npos);
-    EXPECT_NE(r.status().message().find(reason), std::string::npos) << r.status().message();
-  }
+  expect_refusals(cases);
 }
 
 // A binary file behind a valid first line: the message shows a short escaped
@@ -102,9 +114,7 @@ TEST(CalibrationFile, BinaryBytesAreEscapedInTheMessage) {
 TEST(CalibrationFile, ImpossibleValuesAreRefusedByName) {
   const std::string good = format_calibration(example());
   auto replace = [&](const std::string& from, const std::string& to) {
-    std::string s = good;
-    s.replace(s.find(from), from.size(), to);
-    return s;
+    return replaced(good, from, to);
   };
   const std::pair<std::string, std::string> cases[] = {
       {replace("distortion -0.21", "distortion 1e30"), "k1 = 1e+30 is impossible (-1000 to 1000)"},
@@ -117,14 +127,7 @@ TEST(CalibrationFile, ImpossibleValuesAreRefusedByName) {
       {replace("views 14", "views 2.5"), "views = 2.5 is impossible (a whole number from 1 to"},
       {replace("0.0001 -0.0002", "5 -0.0002"), "p1 = 5 is impossible (-1 to 1)"},
   };
-  for (const auto& [text, reason] : cases) {
-    auto r = parse_calibration(text, "cam.txt");
-    ASSERT_FALSE(r.is_ok()) << text;
-    EXPECT_EQ(std::string(r.status().message()).rfind("calibration file 'cam.txt' is corrupt: ", 0),
-              0U)
-        << r.status().message();
-    EXPECT_NE(r.status().message().find(reason), std::string::npos) << r.status().message();
-  }
+  expect_refusals(cases);
 }
 
 // The fit the issue reported (fx 3508, k2 39.7 on a 640-wide image) is
@@ -132,12 +135,8 @@ TEST(CalibrationFile, ImpossibleValuesAreRefusedByName) {
 TEST(CalibrationFile, AnImplausibleFitIsNamed) {
   EXPECT_EQ(implausible_calibration_fit(example()), "");
   CameraCalibration c = example();
-  c.width_px = 640;
-  c.height_px = 480;
-  c.fx = 3508;
-  c.fy = 3500;
-  c.cx = 320;
-  c.cy = 240;
+  c.width_px = 640, c.height_px = 480;
+  c.fx = 3508, c.fy = 3500, c.cx = 320, c.cy = 240;
   c.k2 = 39.7;
   EXPECT_EQ(impossible_calibration_value(c), "");
   EXPECT_EQ(implausible_calibration_fit(c),

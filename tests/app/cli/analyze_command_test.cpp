@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,21 @@ int line_count(const std::string& s) {
   return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
 }
 
+// A calibration file with these image_size, camera_matrix and distortion lines.
+void write_calibration(const std::string& path, const std::string& size, const std::string& matrix,
+                       const std::string& distortion) {
+  std::ofstream(path) << "stridecam-calibration 1\nimage_size " << size << "\ncamera_matrix "
+                      << matrix << "\ndistortion " << distortion
+                      << "\nreprojection_error_px 0.2\nviews 10\nboard 9 6 25\n";
+}
+
+// analyze on a small clip with DIR/cam.txt as --calibration, into DIR/out.
+testing::CommandResult analyze_with_calibration(const std::string& dir) {
+  write_y4m(dir + "/clip.y4m", 50);
+  return run_command({STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/out",
+                      "--calibration", dir + "/cam.txt"});
+}
+
 // Exactly one line on stderr, naming the problem, and nothing that looks complete.
 void expect_clean_failure(const testing::CommandResult& r, int code, const std::string& needle,
                           const std::string& out_dir) {
@@ -80,41 +96,23 @@ TEST(Analyze, AClipWithNoRunnerFailsWithoutInventingResults) {
 
 TEST(Analyze, ACorruptCalibrationFileFailsBeforeReadingTheVideo) {
   const std::string dir = fresh_test_dir("analyze_bad_calibration");
-  write_y4m(dir + "/clip.y4m", 50);
   std::ofstream(dir + "/cam.txt") << "stridecam-calibration 1\nimage_size 64\n";
-  const auto r = run_command({STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/out",
-                              "--calibration", dir + "/cam.txt"});
+  const auto r = analyze_with_calibration(dir);
   expect_clean_failure(r, 1, "cam.txt", dir + "/out");
 }
 
 TEST(Analyze, ACalibrationForAnotherImageSizeIsRefused) {
   const std::string dir = fresh_test_dir("analyze_other_size_calibration");
-  write_y4m(dir + "/clip.y4m", 50);
-  std::ofstream(dir + "/cam.txt") << "stridecam-calibration 1\n"
-                                     "image_size 1920 1080\n"
-                                     "camera_matrix 960 960 960 540\n"
-                                     "distortion -0.22 0.04 0 0 0\n"
-                                     "reprojection_error_px 0.2\n"
-                                     "views 10\n"
-                                     "board 9 6 25\n";
-  const auto r = run_command({STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/out",
-                              "--calibration", dir + "/cam.txt"});
+  write_calibration(dir + "/cam.txt", "1920 1080", "960 960 960 540", "-0.22 0.04 0 0 0");
+  const auto r = analyze_with_calibration(dir);
   expect_clean_failure(r, 1, "the calibration is for 1920x1080 images but the video is 64x48",
                        dir + "/out");
 }
 
 TEST(Analyze, ACalibrationWithAnImpossibleValueIsRefusedByName) {
   const std::string dir = fresh_test_dir("analyze_impossible_calibration");
-  write_y4m(dir + "/clip.y4m", 50);
-  std::ofstream(dir + "/cam.txt") << "stridecam-calibration 1\n"
-                                     "image_size 64 48\n"
-                                     "camera_matrix 60 60 32 24\n"
-                                     "distortion 1e30 0.04 0 0 0\n"
-                                     "reprojection_error_px 0.2\n"
-                                     "views 10\n"
-                                     "board 9 6 25\n";
-  const auto r = run_command({STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/out",
-                              "--calibration", dir + "/cam.txt"});
+  write_calibration(dir + "/cam.txt", "64 48", "60 60 32 24", "1e30 0.04 0 0 0");
+  const auto r = analyze_with_calibration(dir);
   expect_clean_failure(r, 1,
                        "calibration file 'cam.txt' is corrupt: k1 = 1e+30 is impossible (-1000 to "
                        "1000)",
@@ -123,11 +121,9 @@ TEST(Analyze, ACalibrationWithAnImpossibleValueIsRefusedByName) {
 
 TEST(Analyze, ABinaryCalibrationFileIsNamedWithoutItsRawBytes) {
   const std::string dir = fresh_test_dir("analyze_binary_calibration");
-  write_y4m(dir + "/clip.y4m", 50);
   std::ofstream(dir + "/cam.txt", std::ios::binary)
       << "stridecam-calibration 1\n\x1b[31m\xFF\xFE\x01\x7F 1 2\n";
-  const auto r = run_command({STRIDECAM_BINARY, "analyze", dir + "/clip.y4m", "--out", dir + "/out",
-                              "--calibration", dir + "/cam.txt"});
+  const auto r = analyze_with_calibration(dir);
   expect_clean_failure(r, 1,
                        "calibration file 'cam.txt' is corrupt: unknown entry "
                        "'\\x1B[31m\\xFF\\xFE\\x01\\x7F'",
@@ -170,18 +166,26 @@ TEST(Analyze, WritesOneRowPerFrameWithTheContractHeader) {
 #endif
 
 #if defined(STRIDECAM_OFFLINE_TOOLS)
+// The "quick" synthetic clip (60 fps, the runner facing right), `seconds`
+// long, in DIR/clip; its video's path, or "" if it could not be made.
+std::string quick_clip(const std::string& dir, double seconds,
+                       std::optional<double> empty_s = std::nullopt) {
+  auto clip = synth::scenario_by_name("quick");
+  if (!clip) return "";
+  clip->seconds = seconds;
+  if (empty_s) clip->empty_s = *empty_s;
+  if (!synth::generate_clip(*clip, dir + "/clip").is_ok()) return "";
+  return dir + "/clip/video.y4m";
+}
+
 // A treadmill clip with the runner in view from its first frame: the
 // background from the whole clip holds the runner, so analyze asks for an
 // empty-treadmill image instead of reporting that no runner was found.
 TEST(Analyze, ATreadmillClipWithoutEmptyFramesAsksForABackgroundImage) {
   const std::string dir = fresh_test_dir("analyze_no_empty_start");
-  auto clip = synth::scenario_by_name("quick");
-  ASSERT_TRUE(clip.is_ok());
-  clip->empty_s = 0;
-  clip->seconds = 3;
-  ASSERT_TRUE(synth::generate_clip(*clip, dir + "/clip").is_ok());
-  const auto r =
-      run_command({STRIDECAM_BINARY, "analyze", dir + "/clip/video.y4m", "--out", dir + "/out"});
+  const std::string video = quick_clip(dir, 3, 0);
+  ASSERT_FALSE(video.empty());
+  const auto r = run_command({STRIDECAM_BINARY, "analyze", video, "--out", dir + "/out"});
   expect_clean_failure(r, 1, "give an empty-treadmill image with --background IMAGE", dir + "/out");
 }
 
@@ -190,13 +194,10 @@ TEST(Analyze, ATreadmillClipWithoutEmptyFramesAsksForABackgroundImage) {
 // not that the runner was in view from the start.
 TEST(Analyze, AnEmptyLeadInTooShortForTheGivenFpsIsNamed) {
   const std::string dir = fresh_test_dir("analyze_short_lead_in");
-  auto clip = synth::scenario_by_name("quick");
-  ASSERT_TRUE(clip.is_ok());
-  clip->fps = 60;
-  clip->seconds = 5;
-  ASSERT_TRUE(synth::generate_clip(*clip, dir + "/clip").is_ok());
-  const auto r = run_command({STRIDECAM_BINARY, "analyze", dir + "/clip/video.y4m", "--out",
-                              dir + "/out", "--fps", "240"});
+  const std::string video = quick_clip(dir, 5);
+  ASSERT_FALSE(video.empty());
+  const auto r =
+      run_command({STRIDECAM_BINARY, "analyze", video, "--out", dir + "/out", "--fps", "240"});
   expect_clean_failure(r, 1, "the treadmill is empty for only ", dir + "/out");
   EXPECT_NE(r.err.find(" frames, fewer than the 240 (1 s at 240 fps) the background is learned "
                        "from: check --fps, or give an empty-treadmill image with --background "
@@ -211,12 +212,8 @@ TEST(Analyze, AnEmptyLeadInTooShortForTheGivenFpsIsNamed) {
 // right facing given, neither.
 TEST(Analyze, AFacingTheVideoContradictsIsWarnedAboutAndNoted) {
   const std::string dir = fresh_test_dir("analyze_wrong_facing");
-  auto clip = synth::scenario_by_name("quick");
-  ASSERT_TRUE(clip.is_ok());
-  clip->facing = synth::Facing::kRight;
-  clip->seconds = 4;
-  ASSERT_TRUE(synth::generate_clip(*clip, dir + "/clip").is_ok());
-  const std::string video = dir + "/clip/video.y4m";
+  const std::string video = quick_clip(dir, 4);
+  ASSERT_FALSE(video.empty());
   const auto wrong = run_command(
       {STRIDECAM_BINARY, "analyze", video, "--out", dir + "/wrong", "--facing", "left"});
   EXPECT_EQ(wrong.exit_code, 0) << wrong.err;

@@ -1,11 +1,8 @@
 // `stridecam analyze` into an --out that already holds a result set: a
 // failed re-run leaves it untouched, a successful one replaces it whole, and
 // a run killed at any moment leaves either the old set or the new one.
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -20,8 +17,6 @@
 
 #include "tests/support/run_command.hpp"
 #include "tests/synth/generator.hpp"
-
-extern char** environ;
 
 namespace stridecam {
 namespace {
@@ -112,22 +107,6 @@ TEST(AnalyzeRerun, AFailedRerunKeepsTheOldSetAndASuccessfulOneReplacesItWhole) {
   EXPECT_FALSE(fs::exists(dir + "/fresh"));
 }
 
-pid_t spawn_analyze(const std::vector<std::string>& args) {
-  std::vector<std::string> full = args;
-  std::vector<char*> argv;
-  for (auto& a : full)
-    argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  if (posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid = -1;
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
-
 // SIGKILL at moments spread over a whole run, the last ones near its end
 // (the swap): --out always holds exactly the old set or exactly the new one.
 TEST(AnalyzeRerun, AKilledRunLeavesTheOldSetOrTheNewNeverAMix) {
@@ -151,7 +130,7 @@ TEST(AnalyzeRerun, AKilledRunLeavesTheOldSetOrTheNewNeverAMix) {
   std::uniform_real_distribution<double> late(0.7, 1.1), any(0.0, 1.0);
   int saw_old = 0, saw_new = 0;
   for (int trial = 0; trial < 10; ++trial) {
-    const pid_t pid = spawn_analyze({STRIDECAM_BINARY, "analyze", video, "--out", out});
+    const pid_t pid = testing::start_command({STRIDECAM_BINARY, "analyze", video, "--out", out});
     ASSERT_GT(pid, 0);
     const double at = (trial % 2 ? late(random) : any(random)) * run_s;
     std::this_thread::sleep_for(std::chrono::duration<double>(at));
@@ -166,7 +145,9 @@ TEST(AnalyzeRerun, AKilledRunLeavesTheOldSetOrTheNewNeverAMix) {
       ++saw_new;
     }
     // Back to the old set for the next trial.
-    if (now != old_set) ASSERT_EQ(run_command(old_args).exit_code, 0);
+    if (now != old_set) {
+      ASSERT_EQ(run_command(old_args).exit_code, 0);
+    }
   }
   std::printf("killed runs: %d left the old set, %d the new one\n", saw_old, saw_new);
   // The next completed run sweeps what the killed ones left beside --out.

@@ -29,11 +29,16 @@ std::vector<std::string> names_in(const std::string& dir) {
   return names;
 }
 
-TEST(StagedDirectory, ACommitReplacesTheWholeSet) {
-  const std::string dir = fresh_test_dir("staged_replace");
+// DIR/out holding an old set, a.csv ("old a") and the given other file.
+void make_old_set(const std::string& dir, const std::string& other, const std::string& text) {
   fs::create_directory(dir + "/out");
   write(dir + "/out/a.csv", "old a");
-  write(dir + "/out/b.json", "old b");
+  write(dir + "/out/" + other, text);
+}
+
+TEST(StagedDirectory, ACommitReplacesTheWholeSet) {
+  const std::string dir = fresh_test_dir("staged_replace");
+  make_old_set(dir, "b.json", "old b");
   StagedDirectory staged;
   ASSERT_TRUE(staged.open(dir + "/out", kOwn).is_ok());
   write(staged.staging_path() + "/a.csv", "new a");
@@ -69,9 +74,7 @@ TEST(StagedDirectory, AnUncommittedSetLeavesTheOldOneAndNoFolders) {
 
 TEST(StagedDirectory, AFolderHoldingOtherFilesIsRefused) {
   const std::string dir = fresh_test_dir("staged_foreign");
-  fs::create_directory(dir + "/out");
-  write(dir + "/out/a.csv", "old a");
-  write(dir + "/out/notes.txt", "mine");
+  make_old_set(dir, "notes.txt", "mine");
   StagedDirectory staged;
   const Status s = staged.open(dir + "/out", kOwn);
   ASSERT_FALSE(s.is_ok());
