@@ -69,7 +69,8 @@ void expect_idle_exit(const std::string& fifo) {
 
 TEST(Decode, IdleExitEndsAFifoWhoseWriterStaysOpen) {
   const std::string fifo = make_fifo("decode_idle_fifo_writer");
-  const int writer = ::open(fifo.c_str(), O_RDWR);  // a writer that never writes nor closes
+  const int writer =
+      ::open(fifo.c_str(), O_RDWR | O_CLOEXEC);  // a writer that never writes nor closes
   ASSERT_GE(writer, 0);
   ASSERT_EQ(::write(writer, "\x01\x02\x00", 3), 3);  // some noise first
   HangBreaker breaker(fifo, writer);
