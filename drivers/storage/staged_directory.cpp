@@ -49,14 +49,16 @@ bool owned(std::string_view name, std::span<const std::string_view> own_names) {
          name.substr(name.size() - kPartial.size()) == kPartial;
 }
 
-Status check_replaceable(const fs::path& target, std::span<const std::string_view> own_names) {
+// `shown` is the target as the user gave it, for messages.
+Status check_replaceable(const fs::path& target, const std::string& shown,
+                         std::span<const std::string_view> own_names) {
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(target, ec);
   if (!fs::exists(st)) return Status::ok();
   if (!fs::is_directory(st)) {
     return Status::error(StatusCode::kIoError,
                          "cannot create output directory '%s': a file of that name exists",
-                         target.c_str());
+                         shown.c_str());
   }
   for (const fs::directory_entry& e : fs::directory_iterator(target, ec)) {
     const std::string name = e.path().filename().string();
@@ -64,12 +66,12 @@ Status check_replaceable(const fs::path& target, std::span<const std::string_vie
       return Status::error(StatusCode::kInvalidArgument,
                            "output directory '%s' holds '%s', which is not one of the results: "
                            "give a new or empty directory (its whole content is replaced)",
-                           target.c_str(), name.c_str());
+                           shown.c_str(), name.c_str());
     }
   }
   if (ec) {
     return Status::error(StatusCode::kIoError, "cannot read output directory '%s': %s",
-                         target.c_str(), ec.message().c_str());
+                         shown.c_str(), ec.message().c_str());
   }
   return Status::ok();
 }
@@ -118,7 +120,7 @@ Status StagedDirectory::open(const std::string& target,
   if (ec || path.filename().empty() || path == path.root_path()) {
     return Status::error(StatusCode::kIoError, "cannot use output directory '%s'", target.c_str());
   }
-  STRIDECAM_RETURN_IF_ERROR(check_replaceable(path, own_names));
+  STRIDECAM_RETURN_IF_ERROR(check_replaceable(path, target, own_names));
   fs::path missing;
   for (fs::path p = path.parent_path(); !fs::exists(p, ec) && p != p.root_path();
        p = p.parent_path())

@@ -79,8 +79,8 @@ TEST(StagedDirectory, AFolderHoldingOtherFilesIsRefused) {
   const Status s = staged.open(dir + "/out", kOwn);
   ASSERT_FALSE(s.is_ok());
   EXPECT_EQ(std::string(s.message()),
-            "output directory '" + fs::weakly_canonical(dir + "/out").string() +
-                "' holds 'notes.txt', which is not one of the results: give a new or empty "
+            "output directory '" + dir +
+                "/out' holds 'notes.txt', which is not one of the results: give a new or empty "
                 "directory (its whole content is replaced)");
   EXPECT_EQ(read_file(dir + "/out/notes.txt"), "mine");
   EXPECT_EQ(names_in(dir), std::vector<std::string>{"out"});
