@@ -34,9 +34,17 @@ class FrameTracking {
   std::string model_text() const;
   // Which way the tracked runner faces (meaningful once a frame was tracked).
   Facing facing() const { return stages_.tracker().facing(); }
+  // With --facing given: how its model and the mirrored one fitted the runner.
+  const FacingEvidence& facing_evidence() const { return stages_.tracker().facing_evidence(); }
 
  private:
+  // Fewer still frames than this before motion: the runner was in view.
+  static constexpr int kMinStillFramesForShortLeadIn = 3;
+  Status no_empty_background() const;
+
   TrackingStages stages_;
+  double fps_ = 0;
+  bool fps_given_ = false;
   std::size_t provisional_begin_ = 0;  // first frame labelled before the sides were known
   std::vector<bool> provisional_right_is_model_right_;
 };

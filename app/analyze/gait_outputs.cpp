@@ -25,7 +25,8 @@ AnalysisScene scene_from_options(const AnalyzeOptions& options, double fps, int 
 
 Result<GaitOutputsReport> write_gait_outputs(std::span<const TrackedFrame> frames,
                                              const AnalysisScene& scene, const std::string& out_dir,
-                                             const OverlayRequest& overlay) {
+                                             const OverlayRequest& overlay,
+                                             std::span<const std::string> extra_notes) {
   auto analyzed = analyze_gait(frames, scene);
   if (!analyzed) {
     if (!(scene.fps > 0))
@@ -38,12 +39,13 @@ Result<GaitOutputsReport> write_gait_outputs(std::span<const TrackedFrame> frame
     if (note == kNoteNoBeltSpeedNorScale)
       note =
           "no belt speed: give --belt-speed, or --calibration or --subject-height to estimate it";
+  a.notes.insert(a.notes.end(), extra_notes.begin(), extra_notes.end());
 
   AtomicFile angles, events, summary, report;
-  STRIDECAM_RETURN_IF_ERROR(angles.open(out_dir, "angles.csv"));
-  STRIDECAM_RETURN_IF_ERROR(events.open(out_dir, "events.csv"));
-  STRIDECAM_RETURN_IF_ERROR(summary.open(out_dir, "summary.json"));
-  STRIDECAM_RETURN_IF_ERROR(report.open(out_dir, "report.html"));
+  STRIDECAM_RETURN_IF_ERROR(angles.open(out_dir, kGaitOutputFiles[0]));
+  STRIDECAM_RETURN_IF_ERROR(events.open(out_dir, kGaitOutputFiles[1]));
+  STRIDECAM_RETURN_IF_ERROR(summary.open(out_dir, kGaitOutputFiles[2]));
+  STRIDECAM_RETURN_IF_ERROR(report.open(out_dir, kGaitOutputFiles[3]));
 
   STRIDECAM_RETURN_IF_ERROR(angles.write(contract::kAnglesCsvHeader));
   char row[contract::kAnglesRowCapacity];
@@ -59,7 +61,6 @@ Result<GaitOutputsReport> write_gait_outputs(std::span<const TrackedFrame> frame
   STRIDECAM_RETURN_IF_ERROR(summary.write(contract::format_summary_json(a)));
   STRIDECAM_RETURN_IF_ERROR(report.write(format_report_html(a, scene)));
   if (!overlay.out_path.empty()) STRIDECAM_RETURN_IF_ERROR(write_overlay_video(overlay, frames, a));
-  // summary.json last: its presence says the run is complete.
   STRIDECAM_RETURN_IF_ERROR(angles.commit());
   STRIDECAM_RETURN_IF_ERROR(events.commit());
   STRIDECAM_RETURN_IF_ERROR(report.commit());

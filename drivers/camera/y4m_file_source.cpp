@@ -27,21 +27,22 @@ bool read_line(std::FILE* f, char* buf, std::size_t cap, std::size_t& len) {
 
 }  // namespace
 
-Result<std::unique_ptr<Y4mFileSource>> Y4mFileSource::open(const std::string& path) {
+Result<std::unique_ptr<Y4mFileSource>> Y4mFileSource::open(const std::string& path,
+                                                           double fps_override) {
   std::FILE* file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) {
     return Status::error(StatusCode::kNotFound, "cannot open '%s': %s", path.c_str(),
                          std::strerror(errno));
   }
-  return open_stream(file, path);
+  return open_stream(file, path, fps_override);
 }
 
-Result<std::unique_ptr<Y4mFileSource>> Y4mFileSource::open_stream(std::FILE* file,
-                                                                  std::string name) {
+Result<std::unique_ptr<Y4mFileSource>> Y4mFileSource::open_stream(std::FILE* file, std::string name,
+                                                                  double fps_override) {
   std::unique_ptr<Y4mFileSource> source(new Y4mFileSource());
   source->path_ = std::move(name);
   source->file_ = file;
-  STRIDECAM_RETURN_IF_ERROR(source->parse_header());
+  STRIDECAM_RETURN_IF_ERROR(source->parse_header(fps_override));
   return source;
 }
 
@@ -49,7 +50,7 @@ Y4mFileSource::~Y4mFileSource() {
   if (file_ != nullptr) std::fclose(file_);
 }
 
-Status Y4mFileSource::parse_header() {
+Status Y4mFileSource::parse_header(double fps_override) {
   char line[kMaxHeaderBytes];
   std::size_t len = 0;
   if (!read_line(file_, line, sizeof line, len) ||
@@ -82,9 +83,17 @@ Status Y4mFileSource::parse_header() {
   if (info_.width <= 0 || info_.height <= 0 || info_.width > 8192 || info_.height > 8192) {
     return Status::error(StatusCode::kDataLoss, "'%s' has an invalid frame size", path_.c_str());
   }
-  info_.fps = static_cast<double>(fps_num) / static_cast<double>(fps_den);
+  if (fps_override > 0) {
+    info_.fps = fps_override;
+  } else if (fps_num <= 0 || fps_den <= 0) {
+    return Status::error(StatusCode::kDataLoss,
+                         "'%s' has an invalid frame rate (F%ld:%ld): give it with --fps",
+                         path_.c_str(), fps_num, fps_den);
+  } else {
+    info_.fps = static_cast<double>(fps_num) / static_cast<double>(fps_den);
+  }
   // 0.001 fps at least, so frame timestamps (ns, 64 bits) cannot overflow.
-  if (fps_num <= 0 || fps_den <= 0 || info_.fps < 1e-3 || info_.fps > 1e6) {
+  if (!(info_.fps >= 1e-3 && info_.fps <= 1e6)) {
     return Status::error(StatusCode::kDataLoss, "'%s' has an invalid frame rate", path_.c_str());
   }
   const std::size_t luma =

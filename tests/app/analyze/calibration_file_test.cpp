@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <span>
+#include <utility>
 
 #include "tests/support/run_command.hpp"
 
@@ -33,6 +35,24 @@ CameraCalibration example() {
   return c;
 }
 
+// `text` with its first `from` replaced by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
+// Each text refused, with the file named and `reason` in the message.
+void expect_refusals(std::span<const std::pair<std::string, std::string>> cases) {
+  for (const auto& [text, reason] : cases) {
+    auto r = parse_calibration(text, "cam.txt");
+    ASSERT_FALSE(r.is_ok()) << text;
+    EXPECT_EQ(std::string(r.status().message()).rfind("calibration file 'cam.txt' is corrupt", 0),
+              0U)
+        << r.status().message();
+    EXPECT_NE(r.status().message().find(reason), std::string::npos) << r.status().message();
+  }
+}
+
 TEST(CalibrationFile, RoundTripsThroughItsTextForm) {
   const std::string text = format_calibration(example());
   EXPECT_EQ(text.rfind("stridecam-calibration 1\n", 0), 0U);
@@ -54,9 +74,7 @@ TEST(CalibrationFile, RoundTripsThroughItsTextForm) {
 TEST(CalibrationFile, CorruptFilesAreRejectedWithTheReason) {
   const std::string good = format_calibration(example());
   auto replace = [&](const std::string& from, const std::string& to) {
-    std::string s = good;
-    s.replace(s.find(from), from.size(), to);
-    return s;
+    return replaced(good, from, to);
   };
   const std::pair<std::string, std::string> cases[] = {
       {"", "does not start with"},
@@ -65,21 +83,68 @@ TEST(CalibrationFile, CorruptFilesAreRejectedWithTheReason) {
       {replace("distortion -0.21", "distortion"), "'distortion' needs 5 numbers"},
       {replace("views 14", "views many"), "'views' needs 1 numbers"},
       {replace("image_size 1280 720\n", ""), "'image_size' is missing"},
-      {replace("camera_matrix 1001.5", "camera_matrix -1001.5"), "out of range"},
+      {replace("camera_matrix 1001.5", "camera_matrix -1001.5"),
+       "fx = -1001.5 px is impossible (25.6 to 128000 px)"},
       {replace("camera_matrix 1001.5", "camera_matrix nan"), "'camera_matrix' needs 4"},
       {good + "views 3\n", "'views' appears twice"},
       // Past int: the conversion was undefined (found by tests/fuzz/calibration_file_fuzz).
-      {replace("views 14", "views 6e22"), "out of range"},
-      {replace("image_size 1280", "image_size 1e300"), "out of range"},
+      {replace("views 14", "views 6e22"), "views = 6e+22 is impossible"},
+      {replace("image_size 1280", "image_size 1e300"), "image width = 1e+300 px is impossible"},
       {good.substr(0, good.size() / 2), "is corrupt"},  // cut mid-line or before an entry
   };
-  for (const auto& [text, reason] : cases) {
-    auto r = parse_calibration(text, "cam.txt");
-    ASSERT_FALSE(r.is_ok()) << text;
-    EXPECT_NE(r.status().message().find("calibration file 'cam.txt' is corrupt"),
-              std::string::npos);
-    EXPECT_NE(r.status().message().find(reason), std::string::npos) << r.status().message();
-  }
+  expect_refusals(cases);
+}
+
+// A binary file behind a valid first line: the message shows a short escaped
+// excerpt of the entry, never its raw bytes.
+TEST(CalibrationFile, BinaryBytesAreEscapedInTheMessage) {
+  std::string text = "stridecam-calibration 1\n\x89PNG\x01\x02\\";
+  for (int i = 0; i < 100; ++i)
+    text += static_cast<char>(0xA0 + i % 32);
+  auto r = parse_calibration(text + "\n", "cam.txt");
+  ASSERT_FALSE(r.is_ok());
+  const std::string message(r.status().message());
+  EXPECT_EQ(
+      message,
+      "calibration file 'cam.txt' is corrupt: unknown entry "
+      "'\\x89PNG\\x01\\x02\\x5C\\xA0\\xA1\\xA2\\xA3\\xA4\\xA5\\xA6\\xA7\\xA8\\xA9\\xAA\\xAB\\xAC"
+      "\\xAD\\xAE\\xAF\\xB0...'");
+  for (char c : message)
+    EXPECT_TRUE(c >= 0x20 && c < 0x7F) << static_cast<int>(static_cast<unsigned char>(c));
+}
+
+// The issue's files: each refused in one sentence naming the value.
+TEST(CalibrationFile, ImpossibleValuesAreRefusedByName) {
+  const std::string good = format_calibration(example());
+  auto replace = [&](const std::string& from, const std::string& to) {
+    return replaced(good, from, to);
+  };
+  const std::pair<std::string, std::string> cases[] = {
+      {replace("distortion -0.21", "distortion 1e30"), "k1 = 1e+30 is impossible (-1000 to 1000)"},
+      {replace("camera_matrix 1001.500000 1000.250000", "camera_matrix 1e-9 1e-9"),
+       "fx = 1e-09 px is impossible (25.6 to 128000 px)"},
+      {replace("board 9 6 25.0000", "board 9 6 -25"),
+       "square size = -25 mm is impossible (above 0 and at most 1000 mm)"},
+      {replace("image_size 1280 720", "image_size 1e30 720"),
+       "image width = 1e+30 px is impossible (a whole number from 1 to 16384 px)"},
+      {replace("views 14", "views 2.5"), "views = 2.5 is impossible (a whole number from 1 to"},
+      {replace("0.0001 -0.0002", "5 -0.0002"), "p1 = 5 is impossible (-1 to 1)"},
+  };
+  expect_refusals(cases);
+}
+
+// The fit the issue reported (fx 3508, k2 39.7 on a 640-wide image) is
+// possible but implausible; the example camera is plausible.
+TEST(CalibrationFile, AnImplausibleFitIsNamed) {
+  EXPECT_EQ(implausible_calibration_fit(example()), "");
+  CameraCalibration c = example();
+  c.width_px = 640, c.height_px = 480;
+  c.fx = 3508, c.fy = 3500, c.cx = 320, c.cy = 240;
+  c.k2 = 39.7;
+  EXPECT_EQ(impossible_calibration_value(c), "");
+  EXPECT_EQ(implausible_calibration_fit(c),
+            "fx 3508 px on a 640 px wide image is a 10-degree field of view (a camera beside a "
+            "treadmill sees 20 to 150 degrees), k2 39.7 is beyond +-10");
 }
 
 TEST(CalibrationFile, SavesAtomicallyAndLoads) {
