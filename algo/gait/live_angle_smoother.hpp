@@ -7,8 +7,8 @@
 #include <array>
 #include <cstdint>
 
-#include "algo/core/status.hpp"
 #include "algo/body/body_angles.hpp"
+#include "algo/core/status.hpp"
 #include "algo/gait/fixed_lag_smoother.hpp"
 
 namespace stridecam {

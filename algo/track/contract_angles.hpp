@@ -5,8 +5,8 @@
 
 #include <array>
 
-#include "algo/body/body_model.hpp"
 #include "algo/body/body_angles.hpp"
+#include "algo/body/body_model.hpp"
 
 namespace stridecam {
 

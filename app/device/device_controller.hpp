@@ -8,13 +8,13 @@
 #include <atomic>
 #include <cstdint>
 
+#include "app/device/led_pattern.hpp"
 #include "app/device/session_runner.hpp"
 #include "app/device/session_state_machine.hpp"
 #include "board/systemd/service_notifier.hpp"
 #include "drivers/gpio/button_debouncer.hpp"
 #include "drivers/gpio/button_input.hpp"
 #include "drivers/gpio/led_output.hpp"
-#include "app/device/led_pattern.hpp"
 #include "drivers/gpio/monotonic_clock.hpp"
 
 namespace stridecam::device {

@@ -11,9 +11,9 @@
 #include <cstdint>
 #include <span>
 
+#include "algo/body/body_angles.hpp"
 #include "algo/body/body_model.hpp"
 #include "algo/core/status.hpp"
-#include "algo/body/body_angles.hpp"
 #include "drivers/camera/frame_source.hpp"
 
 namespace stridecam::device {

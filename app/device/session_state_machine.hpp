@@ -12,8 +12,8 @@
 
 #include <cstdint>
 
-#include "app/device/session_sink.hpp"
 #include "app/device/led_pattern.hpp"
+#include "app/device/session_sink.hpp"
 
 namespace stridecam::device {
 

@@ -17,10 +17,10 @@
 #include <random>
 #include <string>
 
-#include "algo/gait/series_smoother.hpp"
-#include "algo/track/tracker_config.hpp"
 #include "algo/gait/gait_analysis.hpp"
+#include "algo/gait/series_smoother.hpp"
 #include "algo/pipeline/tracked_undistortion.hpp"
+#include "algo/track/tracker_config.hpp"
 #include "tests/algo/gait/fukuchi_trial.hpp"
 #include "tests/algo/gait/tracking_noise.hpp"
 #include "tests/bench/analysis_bench_io.hpp"

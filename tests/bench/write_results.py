@@ -45,6 +45,12 @@ def key_values(line):
     return dict(kv.split("=", 1) for kv in line.split()[1:] if "=" in kv) if line else {}
 
 
+def note_lines(scenarios):
+    """Each scenario's notes as list items, after a blank line (none: nothing)."""
+    lines = [f"- {s['name']}: {n}" for s in scenarios for n in s["notes"]]
+    return [""] + lines if lines else []
+
+
 def table(header, rows):
     out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
@@ -146,11 +152,7 @@ def tracking_md(tr):
         out.append(table(["angle"] + [s["name"] for s in sc],
                          [[a] + [s["angles"].get(a, {}).get(col, "") for s in sc]
                           for a in angles]))
-    if any(s["notes"] for s in sc):
-        out.append("")
-    for s in sc:
-        for n in s["notes"]:
-            out.append(f"- {s['name']}: {n}")
+    out += note_lines(sc)
     return "\n".join(out)
 
 
@@ -216,11 +218,7 @@ def analysis_md(an):
     out.append(table(["scenario"] + kinds,
                      [[s["name"]] + [f"{s['sub'][k][0]} ({s['sub'][k][1]} / {s['sub'][k][2]})"
                                      if k in s["sub"] else "" for k in kinds] for s in sc]))
-    if any(s["notes"] for s in sc):
-        out.append("")
-    for s in sc:
-        for n in s["notes"]:
-            out.append(f"- {s['name']}: {n}")
+    out += note_lines(sc)
     return "\n".join(out)
 
 

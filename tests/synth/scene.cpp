@@ -136,6 +136,21 @@ void fill_world_rect(cv::Mat& img, const SceneGeometry& g, double x0, double y0,
   cv::fillConvexPoly(img, p, c, cv::LINE_AA, 4);
 }
 
+void add_texture(cv::Mat* out, cv::RNG& rng, double low_sigma, double fine_sigma, int cell_px) {
+  const int w = out->cols, h = out->rows;
+  cv::Mat low(h / cell_px + 2, w / cell_px + 2, CV_32FC1), fine(h, w, CV_32FC1), tex;
+  rng.fill(low, cv::RNG::NORMAL, 0.0, low_sigma);
+  cv::resize(low, tex, cv::Size(w, h), 0, 0, cv::INTER_CUBIC);
+  rng.fill(fine, cv::RNG::NORMAL, 0.0, fine_sigma);
+  cv::GaussianBlur(fine, fine, cv::Size(3, 3), 0.8);
+  tex += fine;
+  cv::Mat tex3, base;
+  cv::merge(std::vector<cv::Mat>{tex, tex, tex}, tex3);
+  out->convertTo(base, CV_32FC3);
+  base += tex3;
+  base.convertTo(*out, CV_8UC3);
+}
+
 void render_background(const SceneGeometry& g, const ClipOptions& o, const Colors& c,
                        cv::Mat* out) {
   const int w = g.canvas_width(), h = g.canvas_height();
@@ -156,17 +171,7 @@ void render_background(const SceneGeometry& g, const ClipOptions& o, const Color
     for (double y = 0.6; y < 4.0; y += 1.2)
       fill_world_rect(*out, g, -20, y, 20, y + 0.012, c.wall * 0.9);
     // Low-frequency blotches plus fine grain, so the wall is not flat.
-    cv::Mat low(h / 24 + 2, w / 24 + 2, CV_32FC1), fine(h, w, CV_32FC1), tex;
-    rng.fill(low, cv::RNG::NORMAL, 0.0, 5.0);
-    cv::resize(low, tex, cv::Size(w, h), 0, 0, cv::INTER_CUBIC);
-    rng.fill(fine, cv::RNG::NORMAL, 0.0, 5.0);
-    cv::GaussianBlur(fine, fine, cv::Size(3, 3), 0.8);
-    tex += fine;
-    cv::Mat tex3, base;
-    cv::merge(std::vector<cv::Mat>{tex, tex, tex}, tex3);
-    out->convertTo(base, CV_32FC3);
-    base += tex3;
-    base.convertTo(*out, CV_8UC3);
+    add_texture(out, rng, 5.0, 5.0, 24);
     (void)m;
   }
   draw_treadmill(g, c, out);

@@ -71,6 +71,10 @@ std::vector<cv::Point> world_polygon_px(const SceneGeometry& g,
 void fill_world_rect(cv::Mat& img, const SceneGeometry& g, double x0, double y0, double x1,
                      double y1, const cv::Scalar& c);
 
+// Adds low-frequency blotches (sigma low_sigma, cells of cell_px) and fine
+// grain (sigma fine_sigma) to a BGR image, so a wall is not flat.
+void add_texture(cv::Mat* out, cv::RNG& rng, double low_sigma, double fine_sigma, int cell_px);
+
 // Renders the static background into a canvas-sized BGR image.
 void render_background(const SceneGeometry& g, const ClipOptions& o, const Colors& c, cv::Mat* out);
 // The treadmill: deck rail, belt, motor hood, uprights, console.

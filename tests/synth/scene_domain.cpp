@@ -29,21 +29,6 @@ cv::Scalar random_colour(cv::RNG& rng, double lo, double hi) {
   return {rng.uniform(lo, hi), rng.uniform(lo, hi), rng.uniform(lo, hi)};
 }
 
-void add_texture(cv::Mat* out, cv::RNG& rng, double low_sigma, double fine_sigma, int cell_px) {
-  const int w = out->cols, h = out->rows;
-  cv::Mat low(h / cell_px + 2, w / cell_px + 2, CV_32FC1), fine(h, w, CV_32FC1), tex;
-  rng.fill(low, cv::RNG::NORMAL, 0.0, low_sigma);
-  cv::resize(low, tex, cv::Size(w, h), 0, 0, cv::INTER_CUBIC);
-  rng.fill(fine, cv::RNG::NORMAL, 0.0, fine_sigma);
-  cv::GaussianBlur(fine, fine, cv::Size(3, 3), 0.8);
-  tex += fine;
-  cv::Mat tex3, base;
-  cv::merge(std::vector<cv::Mat>{tex, tex, tex}, tex3);
-  out->convertTo(base, CV_32FC3);
-  base += tex3;
-  base.convertTo(*out, CV_8UC3);
-}
-
 void draw_gym(const SceneGeometry& g, const Colors& c, cv::RNG& rng, cv::Mat* out) {
   // Panels: vertical joints every 0.6-1.4 m, alternate shades.
   const double panel_w = rng.uniform(0.6, 1.4);
