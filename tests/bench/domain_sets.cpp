@@ -5,16 +5,47 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include "tests/synth/domain.hpp"
 
 namespace stridecam::bench {
+namespace {
+
+// A benchmark unpacks, reads and deletes clips inside the shared cache, so two
+// benchmarks on one set at once would pull files from under each other: the
+// second waits. The lock is held until the process ends.
+Status lock_set_cache(const std::filesystem::path& root) {
+  static std::set<std::string> held;  // a second flock() in this process would wait on itself
+  if (!held.insert(root.string()).second) return Status::ok();
+  std::error_code ec;
+  std::filesystem::create_directories(root, ec);
+  const std::string path = (root / ".lock").string();
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) return Status::error(StatusCode::kIoError, "cannot open '%s'", path.c_str());
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    std::fprintf(stderr, "set %s: another benchmark is using it; waiting\n",
+                 root.filename().c_str());
+    if (::flock(fd, LOCK_EX) != 0) {
+      ::close(fd);
+      return Status::error(StatusCode::kIoError, "cannot lock '%s'", path.c_str());
+    }
+  }
+  return Status::ok();  // fd stays open: released when the process exits
+}
+
+}  // namespace
 
 Result<std::vector<SetClip>> prepare_set(std::string_view set) {
   auto clips = synth::domain_set(set);
   if (!clips) return clips.status();
   const std::filesystem::path root =
       std::filesystem::path(STRIDECAM_BENCH_CACHE_DIR) / "sets" / std::string(set);
+  STRIDECAM_RETURN_IF_ERROR(lock_set_cache(root));
   std::vector<SetClip> out;
   double rendered_s = 0;
   int rendered = 0;
