@@ -1,6 +1,8 @@
 #include "app/contract/summary_json.hpp"
 
 #include <cmath>
+#include <iterator>
+#include <utility>
 
 #include "app/contract/summary_keys.hpp"
 
@@ -81,21 +83,15 @@ std::string format_summary_json(const GaitAnalysis& a) {
     const Stride& st = a.strides[i];
     out += i ? ",\n    {" : "\n    {";
     out += st.side == kRight ? "\"side\": \"r\", " : "\"side\": \"l\", ";
-    append_json_number(out, kFootStrikeKey, st.strike_s);
-    out += ", ";
-    append_json_number(out, kStrideTimeKey, st.stride_time_s);
-    out += ", ";
-    append_json_number(out, kContactTimeKey, st.contact_time_s);
-    out += ", ";
-    append_json_number(out, kFlightTimeKey, st.flight_time_s);
-    out += ", ";
-    append_json_number(out, kStepTimeKey, st.step_time_s);
-    out += ", ";
-    append_json_number(out, kStrideLengthKey, st.stride_length_m);
-    out += ", ";
-    append_json_number(out, kStepLengthKey, st.step_length_m);
-    out += ", ";
-    append_json_number(out, kStrideAngleKey, st.stride_angle_deg);
+    const std::pair<const JsonNumberKey&, double> fields[] = {
+        {kFootStrikeKey, st.strike_s},        {kStrideTimeKey, st.stride_time_s},
+        {kContactTimeKey, st.contact_time_s}, {kFlightTimeKey, st.flight_time_s},
+        {kStepTimeKey, st.step_time_s},       {kStrideLengthKey, st.stride_length_m},
+        {kStepLengthKey, st.step_length_m},   {kStrideAngleKey, st.stride_angle_deg}};
+    for (std::size_t f = 0; f < std::size(fields); ++f) {
+      if (f > 0) out += ", ";
+      append_json_number(out, fields[f].first, fields[f].second);
+    }
     out += "}";
   }
   out += a.strides.empty() ? "],\n  \"notes\": [" : "\n  ],\n  \"notes\": [";
