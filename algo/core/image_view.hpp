@@ -26,4 +26,19 @@ struct ImageView {
 using GrayView = ImageView<std::uint8_t>;
 using ConstGrayView = ImageView<const std::uint8_t>;
 
+// A camera frame in 4:2:0: the luma plane and, when the source has colour,
+// its Cb (u) and Cr (v) planes at half size, (width + 1) / 2 x (height + 1) / 2,
+// as libcamera's YUV420 and a y4m file's C420 deliver them. Empty chroma
+// views mean a luma-only source; a luma view converts to one.
+struct ConstYuvView {
+  ConstGrayView y;
+  ConstGrayView u;
+  ConstGrayView v;
+
+  ConstYuvView() = default;
+  ConstYuvView(ConstGrayView luma) : y(luma) {}  // NOLINT(google-explicit-constructor)
+  ConstYuvView(ConstGrayView luma, ConstGrayView cb, ConstGrayView cr) : y(luma), u(cb), v(cr) {}
+  bool has_chroma() const { return !u.empty() && !v.empty(); }
+};
+
 }  // namespace stridecam

@@ -32,20 +32,20 @@ void TrackingStages::restart() {
   sides_decided_ = false;
 }
 
-Status TrackingStages::set_background(ConstGrayView luma) {
-  return segmenter_->set_background(luma);
+Status TrackingStages::set_background(ConstYuvView frame) {
+  return segmenter_->set_background(frame);
 }
 
-Status TrackingStages::add_background_sample(ConstGrayView luma) {
-  return segmenter_->add_background_sample(luma);
+Status TrackingStages::add_background_sample(ConstYuvView frame) {
+  return segmenter_->add_background_sample(frame);
 }
 
 Status TrackingStages::set_background_from_samples() {
   return segmenter_->set_background_from_samples();
 }
 
-Result<TrackingStep> TrackingStages::process(ConstGrayView luma) {
-  Result<SegmentationFrame> seg = segmenter_->process(luma);
+Result<TrackingStep> TrackingStages::process(ConstYuvView frame) {
+  Result<SegmentationFrame> seg = segmenter_->process(frame);
   if (!seg) return seg.status();
   TrackingStep step;
   step.phase = seg->phase;

@@ -49,13 +49,18 @@ class TrackingStages {
   // A new session: learn the background again and forget the model.
   void restart();
   // An empty-treadmill image at the input size, for clips without empty frames.
-  Status set_background(ConstGrayView luma);
+  Status set_background(ConstYuvView frame);
+  Status set_background(ConstGrayView luma) { return set_background(ConstYuvView(luma)); }
   // Or frames from across a clip that shows the runner passing by from its
   // start (Segmenter::add_background_sample), then set_background_from_samples().
-  Status add_background_sample(ConstGrayView luma);
+  Status add_background_sample(ConstYuvView frame);
+  Status add_background_sample(ConstGrayView luma) {
+    return add_background_sample(ConstYuvView(luma));
+  }
   Status set_background_from_samples();
   // Errors: those of Segmenter::process (wrong size, no empty background).
-  Result<TrackingStep> process(ConstGrayView luma);
+  Result<TrackingStep> process(ConstYuvView frame);
+  Result<TrackingStep> process(ConstGrayView luma) { return process(ConstYuvView(luma)); }
 
   const Segmenter& segmenter() const { return *segmenter_; }
   const Tracker& tracker() const { return *tracker_; }

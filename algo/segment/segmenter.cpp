@@ -100,22 +100,35 @@ void Segmenter::restart_learning() {
   phase_ = SegmentationPhase::kLearning;
 }
 
-Status Segmenter::check_input(ConstGrayView luma) const {
+Status Segmenter::check_input(ConstYuvView frame) const {
   if (phase_ == SegmentationPhase::kUnconfigured) {
     return Status::error(StatusCode::kFailedPrecondition, "the segmenter is not configured");
   }
+  const ConstGrayView& luma = frame.y;
   if (luma.empty()) return Status::error(StatusCode::kInvalidArgument, "empty luma frame");
   if (!luma.same_size(input_width_, input_height_) || luma.stride < luma.width) {
     return Status::error(StatusCode::kInvalidArgument,
                          "luma frame is %dx%d (stride %td), configured for %dx%d", luma.width,
                          luma.height, luma.stride, input_width_, input_height_);
   }
+  if (frame.u.empty() != frame.v.empty()) {
+    return Status::error(StatusCode::kInvalidArgument, "a frame has one chroma plane, not two");
+  }
+  const int chroma_width = (input_width_ + 1) / 2, chroma_height = (input_height_ + 1) / 2;
+  for (const ConstGrayView& c : {frame.u, frame.v}) {
+    if (!c.empty() && (!c.same_size(chroma_width, chroma_height) || c.stride < c.width)) {
+      return Status::error(StatusCode::kInvalidArgument,
+                           "a chroma plane is %dx%d (stride %td), 4:2:0 of %dx%d is %dx%d", c.width,
+                           c.height, c.stride, input_width_, input_height_, chroma_width,
+                           chroma_height);
+    }
+  }
   return Status::ok();
 }
 
-Status Segmenter::set_background(ConstGrayView luma) {
-  STRIDECAM_RETURN_IF_ERROR(check_input(luma));
-  reduce(luma);
+Status Segmenter::set_background(ConstYuvView frame) {
+  STRIDECAM_RETURN_IF_ERROR(check_input(frame));
+  reduce(frame);
   model_.learn_from_single_image(plane(model_input_));
   take_brightness_reference();
   refresh_background_edges(0, height_);
@@ -133,14 +146,14 @@ void Segmenter::start_tracking_on_given_background() {
   phase_ = SegmentationPhase::kTracking;
 }
 
-Result<SegmentationFrame> Segmenter::process(ConstGrayView luma) {
-  STRIDECAM_RETURN_IF_ERROR(check_input(luma));
+Result<SegmentationFrame> Segmenter::process(ConstYuvView frame) {
+  STRIDECAM_RETURN_IF_ERROR(check_input(frame));
   if (phase_ == SegmentationPhase::kNoEmptyBackground) {
     return Status::error(StatusCode::kFailedPrecondition,
                          "the runner was in view from the first frame, so there is no empty "
                          "background to learn");
   }
-  reduce(luma);
+  reduce(frame);
   if (phase_ == SegmentationPhase::kLearning) {
     learn(plane(model_input_));
     if (phase_ == SegmentationPhase::kNoEmptyBackground) {
@@ -156,8 +169,8 @@ Result<SegmentationFrame> Segmenter::process(ConstGrayView luma) {
   return make_frame();
 }
 
-void Segmenter::reduce(ConstGrayView luma) {
-  downsampler_.run(luma, plane(luma_));
+void Segmenter::reduce(ConstYuvView frame) {
+  downsampler_.run(frame.y, plane(luma_));
   if (!config_.smooth_input) {
     std::copy(luma_.begin(), luma_.end(), model_input_.begin());
     return;

@@ -7,7 +7,7 @@
 //   Segmenter seg;
 //   seg.configure(config, 640, 360);          // -> processing size 320x180
 //   for (each frame) {
-//     Result<SegmentationFrame> r = seg.process(luma);
+//     Result<SegmentationFrame> r = seg.process({luma, u, v});  // or luma alone
 //     if (!r) report(r.status());              // bad frame, or no empty background
 //     else if (r->phase == SegmentationPhase::kTracking && r->runner_found)
 //     use(r->silhouette_bits);
@@ -67,11 +67,13 @@ class Segmenter {
   // One luma frame at the configured input size. Errors: wrong size or an
   // empty view (kInvalidArgument), not configured (kFailedPrecondition), the
   // runner in view while learning (kFailedPrecondition, phase kNoEmptyBackground).
-  Result<SegmentationFrame> process(ConstGrayView luma);
+  Result<SegmentationFrame> process(ConstYuvView frame);
+  Result<SegmentationFrame> process(ConstGrayView luma) { return process(ConstYuvView(luma)); }
 
   // The remedy for a session without empty frames: a known empty image at the
   // input size replaces the learning phase; tracking starts with the next frame.
-  Status set_background(ConstGrayView luma);
+  Status set_background(ConstYuvView frame);
+  Status set_background(ConstGrayView luma) { return set_background(ConstYuvView(luma)); }
   // The remedy for a clip that shows a runner passing by from its first
   // frame: feed it frames from across the clip, then learn the background
   // from them (BackgroundModel::learn_from_samples: each pixel's median and
@@ -79,7 +81,10 @@ class Segmenter {
   // be fed: at most kMaxBackgroundSamples, evenly spaced, are kept (every
   // 2^n-th). Errors: those of process() for a bad frame; no frame fed.
   static constexpr int kMaxBackgroundSamples = 64;
-  Status add_background_sample(ConstGrayView luma);
+  Status add_background_sample(ConstYuvView frame);
+  Status add_background_sample(ConstGrayView luma) {
+    return add_background_sample(ConstYuvView(luma));
+  }
   Status set_background_from_samples();
   // Starts a new learning phase (a new session).
   void restart_learning();
@@ -100,8 +105,8 @@ class Segmenter {
   ConstGrayView gate() const { return {gate_.data(), width_, height_, width_}; }
 
  private:
-  Status check_input(ConstGrayView luma) const;
-  void reduce(ConstGrayView luma);
+  Status check_input(ConstYuvView frame) const;
+  void reduce(ConstYuvView frame);
   void learn(ConstGrayView small);
   void track();
   void clean_up();

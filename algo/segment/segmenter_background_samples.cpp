@@ -7,8 +7,8 @@
 
 namespace stridecam {
 
-Status Segmenter::add_background_sample(ConstGrayView luma) {
-  STRIDECAM_RETURN_IF_ERROR(check_input(luma));
+Status Segmenter::add_background_sample(ConstYuvView frame) {
+  STRIDECAM_RETURN_IF_ERROR(check_input(frame));
   const auto plane = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   if (background_samples_.size() != plane * kMaxBackgroundSamples) {
     background_samples_.assign(plane * kMaxBackgroundSamples, 0);  // once per session
@@ -28,7 +28,7 @@ Status Segmenter::add_background_sample(ConstGrayView luma) {
     background_sample_stride_ *= 2;
     if (fed % background_sample_stride_ != 0) return Status::ok();
   }
-  reduce(luma);
+  reduce(frame);
   std::copy(
       model_input_.begin(), model_input_.end(),
       background_samples_.begin() +

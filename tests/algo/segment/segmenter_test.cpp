@@ -277,7 +277,13 @@ TEST(Segmenter, RejectsBadFramesWithoutTouchingThem) {
   EXPECT_FALSE(seg.configure(test_config(), 0, 240).is_ok());
   EXPECT_FALSE(seg.configure(test_config(), 4, 4).is_ok());
   ASSERT_TRUE(seg.configure(test_config(), 320, 240).is_ok());
-  EXPECT_EQ(seg.process({}).status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(seg.process(ConstGrayView{}).status().code(), StatusCode::kInvalidArgument);
+  const ConstGrayView luma{pixels.data(), 320, 240, 320}, chroma{pixels.data(), 160, 120, 160};
+  EXPECT_EQ(seg.process({luma, chroma, {}}).status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(seg.process({luma, chroma, {pixels.data(), 160, 119, 160}}).status().code(),
+            StatusCode::kInvalidArgument);  // not 4:2:0 of the luma
+  EXPECT_EQ(seg.process({luma, chroma, {pixels.data(), 160, 120, 80}}).status().code(),
+            StatusCode::kInvalidArgument);
   EXPECT_EQ(seg.process({pixels.data(), 160, 120, 160}).status().code(),
             StatusCode::kInvalidArgument);
   EXPECT_EQ(seg.process({pixels.data(), 320, 240, 100}).status().code(),
@@ -285,6 +291,7 @@ TEST(Segmenter, RejectsBadFramesWithoutTouchingThem) {
   EXPECT_EQ(seg.process({nullptr, 320, 240, 320}).status().code(), StatusCode::kInvalidArgument);
   EXPECT_EQ(seg.set_background({pixels.data(), 10, 10, 10}).code(), StatusCode::kInvalidArgument);
   EXPECT_TRUE(seg.process({pixels.data(), 320, 240, 320}).is_ok());  // still usable
+  EXPECT_TRUE(seg.process({luma, chroma, chroma}).is_ok());          // with colour too
 }
 
 TEST(Segmenter, SteadyStateAllocatesNothing) {
