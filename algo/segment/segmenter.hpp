@@ -48,9 +48,10 @@ struct SegmentationFrame {
   // background: gain x luma + offset (luma levels).
   float brightness_gain = 1.0F;
   float brightness_offset = 0.0F;
-  ConstGrayView luma;            // the reduced input
-  ConstGrayView raw_foreground;  // the model's classification before clean-up (0/255)
-  ConstGrayView silhouette;      // 0/255
+  ConstGrayView luma;                // the reduced input
+  ConstGrayView chroma_u, chroma_v;  // its chroma at the same size; empty without colour
+  ConstGrayView raw_foreground;      // the model's classification before clean-up (0/255)
+  ConstGrayView silhouette;          // 0/255
   BitMaskView silhouette_bits;
   ConstGrayView edges;  // Sobel edge of the silhouette, inner boundary (0/255)
   BitMaskView edge_bits;

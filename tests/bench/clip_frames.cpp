@@ -37,13 +37,21 @@ class RenderedClip final : public ClipFrames {
       // The same conversion the generator's y4m writer uses: I420, Y plane first.
       cv::cvtColor(renderer_.frame(), yuv_, cv::COLOR_BGR2YUV_I420);
       mask_ = renderer_.mask();
+      shadow_ = renderer_.shadow_mask();
     } catch (const cv::Exception& e) {
       return Status::error(StatusCode::kInternal, "rendering failed: %s", e.what());
     }
-    frame.luma = {yuv_.ptr<std::uint8_t>(0), width(), height(),
-                  static_cast<std::ptrdiff_t>(yuv_.step[0])};
+    frame.luma = {yuv_.ptr<std::uint8_t>(0), width(), height(), width()};
+    const int cw = width() / 2, ch = height() / 2;  // the generator's sizes are even
+    const std::uint8_t* chroma = yuv_.ptr<std::uint8_t>(0) + std::ptrdiff_t{width()} * height();
+    frame.u = {chroma, cw, ch, cw};
+    frame.v = {chroma + std::ptrdiff_t{cw} * ch, cw, ch, cw};
     frame.truth = {mask_.ptr<std::uint8_t>(0), width(), height(),
                    static_cast<std::ptrdiff_t>(mask_.step[0])};
+    frame.shadow = {};
+    if (!shadow_.empty())
+      frame.shadow = {shadow_.ptr<std::uint8_t>(0), width(), height(),
+                      static_cast<std::ptrdiff_t>(shadow_.step[0])};
     return Status::ok();
   }
 
@@ -52,14 +60,15 @@ class RenderedClip final : public ClipFrames {
   synth::Motion motion_;
   synth::MotionLoop loop_;
   synth::ClipRenderer renderer_;
-  cv::Mat yuv_, mask_;
+  cv::Mat yuv_, mask_, shadow_;
   int index_ = 0;
 };
 
 class SourcePair final : public ClipFrames {
  public:
-  SourcePair(std::unique_ptr<FrameSource> video, std::unique_ptr<FrameSource> masks)
-      : video_(std::move(video)), masks_(std::move(masks)) {}
+  SourcePair(std::unique_ptr<FrameSource> video, std::unique_ptr<FrameSource> masks,
+             std::unique_ptr<FrameSource> shadows = nullptr)
+      : video_(std::move(video)), masks_(std::move(masks)), shadows_(std::move(shadows)) {}
   int width() const override { return video_->info().width; }
   int height() const override { return video_->info().height; }
   double fps() const override { return video_->info().fps; }
@@ -68,17 +77,25 @@ class SourcePair final : public ClipFrames {
     Frame f;
     STRIDECAM_RETURN_IF_ERROR(video_->next(f));
     frame.luma = f.luma;
+    frame.u = f.u;
+    frame.v = f.v;
     frame.truth = {};
     if (masks_) {
       Frame m;
       STRIDECAM_RETURN_IF_ERROR(masks_->next(m));
       frame.truth = m.luma;
     }
+    frame.shadow = {};
+    if (shadows_) {
+      Frame m;
+      STRIDECAM_RETURN_IF_ERROR(shadows_->next(m));
+      frame.shadow = m.luma;
+    }
     return Status::ok();
   }
 
  private:
-  std::unique_ptr<FrameSource> video_, masks_;
+  std::unique_ptr<FrameSource> video_, masks_, shadows_;
 };
 
 }  // namespace
@@ -94,8 +111,14 @@ Result<std::unique_ptr<ClipFrames>> open_clip_directory(const std::filesystem::p
   if (!video) return video.status();
   auto masks = Y4mFileSource::open((dir / "masks.y4m").string());
   if (!masks) return masks.status();
-  return std::unique_ptr<ClipFrames>(
-      std::make_unique<SourcePair>(std::move(video.value()), std::move(masks.value())));
+  std::unique_ptr<FrameSource> shadows;
+  if (std::filesystem::exists(dir / "shadows.y4m")) {
+    auto opened = Y4mFileSource::open((dir / "shadows.y4m").string());
+    if (!opened) return opened.status();
+    shadows = std::move(opened.value());
+  }
+  return std::unique_ptr<ClipFrames>(std::make_unique<SourcePair>(
+      std::move(video.value()), std::move(masks.value()), std::move(shadows)));
 }
 
 Result<std::unique_ptr<ClipFrames>> open_plain_video(const std::string& path) {

@@ -15,8 +15,10 @@
 namespace stridecam::bench {
 
 struct ClipFrame {
-  ConstGrayView luma;   // full clip resolution
-  ConstGrayView truth;  // 255 = runner; empty view when the clip has no truth
+  ConstGrayView luma;    // full clip resolution
+  ConstGrayView u, v;    // its 4:2:0 chroma (empty: luma only)
+  ConstGrayView truth;   // 255 = runner; empty view when the clip has no truth
+  ConstGrayView shadow;  // 255 = the runner's cast shadow; empty when not known
 };
 
 class ClipFrames {

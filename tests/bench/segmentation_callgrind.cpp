@@ -62,7 +62,7 @@ int measure(const std::string& path, bool mog2, int frames) {
     if (i == warmup) CALLGRIND_START_INSTRUMENTATION;
     const auto k = static_cast<std::size_t>(i);
     if (mog2) {
-      both.feed_mog2({small[k].data(), w, h, w});
+      both.feed_mog2(ConstGrayView{small[k].data(), w, h, w});
     } else if (!seg.process({input[k].data(), in_w, in_h, in_w}).is_ok()) {
       std::fprintf(stderr, "stridecam-bench-segmentation-cg: frame %d failed\n", i);
       return 1;

@@ -58,16 +58,12 @@ Result<ScenarioRow> run_clip(ClipFrames& clip, const std::string& name, double r
     STRIDECAM_RETURN_IF_ERROR(s);
     frame_ours = {};
     frame_mog2 = {};
-    auto step = both.step(frame.luma, frame.truth, &frame_ours, &frame_mog2);
+    auto step = both.step({frame.luma, frame.u, frame.v}, frame.truth, frame.shadow, &frame_ours,
+                          &frame_mog2);
     if (!step) return step.status();
     accumulate(step.value(), row);
     if (!step->scored || frame.truth.empty()) continue;
-    const auto merge = [](MaskScores& into, const MaskScores& from) {
-      into.tp += from.tp;
-      into.fp += from.fp;
-      into.fn += from.fn;
-      into.frames += from.frames;
-    };
+    const auto merge = [](MaskScores& into, const MaskScores& from) { into.merge(from); };
     merge(row.ours, frame_ours);
     merge(row.mog2, frame_mog2);
     const double t = i / clip.fps();
@@ -145,7 +141,7 @@ Result<ScenarioRow> run_real_clip() {
     STRIDECAM_RETURN_IF_ERROR(remedied.segmenter().add_background_sample(view(i)));
   STRIDECAM_RETURN_IF_ERROR(remedied.segmenter().set_background_from_samples());
   for (std::size_t i = 0; i < frames.size(); ++i) {
-    auto step = remedied.step(view(i), {}, nullptr, nullptr);
+    auto step = remedied.step(view(i), {}, {}, nullptr, nullptr);
     if (!step) return step.status();
     accumulate(step.value(), row);
   }

@@ -43,16 +43,23 @@ Status SideBySide::configure(const SegmenterConfig& config, int width, int heigh
   height_ = segmenter_.processing_height();
   STRIDECAM_RETURN_IF_ERROR(truth_downsampler_.configure(width, height, width_, height_));
   small_truth_.assign(static_cast<std::size_t>(width_) * height_, 0);
+  small_shadow_.assign(static_cast<std::size_t>(width_) * height_, 0);
   mog2_ = cv::createBackgroundSubtractorMOG2();
   return Status::ok();
 }
 
-void SideBySide::feed_mog2(ConstGrayView small) {
-  mog2_->apply(wrap(small), mog2_foreground_);
+void SideBySide::feed_mog2(ConstGrayView luma, ConstGrayView u, ConstGrayView v) {
+  if (u.empty() || v.empty()) {
+    mog2_->apply(wrap(luma), mog2_foreground_);
+    return;
+  }
+  const cv::Mat planes[] = {wrap(luma), wrap(u), wrap(v)};
+  cv::merge(planes, 3, mog2_input_);
+  mog2_->apply(mog2_input_, mog2_foreground_);
 }
 
-Result<StepResult> SideBySide::step(ConstGrayView luma, ConstGrayView truth, MaskScores* ours,
-                                    MaskScores* mog2) {
+Result<StepResult> SideBySide::step(ConstYuvView luma, ConstGrayView truth, ConstGrayView shadow,
+                                    MaskScores* ours, MaskScores* mog2) {
   StepResult step;
   step.scored = segmenter_.phase() == SegmentationPhase::kTracking;
   const auto start = std::chrono::steady_clock::now();
@@ -74,7 +81,7 @@ Result<StepResult> SideBySide::step(ConstGrayView luma, ConstGrayView truth, Mas
     write_pgm("dump_distance.pgm", frame->edge_distance_px);
   }
   const auto mog2_start = std::chrono::steady_clock::now();
-  feed_mog2(frame->luma);
+  feed_mog2(frame->luma, frame->chroma_u, frame->chroma_v);
   step.mog2_ns = elapsed_ns(mog2_start);
   if (!step.scored) return step;
   const ConstGrayView mog2_mask{mog2_foreground_.ptr<std::uint8_t>(0), width_, height_,
@@ -93,6 +100,14 @@ Result<StepResult> SideBySide::step(ConstGrayView luma, ConstGrayView truth, Mas
   }
   if (ours) ours->add(frame->silhouette, small);
   if (mog2) mog2->add(mog2_mask, small, kMog2Foreground);
+  if (!shadow.empty()) {
+    const GrayView small_shadow{small_shadow_.data(), width_, height_, width_};
+    truth_downsampler_.run(shadow, small_shadow);
+    for (auto& s : small_shadow_)
+      s = s >= 128 ? 255 : 0;
+    if (ours) ours->add_shadow(frame->silhouette, small_shadow, small);
+    if (mog2) mog2->add_shadow(mog2_mask, small_shadow, small, kMog2Foreground);
+  }
   return step;
 }
 

@@ -28,18 +28,21 @@ class SideBySide {
   Status configure(const SegmenterConfig& config, int width, int height);
   // One frame through both. Scores into ours/mog2 when the frame has truth
   // and our segmenter is past learning.
-  Result<StepResult> step(ConstGrayView luma, ConstGrayView truth, MaskScores* ours,
-                          MaskScores* mog2);
+  // `shadow` (may be empty): the truth of the runner's cast shadow.
+  Result<StepResult> step(ConstYuvView frame, ConstGrayView truth, ConstGrayView shadow,
+                          MaskScores* ours, MaskScores* mog2);
   Segmenter& segmenter() { return segmenter_; }
-  // MOG2 alone on a frame already at the processing size.
-  void feed_mog2(ConstGrayView small);
+  // MOG2 alone on what our segmenter saw: its reduced luma and, when the
+  // frame had colour, its reduced chroma (MOG2 then models Y, U, V).
+  void feed_mog2(ConstGrayView luma, ConstGrayView u = {}, ConstGrayView v = {});
 
  private:
   Segmenter segmenter_;
   cv::Ptr<cv::BackgroundSubtractorMOG2> mog2_;
   cv::Mat mog2_foreground_;
   LumaDownsampler truth_downsampler_;
-  std::vector<std::uint8_t> small_truth_;
+  std::vector<std::uint8_t> small_truth_, small_shadow_;
+  cv::Mat mog2_input_;
   int width_ = 0, height_ = 0;
 };
 

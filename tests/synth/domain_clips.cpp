@@ -119,6 +119,8 @@ Status unpack_domain_clip(const fs::path& dir) {
   if (!fs::exists(dir / "video.y4m")) STRIDECAM_RETURN_IF_ERROR(to_y4m(video, dir / "video.y4m"));
   if (!fs::exists(dir / "masks.y4m"))
     STRIDECAM_RETURN_IF_ERROR(to_y4m(dir / "masks.mkv", dir / "masks.y4m"));
+  if (fs::exists(dir / "shadows.mkv") && !fs::exists(dir / "shadows.y4m"))
+    STRIDECAM_RETURN_IF_ERROR(to_y4m(dir / "shadows.mkv", dir / "shadows.y4m"));
   return Status::ok();
 }
 
@@ -126,6 +128,7 @@ void remove_unpacked(const fs::path& dir) {
   std::error_code ec;
   if (!packed_video(dir).empty()) fs::remove(dir / "video.y4m", ec);
   if (fs::exists(dir / "masks.mkv")) fs::remove(dir / "masks.y4m", ec);
+  if (fs::exists(dir / "shadows.mkv")) fs::remove(dir / "shadows.y4m", ec);
 }
 
 Status ensure_domain_clip(const DomainClip& clip, const fs::path& dir, bool* rendered) {
