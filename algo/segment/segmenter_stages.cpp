@@ -47,7 +47,7 @@ void Segmenter::estimate_brightness() {
       const std::size_t i = row + static_cast<std::size_t>(gx * kBrightnessGridStep);
       const int r = reference_[static_cast<std::size_t>(gy * grid_width + gx)];
       const int x = model_input_[i];
-      if (raw_[i] != 0 || gate_[i] != kGateOpen || r < 16 || x >= 250) continue;
+      if (gate_[i] != kGateOpen || r < 16 || x >= 250) continue;
       const float value = gain_ * static_cast<float>(x) + offset_;
       if (4.0F * std::fabs(value - static_cast<float>(r)) > static_cast<float>(r)) continue;
       ++count;
@@ -83,10 +83,12 @@ void Segmenter::estimate_brightness() {
 }
 
 void Segmenter::track() {
+  // This frame's brightness first (fitted away from last frame's runner):
+  // mains flicker changes it from one frame to the next.
+  if (config_.compensate_brightness) estimate_brightness();
   model_.classify_and_update(model_input_.data(), gate_.data(), raw_.data(), contrast_.data(),
                              {shadow_rim_begin_, shadow_row_begin_, shadow_row_end_});
   add_cues();
-  if (config_.compensate_brightness) estimate_brightness();
   clean_up();
 
   search_box_ = configured_roi_;
