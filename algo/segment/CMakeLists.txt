@@ -7,6 +7,7 @@ add_library(stridecam_segment STATIC
   distance_transform.cpp
   luma_downsampler.cpp
   mask_kernels.cpp
+  noise_floor.cpp
   segmenter.cpp
   segmenter_background_samples.cpp
   segmenter_cues.cpp

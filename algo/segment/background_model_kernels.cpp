@@ -32,12 +32,16 @@ template <bool kShadows>
 void scalar_path(const std::uint8_t* luma, const std::uint8_t* gate, const MixtureRun& model,
                  std::size_t count, const MixtureParams& p, std::uint8_t* foreground,
                  std::uint8_t* contrast) {
+  // What a saturated input (255) means now: a background brighter than that
+  // is seen clipped (brighter light, a white poster), so means are compared
+  // clipped to it.
+  const std::int16_t clip = input_value(255, p);
   for (std::size_t i = 0; i < count; ++i) {
     const std::int16_t value = input_value(luma[i], p);
     std::int16_t m0 = model.mean0[i], l0 = model.limit0[i];
     std::int16_t m1 = model.mean1[i], l1 = model.limit1[i], w1 = model.weight1[i];
-    const auto d0 = static_cast<std::int16_t>(std::abs(value - m0));
-    const auto d1 = static_cast<std::int16_t>(std::abs(value - m1));
+    const auto d0 = static_cast<std::int16_t>(std::abs(value - std::min(m0, clip)));
+    const auto d1 = static_cast<std::int16_t>(std::abs(value - std::min(m1, clip)));
     const bool match0 = d0 <= l0;
     const bool match1 = !match0 && d1 <= l1;
     const bool background = match0 || (match1 && w1 >= p.weight_background_q15);
@@ -95,6 +99,7 @@ void vector_path(const std::uint8_t* luma, const std::uint8_t* gate, const Mixtu
   const int16x8_t half_cap = vdupq_n_s16(16383), target_cap = vdupq_n_s16(4095);
   const int16x8_t full = vdupq_n_s16(32767), half = vdupq_n_s16(16384);
   const int16x8_t zero = vdupq_n_s16(0), if_background = vdupq_n_s16(kGateIfBackground);
+  const int16x8_t clip = vdupq_n_s16(input_value(255, p));
   std::size_t i = 0;
   for (; i + 8 <= count; i += 8) {
     const int16x8_t raw = vreinterpretq_s16_u16(vshll_n_u8(vld1_u8(luma + i), 7));
@@ -104,7 +109,8 @@ void vector_path(const std::uint8_t* luma, const std::uint8_t* gate, const Mixtu
     const int16x8_t m1 = vld1q_s16(model.mean1 + i), l1 = vld1q_s16(model.limit1 + i);
     const int16x8_t w1 = vld1q_s16(model.weight1 + i);
     const int16x8_t g = vreinterpretq_s16_u16(vmovl_u8(vld1_u8(gate + i)));
-    const int16x8_t d0 = vabdq_s16(value, m0), d1 = vabdq_s16(value, m1);
+    const int16x8_t d0 = vabdq_s16(value, vminq_s16(m0, clip));
+    const int16x8_t d1 = vabdq_s16(value, vminq_s16(m1, clip));
     const uint16x8_t match0 = vcleq_s16(d0, l0);
     const uint16x8_t match1 = vbicq_u16(vcleq_s16(d1, l1), match0);
     const uint16x8_t background = vorrq_u16(match0, vandq_u16(match1, vcgeq_s16(w1, weight_bg)));

@@ -50,6 +50,8 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
   STRIDECAM_RETURN_IF_ERROR(model_.configure(config, width_, height_));
   STRIDECAM_RETURN_IF_ERROR(labeller_.configure(width_, height_));
   STRIDECAM_RETURN_IF_ERROR(distance_.configure(width_, height_));
+  STRIDECAM_RETURN_IF_ERROR(noise_.configure(width_, height_, config.noise_floor_per_level, 0));
+  floor_row_.assign(static_cast<std::size_t>(width_), 0);
   words_per_row_ = BitMaskView::words_per_row_for(width_);
   const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   smooth_rows_.assign(static_cast<std::size_t>(width_), 0);
@@ -86,6 +88,7 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
 void Segmenter::restart_learning() {
   if (width_ == 0) return;
   model_.begin_learning();
+  noise_.reset();
   background_samples_.clear();
   background_sample_count_ = 0;
   learning_seen_ = 0;
@@ -138,6 +141,7 @@ Status Segmenter::set_background(ConstYuvView frame) {
 }
 
 void Segmenter::start_tracking_on_given_background() {
+  noise_.reset();
   std::fill(gate_.begin(), gate_.end(), kGateOpen);
   runner_found_ = false;
   frames_since_runner_ = 1 << 20;

@@ -24,6 +24,7 @@
 #include "algo/segment/blob_labeller.hpp"
 #include "algo/segment/distance_transform.hpp"
 #include "algo/segment/luma_downsampler.hpp"
+#include "algo/segment/noise_floor.hpp"
 #include "algo/segment/segmenter_config.hpp"
 
 namespace stridecam {
@@ -126,6 +127,7 @@ class Segmenter {
   void track_runner_zone();
   PixelBox runner_zone() const;
   void estimate_brightness();
+  void drop_encoder_noise();
   void clear_outputs();
   BitMaskView bits(std::vector<std::uint64_t>& storage) const;
   GrayView plane(std::vector<std::uint8_t>& storage) const;
@@ -144,6 +146,8 @@ class Segmenter {
   BackgroundModel model_;
   BlobLabeller labeller_;
   DistanceTransform distance_;
+  BlockNoise noise_;
+  std::vector<std::uint8_t> floor_row_;  // one row of the noise floor
 
   std::vector<std::uint8_t> luma_, previous_luma_, gate_, raw_, silhouette_, sobel_, edges_,
       distance_px_;

@@ -62,6 +62,11 @@ struct SegmenterConfig {
   // the model under the runner valid.
   bool compensate_brightness = true;
 
+  // Encoder noise (algo/segment/noise_floor.hpp): a luma difference below
+  // noise_floor_per_level x its 16 x 16 block's mean difference from the
+  // background (measured away from the runner) is noise. 0 turns it off.
+  float noise_floor_per_level = 3.0F;
+
   // Shadows: a pixel darker than the background by a ratio in [min, max] (luma
   // only) is a shadow, which is background.
   bool suppress_shadows = true;

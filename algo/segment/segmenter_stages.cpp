@@ -88,6 +88,7 @@ void Segmenter::track() {
   if (config_.compensate_brightness) estimate_brightness();
   model_.classify_and_update(model_input_.data(), gate_.data(), raw_.data(), contrast_.data(),
                              {shadow_rim_begin_, shadow_row_begin_, shadow_row_end_});
+  drop_encoder_noise();
   add_cues();
   clean_up();
 
@@ -106,6 +107,16 @@ void Segmenter::track() {
   }
   derive_maps();
   prepare_gate();
+}
+
+void Segmenter::drop_encoder_noise() {
+  if (!(config_.noise_floor_per_level > 0.0F)) return;
+  noise_.update(contrast_.data(), gate_.data());
+  for (int y = 0; y < height_; ++y) {
+    const std::ptrdiff_t row = std::ptrdiff_t{y} * width_;
+    noise_.floor_row(y, floor_row_.data());
+    keep_above_floor_row_neon(contrast_.data() + row, floor_row_.data(), width_, raw_.data() + row);
+  }
 }
 
 void Segmenter::clean_up() {
