@@ -19,8 +19,11 @@ struct VideoInfo {
 
 struct Frame {
   ConstGrayView luma;             // Y plane (BT.601 luma), full source resolution
+  ConstGrayView u, v;             // Cb, Cr at half size (4:2:0); empty for a luma-only source
   std::int64_t timestamp_ns = 0;  // sensor time, or frame / fps for files
   std::uint64_t sequence = 0;     // counts from 0; gaps mean dropped frames
+
+  ConstYuvView yuv() const { return {luma, u, v}; }
 };
 
 class FrameSource {

@@ -144,6 +144,12 @@ Status Y4mFileSource::next(Frame& frame) {
                          static_cast<unsigned long long>(sequence_));
   }
   frame.luma = {luma_.data(), info_.width, info_.height, info_.width};
+  frame.u = frame.v = {};
+  if (chroma_bytes_ > 0) {
+    const int cw = (info_.width + 1) / 2, ch = (info_.height + 1) / 2;
+    frame.u = {chroma_.data(), cw, ch, cw};
+    frame.v = {chroma_.data() + static_cast<std::ptrdiff_t>(cw) * ch, cw, ch, cw};
+  }
   frame.timestamp_ns = static_cast<std::int64_t>(static_cast<double>(sequence_) * 1e9 / info_.fps);
   frame.sequence = sequence_++;
   return Status::ok();

@@ -1,6 +1,6 @@
 // Reads YUV4MPEG2 (.y4m) files without FFmpeg: the uncompressed format of the
 // synthetic generator, usable on the board (whose OpenCV has no videoio) and
-// under valgrind. 8-bit 4:2:0 and mono streams; only the Y plane is kept.
+// under valgrind. 8-bit 4:2:0 streams (luma and chroma planes) and mono ones (luma only).
 #pragma once
 
 #include <cstdio>
@@ -36,7 +36,7 @@ class Y4mFileSource final : public FrameSource {
   VideoInfo info_;
   std::size_t chroma_bytes_ = 0;
   std::vector<std::uint8_t> luma_;
-  std::vector<std::uint8_t> chroma_;  // read to keep the stream in step, then unused
+  std::vector<std::uint8_t> chroma_;  // the Cb plane, then the Cr plane (4:2:0), as in the file
   std::uint64_t sequence_ = 0;
 };
 

@@ -43,14 +43,78 @@ TEST(Y4mFileSource, ReadsEveryFramesLumaWithRateAndCount) {
   EXPECT_EQ((*src)->next(frame).code(), StatusCode::kEndOfStream);
 }
 
+// Frames of a 5x3 clip (odd sizes: chroma 3x2) whose planes hold one value
+// each, different per plane and per frame.
+std::uint8_t luma_value(int f) {
+  return static_cast<std::uint8_t>(10 + f);
+}
+std::uint8_t cb_value(int f) {
+  return static_cast<std::uint8_t>(100 + 3 * f);
+}
+std::uint8_t cr_value(int f) {
+  return static_cast<std::uint8_t>(200 - 5 * f);
+}
+
+std::string write_flat_planes_clip(const std::string& colour, int frames) {
+  const std::string path = testing::fresh_test_dir("y4m_planes_" + colour) + "/clip.y4m";
+  std::string data = "YUV4MPEG2 W5 H3 F30:1 C" + colour + "\n";
+  for (int f = 0; f < frames; ++f) {
+    data += "FRAME\n";
+    data.append(5 * 3, static_cast<char>(luma_value(f)));
+    data.append(3 * 2, static_cast<char>(cb_value(f)));
+    data.append(3 * 2, static_cast<char>(cr_value(f)));
+  }
+  std::ofstream(path, std::ios::binary) << data;
+  return path;
+}
+
+void expect_plane(ConstGrayView plane, int width, int height, std::uint8_t value,
+                  const char* name) {
+  ASSERT_FALSE(plane.empty()) << name;
+  EXPECT_EQ(plane.width, width) << name;
+  EXPECT_EQ(plane.height, height) << name;
+  EXPECT_EQ(plane.stride, width) << name;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      ASSERT_EQ(plane.at(x, y), value) << name << " at " << x << "," << y;
+}
+
+TEST(Y4mFileSource, Every420VariantGivesItsCbAndCrPlanesAtHalfSize) {
+  for (const char* colour : {"420jpeg", "420mpeg2", "420paldv", "420"}) {
+    SCOPED_TRACE(colour);
+    auto src = Y4mFileSource::open(write_flat_planes_clip(colour, 3));
+    ASSERT_TRUE(src.is_ok()) << src.status().message();
+    EXPECT_EQ((*src)->info().frame_count, 3);
+    Frame frame;
+    for (int f = 0; f < 3; ++f) {
+      ASSERT_TRUE((*src)->next(frame).is_ok());
+      expect_plane(frame.luma, 5, 3, luma_value(f), "Y");
+      expect_plane(frame.u, 3, 2, cb_value(f), "Cb");
+      expect_plane(frame.v, 3, 2, cr_value(f), "Cr");
+      const ConstYuvView yuv = frame.yuv();
+      EXPECT_TRUE(yuv.has_chroma());
+      EXPECT_EQ(yuv.u.data, frame.u.data);
+      EXPECT_EQ(yuv.v.data, frame.v.data);
+    }
+    EXPECT_EQ((*src)->next(frame).code(), StatusCode::kEndOfStream);
+  }
+}
+
 TEST(Y4mFileSource, MonoStreamsHaveNoChroma) {
   const auto path = write_clip("mono", "YUV4MPEG2 W6 H2 F30:1 Cmono", 3, 12);
   auto src = Y4mFileSource::open(path);
   ASSERT_TRUE(src.is_ok());
   EXPECT_EQ((*src)->info().frame_count, 3);
   Frame frame;
-  for (int f = 0; f < 3; ++f)
+  // A frame that held another source's chroma before must not keep it.
+  frame.u = frame.v = {reinterpret_cast<const std::uint8_t*>(path.data()), 1, 1, 1};
+  for (int f = 0; f < 3; ++f) {
     ASSERT_TRUE((*src)->next(frame).is_ok());
+    EXPECT_EQ(frame.luma.at(5, 1), static_cast<std::uint8_t>(f * 31 + 11));
+    EXPECT_TRUE(frame.u.empty());
+    EXPECT_TRUE(frame.v.empty());
+    EXPECT_FALSE(frame.yuv().has_chroma());
+  }
   EXPECT_EQ((*src)->next(frame).code(), StatusCode::kEndOfStream);
 }
 
