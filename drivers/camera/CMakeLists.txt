@@ -12,6 +12,6 @@ add_library(stridecam_camera STATIC
 )
 target_link_libraries(stridecam_camera PUBLIC stridecam_core stridecam_y4m PRIVATE stridecam::libcamera)
 if(STRIDECAM_OFFLINE_TOOLS)
-  target_sources(stridecam_camera PRIVATE opencv_video_source.cpp)
+  target_sources(stridecam_camera PRIVATE bgr_chroma.cpp opencv_video_source.cpp)
   target_link_libraries(stridecam_camera PUBLIC stridecam::opencv_videoio stridecam::opencv_imgproc)
 endif()

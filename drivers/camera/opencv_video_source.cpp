@@ -66,10 +66,14 @@ Status OpenCvVideoSource::next(Frame& frame) {
       return Status::error(StatusCode::kDataLoss, "'%s' changes frame size at frame %llu",
                            path_.c_str(), static_cast<unsigned long long>(sequence_));
     }
+    frame.u = frame.v = {};
     if (bgr_.channels() == 1) {
       bgr_.copyTo(gray_);
     } else {
       cv::cvtColor(bgr_, gray_, cv::COLOR_BGR2GRAY);  // BT.601 luma, as the camera's Y plane
+      chroma_.convert(bgr_);
+      frame.u = chroma_.u();
+      frame.v = chroma_.v();
     }
   } catch (const cv::Exception& e) {
     return Status::error(StatusCode::kDataLoss, "'%s' is corrupt at frame %llu: %s", path_.c_str(),

@@ -1,6 +1,7 @@
 // Reads any video FFmpeg reads (mp4/mov/avi/...) through OpenCV videoio. Host
 // only: Debian's arm64 OpenCV cannot be co-installed with videoio. OpenCV's
-// exceptions are caught here and come back as a Status.
+// exceptions are caught here and come back as a Status. The luma is
+// COLOR_BGR2GRAY, the chroma COLOR_BGR2YUV_I420's Cb and Cr (BgrChroma).
 #pragma once
 
 #include <memory>
@@ -9,6 +10,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "drivers/camera/bgr_chroma.hpp"
 #include "drivers/camera/frame_source.hpp"
 
 namespace stridecam {
@@ -29,6 +31,7 @@ class OpenCvVideoSource final : public FrameSource {
   cv::VideoCapture capture_;
   cv::Mat bgr_;
   cv::Mat gray_;
+  BgrChroma chroma_;
   VideoInfo info_;
   std::uint64_t sequence_ = 0;
 };
