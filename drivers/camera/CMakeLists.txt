@@ -9,6 +9,7 @@ add_library(stridecam_camera STATIC
   libcamera_source.cpp
   open_video.cpp
   video_file_device_camera.cpp
+  yuv420_layout.cpp
 )
 target_link_libraries(stridecam_camera PUBLIC stridecam_core stridecam_y4m PRIVATE stridecam::libcamera)
 if(STRIDECAM_OFFLINE_TOOLS)

@@ -2,6 +2,7 @@
 
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstdlib>
@@ -19,6 +20,8 @@
 #include <libcamera/stream.h>
 #include <libcamera/version.h>
 
+#include "drivers/camera/yuv420_layout.hpp"
+
 namespace stridecam {
 
 namespace lc = libcamera;
@@ -32,7 +35,14 @@ struct LibcameraSource::Impl {
   lc::Stream* stream = nullptr;
   std::unique_ptr<lc::FrameBufferAllocator> allocator;
   std::vector<std::unique_ptr<lc::Request>> requests;
-  std::map<const lc::FrameBuffer*, const std::uint8_t*> luma_of;  // plane 0 of each buffer
+  // Where each buffer's planes are mapped; u and v null when it holds no chroma.
+  struct MappedPlanes {
+    const std::uint8_t* y = nullptr;
+    const std::uint8_t* u = nullptr;
+    const std::uint8_t* v = nullptr;
+    std::size_t chroma_stride = 0;
+  };
+  std::map<const lc::FrameBuffer*, MappedPlanes> planes_of;
   std::vector<std::pair<void*, std::size_t>> mappings;
   bool acquired = false;
   bool started = false;
@@ -84,21 +94,40 @@ struct LibcameraSource::Impl {
     return Status::ok();
   }
 
+  // Every fd of a buffer mapped once; the planes located within them.
   Status map_buffers() {
+    const std::size_t luma_stride = config->at(0).stride;
     for (const auto& buffer : allocator->buffers(stream)) {
-      const auto& planes = buffer->planes();
-      std::size_t length = 0;
-      for (const auto& p : planes) {
-        if (p.fd.get() == planes[0].fd.get())
-          length = std::max<std::size_t>(length, p.offset + p.length);
+      std::vector<BufferPlane> planes;
+      for (const auto& p : buffer->planes())
+        planes.push_back({p.fd.get(), p.offset, p.length});
+      std::vector<std::pair<int, const std::uint8_t*>> bases;  // fd, its mapping
+      for (const BufferPlane& p : planes) {
+        if (std::any_of(bases.begin(), bases.end(), [&](const auto& b) { return b.first == p.fd; }))
+          continue;
+        const std::size_t length = mapped_length(planes, p.fd);
+        void* base = ::mmap(nullptr, length, PROT_READ, MAP_SHARED, p.fd, 0);
+        if (base == MAP_FAILED) {
+          return Status::error(StatusCode::kUnavailable, "cannot map a camera buffer: %s",
+                               std::strerror(errno));
+        }
+        mappings.emplace_back(base, length);
+        bases.emplace_back(p.fd, static_cast<const std::uint8_t*>(base));
       }
-      void* base = ::mmap(nullptr, length, PROT_READ, MAP_SHARED, planes[0].fd.get(), 0);
-      if (base == MAP_FAILED) {
-        return Status::error(StatusCode::kUnavailable, "cannot map a camera buffer: %s",
-                             std::strerror(errno));
+      auto address = [&](const Yuv420Planes::Place& place) -> const std::uint8_t* {
+        for (const auto& [fd, base] : bases) {
+          if (fd == place.fd) return base + place.offset;
+        }
+        return nullptr;
+      };
+      const Yuv420Planes where = locate_yuv420_planes(planes, info.width, info.height, luma_stride);
+      MappedPlanes& mapped = planes_of[buffer.get()];
+      mapped.y = address(where.y);
+      if (where.has_chroma) {
+        mapped.u = address(where.u);
+        mapped.v = address(where.v);
+        mapped.chroma_stride = where.chroma_stride;
       }
-      mappings.emplace_back(base, length);
-      luma_of[buffer.get()] = static_cast<const std::uint8_t*>(base) + planes[0].offset;
     }
     return Status::ok();
   }
@@ -309,9 +338,21 @@ Status LibcameraSource::next(Frame& frame) {
       d.colour_gains[0] = (*cg)[0];
       d.colour_gains[1] = (*cg)[1];
     }
+    const auto mapped = d.planes_of.find(buffer);
+    if (mapped == d.planes_of.end()) {
+      STRIDECAM_RETURN_IF_ERROR(d.requeue(request));
+      return Status::error(StatusCode::kInternal, "the camera returned a buffer it was not given");
+    }
+    const Impl::MappedPlanes& planes = mapped->second;
     const lc::StreamConfiguration& cfg = d.config->at(0);
-    frame.luma = {d.luma_of[buffer], d.info.width, d.info.height,
-                  static_cast<std::ptrdiff_t>(cfg.stride)};
+    frame.luma = {planes.y, d.info.width, d.info.height, static_cast<std::ptrdiff_t>(cfg.stride)};
+    frame.u = frame.v = {};
+    if (planes.u != nullptr && planes.v != nullptr) {
+      const int cw = (d.info.width + 1) / 2, ch = (d.info.height + 1) / 2;
+      const auto chroma_stride = static_cast<std::ptrdiff_t>(planes.chroma_stride);
+      frame.u = {planes.u, cw, ch, chroma_stride};
+      frame.v = {planes.v, cw, ch, chroma_stride};
+    }
     frame.timestamp_ns = static_cast<std::int64_t>(buffer->metadata().timestamp);
     frame.sequence = sequence;
     d.held = request;

@@ -1,5 +1,5 @@
 // The live camera as a FrameSource, through libcamera: one low-resolution
-// YUV420 stream for processing (its Y plane is the frame), a fixed frame
+// YUV420 stream for processing (its Y, Cb and Cr planes are the frame), a fixed frame
 // duration, buffers allocated and mapped once, requests re-queued with
 // Request::reuse() — no allocation per frame (the `cam` app's habit). libcamera
 // types stay in the .cpp.
