@@ -39,7 +39,7 @@ if(STRIDECAM_OFFLINE_TOOLS)
   # libpng directly for PNG photos: its simplified API reports a damaged file
   # as a value, where OpenCV's decoder lets libpng print to stderr.
   find_package(PNG REQUIRED)
-  target_sources(stridecam_app PRIVATE calibrate/board_calibration.cpp)
+  target_sources(stridecam_app PRIVATE analyze/background_image.cpp calibrate/board_calibration.cpp)
   target_link_libraries(stridecam_app PUBLIC stridecam::opencv_calib3d stridecam::opencv_imgcodecs
                                              PNG::PNG)
 endif()

@@ -15,8 +15,7 @@
 #include "drivers/storage/atomic_file.hpp"
 #include "drivers/storage/staged_directory.hpp"
 #if defined(STRIDECAM_OFFLINE_TOOLS)
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
+#include "app/analyze/background_image.hpp"
 #endif
 
 namespace stridecam {
@@ -25,23 +24,15 @@ namespace {
 // --background: an empty-treadmill picture at the video's size (host builds).
 Status load_background(const std::string& path, const VideoInfo& video, FrameTracking& tracking) {
 #if defined(STRIDECAM_OFFLINE_TOOLS)
-  cv::Mat gray;
-  try {
-    gray = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception&) {
-    gray.release();
-  }
-  if (gray.empty()) {
-    return Status::error(StatusCode::kDataLoss, "background image '%s' cannot be read",
-                         path.c_str());
-  }
-  if (gray.cols != video.width || gray.rows != video.height) {
+  BackgroundImage image;
+  STRIDECAM_RETURN_IF_ERROR(image.read(path));
+  const ConstYuvView frame = image.frame();
+  if (!frame.y.same_size(video.width, video.height)) {
     return Status::error(StatusCode::kInvalidArgument,
                          "background image '%s' is %dx%d but the video is %dx%d", path.c_str(),
-                         gray.cols, gray.rows, video.width, video.height);
+                         frame.y.width, frame.y.height, video.width, video.height);
   }
-  return tracking.set_background({gray.ptr<const std::uint8_t>(0), gray.cols, gray.rows,
-                                  static_cast<std::ptrdiff_t>(gray.step[0])});
+  return tracking.set_background(frame);
 #else
   (void)video;
   (void)tracking;
@@ -69,7 +60,7 @@ Status learn_background_from_clip(const AnalyzeOptions& options, FrameTracking& 
     const Status s = opened.value()->next(frame);
     if (s.code() == StatusCode::kEndOfStream) break;
     if (!s) return s;
-    STRIDECAM_RETURN_IF_ERROR(tracking.add_background_sample(frame.luma));
+    STRIDECAM_RETURN_IF_ERROR(tracking.add_background_sample(frame.yuv()));
   }
   return tracking.set_background_from_samples();
 }
@@ -161,7 +152,7 @@ Status find_empty_lead_in(const AnalyzeOptions& options, const VideoInfo& info) 
     const Status s = opened.value()->next(frame);
     if (s.code() == StatusCode::kEndOfStream) break;
     if (!s) return s;
-    STRIDECAM_RETURN_IF_ERROR(probe.process(frame.luma, scratch));
+    STRIDECAM_RETURN_IF_ERROR(probe.process(frame.yuv(), scratch));
     if (probe.learned_background()) return Status::ok();
     scratch.clear();
   }
@@ -196,7 +187,7 @@ Result<std::vector<TrackedFrame>> track_every_frame(const AnalyzeOptions& option
     const Status s = in.source->next(frame);
     if (s.code() == StatusCode::kEndOfStream) break;
     if (!s) return s;
-    STRIDECAM_RETURN_IF_ERROR(tracking.process(frame.luma, tracked));
+    STRIDECAM_RETURN_IF_ERROR(tracking.process(frame.yuv(), tracked));
     if (progress)
       progress(progress_ctx, static_cast<std::int64_t>(tracked.size()), in.info.frame_count);
   }

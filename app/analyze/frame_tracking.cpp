@@ -36,12 +36,12 @@ Status FrameTracking::configure(const AnalyzeOptions& options, int width_px, int
   return stages_.configure(setup, width_px, height_px);
 }
 
-Status FrameTracking::set_background(ConstGrayView luma) {
-  return stages_.set_background(luma);
+Status FrameTracking::set_background(ConstYuvView frame) {
+  return stages_.set_background(frame);
 }
 
-Status FrameTracking::add_background_sample(ConstGrayView luma) {
-  return stages_.add_background_sample(luma);
+Status FrameTracking::add_background_sample(ConstYuvView frame) {
+  return stages_.add_background_sample(frame);
 }
 
 Status FrameTracking::set_background_from_samples() {
@@ -52,8 +52,8 @@ bool FrameTracking::learned_background() const {
   return stages_.segmenter().phase() == SegmentationPhase::kTracking;
 }
 
-Status FrameTracking::process(ConstGrayView luma, std::vector<TrackedFrame>& out) {
-  Result<TrackingStep> step = stages_.process(luma);
+Status FrameTracking::process(ConstYuvView frame, std::vector<TrackedFrame>& out) {
+  Result<TrackingStep> step = stages_.process(frame);
   if (!step) {
     if (stages_.segmenter().phase() == SegmentationPhase::kNoEmptyBackground)
       return no_empty_background();

@@ -22,12 +22,12 @@ class FrameTracking {
   Status configure(const AnalyzeOptions& options, int width_px, int height_px, double fps,
                    std::uint64_t tracker_seed = TrackerConfig{}.seed);
   // An empty-treadmill image at the input size, for clips without empty frames.
-  Status set_background(ConstGrayView luma);
+  Status set_background(ConstYuvView frame);
   // Or frames from across the clip (TrackingStages::add_background_sample).
-  Status add_background_sample(ConstGrayView luma);
+  Status add_background_sample(ConstYuvView frame);
   Status set_background_from_samples();
-  // Appends one TrackedFrame for `luma` to `out` (invalid when untracked).
-  Status process(ConstGrayView luma, std::vector<TrackedFrame>& out);
+  // Appends one TrackedFrame for `frame` to `out` (invalid when untracked).
+  Status process(ConstYuvView frame, std::vector<TrackedFrame>& out);
 
   bool learned_background() const;
   // The model used, in the documented text format (empty before one exists).

@@ -10,6 +10,8 @@ if(STRIDECAM_OFFLINE_TOOLS)
                      LIBS stridecam_app OFFLINE)
   target_compile_definitions(board_calibration_test PRIVATE STRIDECAM_BINARY="$<TARGET_FILE:stridecam>")
   add_dependencies(board_calibration_test stridecam)
+  stridecam_add_test(NAME background_image_test SOURCES background_image_test.cpp
+                     LIBS stridecam_app OFFLINE)
   stridecam_add_test(NAME overlay_video_test SOURCES overlay_video_test.cpp
                      LIBS stridecam_mocap_frames stridecam_app stridecam::opencv_videoio OFFLINE)
 endif()
