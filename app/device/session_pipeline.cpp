@@ -32,8 +32,11 @@ Status SessionPipeline::configure() {
   gait.fps = settings_.fps;
   STRIDECAM_RETURN_IF_ERROR(gait_.configure(gait));
   slots_.resize(kFramePoolSize);
-  for (Slot& slot : slots_)
+  const std::size_t chroma_bytes = static_cast<std::size_t>(chroma_width()) * chroma_height();
+  for (Slot& slot : slots_) {
     slot.pixels.assign(static_cast<std::size_t>(settings_.width) * settings_.height, 0);
+    slot.chroma.assign(2 * chroma_bytes, 0);
+  }
   link_->start();
   storage_->start();
   configured_ = true;
@@ -119,11 +122,8 @@ void SessionPipeline::capture_loop() {
       }
       continue;
     }
-    if (!frame.luma.same_size(settings_.width, settings_.height)) {
-      fail(Status::error(StatusCode::kInvalidArgument,
-                         "the camera delivers %dx%d frames, the configuration says %dx%d",
-                         frame.luma.width, frame.luma.height, settings_.width, settings_.height),
-           false);
+    if (Status size = check_frame_size(frame); !size) {
+      fail(size, false);
       break;
     }
     if (!take_free_slot(slot)) {
@@ -131,18 +131,53 @@ void SessionPipeline::capture_loop() {
       counters_.dropped_full.fetch_add(1, std::memory_order_relaxed);
       continue;
     }
-    Slot& dst = slots_[slot];
-    for (int y = 0; y < settings_.height; ++y)
-      std::memcpy(dst.pixels.data() + static_cast<std::size_t>(y) * settings_.width,
-                  frame.luma.row(y), static_cast<std::size_t>(settings_.width));
-    dst.frame.luma = {dst.pixels.data(), settings_.width, settings_.height, settings_.width};
-    dst.frame.timestamp_ns = frame.timestamp_ns;
-    dst.frame.sequence = frame.sequence;
+    copy_into(frame, slots_[slot]);
     STRIDECAM_CHECK(filled_slots_.push(slot));  // never full: it holds at most the pool
     filled_ready_.release();
   }
   capture_done_.store(true, std::memory_order_release);
   filled_ready_.release();
+}
+
+Status SessionPipeline::check_frame_size(const Frame& frame) const {
+  if (!frame.luma.same_size(settings_.width, settings_.height)) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "the camera delivers %dx%d frames, the configuration says %dx%d",
+                         frame.luma.width, frame.luma.height, settings_.width, settings_.height);
+  }
+  const bool no_chroma = frame.u.empty() && frame.v.empty();
+  if (!no_chroma && !(frame.u.same_size(chroma_width(), chroma_height()) &&
+                      frame.v.same_size(chroma_width(), chroma_height()))) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "the camera delivers %dx%d and %dx%d chroma planes, 4:2:0 of %dx%d is "
+                         "%dx%d",
+                         frame.u.width, frame.u.height, frame.v.width, frame.v.height,
+                         settings_.width, settings_.height, chroma_width(), chroma_height());
+  }
+  return Status::ok();
+}
+
+namespace {
+
+void copy_plane(ConstGrayView from, std::uint8_t* to, ConstGrayView& view) {
+  for (int y = 0; y < from.height; ++y)
+    std::memcpy(to + static_cast<std::size_t>(y) * from.width, from.row(y),
+                static_cast<std::size_t>(from.width));
+  view = {to, from.width, from.height, from.width};
+}
+
+}  // namespace
+
+// The slot's buffers were sized for this frame in configure(), its size checked.
+void SessionPipeline::copy_into(const Frame& frame, Slot& slot) const {
+  copy_plane(frame.luma, slot.pixels.data(), slot.frame.luma);
+  slot.frame.u = slot.frame.v = {};
+  if (frame.yuv().has_chroma()) {
+    copy_plane(frame.u, slot.chroma.data(), slot.frame.u);
+    copy_plane(frame.v, slot.chroma.data() + slot.chroma.size() / 2, slot.frame.v);
+  }
+  slot.frame.timestamp_ns = frame.timestamp_ns;
+  slot.frame.sequence = frame.sequence;
 }
 
 bool SessionPipeline::take_free_slot(std::uint8_t& slot) {

@@ -73,8 +73,10 @@ class SessionPipeline final : public SessionRunner {
   bool running() const { return running_; }
 
  private:
+  // A frame's copy: luma, then Cb and Cr (4:2:0), in buffers sized in configure().
   struct Slot {
     std::vector<std::uint8_t> pixels;
+    std::vector<std::uint8_t> chroma;  // Cb plane, then Cr plane
     Frame frame;
   };
   struct Counters {
@@ -83,6 +85,10 @@ class SessionPipeline final : public SessionRunner {
   };
 
   void capture_loop();
+  Status check_frame_size(const Frame& frame) const;
+  int chroma_width() const { return (settings_.width + 1) / 2; }  // 4:2:0
+  int chroma_height() const { return (settings_.height + 1) / 2; }
+  void copy_into(const Frame& frame, Slot& slot) const;
   bool take_free_slot(std::uint8_t& slot);
   void processing_loop();
   void fail(const Status& status, bool camera);

@@ -40,7 +40,7 @@ void TrackingProcessor::process(const Frame& frame, FrameResult& result) {
   result.timestamp_ns = frame.timestamp_ns;
   result.phase = phase_;
   if (!configured_ || !frame.luma.same_size(width_, height_)) return;  // reported invalid
-  Result<TrackingStep> step = stages_.process(frame.luma);
+  Result<TrackingStep> step = stages_.process(frame.yuv());
   if (!step) {
     // The only error of a right-sized frame: someone was in view while the
     // background was learned. Learn again; the LED still says "keep it empty".

@@ -9,6 +9,8 @@ stridecam_add_test(NAME device_config_test SOURCES device_config_test.cpp LIBS s
 target_compile_definitions(device_config_test PRIVATE STRIDECAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 stridecam_add_test(NAME device_controller_test SOURCES device_controller_test.cpp
                    LIBS stridecam_device)
+stridecam_add_test(NAME tracking_processor_test SOURCES tracking_processor_test.cpp
+                   LIBS stridecam_device)
 stridecam_add_test(NAME session_pipeline_test SOURCES session_pipeline_test.cpp
                    LIBS stridecam_device_test_support stridecam_allocation_guard)
 stridecam_add_test(NAME device_session_test SOURCES device_session_test.cpp

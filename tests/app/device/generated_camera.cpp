@@ -4,9 +4,25 @@
 
 namespace stridecam::device::testing {
 
+namespace {
+constexpr int kChromaPadding = 16;  // bytes past each chroma row, as an ISP aligns rows
+int chroma_width(int width) {
+  return (width + 1) / 2;
+}
+int chroma_height(int height) {
+  return (height + 1) / 2;
+}
+int chroma_stride(int width) {
+  return chroma_width(width) + kChromaPadding;
+}
+}  // namespace
+
 GeneratedCamera::GeneratedCamera(const GeneratedCameraSettings& settings)
     : settings_(settings), pixels_(static_cast<std::size_t>(settings.width) * settings.height) {
   info_ = {settings.width, settings.height, settings.fps, -1};
+  if (settings.chroma)
+    chroma_.resize(2 * static_cast<std::size_t>(chroma_stride(settings.width)) *
+                   chroma_height(settings.height));
 }
 
 Status GeneratedCamera::start() {
@@ -44,6 +60,16 @@ Status GeneratedCamera::next(Frame& frame) {
         pixels_[static_cast<std::size_t>(y) * w + x] = 220;
   }
   frame.luma = {pixels_.data(), w, h, w};
+  frame.u = frame.v = {};
+  if (settings_.chroma) {
+    const std::size_t half = chroma_.size() / 2;
+    std::fill(chroma_.begin(), chroma_.begin() + static_cast<std::ptrdiff_t>(half),
+              generated_cb(sequence_));
+    std::fill(chroma_.begin() + static_cast<std::ptrdiff_t>(half), chroma_.end(),
+              generated_cr(sequence_));
+    frame.u = {chroma_.data(), chroma_width(w), chroma_height(h), chroma_stride(w)};
+    frame.v = {chroma_.data() + half, chroma_width(w), chroma_height(h), chroma_stride(w)};
+  }
   frame.timestamp_ns = time_ns;
   frame.sequence = sequence_;
   if (on_frame) on_frame(starts_, sequence_);

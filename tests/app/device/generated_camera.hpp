@@ -1,6 +1,6 @@
 // A DeviceCamera for tests: generates frames of an empty "treadmill" (a fixed
 // texture) into which a bright "runner" block walks from a chosen frame on.
-// Optionally paced in real time; can fail after N frames (unplugged) and
+// Optionally paced in real time and in colour; can fail after N frames (unplugged) and
 // calls a hook per frame (from the capture thread) so tests can act at a
 // given frame. Buffers are allocated once, in the constructor.
 #pragma once
@@ -24,7 +24,17 @@ struct GeneratedCameraSettings {
   std::int64_t runner_from_frame = 40;
   std::int64_t fail_after_frames = -1;  // -1: never; else next() fails from then on
   bool fail_start = false;              // start() says there is no camera
+  // Cb/Cr planes too (4:2:0, rows padded as a camera's are): Cb is the frame's
+  // sequence number (mod 256) everywhere, Cr 255 minus it.
+  bool chroma = false;
 };
+
+inline std::uint8_t generated_cb(std::uint64_t sequence) {
+  return static_cast<std::uint8_t>(sequence & 0xFF);
+}
+inline std::uint8_t generated_cr(std::uint64_t sequence) {
+  return static_cast<std::uint8_t>(255 - (sequence & 0xFF));
+}
 
 class GeneratedCamera final : public DeviceCamera, public FrameSource {
  public:
@@ -52,6 +62,7 @@ class GeneratedCamera final : public DeviceCamera, public FrameSource {
   GeneratedCameraSettings settings_;
   VideoInfo info_;
   std::vector<std::uint8_t> pixels_;
+  std::vector<std::uint8_t> chroma_;  // the padded Cb rows, then the Cr rows
   std::uint64_t sequence_ = 0;
   std::int64_t start_ns_ = 0;
   SteadyClock clock_;

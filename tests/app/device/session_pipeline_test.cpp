@@ -38,6 +38,7 @@ TEST(SessionPipeline, SteadyStateAllocatesNothingOver1200Frames) {
   cam_settings.height = 240;
   cam_settings.fps = 600;
   cam_settings.real_time = true;
+  cam_settings.chroma = true;  // the slots copy Cb/Cr too, still without allocating
   GeneratedCamera camera(cam_settings);
   ForegroundCountProcessor processor(quick_processor());
   CountingSink link;
@@ -239,6 +240,108 @@ TEST(SessionPipeline, AFiniteSourceWaitsForProcessingAndEndsCleanly) {
   EXPECT_FALSE(link.event_seen[static_cast<int>(DeviceEventKind::kCameraLost)])
       << "the video's end is not a lost camera";
   expect_frames_conserved(summary);
+}
+
+// What the processing thread is handed: each frame's own Cb/Cr, at 4:2:0
+// size, copied into the slot (packed rows, not the camera's padded ones).
+class ChromaCheckingProcessor final : public FrameProcessor {
+ public:
+  Status configure(int width, int height) override {
+    chroma_width_ = (width + 1) / 2;
+    chroma_height_ = (height + 1) / 2;
+    return inner_.configure(width, height);
+  }
+  void begin_session() override { inner_.begin_session(); }
+  void process(const Frame& frame, FrameResult& result) override {
+    if (holds_its_chroma(frame)) ++frames_with_their_chroma;
+    inner_.process(frame, result);
+  }
+  std::size_t describe_model(std::span<char> out) const override {
+    return inner_.describe_model(out);
+  }
+
+  std::atomic<std::uint64_t> frames_with_their_chroma{0};
+
+ private:
+  bool holds_its_chroma(const Frame& frame) const {
+    if (!frame.yuv().has_chroma()) return false;
+    for (const ConstGrayView plane : {frame.u, frame.v}) {
+      if (!plane.same_size(chroma_width_, chroma_height_) || plane.stride != plane.width)
+        return false;
+    }
+    for (int y = 0; y < chroma_height_; ++y) {
+      for (int x = 0; x < chroma_width_; ++x) {
+        if (frame.u.at(x, y) != generated_cb(frame.sequence) ||
+            frame.v.at(x, y) != generated_cr(frame.sequence))
+          return false;
+      }
+    }
+    return true;
+  }
+
+  ForegroundCountProcessor inner_{quick_processor()};
+  int chroma_width_ = 0, chroma_height_ = 0;
+};
+
+TEST(SessionPipeline, EveryFrameReachesTheProcessorWithItsOwnChroma) {
+  GeneratedCameraSettings cam_settings;
+  cam_settings.width = 161;  // odd: chroma 81x61
+  cam_settings.height = 121;
+  cam_settings.chroma = true;
+  GeneratedCamera generated(cam_settings);
+  constexpr std::uint64_t kFrames = 300;
+  VideoFileDeviceCamera camera(std::make_unique<GeneratedClip>(generated, kFrames), false);
+  ChromaCheckingProcessor processor;
+  CountingSink link, storage;
+  PipelineSettings settings = pipeline_settings_for(cam_settings);
+  settings.exposure_settle_frames = 0;
+  settings.finite_source = true;
+  SessionPipeline pipeline(camera, processor, link, storage, settings);
+  ASSERT_TRUE(pipeline.configure().is_ok());
+  ASSERT_TRUE(pipeline.start_session().is_ok());
+  ASSERT_TRUE(wait_for([&] { return pipeline.progress().source_ended; }));
+  const SessionSummary summary = pipeline.finish_session(SessionEnd::kShutdown);
+  EXPECT_EQ(summary.counters.frames_processed, kFrames);
+  EXPECT_EQ(processor.frames_with_their_chroma.load(), kFrames);
+}
+
+// A camera whose chroma is not 4:2:0 of its luma is a configuration error,
+// said once, like a wrong frame size.
+class WrongChromaCamera final : public DeviceCamera, public FrameSource {
+ public:
+  Status start() override { return Status::ok(); }
+  void stop() override {}
+  FrameSource& frames() override { return *this; }
+  Status lock_exposure() override { return Status::ok(); }
+  std::uint64_t dropped_frames() const override { return 0; }
+  const VideoInfo& info() const override { return info_; }
+  Status next(Frame& frame) override {
+    frame.luma = {pixels_.data(), 64, 48, 64};
+    frame.u = frame.v = {pixels_.data(), 64, 48, 64};  // full size, not half
+    frame.sequence = sequence_++;
+    return Status::ok();
+  }
+
+ private:
+  VideoInfo info_{64, 48, 30.0, -1};
+  std::vector<std::uint8_t> pixels_ = std::vector<std::uint8_t>(64 * 48, 100);
+  std::uint64_t sequence_ = 0;
+};
+
+TEST(SessionPipeline, ChromaOfTheWrongSizeFailsTheSession) {
+  WrongChromaCamera camera;
+  ForegroundCountProcessor processor(quick_processor());
+  CountingSink link, storage;
+  PipelineSettings settings = pipeline_settings_for(64, 48, 30.0);
+  settings.exposure_settle_frames = 0;
+  SessionPipeline pipeline(camera, processor, link, storage, settings);
+  ASSERT_TRUE(pipeline.configure().is_ok());
+  ASSERT_TRUE(pipeline.start_session().is_ok());
+  ASSERT_TRUE(wait_for([&] { return pipeline.progress().failed; }));
+  EXPECT_NE(pipeline.failure().message().find("chroma planes"), std::string_view::npos)
+      << pipeline.failure().message();
+  const SessionSummary summary = pipeline.finish_session(SessionEnd::kShutdown);
+  EXPECT_EQ(summary.counters.frames_processed, 0u);
 }
 
 }  // namespace
