@@ -1,7 +1,5 @@
 #include "tests/app/device/clip_camera.hpp"
 
-#include <cstring>
-
 #include "drivers/camera/y4m_file_source.hpp"
 
 namespace stridecam::device::testing {
@@ -21,11 +19,12 @@ ClipCamera::ClipCamera(const ClipCameraSettings& settings) : settings_(settings)
       status_ = s;
       return;
     }
-    std::vector<std::uint8_t>& plane = frames_.emplace_back(
-        static_cast<std::size_t>(frame.luma.width) * static_cast<std::size_t>(frame.luma.height));
-    for (int y = 0; y < frame.luma.height; ++y)
-      std::memcpy(plane.data() + static_cast<std::size_t>(y) * frame.luma.width, frame.luma.row(y),
-                  static_cast<std::size_t>(frame.luma.width));
+    has_chroma_ = frame.yuv().has_chroma();
+    std::vector<std::uint8_t>& planes = frames_.emplace_back();
+    for (const ConstGrayView plane : {frame.luma, frame.u, frame.v}) {
+      for (int y = 0; y < plane.height; ++y)
+        planes.insert(planes.end(), plane.row(y), plane.row(y) + plane.width);
+    }
   }
   info_.frame_count = -1;  // a camera, not a file
   if (frames_.empty()) status_ = Status::error(StatusCode::kDataLoss, "the clip has no frames");
@@ -50,7 +49,15 @@ Status ClipCamera::next(Frame& frame) {
     const auto loop = static_cast<std::uint64_t>(settings_.loop_from_frame);
     index = settings_.loop_from_frame >= 0 ? loop + (index - n) % (n - loop) : 0;
   }
-  frame.luma = {frames_[index].data(), info_.width, info_.height, info_.width};
+  const std::uint8_t* planes = frames_[index].data();
+  frame.luma = {planes, info_.width, info_.height, info_.width};
+  frame.u = frame.v = {};
+  if (has_chroma_) {
+    const int cw = (info_.width + 1) / 2, ch = (info_.height + 1) / 2;
+    const std::uint8_t* cb = planes + static_cast<std::ptrdiff_t>(info_.width) * info_.height;
+    frame.u = {cb, cw, ch, cw};
+    frame.v = {cb + static_cast<std::ptrdiff_t>(cw) * ch, cw, ch, cw};
+  }
   frame.timestamp_ns = static_cast<std::int64_t>(time_s * 1e9);
   frame.sequence = sequence_++;
   delivered_.store(sequence_);

@@ -6,7 +6,8 @@
 // pipeline's drops stay counted). After the last frame it goes on showing the
 // clip's first (empty treadmill) frame: the runner stepped off. With
 // `loop_from_frame` >= 0 it instead starts again at that frame, for long
-// steady-state runs. next() never allocates.
+// steady-state runs. Frames keep the clip's chroma (4:2:0) when it has it.
+// next() never allocates.
 #pragma once
 
 #include <atomic>
@@ -49,7 +50,8 @@ class ClipCamera final : public DeviceCamera, public FrameSource {
   ClipCameraSettings settings_;
   Status status_;
   VideoInfo info_;
-  std::vector<std::vector<std::uint8_t>> frames_;  // luma planes
+  std::vector<std::vector<std::uint8_t>> frames_;  // Y plane, then Cb and Cr when the clip has them
+  bool has_chroma_ = false;
   SteadyClock clock_;
   std::int64_t start_ns_ = 0;
   std::uint64_t sequence_ = 0;
