@@ -3,6 +3,7 @@ add_library(stridecam_segment STATIC
   background_model_kernels.cpp
   bit_morphology.cpp
   blob_labeller.cpp
+  chroma_model.cpp
   cue_kernels.cpp
   distance_transform.cpp
   luma_downsampler.cpp

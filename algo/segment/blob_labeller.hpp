@@ -21,6 +21,7 @@ struct PixelBox {  // [x0, x1) x [y0, y1)
   int y1 = 0;
 
   bool empty() const { return x1 <= x0 || y1 <= y0; }
+  bool contains(int x, int y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
   int width() const { return x1 - x0; }
   int height() const { return y1 - y0; }
   PixelBox grown(int dx, int dy) const { return {x0 - dx, y0 - dy, x1 + dx, y1 + dy}; }

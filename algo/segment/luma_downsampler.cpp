@@ -81,9 +81,9 @@ void processing_size_for(int input_width, int input_height, int wanted_width, in
 }
 
 Status LumaDownsampler::configure(int input_width, int input_height, int output_width,
-                                  int output_height) {
-  if (output_width <= 0 || output_height <= 0 || output_width > input_width ||
-      output_height > input_height) {
+                                  int output_height, bool allow_upsampling) {
+  if (output_width <= 0 || output_height <= 0 ||
+      (!allow_upsampling && (output_width > input_width || output_height > input_height))) {
     return Status::error(StatusCode::kInvalidArgument,
                          "cannot reduce %dx%d luma to %dx%d (only downsampling)", input_width,
                          input_height, output_width, output_height);
@@ -127,7 +127,7 @@ void LumaDownsampler::run(ConstGrayView in, GrayView out) {
   }
   for (int y = 0; y < out_height_; ++y) {
     const int y0 = y_begin_[static_cast<std::size_t>(y)];
-    const int y1 = y_begin_[static_cast<std::size_t>(y) + 1];
+    const int y1 = std::max(y0 + 1, y_begin_[static_cast<std::size_t>(y) + 1]);
     std::fill(column_sums_.begin(), column_sums_.end(), 0U);
     for (int sy = y0; sy < y1; ++sy) {
       const std::uint8_t* src = in.row(sy);
@@ -137,7 +137,7 @@ void LumaDownsampler::run(ConstGrayView in, GrayView out) {
     std::uint8_t* dst = out.row(y);
     for (int x = 0; x < out_width_; ++x) {
       const int x0 = x_begin_[static_cast<std::size_t>(x)];
-      const int x1 = x_begin_[static_cast<std::size_t>(x) + 1];
+      const int x1 = std::max(x0 + 1, x_begin_[static_cast<std::size_t>(x) + 1]);
       std::uint32_t sum = 0;
       for (int sx = x0; sx < x1; ++sx)
         sum += column_sums_[static_cast<std::size_t>(sx)];

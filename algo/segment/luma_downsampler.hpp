@@ -34,7 +34,11 @@ void processing_size_for(int input_width, int input_height, int wanted_width, in
 
 class LumaDownsampler {
  public:
-  Status configure(int input_width, int input_height, int output_width, int output_height);
+  // `allow_upsampling`: an axis may grow (each output pixel then takes the
+  // nearest input pixel): chroma of an input narrower than twice the
+  // processing width.
+  Status configure(int input_width, int input_height, int output_width, int output_height,
+                   bool allow_upsampling = false);
   // `in` and `out` must have the configured sizes (the caller checks).
   void run(ConstGrayView in, GrayView out);
 

@@ -9,10 +9,17 @@
 namespace stridecam {
 namespace {
 
-// A block's level rises at once with the encoder's noise (an intra frame,
-// motion) and falls back over about a second at 120 fps.
-constexpr float kRise = 0.5F;
-constexpr float kFall = 1.0F / 128.0F;
+// The share of a block's background samples that may lie above its level,
+// and the level's step (contrast units) per frame when none does: it rises
+// by (share above / kTailFraction - 1) steps, up to kMaxRiseSteps.
+constexpr float kTailFraction = 0.02F;
+constexpr float kStep = 0.25F;
+// At most this many steps up a frame: fast while the runner is found (the
+// gate and the silhouette keep him out of the samples), slowly while he is
+// not, so a faint runner who enters where the gate is open is found and
+// gated before his own difference could lift the floor above him.
+constexpr float kMaxRiseSteps = 48.0F;
+constexpr float kMaxUngatedRiseSteps = 4.0F;
 // A block needs this many visible samples (of its 64) to measure itself.
 constexpr int kMinSamples = 16;
 
@@ -34,8 +41,10 @@ void keep_above_floor_row_neon(const std::uint8_t* contrast, const std::uint8_t*
   keep_above_floor_row_scalar(contrast + i, floor + i, count - i, foreground + i);
 }
 
-Status BlockNoise::configure(int width, int height, float floor_per_level, int min_floor) {
-  if (width < 1 || height < 1 || !(floor_per_level >= 0.0F) || min_floor < 0 || min_floor > 255)
+Status BlockNoise::configure(int width, int height, float floor_per_level, int min_floor,
+                             int max_floor) {
+  if (width < 1 || height < 1 || !(floor_per_level >= 0.0F) || min_floor < 0 ||
+      max_floor < min_floor || max_floor > 255)
     return Status::error(StatusCode::kInvalidArgument, "bad noise floor configuration");
   width_ = width;
   height_ = height;
@@ -43,6 +52,7 @@ Status BlockNoise::configure(int width, int height, float floor_per_level, int m
   blocks_y_ = (height + kBlockPx - 1) / kBlockPx;
   floor_per_level_ = floor_per_level;
   min_floor_ = min_floor;
+  max_floor_ = max_floor;
   level_.assign(static_cast<std::size_t>(blocks_x_) * blocks_y_, 0.0F);
   floor_.assign(level_.size(), static_cast<std::uint8_t>(min_floor));
   return Status::ok();
@@ -53,45 +63,61 @@ void BlockNoise::reset() {
   std::fill(floor_.begin(), floor_.end(), static_cast<std::uint8_t>(min_floor_));
 }
 
-void BlockNoise::update(const std::uint8_t* contrast, const std::uint8_t* gate) {
-  // Every other pixel of every other row: 64 samples a block.
+void BlockNoise::update(const std::uint8_t* contrast, const std::uint8_t* gate,
+                        const std::uint8_t* silhouette, bool runner_gated) {
+  const int c = kClearancePx;
+  const auto clear = [&](int x, int y) {
+    const std::size_t i = static_cast<std::size_t>(y) * width_ + x;
+    if (gate[i] == kGateOpen) return true;
+    if (x < c || y < c || x + c >= width_ || y + c >= height_) return false;
+    const std::size_t dy = static_cast<std::size_t>(c) * width_;
+    return (silhouette[i] | silhouette[i - c] | silhouette[i + c] | silhouette[i - dy] |
+            silhouette[i + dy]) == 0;
+  };
+  // Every other pixel of every other row: 64 samples a block. Each block's
+  // level tracks the (1 - kTailFraction) quantile of its differences
+  // (stochastic approximation): it rises fast when more samples exceed it,
+  // and falls slowly when fewer do. A quantile, not a mean, because the
+  // encoder's noise is a few large blotches among many untouched pixels.
   float visible_sum = 0.0F;
   int visible_blocks = 0;
   for (int by = 0; by < blocks_y_; ++by) {
     for (int bx = 0; bx < blocks_x_; ++bx) {
-      int sum = 0, n = 0;
-      const int y1 = std::min(height_, (by + 1) * kBlockPx),
-                x1 = std::min(width_, (bx + 1) * kBlockPx);
+      float& level = level_[static_cast<std::size_t>(by * blocks_x_ + bx)];
+      const int threshold = static_cast<int>(level);
+      int above = 0, n = 0;
+      const int y1 = std::min(height_, (by + 1) * kBlockPx);
+      const int x1 = std::min(width_, (bx + 1) * kBlockPx);
       for (int y = by * kBlockPx; y < y1; y += 2) {
         const std::size_t row = static_cast<std::size_t>(y) * width_;
         for (int x = bx * kBlockPx; x < x1; x += 2) {
-          if (gate[row + x] != kGateOpen) continue;
-          sum += contrast[row + x];
+          if (!clear(x, y)) continue;
+          above += contrast[row + x] > threshold;
           ++n;
         }
       }
-      float& level = level_[static_cast<std::size_t>(by * blocks_x_ + bx)];
       if (n < kMinSamples) {
-        level = -1.0F - std::fabs(level);  // marked: filled in below
+        level = -1.0F - level;  // marked: filled in below
         continue;
       }
-      const float measured = static_cast<float>(sum) / static_cast<float>(n);
-      level += (measured > level ? kRise : kFall) * (measured - level);
+      const float excess = static_cast<float>(above) / static_cast<float>(n) - kTailFraction;
+      const float top = static_cast<float>(max_floor_) / std::max(floor_per_level_, 0.01F);
+      const float most = runner_gated ? kMaxRiseSteps : kMaxUngatedRiseSteps;
+      level = std::clamp(level + kStep * std::min(excess / kTailFraction, most), 0.0F, top);
       visible_sum += level;
       ++visible_blocks;
     }
   }
-  const float frame_level =
-      visible_blocks ? visible_sum / static_cast<float>(visible_blocks) : 0.0F;
+  const float frame_level = visible_blocks ? visible_sum / static_cast<float>(visible_blocks) : 0.0F;
   for (std::size_t b = 0; b < level_.size(); ++b) {
     float& level = level_[b];
-    if (level < 0.0F) {  // covered: towards the frame's level, never below its own past
+    if (level < 0.0F) {  // covered: the frame's level, or its own while that falls
       const float own = -level - 1.0F;
-      level = std::max(own + kFall * (frame_level - own), frame_level);
+      level = std::max(frame_level, own - kStep);
     }
     const float floor = std::round(floor_per_level_ * level);
-    floor_[b] =
-        static_cast<std::uint8_t>(std::clamp(floor, static_cast<float>(min_floor_), 255.0F));
+    floor_[b] = static_cast<std::uint8_t>(
+        std::clamp(floor, static_cast<float>(min_floor_), static_cast<float>(max_floor_)));
   }
 }
 

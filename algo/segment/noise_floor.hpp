@@ -25,14 +25,23 @@ void keep_above_floor_row_neon(const std::uint8_t* contrast, const std::uint8_t*
 class BlockNoise {
  public:
   static constexpr int kBlockPx = 16;
-  // `floor_per_level`: the floor is this multiple of a block's mean
-  // difference; `min_floor`: the floor never falls below it (contrast units).
-  Status configure(int width, int height, float floor_per_level, int min_floor);
+  // `floor_per_level`: the floor is this multiple of a block's level;
+  // `min_floor` and `max_floor` bound it (contrast units). The bound above
+  // keeps a runner who enters a block of open gate (the first frames, a
+  // missed limb) from raising its floor above himself for good.
+  Status configure(int width, int height, float floor_per_level, int min_floor, int max_floor);
   void reset();
   // One frame: `contrast` = each pixel's difference from the background (the
   // model's contrast plane), `gate` = the segmenter's gate (open = away from
-  // the runner). Both dense, width x height.
-  void update(const std::uint8_t* contrast, const std::uint8_t* gate);
+  // the runner), `silhouette` = the last silhouette (nonzero = runner). A
+  // sample is background where the gate is open or no silhouette pixel lies
+  // within kClearancePx: the encoder's blotches gather around the moving
+  // runner, inside the zone the gate closes. All dense, width x height.
+  static constexpr int kClearancePx = 3;
+  // `runner_gated`: the last frame found the runner (the gate holds him), so
+  // the levels may rise fast.
+  void update(const std::uint8_t* contrast, const std::uint8_t* gate,
+              const std::uint8_t* silhouette, bool runner_gated);
   // The floor of row y, one byte per pixel, into `out` (width bytes).
   void floor_row(int y, std::uint8_t* out) const;
   float level(int bx, int by) const {
@@ -42,7 +51,7 @@ class BlockNoise {
  private:
   int width_ = 0, height_ = 0, blocks_x_ = 0, blocks_y_ = 0;
   float floor_per_level_ = 3.0F;
-  int min_floor_ = 0;
+  int min_floor_ = 0, max_floor_ = 255;
   std::vector<float> level_;         // per block: mean |difference|, contrast units
   std::vector<std::uint8_t> floor_;  // per block: the floor, contrast units
 };

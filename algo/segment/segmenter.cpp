@@ -50,8 +50,21 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
   STRIDECAM_RETURN_IF_ERROR(model_.configure(config, width_, height_));
   STRIDECAM_RETURN_IF_ERROR(labeller_.configure(width_, height_));
   STRIDECAM_RETURN_IF_ERROR(distance_.configure(width_, height_));
-  STRIDECAM_RETURN_IF_ERROR(noise_.configure(width_, height_, config.noise_floor_per_level, 0));
+  // Contrast units are half-levels.
+  const auto cap = [](float levels) {
+    return static_cast<int>(std::clamp(std::lround(2.0F * levels), 0L, 255L));
+  };
+  STRIDECAM_RETURN_IF_ERROR(noise_.configure(width_, height_, config_.noise_floor_per_level, 0,
+                                             cap(config.noise_floor_max_luma)));
   floor_row_.assign(static_cast<std::size_t>(width_), 0);
+  STRIDECAM_RETURN_IF_ERROR(chroma_downsampler_.configure(
+      (input_width + 1) / 2, (input_height + 1) / 2, width_, height_, true));
+  STRIDECAM_RETURN_IF_ERROR(chroma_.configure(width_, height_, config_.chroma_min_limit,
+                                              config.chroma_match_sigmas,
+                                              config.adaptation_time_s * config.frame_rate_hz));
+  STRIDECAM_RETURN_IF_ERROR(
+      chroma_noise_.configure(width_, height_, config_.chroma_noise_floor_per_level, 0,
+                              cap(config.chroma_noise_floor_max)));
   words_per_row_ = BitMaskView::words_per_row_for(width_);
   const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   smooth_rows_.assign(static_cast<std::size_t>(width_), 0);
@@ -59,7 +72,8 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
   cue_row_.assign(static_cast<std::size_t>(width_), 0);
   rim_scratch_.assign(4 * static_cast<std::size_t>(width_) + 4, 0);
   for (auto* p : {&luma_, &model_input_, &previous_luma_, &raw_, &silhouette_, &sobel_, &edges_,
-                  &distance_px_, &contrast_, &background_luma_, &background_edges_, &brighter_}) {
+                  &distance_px_, &contrast_, &background_luma_, &background_edges_, &brighter_,
+                  &chroma_u_, &chroma_v_, &chroma_contrast_}) {
     p->assign(pixels, 0);
   }
   gate_.assign(pixels, kGateOpen);
@@ -67,6 +81,8 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
       static_cast<std::size_t>((width_ + kBrightnessGridStep - 1) / kBrightnessGridStep) *
           static_cast<std::size_t>((height_ + kBrightnessGridStep - 1) / kBrightnessGridStep),
       0);
+  for (auto* v : {&fit_value_, &fit_residual_, &fit_scratch_}) v->assign(reference_.size(), 0.0F);
+  for (auto* v : {&fit_reference_, &fit_keep_}) v->assign(reference_.size(), 0);
   const std::size_t words = BitMaskView::words_for(width_, height_);
   for (auto* p : {&raw_bits_, &clean_bits_, &silhouette_bits_, &edge_bits_, &scratch_bits_}) {
     p->assign(words, 0);
@@ -89,6 +105,10 @@ void Segmenter::restart_learning() {
   if (width_ == 0) return;
   model_.begin_learning();
   noise_.reset();
+  chroma_.begin_learning();
+  chroma_noise_.reset();
+  chroma_learning_frames_ = 0;
+  samples_have_chroma_ = true;
   background_samples_.clear();
   background_sample_count_ = 0;
   learning_seen_ = 0;
@@ -133,6 +153,11 @@ Status Segmenter::set_background(ConstYuvView frame) {
   STRIDECAM_RETURN_IF_ERROR(check_input(frame));
   reduce(frame);
   model_.learn_from_single_image(plane(model_input_));
+  if (frame_has_chroma_) {
+    chroma_.learn_from_single_image(chroma_u_.data(), chroma_v_.data());
+  } else {
+    chroma_.forget();
+  }
   take_brightness_reference();
   refresh_background_edges(0, height_);
   calibrate_texture_threshold(false);  // one image says nothing about noise
@@ -142,6 +167,7 @@ Status Segmenter::set_background(ConstYuvView frame) {
 
 void Segmenter::start_tracking_on_given_background() {
   noise_.reset();
+  chroma_noise_.reset();
   std::fill(gate_.begin(), gate_.end(), kGateOpen);
   runner_found_ = false;
   frames_since_runner_ = 1 << 20;
@@ -175,6 +201,11 @@ Result<SegmentationFrame> Segmenter::process(ConstYuvView frame) {
 
 void Segmenter::reduce(ConstYuvView frame) {
   downsampler_.run(frame.y, plane(luma_));
+  frame_has_chroma_ = config_.use_chroma && frame.has_chroma();
+  if (frame_has_chroma_) {
+    chroma_downsampler_.run(frame.u, plane(chroma_u_));
+    chroma_downsampler_.run(frame.v, plane(chroma_v_));
+  }
   if (!config_.smooth_input) {
     std::copy(luma_.begin(), luma_.end(), model_input_.begin());
     return;
@@ -202,6 +233,10 @@ void Segmenter::learn(ConstGrayView small) {
   }
   std::copy(luma_.begin(), luma_.end(), previous_luma_.begin());
   model_.accumulate(small);
+  if (frame_has_chroma_) {
+    chroma_.accumulate(chroma_u_.data(), chroma_v_.data());
+    ++chroma_learning_frames_;
+  }
   ++learning_seen_;
   if (learning_seen_ < learning_frames_) return;
   const float pairs = static_cast<float>(std::max(1, learning_seen_ - 1));
@@ -211,6 +246,12 @@ void Segmenter::learn(ConstGrayView small) {
     return;
   }
   model_.finish_learning();
+  // Colour only when every learning frame had it.
+  if (chroma_learning_frames_ == learning_seen_) {
+    chroma_.finish_learning();
+  } else {
+    chroma_.forget();
+  }
   take_brightness_reference();
   refresh_background_edges(0, height_);
   calibrate_texture_threshold(true);  // model_input_ still holds the last learning frame
@@ -243,6 +284,10 @@ SegmentationFrame Segmenter::make_frame() {
   f.brightness_gain = gain_;
   f.brightness_offset = offset_;
   f.luma = plane(luma_);
+  if (frame_has_chroma_) {
+    f.chroma_u = plane(chroma_u_);
+    f.chroma_v = plane(chroma_v_);
+  }
   f.raw_foreground = plane(raw_);
   f.silhouette = plane(silhouette_);
   f.silhouette_bits = bits(silhouette_bits_);

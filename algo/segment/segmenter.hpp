@@ -22,6 +22,7 @@
 #include "algo/image/bit_mask.hpp"
 #include "algo/segment/background_model.hpp"
 #include "algo/segment/blob_labeller.hpp"
+#include "algo/segment/chroma_model.hpp"
 #include "algo/segment/distance_transform.hpp"
 #include "algo/segment/luma_downsampler.hpp"
 #include "algo/segment/noise_floor.hpp"
@@ -128,6 +129,7 @@ class Segmenter {
   PixelBox runner_zone() const;
   void estimate_brightness();
   void drop_encoder_noise();
+  void add_colour();
   void clear_outputs();
   BitMaskView bits(std::vector<std::uint64_t>& storage) const;
   GrayView plane(std::vector<std::uint8_t>& storage) const;
@@ -147,6 +149,15 @@ class Segmenter {
   BlobLabeller labeller_;
   DistanceTransform distance_;
   BlockNoise noise_;
+  // Colour: the reduced chroma planes, the model, its noise and contrast.
+  LumaDownsampler chroma_downsampler_;
+  ChromaModel chroma_;
+  BlockNoise chroma_noise_;
+  std::vector<std::uint8_t> chroma_u_, chroma_v_, chroma_contrast_;
+  bool frame_has_chroma_ = false;
+  int chroma_learning_frames_ = 0;
+  std::vector<std::uint8_t> background_chroma_samples_;  // u then v, per sample
+  bool samples_have_chroma_ = true;
   std::vector<std::uint8_t> floor_row_;  // one row of the noise floor
 
   std::vector<std::uint8_t> luma_, previous_luma_, gate_, raw_, silhouette_, sobel_, edges_,
@@ -155,6 +166,9 @@ class Segmenter {
 
   // Brightness compensation: the learned background on a sparse grid.
   std::vector<std::uint8_t> reference_;
+  // The brightness fit's samples (estimate_brightness), one per grid point.
+  std::vector<float> fit_value_, fit_residual_, fit_scratch_;
+  std::vector<std::uint8_t> fit_reference_, fit_keep_;
   std::vector<std::uint8_t> model_input_;  // the reduced luma, smoothed: what the model sees
   std::vector<std::uint8_t> smooth_rows_;
   // Extra cues: each pixel's distance from the background (half-luma steps),

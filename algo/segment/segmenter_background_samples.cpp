@@ -12,6 +12,8 @@ Status Segmenter::add_background_sample(ConstYuvView frame) {
   const auto plane = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   if (background_samples_.size() != plane * kMaxBackgroundSamples) {
     background_samples_.assign(plane * kMaxBackgroundSamples, 0);  // once per session
+    background_chroma_samples_.assign(2 * plane * kMaxBackgroundSamples, 0);  // u, then v
+    samples_have_chroma_ = true;
     background_sample_count_ = 0;
     background_sample_stride_ = 1;
     background_frames_fed_ = 0;
@@ -23,6 +25,13 @@ Status Segmenter::add_background_sample(ConstYuvView frame) {
     for (int k = 0; k < kMaxBackgroundSamples / 2; ++k) {
       std::copy_n(background_samples_.begin() + static_cast<std::ptrdiff_t>(2 * k * plane), plane,
                   background_samples_.begin() + static_cast<std::ptrdiff_t>(k * plane));
+      for (std::size_t c = 0; c < 2; ++c) {  // u, v
+        const auto base = static_cast<std::ptrdiff_t>(c * plane * kMaxBackgroundSamples);
+        std::copy_n(background_chroma_samples_.begin() + base +
+                        static_cast<std::ptrdiff_t>(2 * k * plane),
+                    plane,
+                    background_chroma_samples_.begin() + base + static_cast<std::ptrdiff_t>(k * plane));
+      }
     }
     background_sample_count_ = kMaxBackgroundSamples / 2;
     background_sample_stride_ *= 2;
@@ -33,6 +42,15 @@ Status Segmenter::add_background_sample(ConstYuvView frame) {
       model_input_.begin(), model_input_.end(),
       background_samples_.begin() +
           static_cast<std::ptrdiff_t>(plane * static_cast<std::size_t>(background_sample_count_)));
+  samples_have_chroma_ = samples_have_chroma_ && frame_has_chroma_;
+  if (frame_has_chroma_) {
+    const std::size_t at = plane * static_cast<std::size_t>(background_sample_count_);
+    std::copy(chroma_u_.begin(), chroma_u_.end(),
+              background_chroma_samples_.begin() + static_cast<std::ptrdiff_t>(at));
+    std::copy(chroma_v_.begin(), chroma_v_.end(),
+              background_chroma_samples_.begin() +
+                  static_cast<std::ptrdiff_t>(at + plane * kMaxBackgroundSamples));
+  }
   ++background_sample_count_;
   return Status::ok();
 }
@@ -66,6 +84,13 @@ Status Segmenter::set_background_from_samples() {
   }
   const auto plane = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   model_.learn_from_samples(background_samples_, background_sample_count_);
+  if (samples_have_chroma_) {
+    const std::span<const std::uint8_t> all(background_chroma_samples_);
+    chroma_.learn_from_samples(all.first(plane * kMaxBackgroundSamples),
+                               all.subspan(plane * kMaxBackgroundSamples), background_sample_count_);
+  } else {
+    chroma_.forget();
+  }
   take_brightness_reference();
   refresh_background_edges(0, height_);
   // The texture threshold from the noise of the emptiest sample.
@@ -75,6 +100,8 @@ Status Segmenter::set_background_from_samples() {
   calibrate_texture_threshold(true);
   background_samples_.clear();
   background_samples_.shrink_to_fit();
+  background_chroma_samples_.clear();
+  background_chroma_samples_.shrink_to_fit();
   background_sample_count_ = 0;
   start_tracking_on_given_background();
   return Status::ok();

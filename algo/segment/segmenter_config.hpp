@@ -63,9 +63,22 @@ struct SegmenterConfig {
   bool compensate_brightness = true;
 
   // Encoder noise (algo/segment/noise_floor.hpp): a luma difference below
-  // noise_floor_per_level x its 16 x 16 block's mean difference from the
-  // background (measured away from the runner) is noise. 0 turns it off.
-  float noise_floor_per_level = 3.0F;
+  // noise_floor_per_level x its 16 x 16 block's 98th percentile of the
+  // differences from the background (measured away from the runner) is
+  // noise. 0 turns it off. 2 (dev set: F1 median 0.910, worst 0.807) over
+  // 3 (0.907, 0.789).
+  float noise_floor_per_level = 2.0F;
+  float noise_floor_max_luma = 20.0F;  // the floor's cap, luma levels
+
+  // Colour (algo/segment/chroma_model.hpp), when frames bring chroma: a pixel
+  // whose |dCb| + |dCr| from the background exceeds chroma_match_sigmas x
+  // its learnt spread, chroma_min_limit levels, and chroma_noise_floor_per_level
+  // x its block's encoder noise is runner, whatever its luma says.
+  bool use_chroma = true;
+  float chroma_min_limit = 8.0F;
+  float chroma_match_sigmas = 3.0F;
+  float chroma_noise_floor_per_level = 6.0F;
+  float chroma_noise_floor_max = 20.0F;  // the floor's cap, |dCb| + |dCr| levels
 
   // Shadows: a pixel darker than the background by a ratio in [min, max] (luma
   // only) is a shadow, which is background.

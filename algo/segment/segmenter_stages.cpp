@@ -36,36 +36,30 @@ void Segmenter::take_brightness_reference() {
 // and the belt joined the silhouette ahead of the feet. Where the visible
 // background spans too few levels to tell an offset from a gain, only the
 // gain moves.
-void Segmenter::estimate_brightness() {
-  // Integer sums of the input x and the reference r on the checkerboard of
-  // the brightness grid; the current transform's value is gain_ x + offset_.
-  std::int64_t count = 0, sum_x = 0, sum_r = 0, sum_rr = 0, sum_xr = 0;
-  const int grid_width = (width_ + kBrightnessGridStep - 1) / kBrightnessGridStep;
-  for (int gy = 0; gy * kBrightnessGridStep < height_; ++gy) {
-    const std::size_t row = static_cast<std::size_t>(gy * kBrightnessGridStep) * width_;
-    for (int gx = gy & 1; gx < grid_width; gx += 2) {
-      const std::size_t i = row + static_cast<std::size_t>(gx * kBrightnessGridStep);
-      const int r = reference_[static_cast<std::size_t>(gy * grid_width + gx)];
-      const int x = model_input_[i];
-      if (gate_[i] != kGateOpen || r < 16 || x >= 250) continue;
-      const float value = gain_ * static_cast<float>(x) + offset_;
-      if (4.0F * std::fabs(value - static_cast<float>(r)) > static_cast<float>(r)) continue;
-      ++count;
-      sum_x += x;
-      sum_r += r;
-      sum_rr += r * r;
-      sum_xr += x * r;
-    }
+namespace {
+
+// reference = a x value + b by least squares over the samples whose `keep`
+// is set, fitted as value = c x reference + d on the reference (the learned
+// means, nearly noiseless: fitted the other way, the frame's noise would
+// bias the gain low), then inverted. Where the samples span too few levels
+// to tell an offset from a gain, the gain alone. False with too few samples.
+bool fit_reference(const std::vector<float>& value, const std::vector<std::uint8_t>& reference,
+                   const std::vector<std::uint8_t>& keep, std::size_t count, double& a,
+                   double& b) {
+  double n = 0, sum_v = 0, sum_r = 0, sum_rr = 0, sum_vr = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    if (!keep[k]) continue;
+    const double v = value[k], r = reference[k];
+    n += 1;
+    sum_v += v;
+    sum_r += r;
+    sum_rr += r * r;
+    sum_vr += v * r;
   }
-  if (count < 64) return;  // too little visible background to tell
-  const auto n = static_cast<double>(count), r_sum = static_cast<double>(sum_r);
-  const double sum_v = gain_ * static_cast<double>(sum_x) + offset_ * n;
-  const double sum_vr = gain_ * static_cast<double>(sum_xr) + offset_ * r_sum;
-  // value = c x reference + d, fitted on the reference (the learned means,
-  // nearly noiseless: fitted the other way, the frame's noise would bias the
-  // gain low), then inverted.
-  const double mean_r = r_sum / n, var_r = static_cast<double>(sum_rr) / n - mean_r * mean_r;
-  double a = r_sum / sum_v, b = 0;  // the gain alone
+  if (n < kBrightnessMinSamples || !(sum_v > 0)) return false;
+  const double mean_r = sum_r / n, var_r = sum_rr / n - mean_r * mean_r;
+  a = sum_r / sum_v;
+  b = 0;
   if (var_r >= kBrightnessMinSpread * kBrightnessMinSpread) {
     const double c = (sum_vr / n - mean_r * (sum_v / n)) / var_r;
     if (c > 0.25) {
@@ -73,6 +67,63 @@ void Segmenter::estimate_brightness() {
       b = mean_r - a * (sum_v / n);
     }
   }
+  return true;
+}
+
+}  // namespace
+
+// This frame's brightness, before it is classified (mains flicker changes it
+// from one frame to the next), from the background pixels away from the
+// runner's zone (the gate) that still look like the learned background
+// (within 25 %) after the current transform. A runner the gate does not hold
+// yet (one who just entered, a passer-by) is among them, so the line is
+// fitted twice: the second time without the samples the first fit leaves
+// more than 3 median residuals (at least 2 levels) off.
+void Segmenter::estimate_brightness() {
+  const int grid_width = (width_ + kBrightnessGridStep - 1) / kBrightnessGridStep;
+  // Left out: where the runner may be now (last frame's search box while he
+  // was found); if that leaves too few samples (a runner filling the frame),
+  // only what last frame called foreground; if still too few (light the last
+  // fit missed made most of the frame foreground), nothing.
+  std::size_t count = 0;
+  for (int pass = 0; pass < 3; ++pass) {
+    const PixelBox runner_may_be =
+        pass == 0 && frames_since_runner_ == 0 ? search_box_ : PixelBox{};
+    const bool skip_foreground = pass == 1;
+    count = 0;
+    for (int gy = 0; gy * kBrightnessGridStep < height_; ++gy) {
+      const int y = gy * kBrightnessGridStep;
+      const std::size_t row = static_cast<std::size_t>(y) * width_;
+      for (int gx = gy & 1; gx < grid_width; gx += 2) {
+        const int x_px = gx * kBrightnessGridStep;
+        const std::size_t i = row + static_cast<std::size_t>(x_px);
+        const int r = reference_[static_cast<std::size_t>(gy * grid_width + gx)];
+        const int x = model_input_[i];
+        if (gate_[i] != kGateOpen || r < 16 || x >= 250 || runner_may_be.contains(x_px, y) ||
+            (skip_foreground && raw_[i] != 0))
+          continue;
+        const float value = gain_ * static_cast<float>(x) + offset_;
+        if (4.0F * std::fabs(value - static_cast<float>(r)) > static_cast<float>(r)) continue;
+        fit_value_[count] = value;
+        fit_reference_[count] = static_cast<std::uint8_t>(r);
+        fit_keep_[count] = 1;
+        ++count;
+      }
+    }
+    if (count >= static_cast<std::size_t>(kBrightnessMinSamples)) break;
+  }
+  double a = 1, b = 0;
+  if (!fit_reference(fit_value_, fit_reference_, fit_keep_, count, a, b)) return;
+  for (std::size_t k = 0; k < count; ++k)
+    fit_residual_[k] = static_cast<float>(
+        std::fabs(a * fit_value_[k] + b - static_cast<double>(fit_reference_[k])));
+  std::copy_n(fit_residual_.begin(), count, fit_scratch_.begin());
+  const auto mid = fit_scratch_.begin() + static_cast<std::ptrdiff_t>(count / 2);
+  std::nth_element(fit_scratch_.begin(), mid, fit_scratch_.begin() + static_cast<std::ptrdiff_t>(count));
+  const float inlier = std::max(2.0F, 3.0F * *mid);
+  for (std::size_t k = 0; k < count; ++k)
+    fit_keep_[k] = fit_residual_[k] <= inlier;
+  if (!fit_reference(fit_value_, fit_reference_, fit_keep_, count, a, b)) return;
   // The transform after this frame's fit, approached at kBrightnessSmoothing.
   const double gain = a * gain_, offset = a * offset_ + b;
   gain_ =
@@ -90,6 +141,7 @@ void Segmenter::track() {
                              {shadow_rim_begin_, shadow_row_begin_, shadow_row_end_});
   drop_encoder_noise();
   add_cues();
+  add_colour();
   clean_up();
 
   search_box_ = configured_roi_;
@@ -111,12 +163,27 @@ void Segmenter::track() {
 
 void Segmenter::drop_encoder_noise() {
   if (!(config_.noise_floor_per_level > 0.0F)) return;
-  noise_.update(contrast_.data(), gate_.data());
+  noise_.update(contrast_.data(), gate_.data(), silhouette_.data(), frames_since_runner_ == 0);
   for (int y = 0; y < height_; ++y) {
     const std::ptrdiff_t row = std::ptrdiff_t{y} * width_;
     noise_.floor_row(y, floor_row_.data());
     keep_above_floor_row_neon(contrast_.data() + row, floor_row_.data(), width_, raw_.data() + row);
   }
+}
+
+void Segmenter::add_colour() {
+  if (!frame_has_chroma_ || !chroma_.learned()) return;
+  chroma_.set_gain(gain_);
+  for (int y = 0; y < height_; ++y) {
+    const std::ptrdiff_t row = std::ptrdiff_t{y} * width_;
+    chroma_noise_.floor_row(y, floor_row_.data());
+    chroma_.classify(static_cast<std::size_t>(row), static_cast<std::size_t>(width_),
+                     chroma_u_.data() + row, chroma_v_.data() + row, gate_.data() + row,
+                     floor_row_.data(),
+                     raw_.data() + row, chroma_contrast_.data() + row);
+  }
+  chroma_noise_.update(chroma_contrast_.data(), gate_.data(), silhouette_.data(),
+                       frames_since_runner_ == 0);
 }
 
 void Segmenter::clean_up() {

@@ -14,6 +14,8 @@ namespace {
 // Facing costs closer than this fraction of the lower one are screened again:
 // a true facing that loses a first screening loses it narrowly.
 constexpr float kFacingRecheckMargin = 0.2F;
+// Screenings of each facing behind the --facing check (screen_mirrored_facing).
+constexpr int kFacingEvidenceTries = 3;
 
 }  // namespace
 
@@ -146,12 +148,18 @@ void Tracker::screen_facings(float stature_px, float scale, ModelCandidate* best
 }
 
 // The given facing's mirror, screened like it and kept out of *best; the
-// random sequence rewound, so the tracking that follows is unchanged.
+// random sequence rewound, so the tracking that follows is unchanged. A
+// screening swarm now and then misses the pose, so both facings are
+// screened kFacingEvidenceTries times and each keeps its best fit.
 void Tracker::screen_mirrored_facing(Facing given, float stature_px, float given_cost) {
   const std::uint64_t rng = search_.rng_state();
   const Facing mirror = given == Facing::kRight ? Facing::kLeft : Facing::kRight;
   ModelCandidate unused;
-  const float mirrored_cost = screen_model(mirror, stature_px, nullptr, &unused);
+  float mirrored_cost = screen_model(mirror, stature_px, nullptr, &unused);
+  for (int k = 1; k < kFacingEvidenceTries; ++k) {
+    given_cost = std::min(given_cost, screen_model(given, stature_px, nullptr, &unused));
+    mirrored_cost = std::min(mirrored_cost, screen_model(mirror, stature_px, nullptr, &unused));
+  }
   search_.reseed(rng);
   facing_evidence_ = {true, given, given_cost, mirrored_cost};
 }

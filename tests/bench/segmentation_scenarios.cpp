@@ -1,5 +1,6 @@
 // One scenario through both segmenters: synthetic (rendered in memory), a
 // generated clip directory, or the real outdoor clip.
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,14 @@ SegmenterConfig config_for(double fps) {
   SegmenterConfig c;
   c.frame_rate_hz = static_cast<float>(fps);
   c.learning_s = kLearningS;
+  // TUNING ONLY (not kept): overrides from the environment.
+  if (const char* e = std::getenv("SEG_CHROMA_MIN")) c.chroma_min_limit = static_cast<float>(std::atof(e));
+  if (const char* e = std::getenv("SEG_CHROMA_FLOOR")) c.chroma_noise_floor_per_level = static_cast<float>(std::atof(e));
+  if (const char* e = std::getenv("SEG_CHROMA_SIGMAS")) c.chroma_match_sigmas = static_cast<float>(std::atof(e));
+  if (const char* e = std::getenv("SEG_FLOOR")) c.noise_floor_per_level = static_cast<float>(std::atof(e));
+  if (const char* e = std::getenv("SEG_CHROMA")) c.use_chroma = std::atoi(e) != 0;
+  if (const char* e = std::getenv("SEG_SHADOW_MIN")) c.shadow_ratio_min = static_cast<float>(std::atof(e));
+  if (const char* e = std::getenv("SEG_CAP")) c.noise_floor_max_luma = c.chroma_noise_floor_max = static_cast<float>(std::atof(e));
   return c;
 }
 
@@ -103,21 +112,39 @@ Result<ScenarioRow> run_real_clip() {
       std::string(STRIDECAM_SHARED_DIR) + "/data/video/running-side-outdoor.mp4";
   auto clip = open_plain_video(path);
   if (!clip) return clip.status();
-  // Keep every frame: they are fed twice (learning, then the remedy).
+  // Keep every frame: they are fed twice (learning, then the remedy). Each
+  // as Y, then Cb and Cr when the video has colour.
   std::vector<std::vector<std::uint8_t>> frames;
   const int w = clip.value()->width(), h = clip.value()->height();
+  const int cw = (w + 1) / 2, ch = (h + 1) / 2;
+  bool colour = true;
   for (;;) {
     ClipFrame f;
     const Status s = clip.value()->next(f);
     if (s.code() == StatusCode::kEndOfStream) break;
     STRIDECAM_RETURN_IF_ERROR(s);
-    std::vector<std::uint8_t>& copy = frames.emplace_back(static_cast<std::size_t>(w) * h);
+    colour = colour && !f.u.empty() && !f.v.empty();
+    std::vector<std::uint8_t>& copy =
+        frames.emplace_back(static_cast<std::size_t>(w) * h + 2 * static_cast<std::size_t>(cw) * ch);
     for (int y = 0; y < h; ++y)
       std::copy(f.luma.row(y), f.luma.row(y) + w, copy.data() + y * w);
+    if (!colour) continue;
+    std::uint8_t* chroma = copy.data() + static_cast<std::ptrdiff_t>(w) * h;
+    for (int y = 0; y < ch; ++y) {
+      std::copy(f.u.row(y), f.u.row(y) + cw, chroma + y * cw);
+      std::copy(f.v.row(y), f.v.row(y) + cw, chroma + (ch + y) * cw);
+    }
   }
   if (frames.empty())
     return Status::error(StatusCode::kDataLoss, "'%s' has no frames", path.c_str());
-  const auto view = [&](std::size_t i) { return ConstGrayView{frames[i].data(), w, h, w}; };
+  const auto view = [&](std::size_t i) {
+    const std::uint8_t* p = frames[i].data();
+    const ConstGrayView luma{p, w, h, w};
+    if (!colour) return ConstYuvView(luma);
+    const std::uint8_t* chroma = p + static_cast<std::ptrdiff_t>(w) * h;
+    return ConstYuvView(luma, {chroma, cw, ch, cw},
+                        {chroma + static_cast<std::ptrdiff_t>(cw) * ch, cw, ch, cw});
+  };
 
   SideBySide both;
   STRIDECAM_RETURN_IF_ERROR(both.configure(config_for(clip.value()->fps()), w, h));

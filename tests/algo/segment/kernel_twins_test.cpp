@@ -11,10 +11,12 @@
 
 #include "algo/image/bit_mask.hpp"
 #include "algo/segment/background_model.hpp"
+#include "algo/segment/chroma_model.hpp"
 #include "algo/segment/cue_kernels.hpp"
 #include "algo/segment/distance_transform.hpp"
 #include "algo/segment/luma_downsampler.hpp"
 #include "algo/segment/mask_kernels.hpp"
+#include "algo/segment/noise_floor.hpp"
 
 namespace stridecam {
 namespace {
@@ -388,6 +390,61 @@ TEST(SegmentKernels, ChamferKernelsVectorEqualScalar) {
     chamfer_init_row_scalar(edges.data(), s.data(), n);
     chamfer_init_row_neon(edges.data(), v.data(), n);
     ASSERT_EQ(s, v) << "n=" << n;
+  }
+}
+
+
+TEST(SegmentKernels, KeepAboveFloorVectorEqualsScalar) {
+  std::mt19937 rng(21);
+  for (int n : kLengths) {
+    const auto contrast = random_bytes(rng, n, -1), floor = random_bytes(rng, n, -1);
+    const auto mask = random_bytes(rng, n, 60);
+    std::vector<std::uint8_t> s = mask, v = mask;
+    keep_above_floor_row_scalar(contrast.data(), floor.data(), n, s.data());
+    keep_above_floor_row_neon(contrast.data(), floor.data(), n, v.data());
+    ASSERT_EQ(s, v) << "n=" << n;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      ASSERT_EQ(s[i], contrast[i] >= floor[i] ? mask[i] : 0);
+  }
+}
+
+TEST(SegmentKernels, ChromaVectorEqualsScalarOverManyFrames) {
+  std::mt19937 rng(22);
+  std::uniform_int_distribution<int> gain(64, 255), offset(-16320, 16320), limit(0, 4000);
+  for (int n : kLengths) {
+    const auto size = static_cast<std::size_t>(n);
+    std::vector<std::int16_t> mu(size), mv(size), lim(size);
+    for (std::size_t i = 0; i < size; ++i) {
+      mu[i] = static_cast<std::int16_t>(offset(rng));
+      mv[i] = static_cast<std::int16_t>(offset(rng));
+      lim[i] = static_cast<std::int16_t>(limit(rng));
+    }
+    std::vector<std::int16_t> su = mu, sv = mv, vu = mu, vv = mv;
+    for (int frame = 0; frame < 20; ++frame) {
+      ChromaParams p;
+      p.gain_q7 = static_cast<std::int16_t>(gain(rng));
+      p.rate_q15 = static_cast<std::int16_t>(1 + frame * 800);
+      p.limit_min_q6 = static_cast<std::int16_t>(frame * 40);
+      const auto u = random_bytes(rng, n, -1), v = random_bytes(rng, n, -1);
+      auto g = random_bytes(rng, n, -1), floor = random_bytes(rng, n, -1);
+      for (auto& b : g)
+        b = b < 85 ? kGateFrozen : b < 170 ? kGateIfBackground : kGateOpen;
+      const auto mask = random_bytes(rng, n, 30);
+      std::vector<std::uint8_t> sf = mask, vf = mask, sc(size, 1), vc(size, 2);
+      classify_chroma_scalar(u.data(), v.data(), g.data(), floor.data(),
+                             {su.data(), sv.data(), lim.data()}, size, p, sf.data(), sc.data());
+      classify_chroma_neon(u.data(), v.data(), g.data(), floor.data(),
+                           {vu.data(), vv.data(), lim.data()}, size, p, vf.data(), vc.data());
+      ASSERT_EQ(sf, vf) << "n=" << n << " frame " << frame;
+      ASSERT_EQ(sc, vc) << "n=" << n << " frame " << frame;
+      ASSERT_EQ(su, vu) << "n=" << n << " frame " << frame;
+      ASSERT_EQ(sv, vv) << "n=" << n << " frame " << frame;
+      for (std::size_t i = 0; i < size; ++i) {
+        if (mask[i] != 0) {
+          ASSERT_EQ(sf[i], 0xFF);  // colour only adds to what luma found
+        }
+      }
+    }
   }
 }
 
