@@ -39,24 +39,23 @@ void classify_chroma_scalar(const std::uint8_t* u, const std::uint8_t* v, const 
     const std::int16_t vu = offset_q6(u[i], p.gain_q7), vv = offset_q6(v[i], p.gain_q7);
     const int du = std::abs(vu - model.mean_u[i]), dv = std::abs(vv - model.mean_v[i]);
     const auto d = static_cast<std::int16_t>(std::min(du + dv, 32767));
-    const std::int16_t limit = std::max({model.limit[i], static_cast<std::int16_t>(floor[i] << 5),
-                                         p.limit_min_q6});
+    const std::int16_t limit =
+        std::max({model.limit[i], static_cast<std::int16_t>(floor[i] << 5), p.limit_min_q6});
     const bool colour = d > limit;
     if (colour) foreground[i] = 0xFF;
     contrast[i] = static_cast<std::uint8_t>(std::min(255, d >> 5));
     const bool allowed = gate[i] > kGateIfBackground || (gate[i] > 0 && !colour);
     if (!allowed) continue;
-    model.mean_u[i] = static_cast<std::int16_t>(model.mean_u[i] +
-                                                 rdmulh(vu - model.mean_u[i], p.rate_q15));
-    model.mean_v[i] = static_cast<std::int16_t>(model.mean_v[i] +
-                                                 rdmulh(vv - model.mean_v[i], p.rate_q15));
+    model.mean_u[i] =
+        static_cast<std::int16_t>(model.mean_u[i] + rdmulh(vu - model.mean_u[i], p.rate_q15));
+    model.mean_v[i] =
+        static_cast<std::int16_t>(model.mean_v[i] + rdmulh(vv - model.mean_v[i], p.rate_q15));
   }
 }
 
 void classify_chroma_neon(const std::uint8_t* u, const std::uint8_t* v, const std::uint8_t* gate,
                           const std::uint8_t* floor, const ChromaRun& model, std::size_t count,
-                          const ChromaParams& p, std::uint8_t* foreground,
-                          std::uint8_t* contrast) {
+                          const ChromaParams& p, std::uint8_t* foreground, std::uint8_t* contrast) {
   const int16x8_t gain = vdupq_n_s16(p.gain_q7), neutral = vdupq_n_s16(128);
   const int16x8_t rate = vdupq_n_s16(p.rate_q15), limit_min = vdupq_n_s16(p.limit_min_q6);
   const int16x8_t zero = vdupq_n_s16(0), if_background = vdupq_n_s16(kGateIfBackground);
@@ -69,8 +68,7 @@ void classify_chroma_neon(const std::uint8_t* u, const std::uint8_t* v, const st
     const int16x8_t mu = vld1q_s16(model.mean_u + i), mv = vld1q_s16(model.mean_v + i);
     const int16x8_t d = vqaddq_s16(vabdq_s16(vu, mu), vabdq_s16(vv, mv));
     const int16x8_t floor_q6 = vreinterpretq_s16_u16(vshll_n_u8(vld1_u8(floor + i), 5));
-    const int16x8_t limit =
-        vmaxq_s16(vmaxq_s16(vld1q_s16(model.limit + i), floor_q6), limit_min);
+    const int16x8_t limit = vmaxq_s16(vmaxq_s16(vld1q_s16(model.limit + i), floor_q6), limit_min);
     const uint16x8_t colour = vcgtq_s16(d, limit);
     const uint8x8_t fg = vld1_u8(foreground + i);
     vst1_u8(foreground + i, vorr_u8(fg, vmovn_u16(colour)));
@@ -135,8 +133,8 @@ void ChromaModel::finish_learning() {
     const double sv = std::sqrt(std::max(0.0, sum_vv_[i] / n - mv * mv));
     mean_u_[i] = static_cast<std::int16_t>(std::lround((mu - 128.0) * kQ6));
     mean_v_[i] = static_cast<std::int16_t>(std::lround((mv - 128.0) * kQ6));
-    limit_[i] = static_cast<std::int16_t>(
-        std::min(32767.0, std::round(match_sigmas_ * (su + sv) * kQ6)));
+    limit_[i] =
+        static_cast<std::int16_t>(std::min(32767.0, std::round(match_sigmas_ * (su + sv) * kQ6)));
   }
   learned_ = true;
 }

@@ -13,7 +13,7 @@ namespace {
 // and the level's step (contrast units) per frame when none does: it rises
 // by (share above / kTailFraction - 1) steps, up to kMaxRiseSteps.
 constexpr float kTailFraction = 0.02F;
-constexpr float kStep = 0.25F;
+constexpr float kStepAt120Hz = 0.25F;
 // At most this many steps up a frame: fast while the runner is found (the
 // gate and the silhouette keep him out of the samples), slowly while he is
 // not, so a faint runner who enters where the gate is open is found and
@@ -42,9 +42,9 @@ void keep_above_floor_row_neon(const std::uint8_t* contrast, const std::uint8_t*
 }
 
 Status BlockNoise::configure(int width, int height, float floor_per_level, int min_floor,
-                             int max_floor) {
+                             int max_floor, float frame_rate_hz) {
   if (width < 1 || height < 1 || !(floor_per_level >= 0.0F) || min_floor < 0 ||
-      max_floor < min_floor || max_floor > 255)
+      max_floor < min_floor || max_floor > 255 || !(frame_rate_hz > 0.0F))
     return Status::error(StatusCode::kInvalidArgument, "bad noise floor configuration");
   width_ = width;
   height_ = height;
@@ -52,6 +52,7 @@ Status BlockNoise::configure(int width, int height, float floor_per_level, int m
   blocks_y_ = (height + kBlockPx - 1) / kBlockPx;
   floor_per_level_ = floor_per_level;
   min_floor_ = min_floor;
+  step_ = kStepAt120Hz * std::min(4.0F, 120.0F / frame_rate_hz);  // the same per second at any rate
   max_floor_ = max_floor;
   level_.assign(static_cast<std::size_t>(blocks_x_) * blocks_y_, 0.0F);
   floor_.assign(level_.size(), static_cast<std::uint8_t>(min_floor));
@@ -103,17 +104,18 @@ void BlockNoise::update(const std::uint8_t* contrast, const std::uint8_t* gate,
       const float excess = static_cast<float>(above) / static_cast<float>(n) - kTailFraction;
       const float top = static_cast<float>(max_floor_) / std::max(floor_per_level_, 0.01F);
       const float most = runner_gated ? kMaxRiseSteps : kMaxUngatedRiseSteps;
-      level = std::clamp(level + kStep * std::min(excess / kTailFraction, most), 0.0F, top);
+      level = std::clamp(level + step_ * std::min(excess / kTailFraction, most), 0.0F, top);
       visible_sum += level;
       ++visible_blocks;
     }
   }
-  const float frame_level = visible_blocks ? visible_sum / static_cast<float>(visible_blocks) : 0.0F;
+  const float frame_level =
+      visible_blocks ? visible_sum / static_cast<float>(visible_blocks) : 0.0F;
   for (std::size_t b = 0; b < level_.size(); ++b) {
     float& level = level_[b];
     if (level < 0.0F) {  // covered: the frame's level, or its own while that falls
       const float own = -level - 1.0F;
-      level = std::max(frame_level, own - kStep);
+      level = std::max(frame_level, own - step_);
     }
     const float floor = std::round(floor_per_level_ * level);
     floor_[b] = static_cast<std::uint8_t>(

@@ -29,7 +29,8 @@ class BlockNoise {
   // `min_floor` and `max_floor` bound it (contrast units). The bound above
   // keeps a runner who enters a block of open gate (the first frames, a
   // missed limb) from raising its floor above himself for good.
-  Status configure(int width, int height, float floor_per_level, int min_floor, int max_floor);
+  Status configure(int width, int height, float floor_per_level, int min_floor, int max_floor,
+                   float frame_rate_hz);
   void reset();
   // One frame: `contrast` = each pixel's difference from the background (the
   // model's contrast plane), `gate` = the segmenter's gate (open = away from
@@ -52,6 +53,7 @@ class BlockNoise {
   int width_ = 0, height_ = 0, blocks_x_ = 0, blocks_y_ = 0;
   float floor_per_level_ = 3.0F;
   int min_floor_ = 0, max_floor_ = 255;
+  float step_ = 0.25F;               // the level's step per frame (kStepAt120Hz at 120 fps)
   std::vector<float> level_;         // per block: mean |difference|, contrast units
   std::vector<std::uint8_t> floor_;  // per block: the floor, contrast units
 };

@@ -55,7 +55,8 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
     return static_cast<int>(std::clamp(std::lround(2.0F * levels), 0L, 255L));
   };
   STRIDECAM_RETURN_IF_ERROR(noise_.configure(width_, height_, config_.noise_floor_per_level, 0,
-                                             cap(config.noise_floor_max_luma)));
+                                             cap(config.noise_floor_max_luma),
+                                             config.frame_rate_hz));
   floor_row_.assign(static_cast<std::size_t>(width_), 0);
   STRIDECAM_RETURN_IF_ERROR(chroma_downsampler_.configure(
       (input_width + 1) / 2, (input_height + 1) / 2, width_, height_, true));
@@ -64,7 +65,7 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
                                               config.adaptation_time_s * config.frame_rate_hz));
   STRIDECAM_RETURN_IF_ERROR(
       chroma_noise_.configure(width_, height_, config_.chroma_noise_floor_per_level, 0,
-                              cap(config.chroma_noise_floor_max)));
+                              cap(config.chroma_noise_floor_max), config.frame_rate_hz));
   words_per_row_ = BitMaskView::words_per_row_for(width_);
   const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   smooth_rows_.assign(static_cast<std::size_t>(width_), 0);
@@ -81,8 +82,10 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
       static_cast<std::size_t>((width_ + kBrightnessGridStep - 1) / kBrightnessGridStep) *
           static_cast<std::size_t>((height_ + kBrightnessGridStep - 1) / kBrightnessGridStep),
       0);
-  for (auto* v : {&fit_value_, &fit_residual_, &fit_scratch_}) v->assign(reference_.size(), 0.0F);
-  for (auto* v : {&fit_reference_, &fit_keep_}) v->assign(reference_.size(), 0);
+  for (auto* v : {&fit_value_, &fit_residual_, &fit_scratch_})
+    v->assign(reference_.size(), 0.0F);
+  for (auto* v : {&fit_reference_, &fit_keep_})
+    v->assign(reference_.size(), 0);
   const std::size_t words = BitMaskView::words_for(width_, height_);
   for (auto* p : {&raw_bits_, &clean_bits_, &silhouette_bits_, &edge_bits_, &scratch_bits_}) {
     p->assign(words, 0);

@@ -11,7 +11,7 @@ Status Segmenter::add_background_sample(ConstYuvView frame) {
   STRIDECAM_RETURN_IF_ERROR(check_input(frame));
   const auto plane = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   if (background_samples_.size() != plane * kMaxBackgroundSamples) {
-    background_samples_.assign(plane * kMaxBackgroundSamples, 0);  // once per session
+    background_samples_.assign(plane * kMaxBackgroundSamples, 0);             // once per session
     background_chroma_samples_.assign(2 * plane * kMaxBackgroundSamples, 0);  // u, then v
     samples_have_chroma_ = true;
     background_sample_count_ = 0;
@@ -27,10 +27,10 @@ Status Segmenter::add_background_sample(ConstYuvView frame) {
                   background_samples_.begin() + static_cast<std::ptrdiff_t>(k * plane));
       for (std::size_t c = 0; c < 2; ++c) {  // u, v
         const auto base = static_cast<std::ptrdiff_t>(c * plane * kMaxBackgroundSamples);
-        std::copy_n(background_chroma_samples_.begin() + base +
-                        static_cast<std::ptrdiff_t>(2 * k * plane),
-                    plane,
-                    background_chroma_samples_.begin() + base + static_cast<std::ptrdiff_t>(k * plane));
+        std::copy_n(
+            background_chroma_samples_.begin() + base + static_cast<std::ptrdiff_t>(2 * k * plane),
+            plane,
+            background_chroma_samples_.begin() + base + static_cast<std::ptrdiff_t>(k * plane));
       }
     }
     background_sample_count_ = kMaxBackgroundSamples / 2;
@@ -87,7 +87,8 @@ Status Segmenter::set_background_from_samples() {
   if (samples_have_chroma_) {
     const std::span<const std::uint8_t> all(background_chroma_samples_);
     chroma_.learn_from_samples(all.first(plane * kMaxBackgroundSamples),
-                               all.subspan(plane * kMaxBackgroundSamples), background_sample_count_);
+                               all.subspan(plane * kMaxBackgroundSamples),
+                               background_sample_count_);
   } else {
     chroma_.forget();
   }

@@ -44,8 +44,7 @@ namespace {
 // bias the gain low), then inverted. Where the samples span too few levels
 // to tell an offset from a gain, the gain alone. False with too few samples.
 bool fit_reference(const std::vector<float>& value, const std::vector<std::uint8_t>& reference,
-                   const std::vector<std::uint8_t>& keep, std::size_t count, double& a,
-                   double& b) {
+                   const std::vector<std::uint8_t>& keep, std::size_t count, double& a, double& b) {
   double n = 0, sum_v = 0, sum_r = 0, sum_rr = 0, sum_vr = 0;
   for (std::size_t k = 0; k < count; ++k) {
     if (!keep[k]) continue;
@@ -119,7 +118,8 @@ void Segmenter::estimate_brightness() {
         std::fabs(a * fit_value_[k] + b - static_cast<double>(fit_reference_[k])));
   std::copy_n(fit_residual_.begin(), count, fit_scratch_.begin());
   const auto mid = fit_scratch_.begin() + static_cast<std::ptrdiff_t>(count / 2);
-  std::nth_element(fit_scratch_.begin(), mid, fit_scratch_.begin() + static_cast<std::ptrdiff_t>(count));
+  std::nth_element(fit_scratch_.begin(), mid,
+                   fit_scratch_.begin() + static_cast<std::ptrdiff_t>(count));
   const float inlier = std::max(2.0F, 3.0F * *mid);
   for (std::size_t k = 0; k < count; ++k)
     fit_keep_[k] = fit_residual_[k] <= inlier;
@@ -142,6 +142,7 @@ void Segmenter::track() {
   drop_encoder_noise();
   add_cues();
   add_colour();
+  clear_colourless_shadow();
   clean_up();
 
   search_box_ = configured_roi_;
@@ -179,11 +180,34 @@ void Segmenter::add_colour() {
     chroma_noise_.floor_row(y, floor_row_.data());
     chroma_.classify(static_cast<std::size_t>(row), static_cast<std::size_t>(width_),
                      chroma_u_.data() + row, chroma_v_.data() + row, gate_.data() + row,
-                     floor_row_.data(),
-                     raw_.data() + row, chroma_contrast_.data() + row);
+                     floor_row_.data(), raw_.data() + row, chroma_contrast_.data() + row);
   }
   chroma_noise_.update(chroma_contrast_.data(), gate_.data(), silhouette_.data(),
                        frames_since_runner_ == 0);
+}
+
+// The shadow test with colour (Horprasert et al. 1999; Cucchiara et al.
+// 2003): in the rows where the runner's shadow falls (the band and its rim),
+// a foreground pixel darker than the background by a shadow's ratio whose
+// colour still matches it is shadow, whatever the luma test or the texture
+// cue said (a shadow dims the deck's edge, which the texture cue reads as
+// something plain in front of it). A sole is darker than any shadow's ratio,
+// or has a colour of its own, and stays.
+void Segmenter::clear_colourless_shadow() {
+  if (!frame_has_chroma_ || !chroma_.learned() || !config_.suppress_shadows) return;
+  const int y0 = std::max(0, shadow_rim_begin_), y1 = std::min(height_, shadow_row_end_);
+  const int colourless = static_cast<int>(2.0F * config_.chroma_min_limit);  // half-levels
+  const float lo = config_.shadow_ratio_min, hi = config_.shadow_ratio_max;
+  for (int y = y0; y < y1; ++y) {
+    const std::ptrdiff_t row = std::ptrdiff_t{y} * width_;
+    for (int x = 0; x < width_; ++x) {
+      const std::ptrdiff_t i = row + x;
+      if (raw_[i] == 0 || chroma_contrast_[i] > colourless) continue;
+      const float value = gain_ * static_cast<float>(model_input_[i]) + offset_;
+      const auto background = static_cast<float>(background_luma_[i]);
+      if (value >= lo * background && value <= hi * background) raw_[i] = 0;
+    }
+  }
 }
 
 void Segmenter::clean_up() {

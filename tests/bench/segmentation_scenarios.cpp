@@ -19,13 +19,19 @@ SegmenterConfig config_for(double fps) {
   c.frame_rate_hz = static_cast<float>(fps);
   c.learning_s = kLearningS;
   // TUNING ONLY (not kept): overrides from the environment.
-  if (const char* e = std::getenv("SEG_CHROMA_MIN")) c.chroma_min_limit = static_cast<float>(std::atof(e));
-  if (const char* e = std::getenv("SEG_CHROMA_FLOOR")) c.chroma_noise_floor_per_level = static_cast<float>(std::atof(e));
-  if (const char* e = std::getenv("SEG_CHROMA_SIGMAS")) c.chroma_match_sigmas = static_cast<float>(std::atof(e));
-  if (const char* e = std::getenv("SEG_FLOOR")) c.noise_floor_per_level = static_cast<float>(std::atof(e));
+  if (const char* e = std::getenv("SEG_CHROMA_MIN"))
+    c.chroma_min_limit = static_cast<float>(std::atof(e));
+  if (const char* e = std::getenv("SEG_CHROMA_FLOOR"))
+    c.chroma_noise_floor_per_level = static_cast<float>(std::atof(e));
+  if (const char* e = std::getenv("SEG_CHROMA_SIGMAS"))
+    c.chroma_match_sigmas = static_cast<float>(std::atof(e));
+  if (const char* e = std::getenv("SEG_FLOOR"))
+    c.noise_floor_per_level = static_cast<float>(std::atof(e));
   if (const char* e = std::getenv("SEG_CHROMA")) c.use_chroma = std::atoi(e) != 0;
-  if (const char* e = std::getenv("SEG_SHADOW_MIN")) c.shadow_ratio_min = static_cast<float>(std::atof(e));
-  if (const char* e = std::getenv("SEG_CAP")) c.noise_floor_max_luma = c.chroma_noise_floor_max = static_cast<float>(std::atof(e));
+  if (const char* e = std::getenv("SEG_SHADOW_MIN"))
+    c.shadow_ratio_min = static_cast<float>(std::atof(e));
+  if (const char* e = std::getenv("SEG_CAP"))
+    c.noise_floor_max_luma = c.chroma_noise_floor_max = static_cast<float>(std::atof(e));
   return c;
 }
 
@@ -124,8 +130,8 @@ Result<ScenarioRow> run_real_clip() {
     if (s.code() == StatusCode::kEndOfStream) break;
     STRIDECAM_RETURN_IF_ERROR(s);
     colour = colour && !f.u.empty() && !f.v.empty();
-    std::vector<std::uint8_t>& copy =
-        frames.emplace_back(static_cast<std::size_t>(w) * h + 2 * static_cast<std::size_t>(cw) * ch);
+    std::vector<std::uint8_t>& copy = frames.emplace_back(static_cast<std::size_t>(w) * h +
+                                                          2 * static_cast<std::size_t>(cw) * ch);
     for (int y = 0; y < h; ++y)
       std::copy(f.luma.row(y), f.luma.row(y) + w, copy.data() + y * w);
     if (!colour) continue;

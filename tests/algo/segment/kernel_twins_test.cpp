@@ -393,7 +393,6 @@ TEST(SegmentKernels, ChamferKernelsVectorEqualScalar) {
   }
 }
 
-
 TEST(SegmentKernels, KeepAboveFloorVectorEqualsScalar) {
   std::mt19937 rng(21);
   for (int n : kLengths) {

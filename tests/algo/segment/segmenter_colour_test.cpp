@@ -40,7 +40,8 @@ class ColourScene {
     for (int y = 0; y < kH; ++y)
       for (int x = 0; x < kW; ++x) {
         const float runner_offset = truth.at(x, y) ? static_cast<float>(runner_luma_offset) : 0.0F;
-        y_[y * kW + x] = static_cast<std::uint8_t>(std::lround(120.0F + runner_offset + noise(rng_)));
+        y_[y * kW + x] =
+            static_cast<std::uint8_t>(std::lround(120.0F + runner_offset + noise(rng_)));
       }
     if (blotches) {
       for (int by = 0; by < kH / 8; ++by)
@@ -59,7 +60,8 @@ class ColourScene {
         u_[y * kW / 2 + x] = static_cast<std::uint8_t>(on ? 150 : 128);
         v_[y * kW / 2 + x] = static_cast<std::uint8_t>(on ? 112 : 128);
       }
-    return {{y_.data(), kW, kH, kW}, {u_.data(), kW / 2, kH / 2, kW / 2},
+    return {{y_.data(), kW, kH, kW},
+            {u_.data(), kW / 2, kH / 2, kW / 2},
             {v_.data(), kW / 2, kH / 2, kW / 2}};
   }
   ConstGrayView truth() const { return shape_.truth(); }
