@@ -44,6 +44,9 @@ add_subdirectory(synth)  # the library everywhere, the tool and its tests offlin
 if(STRIDECAM_OFFLINE_TOOLS)
   add_subdirectory(bench)
 endif()
+# The silhouettes' digests of a y4m clip, in every build (host = arm64 check).
+add_executable(stridecam-segment-masks bench/segment_masks.cpp)
+target_link_libraries(stridecam-segment-masks PRIVATE stridecam_segment stridecam_y4m)
 
 # The layering of the source tree (which folder may include which).
 add_test(NAME layering_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})

@@ -182,10 +182,13 @@ void ChromaModel::set_gain(float gain) {
 
 void ChromaModel::classify(std::size_t from, std::size_t count, const std::uint8_t* u,
                            const std::uint8_t* v, const std::uint8_t* gate,
-                           const std::uint8_t* floor, std::uint8_t* foreground,
+                           const std::uint8_t* floor, int rate_multiplier, std::uint8_t* foreground,
                            std::uint8_t* contrast) {
   const ChromaRun run{mean_u_.data() + from, mean_v_.data() + from, limit_.data() + from};
-  classify_chroma_neon(u, v, gate, floor, run, count, params_, foreground, contrast);
+  ChromaParams p = params_;
+  p.rate_q15 =
+      static_cast<std::int16_t>(std::min(16384, p.rate_q15 * std::max(1, rate_multiplier)));
+  classify_chroma_neon(u, v, gate, floor, run, count, p, foreground, contrast);
 }
 
 }  // namespace stridecam

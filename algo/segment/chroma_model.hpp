@@ -60,10 +60,11 @@ class ChromaModel {
   bool learned() const { return learned_; }
   void forget() { learned_ = false; }
   void set_gain(float gain);
-  // One row (or any run) starting at pixel `from`.
+  // One row (or any run) starting at pixel `from`; the means learn at
+  // `rate_multiplier` x the configured rate (a run visited that much less often).
   void classify(std::size_t from, std::size_t count, const std::uint8_t* u, const std::uint8_t* v,
-                const std::uint8_t* gate, const std::uint8_t* floor, std::uint8_t* foreground,
-                std::uint8_t* contrast);
+                const std::uint8_t* gate, const std::uint8_t* floor, int rate_multiplier,
+                std::uint8_t* foreground, std::uint8_t* contrast);
   std::span<const std::int16_t> mean_u() const { return mean_u_; }
   std::span<const std::int16_t> limit() const { return limit_; }
 

@@ -20,8 +20,8 @@ constexpr float kStepAt120Hz = 0.25F;
 // gated before his own difference could lift the floor above him.
 constexpr float kMaxRiseSteps = 48.0F;
 constexpr float kMaxUngatedRiseSteps = 4.0F;
-// A block needs this many visible samples (of its 64) to measure itself.
-constexpr int kMinSamples = 16;
+// A block needs this many visible samples (of its 32) to measure itself.
+constexpr int kMinSamples = 8;
 
 }  // namespace
 
@@ -55,6 +55,12 @@ Status BlockNoise::configure(int width, int height, float floor_per_level, int m
   step_ = kStepAt120Hz * std::min(4.0F, 120.0F / frame_rate_hz);  // the same per second at any rate
   max_floor_ = max_floor;
   level_.assign(static_cast<std::size_t>(blocks_x_) * blocks_y_, 0.0F);
+  above_.assign(static_cast<std::size_t>(blocks_x_), 0);
+  count_.assign(static_cast<std::size_t>(blocks_x_), 0);
+  threshold_.assign(static_cast<std::size_t>(blocks_x_), 0);
+  samples_.assign(static_cast<std::size_t>((width + kSampleColumns - 1) / kSampleColumns) *
+                      static_cast<std::size_t>((height + kSampleRows - 1) / kSampleRows),
+                  0);
   floor_.assign(level_.size(), static_cast<std::uint8_t>(min_floor));
   return Status::ok();
 }
@@ -64,39 +70,58 @@ void BlockNoise::reset() {
   std::fill(floor_.begin(), floor_.end(), static_cast<std::uint8_t>(min_floor_));
 }
 
-void BlockNoise::update(const std::uint8_t* contrast, const std::uint8_t* gate,
-                        const std::uint8_t* silhouette, bool runner_gated) {
+void BlockNoise::mark_samples(const std::uint8_t* gate, const std::uint8_t* silhouette) {
   const int c = kClearancePx;
-  const auto clear = [&](int x, int y) {
-    const std::size_t i = static_cast<std::size_t>(y) * width_ + x;
-    if (gate[i] == kGateOpen) return true;
-    if (x < c || y < c || x + c >= width_ || y + c >= height_) return false;
-    const std::size_t dy = static_cast<std::size_t>(c) * width_;
-    return (silhouette[i] | silhouette[i - c] | silhouette[i + c] | silhouette[i - dy] |
-            silhouette[i + dy]) == 0;
-  };
-  // Every other pixel of every other row: 64 samples a block. Each block's
-  // level tracks the (1 - kTailFraction) quantile of its differences
-  // (stochastic approximation): it rises fast when more samples exceed it,
-  // and falls slowly when fewer do. A quantile, not a mean, because the
-  // encoder's noise is a few large blotches among many untouched pixels.
+  const std::size_t dy = static_cast<std::size_t>(c) * width_;
+  std::uint8_t* out = samples_.data();
+  for (int y = 0; y < height_; y += kSampleRows) {
+    for (int x = 0; x < width_; x += kSampleColumns) {
+      const std::size_t i = static_cast<std::size_t>(y) * width_ + x;
+      bool clear = gate[i] == kGateOpen;
+      if (!clear && x >= c && y >= c && x + c < width_ && y + c < height_) {
+        clear = (silhouette[i] | silhouette[i - c] | silhouette[i + c] | silhouette[i - dy] |
+                 silhouette[i + dy]) == 0;
+      }
+      *out++ = clear;
+    }
+  }
+}
+
+void BlockNoise::update(const std::uint8_t* contrast, const BlockNoise& samples, bool runner_gated,
+                        int frames) {
+  const float step = step_ * static_cast<float>(std::max(1, frames));
+  // Each block's level tracks the (1 - kTailFraction) quantile of its
+  // differences (stochastic approximation): it rises fast when more samples
+  // exceed it, and falls slowly when fewer do. A quantile, not a mean,
+  // because the encoder's noise is a few large blotches among many untouched
+  // pixels.
+  const int grid_width = (width_ + kSampleColumns - 1) / kSampleColumns;
+  constexpr int kPerBlockRow = kBlockPx / kSampleColumns;  // samples of a block in a row
+  const std::uint8_t* marks = samples.samples_.data();
   float visible_sum = 0.0F;
   int visible_blocks = 0;
   for (int by = 0; by < blocks_y_; ++by) {
+    // Counts along the sample rows of this band of blocks, block by block.
+    std::fill(above_.begin(), above_.end(), 0);
+    std::fill(count_.begin(), count_.end(), 0);
+    for (int bx = 0; bx < blocks_x_; ++bx)
+      threshold_[static_cast<std::size_t>(bx)] = static_cast<std::uint8_t>(
+          std::min(255.0F, level_[static_cast<std::size_t>(by * blocks_x_ + bx)]));
+    const int y1 = std::min(height_, (by + 1) * kBlockPx);
+    for (int y = by * kBlockPx; y < y1; y += kSampleRows) {
+      const std::uint8_t* row = contrast + static_cast<std::size_t>(y) * width_;
+      const std::uint8_t* mark = marks + static_cast<std::size_t>(y / kSampleRows) * grid_width;
+      for (int g = 0; g < grid_width; ++g) {
+        const auto b = static_cast<std::size_t>(g / kPerBlockRow);
+        const int m = mark[g];
+        above_[b] += m & static_cast<int>(row[g * kSampleColumns] > threshold_[b]);
+        count_[b] += m;
+      }
+    }
     for (int bx = 0; bx < blocks_x_; ++bx) {
       float& level = level_[static_cast<std::size_t>(by * blocks_x_ + bx)];
-      const int threshold = static_cast<int>(level);
-      int above = 0, n = 0;
-      const int y1 = std::min(height_, (by + 1) * kBlockPx);
-      const int x1 = std::min(width_, (bx + 1) * kBlockPx);
-      for (int y = by * kBlockPx; y < y1; y += 2) {
-        const std::size_t row = static_cast<std::size_t>(y) * width_;
-        for (int x = bx * kBlockPx; x < x1; x += 2) {
-          if (!clear(x, y)) continue;
-          above += contrast[row + x] > threshold;
-          ++n;
-        }
-      }
+      const int n = count_[static_cast<std::size_t>(bx)],
+                above = above_[static_cast<std::size_t>(bx)];
       if (n < kMinSamples) {
         level = -1.0F - level;  // marked: filled in below
         continue;
@@ -104,7 +129,7 @@ void BlockNoise::update(const std::uint8_t* contrast, const std::uint8_t* gate,
       const float excess = static_cast<float>(above) / static_cast<float>(n) - kTailFraction;
       const float top = static_cast<float>(max_floor_) / std::max(floor_per_level_, 0.01F);
       const float most = runner_gated ? kMaxRiseSteps : kMaxUngatedRiseSteps;
-      level = std::clamp(level + step_ * std::min(excess / kTailFraction, most), 0.0F, top);
+      level = std::clamp(level + step * std::min(excess / kTailFraction, most), 0.0F, top);
       visible_sum += level;
       ++visible_blocks;
     }
@@ -115,7 +140,7 @@ void BlockNoise::update(const std::uint8_t* contrast, const std::uint8_t* gate,
     float& level = level_[b];
     if (level < 0.0F) {  // covered: the frame's level, or its own while that falls
       const float own = -level - 1.0F;
-      level = std::max(frame_level, own - step_);
+      level = std::max(frame_level, own - step);
     }
     const float floor = std::round(floor_per_level_ * level);
     floor_[b] = static_cast<std::uint8_t>(

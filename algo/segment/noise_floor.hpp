@@ -32,17 +32,24 @@ class BlockNoise {
   Status configure(int width, int height, float floor_per_level, int min_floor, int max_floor,
                    float frame_rate_hz);
   void reset();
-  // One frame: `contrast` = each pixel's difference from the background (the
-  // model's contrast plane), `gate` = the segmenter's gate (open = away from
-  // the runner), `silhouette` = the last silhouette (nonzero = runner). A
-  // sample is background where the gate is open or no silhouette pixel lies
-  // within kClearancePx: the encoder's blotches gather around the moving
-  // runner, inside the zone the gate closes. All dense, width x height.
+  // The samples (every kSampleColumns-th pixel of every kSampleRows-th row,
+  // 32 a block) that show background this frame: where `gate` (the
+  // segmenter's gate) is open, or no pixel of `silhouette` (the last
+  // silhouette, nonzero = runner) lies within kClearancePx; the encoder's
+  // blotches gather around the moving runner, inside the zone the gate
+  // closes. Dense planes, width x height. Marked once a frame, for every
+  // BlockNoise of the same size (update's `samples`).
   static constexpr int kClearancePx = 3;
+  static constexpr int kSampleColumns = 4;
+  static constexpr int kSampleRows = 2;
+  void mark_samples(const std::uint8_t* gate, const std::uint8_t* silhouette);
+  // One frame: `contrast` = each pixel's difference from the background (the
+  // model's contrast plane, dense), at the samples `samples` marked.
   // `runner_gated`: the last frame found the runner (the gate holds him), so
-  // the levels may rise fast.
-  void update(const std::uint8_t* contrast, const std::uint8_t* gate,
-              const std::uint8_t* silhouette, bool runner_gated);
+  // the levels may rise fast. `frames`: the frames since the last update
+  // (its steps are that many times larger).
+  void update(const std::uint8_t* contrast, const BlockNoise& samples, bool runner_gated,
+              int frames = 1);
   // The floor of row y, one byte per pixel, into `out` (width bytes).
   void floor_row(int y, std::uint8_t* out) const;
   float level(int bx, int by) const {
@@ -53,9 +60,12 @@ class BlockNoise {
   int width_ = 0, height_ = 0, blocks_x_ = 0, blocks_y_ = 0;
   float floor_per_level_ = 3.0F;
   int min_floor_ = 0, max_floor_ = 255;
-  float step_ = 0.25F;               // the level's step per frame (kStepAt120Hz at 120 fps)
-  std::vector<float> level_;         // per block: mean |difference|, contrast units
-  std::vector<std::uint8_t> floor_;  // per block: the floor, contrast units
+  float step_ = 0.25F;                 // the level's step per frame (kStepAt120Hz at 120 fps)
+  std::vector<float> level_;           // per block: mean |difference|, contrast units
+  std::vector<std::uint8_t> floor_;    // per block: the floor, contrast units
+  std::vector<std::uint8_t> samples_;  // mark_samples: 1 = a background sample
+  std::vector<int> above_, count_;     // update's counts for one band of blocks
+  std::vector<std::uint8_t> threshold_;
 };
 
 }  // namespace stridecam

@@ -137,7 +137,7 @@ struct SegmenterConfig {
   float min_runner_area_fraction = 0.002F;
   // Other blobs join the runner when at least this fraction of its area and
   // within join_margin_fraction of its box (a hand or foot cut off by a gap).
-  float min_part_area_fraction = 0.005F;
+  float min_part_area_fraction = 0.015F;  // dev set: 0.015 F1 worst 0.858, 0.01 0.849, 0.005 0.810
   float join_margin_fraction = 0.35F;
 
   // Region of interest: blobs are searched inside `roi` only. With auto_roi

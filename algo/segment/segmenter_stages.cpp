@@ -80,7 +80,7 @@ bool fit_reference(const std::vector<float>& value, const std::vector<std::uint8
 // more than 3 median residuals (at least 2 levels) off.
 void Segmenter::estimate_brightness() {
   const int grid_width = (width_ + kBrightnessGridStep - 1) / kBrightnessGridStep;
-  // Left out: where the runner may be now (last frame's search box while he
+  // Left out: where the runner may be now (this frame's search box while he
   // was found); if that leaves too few samples (a runner filling the frame),
   // only what last frame called foreground; if still too few (light the last
   // fit missed made most of the frame foreground), nothing.
@@ -134,17 +134,7 @@ void Segmenter::estimate_brightness() {
 }
 
 void Segmenter::track() {
-  // This frame's brightness first (fitted away from last frame's runner):
-  // mains flicker changes it from one frame to the next.
-  if (config_.compensate_brightness) estimate_brightness();
-  model_.classify_and_update(model_input_.data(), gate_.data(), raw_.data(), contrast_.data(),
-                             {shadow_rim_begin_, shadow_row_begin_, shadow_row_end_});
-  drop_encoder_noise();
-  add_cues();
-  add_colour();
-  clear_colourless_shadow();
-  clean_up();
-
+  // Where the runner is searched for this frame: around his held zone.
   search_box_ = configured_roi_;
   if (config_.auto_roi && frames_since_runner_ <= kAutoRoiMemoryFrames) {
     const int margin = static_cast<int>(
@@ -152,6 +142,19 @@ void Segmenter::track() {
         static_cast<float>(std::max(runner_zone().width(), runner_zone().height())));
     search_box_ = runner_zone().grown(margin, margin).clipped(configured_roi_);
   }
+  // This frame's brightness first (fitted away from last frame's runner):
+  // mains flicker changes it from one frame to the next.
+  if (config_.compensate_brightness) estimate_brightness();
+  model_.classify_and_update(model_input_.data(), gate_.data(), raw_.data(), contrast_.data(),
+                             {shadow_rim_begin_, shadow_row_begin_, shadow_row_end_});
+  // The background samples of the encoder-noise estimates (luma and colour).
+  noise_.mark_samples(gate_.data(), silhouette_.data());
+  drop_encoder_noise();
+  add_cues();
+  add_colour();
+  clear_colourless_shadow();
+  clean_up();
+
   select_runner(search_box_);
   if (runner_found_) fill_holes();
   frames_since_runner_ = runner_found_ ? 0 : frames_since_runner_ + 1;
@@ -164,26 +167,43 @@ void Segmenter::track() {
 
 void Segmenter::drop_encoder_noise() {
   if (!(config_.noise_floor_per_level > 0.0F)) return;
-  noise_.update(contrast_.data(), gate_.data(), silhouette_.data(), frames_since_runner_ == 0);
+  // The luma and the colour estimates learn on alternate frames.
+  if (frame_index_ % 2 == 0) noise_.update(contrast_.data(), noise_, frames_since_runner_ == 0, 2);
   for (int y = 0; y < height_; ++y) {
     const std::ptrdiff_t row = std::ptrdiff_t{y} * width_;
-    noise_.floor_row(y, floor_row_.data());
+    if (y % BlockNoise::kBlockPx == 0) noise_.floor_row(y, floor_row_.data());
     keep_above_floor_row_neon(contrast_.data() + row, floor_row_.data(), width_, raw_.data() + row);
   }
 }
 
+// Colour is classified where the runner is searched for (this frame's
+// search box); elsewhere it only has to follow slow changes of the scene, so
+// a quarter of those rows learn each frame, at four times the rate.
 void Segmenter::add_colour() {
   if (!frame_has_chroma_ || !chroma_.learned()) return;
   chroma_.set_gain(gain_);
+  const PixelBox& box = search_box_;
   for (int y = 0; y < height_; ++y) {
-    const std::ptrdiff_t row = std::ptrdiff_t{y} * width_;
-    chroma_noise_.floor_row(y, floor_row_.data());
-    chroma_.classify(static_cast<std::size_t>(row), static_cast<std::size_t>(width_),
-                     chroma_u_.data() + row, chroma_v_.data() + row, gate_.data() + row,
-                     floor_row_.data(), raw_.data() + row, chroma_contrast_.data() + row);
+    if (y % BlockNoise::kBlockPx == 0) chroma_noise_.floor_row(y, floor_row_.data());
+    const bool learn_all = (y + frame_index_) % kColourLearningStride == 0;
+    const bool in_rows = y >= box.y0 && y < box.y1;
+    const int x0 = in_rows ? box.x0 : 0, x1 = in_rows ? box.x1 : 0;
+    const auto run = [&](int from, int to, int rate_multiplier) {
+      if (to <= from) return;
+      const std::ptrdiff_t at = std::ptrdiff_t{y} * width_ + from;
+      chroma_.classify(static_cast<std::size_t>(at), static_cast<std::size_t>(to - from),
+                       chroma_u_.data() + at, chroma_v_.data() + at, gate_.data() + at,
+                       floor_row_.data() + from, rate_multiplier, raw_.data() + at,
+                       chroma_contrast_.data() + at);
+    };
+    run(x0, x1, 1);
+    if (learn_all) {
+      run(0, x0, kColourLearningStride);
+      run(x1, width_, kColourLearningStride);
+    }
   }
-  chroma_noise_.update(chroma_contrast_.data(), gate_.data(), silhouette_.data(),
-                       frames_since_runner_ == 0);
+  if (frame_index_ % 2 == 1)
+    chroma_noise_.update(chroma_contrast_.data(), noise_, frames_since_runner_ == 0, 2);
 }
 
 // The shadow test with colour (Horprasert et al. 1999; Cucchiara et al.

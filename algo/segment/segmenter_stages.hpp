@@ -10,6 +10,8 @@ inline constexpr int kBrightnessGridStep = 4;
 inline constexpr float kBrightnessSmoothing = 0.2F;
 // The brightness fit needs this many background samples (of a grid of ~900).
 inline constexpr int kBrightnessMinSamples = 64;
+// Outside the search box, colour learns on every this many'th row a frame.
+inline constexpr int kColourLearningStride = 4;
 // The brightness fit takes an offset only when the visible background's luma
 // spreads by at least this standard deviation, and keeps it within +-max.
 inline constexpr float kBrightnessMinSpread = 12.0F;

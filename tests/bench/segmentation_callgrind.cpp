@@ -4,9 +4,11 @@
 // --instr-atstart=no; see callgrind_segmentation.sh). No OpenCV videoio here.
 #include <valgrind/callgrind.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <opencv2/core.hpp>
 #include <opencv2/core/utility.hpp>
 #include <string>
 #include <vector>
@@ -41,16 +43,39 @@ int measure(const std::string& path, bool mog2, int frames) {
   const int w = seg.processing_width(), h = seg.processing_height();
   const int in_w = info.width, in_h = info.height;
   const int warmup = static_cast<int>(2.0 * info.fps);
-  LumaDownsampler downsampler;
-  if (!downsampler.configure(in_w, in_h, w, h).is_ok()) return 1;
-  std::vector<std::vector<std::uint8_t>> input, small;
+  const int cw = (in_w + 1) / 2, ch = (in_h + 1) / 2;
+  // MOG2 gets what ours works on: the reduced luma and chroma, as one
+  // 3-channel image made before the measured region.
+  LumaDownsampler downsampler, chroma_downsampler;
+  if (!downsampler.configure(in_w, in_h, w, h).is_ok() ||
+      !chroma_downsampler.configure(cw, ch, w, h, true).is_ok())
+    return 1;
+  std::vector<std::vector<std::uint8_t>> input;
+  std::vector<cv::Mat> small;
+  bool colour = true;
   for (int i = 0; i < warmup + frames; ++i) {
     Frame frame;
     if (!reader.next(frame).is_ok()) break;
-    const ConstGrayView& luma = frame.luma;
-    auto& in = input.emplace_back(luma.data, luma.data + static_cast<std::size_t>(in_w) * in_h);
-    auto& s = small.emplace_back(static_cast<std::size_t>(w) * h);
-    downsampler.run({in.data(), in_w, in_h, in_w}, {s.data(), w, h, w});
+    colour = colour && !frame.u.empty();
+    const std::size_t luma_bytes = static_cast<std::size_t>(in_w) * in_h;
+    const std::size_t chroma_bytes = static_cast<std::size_t>(cw) * ch;
+    auto& in = input.emplace_back(luma_bytes + 2 * chroma_bytes);
+    std::copy_n(frame.luma.data, luma_bytes, in.data());
+    if (colour) {
+      std::copy_n(frame.u.data, chroma_bytes, in.data() + luma_bytes);
+      std::copy_n(frame.v.data, chroma_bytes, in.data() + luma_bytes + chroma_bytes);
+    }
+    cv::Mat planes[3] = {cv::Mat(h, w, CV_8UC1), cv::Mat(h, w, CV_8UC1), cv::Mat(h, w, CV_8UC1)};
+    downsampler.run({in.data(), in_w, in_h, in_w}, {planes[0].ptr<std::uint8_t>(), w, h, w});
+    if (colour) {
+      chroma_downsampler.run({in.data() + luma_bytes, cw, ch, cw},
+                             {planes[1].ptr<std::uint8_t>(), w, h, w});
+      chroma_downsampler.run({in.data() + luma_bytes + chroma_bytes, cw, ch, cw},
+                             {planes[2].ptr<std::uint8_t>(), w, h, w});
+      cv::merge(planes, 3, small.emplace_back());
+    } else {
+      small.push_back(planes[0]);
+    }
   }
   const int total = static_cast<int>(input.size());
   if (total <= warmup) {
@@ -58,19 +83,26 @@ int measure(const std::string& path, bool mog2, int frames) {
                  total);
     return 1;
   }
+  const std::size_t luma_bytes = static_cast<std::size_t>(in_w) * in_h;
+  const std::size_t chroma_bytes = static_cast<std::size_t>(cw) * ch;
   for (int i = 0; i < total; ++i) {
     if (i == warmup) CALLGRIND_START_INSTRUMENTATION;
     const auto k = static_cast<std::size_t>(i);
+    const std::uint8_t* p = input[k].data();
+    const ConstGrayView luma{p, in_w, in_h, in_w};
+    const ConstYuvView yuv = colour ? ConstYuvView(luma, {p + luma_bytes, cw, ch, cw},
+                                                   {p + luma_bytes + chroma_bytes, cw, ch, cw})
+                                    : ConstYuvView(luma);
     if (mog2) {
-      both.feed_mog2(ConstGrayView{small[k].data(), w, h, w});
-    } else if (!seg.process({input[k].data(), in_w, in_h, in_w}).is_ok()) {
+      both.apply_mog2(small[k]);
+    } else if (!seg.process(yuv).is_ok()) {
       std::fprintf(stderr, "stridecam-bench-segmentation-cg: frame %d failed\n", i);
       return 1;
     }
   }
   CALLGRIND_STOP_INSTRUMENTATION;
-  std::printf("callgrind_frames=%d size=%dx%d who=%s\n", total - warmup, w, h,
-              mog2 ? "mog2" : "ours");
+  std::printf("callgrind_frames=%d size=%dx%d who=%s input=%s\n", total - warmup, w, h,
+              mog2 ? "mog2" : "ours", colour ? "yuv" : "luma");
   return 0;
 }
 

@@ -1,6 +1,5 @@
 // One scenario through both segmenters: synthetic (rendered in memory), a
 // generated clip directory, or the real outdoor clip.
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -18,20 +17,6 @@ SegmenterConfig config_for(double fps) {
   SegmenterConfig c;
   c.frame_rate_hz = static_cast<float>(fps);
   c.learning_s = kLearningS;
-  // TUNING ONLY (not kept): overrides from the environment.
-  if (const char* e = std::getenv("SEG_CHROMA_MIN"))
-    c.chroma_min_limit = static_cast<float>(std::atof(e));
-  if (const char* e = std::getenv("SEG_CHROMA_FLOOR"))
-    c.chroma_noise_floor_per_level = static_cast<float>(std::atof(e));
-  if (const char* e = std::getenv("SEG_CHROMA_SIGMAS"))
-    c.chroma_match_sigmas = static_cast<float>(std::atof(e));
-  if (const char* e = std::getenv("SEG_FLOOR"))
-    c.noise_floor_per_level = static_cast<float>(std::atof(e));
-  if (const char* e = std::getenv("SEG_CHROMA")) c.use_chroma = std::atoi(e) != 0;
-  if (const char* e = std::getenv("SEG_SHADOW_MIN"))
-    c.shadow_ratio_min = static_cast<float>(std::atof(e));
-  if (const char* e = std::getenv("SEG_CAP"))
-    c.noise_floor_max_luma = c.chroma_noise_floor_max = static_cast<float>(std::atof(e));
   return c;
 }
 

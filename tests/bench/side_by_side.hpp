@@ -35,6 +35,8 @@ class SideBySide {
   // MOG2 alone on what our segmenter saw: its reduced luma and, when the
   // frame had colour, its reduced chroma (MOG2 then models Y, U, V).
   void feed_mog2(ConstGrayView luma, ConstGrayView u = {}, ConstGrayView v = {});
+  // MOG2 on an image already prepared (1 or 3 channels at the processing size).
+  void apply_mog2(const cv::Mat& image) { mog2_->apply(image, mog2_foreground_); }
 
  private:
   Segmenter segmenter_;

@@ -1,4 +1,5 @@
 // stridecam-synth: thin command line over the stridecam_synth library.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -17,7 +18,7 @@ constexpr const char* kUsage = R"(usage: stridecam-synth --scenario NAME --out D
        stridecam-synth --scenario list
        stridecam-synth --validate [--data DIR]
        stridecam-synth --scenario NAME --contact-sheet FILE.png [options]
-       stridecam-synth --set dev|holdout --out DIR [--only CLIP]
+       stridecam-synth --set dev|holdout --out DIR [--only CLIP] [--encoding NAME]
        stridecam-synth --set dev|holdout --contact-sheet FILE.png
        stridecam-synth --set dev|holdout --list
 
@@ -41,7 +42,9 @@ summary.json (contract formats), joints.csv and scene.json.
   --export-motion CSV write the prepared 2D motion in the --motion CSV format
   --validate          print the truth-vs-dataset validation figures
   --set NAME          the randomised domain's fixed sets (README): renders each
-                      clip into DIR/<clip> (cached by seed), or its contact sheet
+                      clip into DIR/<clip> (cached by seed), or its contact sheet;
+                      --encoding raw|mjpeg|h264-crf18|h264-crf23|h264-crf28 renders the
+                      same clips (same seeds, same pictures) in that encoding instead
 realism switches:
   --empty-seconds S   empty treadmill at the start (default 2)
   --noise SIGMA       sensor noise in grey levels (0 = off)
@@ -129,7 +132,7 @@ int validate(const std::filesystem::path& data) {
 }
 
 int run_set(int argc, char** argv) {
-  std::string name, only;
+  std::string name, only, encoding;
   std::filesystem::path out, sheet;
   bool list = false;
   for (int i = 1; i < argc; ++i) {
@@ -147,6 +150,8 @@ int run_set(int argc, char** argv) {
       out = v;
     else if (a == "--only")
       only = v;
+    else if (a == "--encoding")
+      encoding = v;
     else if (a == "--contact-sheet")
       sheet = v;
     else
@@ -154,6 +159,17 @@ int run_set(int argc, char** argv) {
   }
   auto set = synth::domain_set(name);
   if (!set) return usage_error("unknown set", name.c_str());
+  if (!encoding.empty()) {
+    const synth::Encoding all[] = {synth::Encoding::kRaw, synth::Encoding::kMjpeg,
+                                   synth::Encoding::kH264Crf18, synth::Encoding::kH264Crf23,
+                                   synth::Encoding::kH264Crf28};
+    const synth::Encoding* e = std::find_if(std::begin(all), std::end(all), [&](synth::Encoding x) {
+      return encoding == synth::encoding_name(x);
+    });
+    if (e == std::end(all)) return usage_error("unknown encoding", encoding.c_str());
+    for (synth::DomainClip& c : set.value())
+      c.options.look.encoding = *e;
+  }
   if (list) {
     for (const synth::DomainClip& c : set.value()) {
       const synth::ClipOptions& o = c.options;

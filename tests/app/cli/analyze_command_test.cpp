@@ -238,7 +238,7 @@ TEST(Analyze, AFacingTheVideoContradictsIsWarnedAboutAndNoted) {
 // Real footage (Sports2D's demo clip, ../shared/data/video): a runner passing
 // an outdoor fence, in view from the first frame, out of it for the last 12.
 // The background comes from the whole clip, she is tracked, and the summary
-// says it is not a treadmill and reports her one whole step.
+// says it is not a treadmill and reports her one whole step (or stride).
 TEST(Analyze, RunsToCompletionOnTheRealOutdoorClip) {
   const std::string video =
       std::string(STRIDECAM_SHARED_DIR) + "/data/video/running-side-outdoor.mp4";
@@ -258,7 +258,11 @@ TEST(Analyze, RunsToCompletionOnTheRealOutdoorClip) {
   EXPECT_NE(summary.find("\"treadmill\": false"), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"stride_length_m\": null"), std::string::npos);
   EXPECT_NE(summary.find("\"belt_speed_mps\": null"), std::string::npos);
-  EXPECT_NE(summary.find("\"steps\": "), std::string::npos);
+  // 35 frames (1.2 s) hold one whole step, or a whole stride when both
+  // strikes fall inside them: either is reported, never nothing.
+  EXPECT_TRUE(summary.find("\"steps\": ") != std::string::npos ||
+              summary.find("\"strides\": 1,") != std::string::npos)
+      << summary;
   EXPECT_NE(summary.find("at 30 fps, below the 60 fps"), std::string::npos);
   for (const char* file : {"events.csv", "report.html", "body_model.txt"})
     EXPECT_TRUE(fs::exists(dir + "/out/" + file)) << file;

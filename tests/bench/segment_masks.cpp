@@ -1,0 +1,68 @@
+// stridecam-segment-masks: our segmenter over a y4m clip, printing a digest of
+// every silhouette, so two builds (host and arm64 under qemu) can be held
+// equal mask for mask. No OpenCV: it builds for the board's target too.
+//
+//   stridecam-segment-masks VIDEO.y4m [--frames N]
+//   -> one line per tracked frame "frame digest area", then "total digest frames"
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "algo/segment/segmenter.hpp"
+#include "drivers/camera/y4m_file_source.hpp"
+
+namespace {
+
+// FNV-1a over bytes.
+std::uint64_t fnv1a(std::uint64_t h, const std::uint8_t* p, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i)
+    h = (h ^ p[i]) * 1099511628211ULL;
+  return h;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fputs("usage: stridecam-segment-masks VIDEO.y4m [--frames N]\n", stderr);
+    return 2;
+  }
+  long limit = -1;
+  if (argc == 4 && std::strcmp(argv[2], "--frames") == 0) limit = std::atol(argv[3]);
+  auto opened = stridecam::Y4mFileSource::open(argv[1]);
+  if (!opened) {
+    std::fprintf(stderr, "stridecam-segment-masks: %.*s\n",
+                 static_cast<int>(opened.status().message().size()),
+                 opened.status().message().data());
+    return 1;
+  }
+  stridecam::Y4mFileSource& source = *opened.value();
+  stridecam::SegmenterConfig config;
+  config.frame_rate_hz = static_cast<float>(source.info().fps);
+  config.learning_s = 1.5F;  // the generator's clips start with 2 s of empty treadmill
+  stridecam::Segmenter segmenter;
+  if (!segmenter.configure(config, source.info().width, source.info().height)) return 1;
+  std::uint64_t total = 1469598103934665603ULL;
+  long frames = 0;
+  stridecam::Frame frame;
+  while ((limit < 0 || frames < limit) && source.next(frame).is_ok()) {
+    auto r = segmenter.process(frame.yuv());
+    if (!r) {
+      std::fprintf(stderr, "stridecam-segment-masks: %.*s\n",
+                   static_cast<int>(r.status().message().size()), r.status().message().data());
+      return 1;
+    }
+    ++frames;
+    if (r->phase != stridecam::SegmentationPhase::kTracking) continue;
+    std::uint64_t h = 1469598103934665603ULL;
+    const stridecam::ConstGrayView s = r->silhouette;
+    for (int y = 0; y < s.height; ++y)
+      h = fnv1a(h, s.row(y), static_cast<std::size_t>(s.width));
+    total = fnv1a(total, reinterpret_cast<const std::uint8_t*>(&h), sizeof h);
+    std::printf("%lld %016llx %d\n", static_cast<long long>(r->frame_index),
+                static_cast<unsigned long long>(h), r->runner_area_px);
+  }
+  std::printf("total %016llx %ld\n", static_cast<unsigned long long>(total), frames);
+  return 0;
+}
