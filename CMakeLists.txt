@@ -29,6 +29,11 @@ set(STRIDECAM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "shared/ f
 add_library(stridecam_build_flags INTERFACE)
 target_compile_options(stridecam_build_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                                                        -Wconversion -Wno-sign-conversion)
+# No fused multiply-add by the compiler's choice: GCC fuses a * b + c on
+# arm64 and not on x86-64-v2, so a float fit (the segmenter's brightness, its
+# noise levels) rounded differently and the arm64 build's masks drifted from
+# the host's by a pixel. Written-out fmas (NEON intrinsics) are unaffected.
+target_compile_options(stridecam_build_flags INTERFACE -ffp-contract=off)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   # 128-bit vectors like NEON: SIMDe maps NEON onto SSE4.2.
   target_compile_options(stridecam_build_flags INTERFACE -march=x86-64-v2)

@@ -129,6 +129,33 @@ bool Tracker::silhouette_plausible() const {
   return true;
 }
 
+// A generated model lost for config_.regenerate_after_s is dropped and made
+// again from the next silhouette shaped like a runner: a first fit on a bad
+// silhouette (a shadow, an encoder artefact, a runner half found) must not
+// leave every later frame refused. A model given by the caller is kept.
+void Tracker::forget_a_model_that_fits_nothing(std::int64_t index) {
+  if (model_given_ || state_ != TrackState::kLost || !(config_.regenerate_after_s > 0)) return;
+  const auto stuck_frames = static_cast<std::int64_t>(config_.regenerate_after_s * config_.fps);
+  if (index - lost_since_ < std::max<std::int64_t>(1, stuck_frames)) return;
+  state_ = TrackState::kNoModel;
+  history_ = 0;
+  reference_area_px_ = 0;
+  typical_mismatch_ = -1;
+  typical_deficit_px_ = -1;
+  calibrated_ = false;
+  kept_ = 0;
+  tracked_since_model_ = 0;
+  identity_.reset();
+}
+
+bool Tracker::shaped_like_a_runner() const {
+  const SilhouetteStats& s = cost_.silhouette_stats();
+  const auto height = static_cast<float>(s.rows.last - s.rows.first + 1);
+  const auto width = static_cast<float>(s.x_last - s.x_first + 1);
+  return height >= config_.min_generation_height_fraction * static_cast<float>(config_.height_px) &&
+         height > config_.min_generation_aspect * width;
+}
+
 SearchWindow Tracker::window_for(const BodyPose& centre) const {
   const float rate = 120.0F / config_.fps;
   const float gain = config_.velocity_window_gain;
@@ -272,9 +299,10 @@ void Tracker::load_silhouette(const SilhouetteFrame& frame) {
 // This frame's pose as the state says: a new model, a tracked frame, or now
 // and then while lost a new acquisition. False: no pose this frame.
 bool Tracker::register_frame(std::int64_t index, BodyPose* pose) {
+  forget_a_model_that_fits_nothing(index);
   if (!silhouette_plausible()) return false;  // nothing to register
   if (state_ == TrackState::kNoModel) {
-    if (!generate_model()) return false;
+    if (!shaped_like_a_runner() || !generate_model()) return false;
     *pose = previous_;
     reference_area_px_ = static_cast<float>(cost_.silhouette_stats().area_px);
     return true;

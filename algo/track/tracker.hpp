@@ -102,6 +102,8 @@ class Tracker {
   bool register_frame(std::int64_t index, BodyPose* pose);
   void keep_pose(float fraction, ConstGrayView luma, BodyPose* pose);
   bool silhouette_plausible() const;
+  bool shaped_like_a_runner() const;  // fit to generate a model from
+  void forget_a_model_that_fits_nothing(std::int64_t index);
   void update_floor();
   void apply_floor();
   // Model generation's best screened candidate so far.

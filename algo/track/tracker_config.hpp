@@ -124,6 +124,15 @@ struct TrackerConfig {
   float mismatch_rise = 0.2F;
   float min_area_ratio = 0.55F;
   float max_area_ratio = 1.6F;
+  // A model is generated only from a silhouette shaped like a runner: at
+  // least this fraction of the frame's height, and taller than
+  // `min_generation_aspect` x its width. A speck of encoder noise in the
+  // empty lead-in, taken for the runner, made a 17 px model that fitted no
+  // later frame (and whose area made every real silhouette "implausible").
+  float min_generation_height_fraction = 0.2F;
+  float min_generation_aspect = 0.8F;
+  // A generated model lost this long (seconds) is dropped and generated again.
+  float regenerate_after_s = 0.5F;
   // While lost, try to re-acquire every this many frames (acquisition is
   // ~50x a tracking frame).
   int reacquire_interval_frames = 6;
