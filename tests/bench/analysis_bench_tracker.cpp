@@ -15,9 +15,9 @@ Result<TrackedClip> track_clip(const std::filesystem::path& dir, double fps, int
   FrameTracking tracking;
   STRIDECAM_RETURN_IF_ERROR(tracking.configure(AnalyzeOptions{}, width, height, fps, tracker_seed));
   TrackedClip out;
-  ConstGrayView luma;
-  while (tracking::next_luma(*video.value(), &luma))
-    STRIDECAM_RETURN_IF_ERROR(tracking.process(luma, out.frames));
+  ConstYuvView frame;
+  while (tracking::next_frame(*video.value(), &frame))
+    STRIDECAM_RETURN_IF_ERROR(tracking.process(frame, out.frames));
   out.facing = tracking.facing();
   return out;
 }

@@ -76,9 +76,10 @@ namespace {}  // namespace
 
 // The two measured steps, out of line and outside the anonymous namespace so
 // callgrind_tracking.sh can attribute instructions to them by name.
-[[gnu::noinline]] void tracking_segment_step(Pipeline& p, ConstGrayView luma,
+[[gnu::noinline]] void tracking_segment_step(Pipeline& p, ConstYuvView frame,
                                              ConstGrayView truth_mask, bool truth_input,
                                              int factor) {
+  const ConstGrayView& luma = frame.y;
   p.have_frame = false;
   if (truth_input) {
     const int w = luma.width / factor;
@@ -91,7 +92,7 @@ namespace {}  // namespace
     p.have_frame = true;
     return;
   }
-  Result<SegmentationFrame> r = p.segmenter.process(luma);
+  Result<SegmentationFrame> r = p.segmenter.process(frame);
   if (r.is_ok() && r->phase == SegmentationPhase::kTracking) {
     p.frame = {r->silhouette, r->luma, r->silhouette_bits};
     p.have_frame = true;
@@ -180,10 +181,10 @@ Status run_clip(const std::string& name, const std::filesystem::path& dir, const
   double seg_ns = 0;
   double reg_ns = 0;
   int timed = 0;
-  ConstGrayView luma;
+  ConstYuvView luma;
   ConstGrayView mask;
   for (std::size_t f = 0;
-       f < truth.size() && next_luma(*video.value(), &luma) && next_luma(*masks.value(), &mask);
+       f < truth.size() && next_frame(*video.value(), &luma) && next_luma(*masks.value(), &mask);
        ++f) {
     // Under callgrind: no clock reads (valgrind cannot run the vDSO's rdtscp),
     // and instructions are counted from the runner's first frame on.

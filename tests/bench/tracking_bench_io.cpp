@@ -14,6 +14,13 @@ bool next_luma(FrameSource& source, ConstGrayView* luma) {
   return true;
 }
 
+bool next_frame(FrameSource& source, ConstYuvView* out) {
+  Frame frame;
+  if (!source.next(frame).is_ok()) return false;
+  *out = frame.yuv();
+  return true;
+}
+
 Status read_angles_csv(const std::filesystem::path& file, std::vector<AngleRow>* rows) {
   std::ifstream in(file);
   if (!in) return Status::error(StatusCode::kNotFound, "cannot open %s", file.c_str());

@@ -18,6 +18,8 @@ namespace stridecam::bench::tracking {
 // The next frame's Y plane from a clip's .y4m; false at its end (or on a
 // corrupt frame, which ends the clip as the benchmarks read it).
 bool next_luma(FrameSource& source, ConstGrayView* luma);
+// The same with its chroma (empty for a luma-only clip): what the product sees.
+bool next_frame(FrameSource& source, ConstYuvView* frame);
 
 // One row of angles.csv: valid flag and the 14 angle columns in file order
 // (trunk, pelvis, r_thigh, l_thigh, r_shank, l_shank, r_foot, l_foot, r_hip,

@@ -431,5 +431,60 @@ TEST(Tracker, RejectsWrongSizes) {
             StatusCode::kInvalidArgument);
 }
 
+
+// A copy of `view` with the rows from `first_cleared` down cleared.
+std::vector<std::uint8_t> cut_below(ConstGrayView view, int first_cleared) {
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(view.width) * view.height, 0);
+  for (int y = 0; y < std::min(first_cleared, view.height); ++y)
+    std::copy(view.row(y), view.row(y) + view.width, out.begin() + std::ptrdiff_t{y} * view.width);
+  return out;
+}
+
+// A speck (an encoder's blotch in the empty lead-in) is not taken for the
+// runner: no model is made from it, and the runner is tracked when she comes.
+TEST(Tracker, ASpeckInTheLeadInIsNotTakenForTheRunner) {
+  Renderer renderer(truth_model(Facing::kRight));
+  Tracker tracker;
+  ASSERT_TRUE(tracker.configure(config_for(FacingChoice::kRight)).is_ok());
+  std::vector<std::uint8_t> speck(static_cast<std::size_t>(kWidth) * kHeight, 0);
+  for (int y = 100; y < 112; ++y)
+    for (int x = 60; x < 76; ++x)
+      speck[static_cast<std::size_t>(y * kWidth + x)] = 255;
+  for (int f = 0; f < 20; ++f) {
+    Result<PoseEstimate> r = tracker.track({{speck.data(), kWidth, kHeight, kWidth}, {}});
+    ASSERT_TRUE(r.is_ok());
+    EXPECT_FALSE(r->valid);
+  }
+  EXPECT_FALSE(tracker.has_model());
+  const Errors e = track_cycle(tracker, renderer, Facing::kRight, 60);
+  EXPECT_GE(e.valid, 55);
+  EXPECT_LT(e.thigh_shank_rms_deg, 5.0F);
+}
+
+// A model made on a runner half found (the legs missing) fits no later frame;
+// after regenerate_after_s lost it is made again, and the runner is tracked.
+TEST(Tracker, AModelMadeOnAHalfFoundRunnerIsMadeAgain) {
+  Renderer renderer(truth_model(Facing::kRight));
+  Tracker tracker;
+  TrackerConfig config = config_for(FacingChoice::kRight);
+  ASSERT_TRUE(tracker.configure(config).is_ok());
+  // The first frames: only the body down to the hips.
+  int top = kHeight, bottom = 0;
+  const ConstGrayView full = renderer.render(cycle_pose(0.0F, Facing::kRight));
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x)
+      if (full.at(x, y)) top = std::min(top, y), bottom = std::max(bottom, y);
+  const std::vector<std::uint8_t> half = cut_below(full, top + (bottom - top) * 11 / 20);
+  for (int f = 0; f < 3; ++f)
+    ASSERT_TRUE(tracker.track({{half.data(), kWidth, kHeight, kWidth}, {}}).is_ok());
+  ASSERT_TRUE(tracker.has_model());
+  // Then the whole runner: refused at first, then tracked with a new model.
+  const int regenerate = static_cast<int>(config.regenerate_after_s * config.fps);
+  track_cycle(tracker, renderer, Facing::kRight, regenerate + 2 * config.reacquire_interval_frames);
+  const Errors e = track_cycle(tracker, renderer, Facing::kRight, 60);
+  EXPECT_GE(e.valid, 55);
+  EXPECT_LT(e.thigh_shank_rms_deg, 5.0F);
+}
+
 }  // namespace
 }  // namespace stridecam
