@@ -1,7 +1,9 @@
-// The runner's silhouette from the camera's luma, frame by frame: reduce to
-// the processing size, classify against the background mixture, clean up on
-// bit-packed masks, keep the runner's blob, fill its holes, and derive the
-// maps the pose registration needs. All memory is sized in configure();
+// The runner's silhouette from the camera's frames (luma, and its 4:2:0
+// colour when the source has it), frame by frame: reduce to the processing
+// size, classify against the background mixture and the colour model, drop
+// the encoder's noise and the runner's shadow, clean up on bit-packed masks,
+// keep the runner's blob, fill its holes, and derive the maps the pose
+// registration needs (docs/design/segmentation.md). All memory is sized in configure();
 // process() never allocates.
 //
 //   Segmenter seg;

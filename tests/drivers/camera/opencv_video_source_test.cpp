@@ -8,18 +8,14 @@
 #include <opencv2/videoio.hpp>
 
 #include "drivers/camera/bgr_chroma.hpp"
+#include "tests/support/bt601_chroma.hpp"
 #include "tests/support/run_command.hpp"
 
 namespace stridecam {
 namespace {
 
-// BT.601 studio-range chroma of one colour, as COLOR_BGR2YUV_I420 rounds it.
-int cb_of(int b, int g, int r) {
-  return ((-38 * r - 74 * g + 112 * b + 128) >> 8) + 128;
-}
-int cr_of(int b, int g, int r) {
-  return ((112 * r - 94 * g - 18 * b + 128) >> 8) + 128;
-}
+using testing::cb_of;
+using testing::cr_of;
 
 // Left half one colour, right half another; the colours change per frame.
 cv::Mat two_colour_frame(int width, int height, const cv::Scalar& left, const cv::Scalar& right) {
