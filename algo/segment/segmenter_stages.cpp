@@ -214,7 +214,9 @@ void Segmenter::add_colour() {
 // something plain in front of it). A sole is darker than any shadow's ratio,
 // or has a colour of its own, and stays.
 void Segmenter::clear_colourless_shadow() {
-  if (!frame_has_chroma_ || !chroma_.learned() || !config_.suppress_shadows) return;
+  if (!frame_has_chroma_ || !chroma_.learned() || !config_.suppress_shadows ||
+      !config_.colour_shadow_test)
+    return;
   const int y0 = std::max(0, shadow_rim_begin_), y1 = std::min(height_, shadow_row_end_);
   const int colourless = static_cast<int>(2.0F * config_.chroma_min_limit);  // half-levels
   const float lo = config_.shadow_ratio_min, hi = config_.shadow_ratio_max;
