@@ -431,7 +431,6 @@ TEST(Tracker, RejectsWrongSizes) {
             StatusCode::kInvalidArgument);
 }
 
-
 // A copy of `view` with the rows from `first_cleared` down cleared.
 std::vector<std::uint8_t> cut_below(ConstGrayView view, int first_cleared) {
   std::vector<std::uint8_t> out(static_cast<std::size_t>(view.width) * view.height, 0);
