@@ -65,8 +65,6 @@ class ChromaModel {
   void classify(std::size_t from, std::size_t count, const std::uint8_t* u, const std::uint8_t* v,
                 const std::uint8_t* gate, const std::uint8_t* floor, int rate_multiplier,
                 std::uint8_t* foreground, std::uint8_t* contrast);
-  std::span<const std::int16_t> mean_u() const { return mean_u_; }
-  std::span<const std::int16_t> limit() const { return limit_; }
 
  private:
   ChromaParams params_;

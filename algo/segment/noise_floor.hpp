@@ -52,9 +52,6 @@ class BlockNoise {
               int frames = 1);
   // The floor of row y, one byte per pixel, into `out` (width bytes).
   void floor_row(int y, std::uint8_t* out) const;
-  float level(int bx, int by) const {
-    return level_[static_cast<std::size_t>(by * blocks_x_ + bx)];
-  }
 
  private:
   int width_ = 0, height_ = 0, blocks_x_ = 0, blocks_y_ = 0;

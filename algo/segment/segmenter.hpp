@@ -132,7 +132,6 @@ class Segmenter {
   void estimate_brightness();
   void drop_encoder_noise();
   void add_colour();
-  void clear_colourless_shadow();
   void clear_outputs();
   BitMaskView bits(std::vector<std::uint64_t>& storage) const;
   GrayView plane(std::vector<std::uint8_t>& storage) const;

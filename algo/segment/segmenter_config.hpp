@@ -75,12 +75,6 @@ struct SegmenterConfig {
   // its learnt spread, chroma_min_limit levels, and chroma_noise_floor_per_level
   // x its block's encoder noise is runner, whatever its luma says.
   bool use_chroma = true;
-  // With colour, a colourless darkening in the shadow rows is shadow (see
-  // Segmenter::clear_colourless_shadow). Off: it took the generator's dark
-  // soles for shadow (nominal scenario: 13 of 57 gait events missed, contact
-  // time 20 % off, against 0 and 0.45 % without it), though it took dev's
-  // truth shadow pixels called runner from 12.6 % to 0.46 %.
-  bool colour_shadow_test = false;
   float chroma_min_limit = 8.0F;
   float chroma_match_sigmas = 3.0F;
   float chroma_noise_floor_per_level = 6.0F;

@@ -152,7 +152,6 @@ void Segmenter::track() {
   drop_encoder_noise();
   add_cues();
   add_colour();
-  clear_colourless_shadow();
   clean_up();
 
   select_runner(search_box_);
@@ -204,32 +203,6 @@ void Segmenter::add_colour() {
   }
   if (frame_index_ % 2 == 1)
     chroma_noise_.update(chroma_contrast_.data(), noise_, frames_since_runner_ == 0, 2);
-}
-
-// The shadow test with colour (Horprasert et al. 1999; Cucchiara et al.
-// 2003): in the rows where the runner's shadow falls (the band and its rim),
-// a foreground pixel darker than the background by a shadow's ratio whose
-// colour still matches it is shadow, whatever the luma test or the texture
-// cue said (a shadow dims the deck's edge, which the texture cue reads as
-// something plain in front of it). A sole is darker than any shadow's ratio,
-// or has a colour of its own, and stays.
-void Segmenter::clear_colourless_shadow() {
-  if (!frame_has_chroma_ || !chroma_.learned() || !config_.suppress_shadows ||
-      !config_.colour_shadow_test)
-    return;
-  const int y0 = std::max(0, shadow_rim_begin_), y1 = std::min(height_, shadow_row_end_);
-  const int colourless = static_cast<int>(2.0F * config_.chroma_min_limit);  // half-levels
-  const float lo = config_.shadow_ratio_min, hi = config_.shadow_ratio_max;
-  for (int y = y0; y < y1; ++y) {
-    const std::ptrdiff_t row = std::ptrdiff_t{y} * width_;
-    for (int x = 0; x < width_; ++x) {
-      const std::ptrdiff_t i = row + x;
-      if (raw_[i] == 0 || chroma_contrast_[i] > colourless) continue;
-      const float value = gain_ * static_cast<float>(model_input_[i]) + offset_;
-      const auto background = static_cast<float>(background_luma_[i]);
-      if (value >= lo * background && value <= hi * background) raw_[i] = 0;
-    }
-  }
 }
 
 void Segmenter::clean_up() {
