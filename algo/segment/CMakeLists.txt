@@ -5,7 +5,6 @@ add_library(stridecam_segment STATIC
   blob_labeller.cpp
   chroma_model.cpp
   cue_kernels.cpp
-  distance_transform.cpp
   luma_downsampler.cpp
   mask_kernels.cpp
   noise_floor.cpp

@@ -49,7 +49,6 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
   STRIDECAM_RETURN_IF_ERROR(downsampler_.configure(input_width, input_height, width_, height_));
   STRIDECAM_RETURN_IF_ERROR(model_.configure(config, width_, height_));
   STRIDECAM_RETURN_IF_ERROR(labeller_.configure(width_, height_));
-  STRIDECAM_RETURN_IF_ERROR(distance_.configure(width_, height_));
   // Contrast units are half-levels.
   const auto cap = [](float levels) {
     return static_cast<int>(std::clamp(std::lround(2.0F * levels), 0L, 255L));
@@ -72,8 +71,7 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
   frame_edges_.assign(static_cast<std::size_t>(width_), 0);
   cue_row_.assign(static_cast<std::size_t>(width_), 0);
   rim_scratch_.assign(4 * static_cast<std::size_t>(width_) + 4, 0);
-  for (auto* p : {&luma_, &model_input_, &previous_luma_, &raw_, &silhouette_, &sobel_, &edges_,
-                  &distance_px_, &contrast_, &background_luma_, &background_edges_, &brighter_,
+  for (auto* p : {&luma_, &model_input_, &previous_luma_, &raw_, &silhouette_, &contrast_, &background_luma_, &background_edges_, &brighter_,
                   &chroma_u_, &chroma_v_, &chroma_contrast_}) {
     p->assign(pixels, 0);
   }
@@ -87,7 +85,7 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
   for (auto* v : {&fit_reference_, &fit_keep_})
     v->assign(reference_.size(), 0);
   const std::size_t words = BitMaskView::words_for(width_, height_);
-  for (auto* p : {&raw_bits_, &clean_bits_, &silhouette_bits_, &edge_bits_, &scratch_bits_}) {
+  for (auto* p : {&raw_bits_, &clean_bits_, &silhouette_bits_, &scratch_bits_}) {
     p->assign(words, 0);
   }
   frame_box_ = {0, 0, width_, height_};
@@ -266,10 +264,7 @@ void Segmenter::clear_outputs() {
   std::fill(gate_.begin(), gate_.end(), kGateOpen);
   drawn_box_ = gated_box_ = {};
   std::fill(silhouette_.begin(), silhouette_.end(), 0);
-  std::fill(edges_.begin(), edges_.end(), 0);
-  std::fill(distance_px_.begin(), distance_px_.end(), 255);
   std::fill(silhouette_bits_.begin(), silhouette_bits_.end(), 0U);
-  std::fill(edge_bits_.begin(), edge_bits_.end(), 0U);
   runner_area_px_ = 0;
   runner_box_ = {};
   search_box_ = configured_roi_;
@@ -294,9 +289,6 @@ SegmentationFrame Segmenter::make_frame() {
   f.raw_foreground = plane(raw_);
   f.silhouette = plane(silhouette_);
   f.silhouette_bits = bits(silhouette_bits_);
-  f.edges = plane(edges_);
-  f.edge_bits = bits(edge_bits_);
-  f.edge_distance_px = plane(distance_px_);
   return f;
 }
 

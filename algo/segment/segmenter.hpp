@@ -25,7 +25,6 @@
 #include "algo/segment/background_model.hpp"
 #include "algo/segment/blob_labeller.hpp"
 #include "algo/segment/chroma_model.hpp"
-#include "algo/segment/distance_transform.hpp"
 #include "algo/segment/luma_downsampler.hpp"
 #include "algo/segment/noise_floor.hpp"
 #include "algo/segment/segmenter_config.hpp"
@@ -57,11 +56,6 @@ struct SegmentationFrame {
   ConstGrayView raw_foreground;      // the model's classification before clean-up (0/255)
   ConstGrayView silhouette;          // 0/255
   BitMaskView silhouette_bits;
-  ConstGrayView edges;  // Sobel edge of the silhouette, inner boundary (0/255)
-  BitMaskView edge_bits;
-  // Chamfer distance to the nearest edge in pixels; 255 = far, or outside the
-  // runner's box grown by 16 px (the only place a pose search looks).
-  ConstGrayView edge_distance_px;
 };
 
 class Segmenter {
@@ -124,7 +118,7 @@ class Segmenter {
   std::size_t emptiest_background_sample() const;
   void select_runner(const PixelBox& search);
   void fill_holes();
-  void derive_maps();
+  void unpack_silhouette();
   void prepare_gate();
   void take_brightness_reference();
   void track_runner_zone();
@@ -149,7 +143,6 @@ class Segmenter {
   LumaDownsampler downsampler_;
   BackgroundModel model_;
   BlobLabeller labeller_;
-  DistanceTransform distance_;
   BlockNoise noise_;
   // Colour: the reduced chroma planes, the model, its noise and contrast.
   LumaDownsampler chroma_downsampler_;
@@ -162,9 +155,8 @@ class Segmenter {
   bool samples_have_chroma_ = true;
   std::vector<std::uint8_t> floor_row_;  // one row of the noise floor
 
-  std::vector<std::uint8_t> luma_, previous_luma_, gate_, raw_, silhouette_, sobel_, edges_,
-      distance_px_;
-  std::vector<std::uint64_t> raw_bits_, clean_bits_, silhouette_bits_, edge_bits_, scratch_bits_;
+  std::vector<std::uint8_t> luma_, previous_luma_, gate_, raw_, silhouette_;
+  std::vector<std::uint64_t> raw_bits_, clean_bits_, silhouette_bits_, scratch_bits_;
 
   // Brightness compensation: the learned background on a sparse grid.
   std::vector<std::uint8_t> reference_;

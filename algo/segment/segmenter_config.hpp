@@ -153,8 +153,6 @@ struct SegmenterConfig {
   // only where it already sees background (lighting), never new foreground.
   int frozen_margin_px = 2;
   int protect_margin_px = 6;
-
-  bool compute_distance = true;  // distance transform of the edge map
 };
 
 }  // namespace stridecam

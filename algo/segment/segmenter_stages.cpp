@@ -160,7 +160,7 @@ void Segmenter::track() {
   if (runner_found_) {
     track_runner_zone();
   }
-  derive_maps();
+  unpack_silhouette();
   prepare_gate();
 }
 
@@ -290,39 +290,22 @@ void Segmenter::fill_holes() {
   labeller_.paint_selected(silhouette);
 }
 
-void Segmenter::derive_maps() {
-  const BitMaskView silhouette = bits(silhouette_bits_), edge_bits = bits(edge_bits_);
-  // Only the box the last frame drew into can be non-zero.
+// The silhouette as bytes, for the tracker and the outputs.
+void Segmenter::unpack_silhouette() {
+  const BitMaskView silhouette = bits(silhouette_bits_);
+  // Only the rows the last frame drew into can be non-zero.
   for (int y = drawn_box_.y0; y < drawn_box_.y1; ++y) {
-    const std::ptrdiff_t row = std::ptrdiff_t{y} * width_ + drawn_box_.x0;
-    std::memset(silhouette_.data() + row, 0, static_cast<std::size_t>(drawn_box_.width()));
-    std::memset(edges_.data() + row, 0, static_cast<std::size_t>(drawn_box_.width()));
+    std::memset(silhouette_.data() + std::ptrdiff_t{y} * width_ + drawn_box_.x0, 0,
+                static_cast<std::size_t>(drawn_box_.width()));
   }
   drawn_box_ = {};
-  std::fill(edge_bits_.begin(), edge_bits_.end(), 0U);
-  if (runner_found_) {
-    // Everything outside the runner's box (and one pixel around it) is zero.
-    const PixelBox around = runner_box_.grown(1, 1).clipped(frame_box_);
-    for (int y = around.y0; y < around.y1; ++y) {
-      unpack_mask_row_neon(silhouette.row(y), width_,
-                           silhouette_.data() + std::ptrdiff_t{y} * width_);
-    }
-    drawn_box_ = {0, around.y0, width_, around.y1};  // whole rows were unpacked
-    const int x0 = std::max(1, around.x0) - 1, x1 = std::min(width_ - 1, around.x1) + 1;
-    for (int y = std::max(1, around.y0); y < std::min(height_ - 1, around.y1); ++y) {
-      const std::uint8_t* row = silhouette_.data() + std::ptrdiff_t{y} * width_ + x0;
-      std::uint8_t* sobel = sobel_.data() + std::ptrdiff_t{y} * width_ + x0;
-      std::uint8_t* edge = edges_.data() + std::ptrdiff_t{y} * width_;
-      sobel_row_neon(row - width_, row, row + width_, x1 - x0, sobel);
-      and_bytes_neon(sobel, row, x1 - x0, edge + x0);
-      pack_mask_row_neon(edge, width_, edge_bits.row(y), words_per_row_);
-    }
+  if (!runner_found_) return;
+  // Everything outside the runner's box is zero.
+  const PixelBox around = runner_box_.clipped(frame_box_);
+  for (int y = around.y0; y < around.y1; ++y) {
+    unpack_mask_row_neon(silhouette.row(y), width_, silhouette_.data() + std::ptrdiff_t{y} * width_);
   }
-  if (config_.compute_distance) {
-    const PixelBox box =
-        runner_found_ ? runner_box_.grown(kDistanceMarginPx, kDistanceMarginPx) : PixelBox{};
-    distance_.run(plane(edges_), box, plane(distance_px_));
-  }
+  drawn_box_ = {0, around.y0, width_, around.y1};  // whole rows were unpacked
 }
 
 void Segmenter::prepare_gate() {

@@ -16,9 +16,6 @@ inline constexpr int kColourLearningStride = 4;
 // spreads by at least this standard deviation, and keeps it within +-max.
 inline constexpr float kBrightnessMinSpread = 12.0F;
 inline constexpr float kBrightnessMaxOffset = 48.0F;
-// The distance map covers the runner's box grown by this much (and is 255
-// beyond): the pose search never strays further from the silhouette.
-inline constexpr int kDistanceMarginPx = 16;
 // The background's edge map is recomputed this many rows a frame (all of a
 // 180-row frame in 30 frames: quick beside the model's adaptation).
 inline constexpr int kBackgroundEdgeRowsPerFrame = 6;

@@ -77,8 +77,6 @@ Result<StepResult> SideBySide::step(ConstYuvView luma, ConstGrayView truth, Cons
     write_pgm("dump_luma.pgm", frame->luma);
     write_pgm("dump_raw.pgm", frame->raw_foreground);
     write_pgm("dump_silhouette.pgm", frame->silhouette);
-    write_pgm("dump_edges.pgm", frame->edges);
-    write_pgm("dump_distance.pgm", frame->edge_distance_px);
   }
   const auto mog2_start = std::chrono::steady_clock::now();
   feed_mog2(frame->luma, frame->chroma_u, frame->chroma_v);

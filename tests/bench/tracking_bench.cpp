@@ -159,7 +159,6 @@ Status run_clip(const std::string& name, const std::filesystem::path& dir, const
   auto pipeline = std::make_unique<Pipeline>();
   SegmenterConfig seg_config;
   seg_config.frame_rate_hz = static_cast<float>(scene.fps);
-  seg_config.compute_distance = false;  // the tracker does not use it
   STRIDECAM_RETURN_IF_ERROR(pipeline->segmenter.configure(seg_config, scene.width, scene.height));
   const int factor = scene.width / pipeline->segmenter.processing_width();
   TrackerConfig tc = o.tracker;

@@ -13,7 +13,6 @@
 #include "algo/segment/background_model.hpp"
 #include "algo/segment/chroma_model.hpp"
 #include "algo/segment/cue_kernels.hpp"
-#include "algo/segment/distance_transform.hpp"
 #include "algo/segment/luma_downsampler.hpp"
 #include "algo/segment/mask_kernels.hpp"
 #include "algo/segment/noise_floor.hpp"
@@ -168,32 +167,6 @@ TEST(SegmentKernels, UnpackVectorEqualsScalarAndInvertsPack) {
     unpack_mask_row_neon(words.data(), n, v.data());
     ASSERT_EQ(s, v) << "n=" << n;
     ASSERT_EQ(s, bytes) << "n=" << n;
-  }
-}
-
-TEST(SegmentKernels, SobelVectorEqualsScalar) {
-  expect_row_twins(5, sobel_row_scalar, sobel_row_neon, false);
-}
-
-TEST(SegmentKernels, SobelFindsAVerticalStepOnBothSides) {
-  std::vector<std::uint8_t> row(20, 0);
-  for (int x = 10; x < 20; ++x)
-    row[static_cast<std::size_t>(x)] = 255;
-  std::vector<std::uint8_t> out(20);
-  sobel_row_neon(row.data(), row.data(), row.data(), 20, out.data());
-  for (int x = 0; x < 20; ++x)
-    EXPECT_EQ(out[static_cast<std::size_t>(x)], (x == 9 || x == 10) ? 255 : 0) << x;
-}
-
-TEST(SegmentKernels, AndVectorEqualsScalar) {
-  std::mt19937 rng(6);
-  for (int n : kLengths) {
-    const auto a = random_bytes(rng, n, -1), b = random_bytes(rng, n, 50);
-    std::vector<std::uint8_t> s(a.size()), v(a.size());
-    and_bytes_scalar(a.data(), b.data(), n, s.data());
-    and_bytes_neon(a.data(), b.data(), n, v.data());
-    ASSERT_EQ(s, v);
-    ASSERT_EQ(s, v);
   }
 }
 
@@ -366,30 +339,6 @@ TEST(SegmentKernels, MeanToLumaVectorEqualsScalar) {
     mean_to_luma_row_neon(mean.data(), n, v.data());
     ASSERT_EQ(s, v) << "n=" << n;
     ASSERT_EQ(s[0], 255);
-  }
-}
-
-TEST(SegmentKernels, ChamferKernelsVectorEqualScalar) {
-  std::mt19937 rng(7);
-  std::uniform_int_distribution<int> dist(0, kChamferFar);
-  for (int n : kLengths) {
-    std::vector<std::uint16_t> nb(static_cast<std::size_t>(n)), row(nb.size());
-    for (auto& d : nb)
-      d = static_cast<std::uint16_t>(rng() % 4 == 0 ? kChamferFar : dist(rng) % 900);
-    for (auto& d : row)
-      d = static_cast<std::uint16_t>(rng() % 4 == 0 ? kChamferFar : dist(rng) % 900);
-    auto s = row, v = row;
-    chamfer_from_row_scalar(nb.data(), s.data(), n);
-    chamfer_from_row_neon(nb.data(), v.data(), n);
-    ASSERT_EQ(s, v) << "n=" << n;
-    std::vector<std::uint8_t> ps(row.size()), pv(row.size());
-    chamfer_to_pixels_row_scalar(row.data(), n, ps.data());
-    chamfer_to_pixels_row_neon(row.data(), n, pv.data());
-    ASSERT_EQ(ps, pv) << "n=" << n;
-    const auto edges = random_bytes(rng, n, 20);
-    chamfer_init_row_scalar(edges.data(), s.data(), n);
-    chamfer_init_row_neon(edges.data(), v.data(), n);
-    ASSERT_EQ(s, v) << "n=" << n;
   }
 }
 

@@ -10,7 +10,6 @@
 
 #include "algo/segment/bit_morphology.hpp"
 #include "algo/segment/blob_labeller.hpp"
-#include "algo/segment/distance_transform.hpp"
 #include "algo/segment/luma_downsampler.hpp"
 
 namespace stridecam {
@@ -146,35 +145,6 @@ TEST(BlobLabeller, FindsAHoleAsAClearBlobAwayFromTheEdge) {
   labeller.paint_selected(filled.view);
   EXPECT_EQ(filled.count(), 25);
   EXPECT_TRUE(filled.view.get(22, 22));
-}
-
-TEST(DistanceTransform, MatchesEuclideanDistanceWithinChamferError) {
-  const int w = 70, h = 50;
-  std::vector<std::uint8_t> edges(w * h, 0), dist(w * h, 0);
-  edges[20 * w + 30] = 255;
-  edges[40 * w + 60] = 255;
-  DistanceTransform dt;
-  ASSERT_TRUE(dt.configure(w, h).is_ok());
-  dt.run({edges.data(), w, h, w}, {0, 0, w, h}, {dist.data(), w, h, w});
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const double e = std::min(std::hypot(x - 30, y - 20), std::hypot(x - 60, y - 40));
-      ASSERT_NEAR(dist[y * w + x], e, 0.09 * e + 1.0) << x << "," << y;
-    }
-  EXPECT_EQ(dist[20 * w + 30], 0);
-}
-
-TEST(DistanceTransform, OutsideTheBoxIsFar) {
-  const int w = 40, h = 30;
-  std::vector<std::uint8_t> edges(w * h, 0), dist(w * h, 0);
-  edges[10 * w + 10] = 255;
-  DistanceTransform dt;
-  ASSERT_TRUE(dt.configure(w, h).is_ok());
-  dt.run({edges.data(), w, h, w}, {5, 5, 20, 20}, {dist.data(), w, h, w});
-  EXPECT_EQ(dist[10 * w + 10], 0);
-  EXPECT_EQ(dist[10 * w + 12], 2);
-  EXPECT_EQ(dist[25 * w + 10], 255);
-  EXPECT_EQ(dist[10 * w + 30], 255);
 }
 
 TEST(LumaDownsampler, KeepsAspectAndAveragesBoxes) {

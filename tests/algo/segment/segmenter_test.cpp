@@ -224,26 +224,25 @@ TEST(Segmenter, OutputsAgreeWithEachOther) {
   SceneRun run;
   ASSERT_TRUE(run.seg.configure(test_config(), 320, 240).is_ok());
   run.learn();
-  auto r = run.step(5);
-  ASSERT_TRUE(r.is_ok() && r->runner_found);
-  int area = 0, edges = 0;
-  for (int y = 0; y < 240; ++y)
-    for (int x = 0; x < 320; ++x) {
-      const bool on = r->silhouette.at(x, y) != 0;
-      ASSERT_EQ(on, r->silhouette_bits.get(x, y));
-      ASSERT_EQ(r->edges.at(x, y) != 0, r->edge_bits.get(x, y));
-      if (r->edges.at(x, y)) {
-        ASSERT_TRUE(on) << "edges lie on the silhouette";
-        ASSERT_EQ(r->edge_distance_px.at(x, y), 0);
+  // Several frames: the bytes the runner left in earlier frames are cleared.
+  for (int t = 5; t < 40; t += 7) {
+    auto r = run.step(t);
+    ASSERT_TRUE(r.is_ok() && r->runner_found);
+    int area = 0;
+    PixelBox drawn;
+    for (int y = 0; y < 240; ++y)
+      for (int x = 0; x < 320; ++x) {
+        const bool on = r->silhouette.at(x, y) != 0;
+        ASSERT_EQ(on, r->silhouette_bits.get(x, y)) << x << "," << y << " frame " << t;
+        if (on) drawn = drawn.united({x, y, x + 1, y + 1});
+        area += on;
       }
-      area += on;
-      edges += r->edges.at(x, y) != 0;
-    }
-  EXPECT_EQ(area, r->runner_area_px);
-  EXPECT_GT(edges, 200);
-  EXPECT_LT(edges, area);
-  // The head's centre is about 10 px from its outline.
-  EXPECT_NEAR(r->edge_distance_px.at(160, 40), 9, 2);
+    EXPECT_EQ(area, r->runner_area_px);
+    EXPECT_EQ(drawn.x0, r->runner_box.x0);
+    EXPECT_EQ(drawn.y0, r->runner_box.y0);
+    EXPECT_EQ(drawn.x1, r->runner_box.x1);
+    EXPECT_EQ(drawn.y1, r->runner_box.y1);
+  }
 }
 
 TEST(Segmenter, DownsamplesTwiceTheProcessingSize) {
