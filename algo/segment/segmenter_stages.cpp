@@ -303,7 +303,8 @@ void Segmenter::unpack_silhouette() {
   // Everything outside the runner's box is zero.
   const PixelBox around = runner_box_.clipped(frame_box_);
   for (int y = around.y0; y < around.y1; ++y) {
-    unpack_mask_row_neon(silhouette.row(y), width_, silhouette_.data() + std::ptrdiff_t{y} * width_);
+    unpack_mask_row_neon(silhouette.row(y), width_,
+                         silhouette_.data() + std::ptrdiff_t{y} * width_);
   }
   drawn_box_ = {0, around.y0, width_, around.y1};  // whole rows were unpacked
 }
