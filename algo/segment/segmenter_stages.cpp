@@ -186,7 +186,13 @@ void Segmenter::add_colour() {
     if (y % BlockNoise::kBlockPx == 0) chroma_noise_.floor_row(y, floor_row_.data());
     const bool learn_all = (y + frame_index_) % kColourLearningStride == 0;
     const bool in_rows = y >= box.y0 && y < box.y1;
-    const int x0 = in_rows ? box.x0 : 0, x1 = in_rows ? box.x1 : 0;
+    // The box's columns widened to whole vectors: a run's ragged end goes
+    // through the scalar tail, which cost more than the pixels it spares.
+    const int x0 = in_rows ? box.x0 / kColourVectorPx * kColourVectorPx : 0;
+    const int x1 =
+        in_rows
+            ? std::min(width_, (box.x1 + kColourVectorPx - 1) / kColourVectorPx * kColourVectorPx)
+            : 0;
     const auto run = [&](int from, int to, int rate_multiplier) {
       if (to <= from) return;
       const std::ptrdiff_t at = std::ptrdiff_t{y} * width_ + from;

@@ -12,6 +12,8 @@ inline constexpr float kBrightnessSmoothing = 0.2F;
 inline constexpr int kBrightnessMinSamples = 64;
 // Outside the search box, colour learns on every this many'th row a frame.
 inline constexpr int kColourLearningStride = 4;
+// Pixels per vector step of the colour kernel (classify_chroma_neon).
+inline constexpr int kColourVectorPx = 8;
 // The brightness fit takes an offset only when the visible background's luma
 // spreads by at least this standard deviation, and keeps it within +-max.
 inline constexpr float kBrightnessMinSpread = 12.0F;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 namespace stridecam::bench::tracking {
 
@@ -117,9 +118,11 @@ void score_smoothed(const ScoreInput& in, std::size_t first, ScenarioScore* s) {
 
 void score_scenario(const ScoreInput& in, ScenarioScore* s) {
   s->facing_truth_right = in.facing_right_truth;
-  // STRIDECAM_BENCH_DUMP=FILE writes truth and estimate side by side, for plots.
+  // STRIDECAM_BENCH_DUMP=PREFIX writes truth and estimate side by side, for
+  // plots, to PREFIX-<clip>.csv.
   if (const char* dump = std::getenv("STRIDECAM_BENCH_DUMP")) {
-    if (std::FILE* out = std::fopen(dump, "w")) {
+    const std::string path = std::string(dump) + "-" + s->name + ".csv";
+    if (std::FILE* out = std::fopen(path.c_str(), "w")) {
       for (std::size_t f = 0; f < in.truth.size(); ++f) {
         std::fprintf(out, "%zu,%d,%d", f, in.truth[f].valid, in.estimate[f].valid);
         for (int c = 0; c < kColumns; ++c) {
