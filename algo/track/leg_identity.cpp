@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdlib>
 
 namespace stridecam {
@@ -31,7 +32,13 @@ int gradient_at(ConstGrayView luma, int x, int y) {
 
 }  // namespace
 
-Status LegIdentityResolver::configure(int width_px, int height_px) {
+Status LegIdentityResolver::configure(int width_px, int height_px, float fps, float memory_s) {
+  if (!(fps > 0.0F) || !(memory_s > 0.0F)) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "leg identity needs a frame rate and a memory above 0 (got %g fps, %g s)",
+                         static_cast<double>(fps), static_cast<double>(memory_s));
+  }
+  retention_ = std::exp(-1.0F / (fps * memory_s));
   width_ = width_px;
   height_ = height_px;
   const std::size_t words = BitMaskView::words_for(width_px, height_px);
@@ -102,7 +109,7 @@ OcclusionScore LegIdentityResolver::observe(PoseCost& cost, const BodyPose& pose
     const float b = score.mean_gradient[1];
     // A leaky sum: old crossings fade, so if the optimiser ever exchanges
     // the two chains, the next few crossings turn the decision over.
-    evidence_ = kEvidenceRetention * evidence_ + (a - b) / (a + b + 4.0F);
+    evidence_ = retention_ * evidence_ + (a - b) / (a + b + 4.0F);
     if (evidence_ >= kDecisionEvidence) {
       decided_ = true;
       near_chain_ = 0;

@@ -27,9 +27,10 @@ class LegIdentityResolver {
  public:
   static constexpr int kMinOutlinePixels = 6;
   static constexpr float kDecisionEvidence = 2.0F;
-  static constexpr float kEvidenceRetention = 0.97F;  // per frame with a crossing
 
-  Status configure(int width_px, int height_px);
+  // `memory_s`: how long the evidence is remembered (the leaky sum's time
+  // constant), in seconds of video at `fps`.
+  Status configure(int width_px, int height_px, float fps, float memory_s);
   void reset();
 
   // Scores one registered frame; `luma` may be empty (no evidence then).
@@ -52,6 +53,7 @@ class LegIdentityResolver {
   std::vector<std::uint64_t> leg_words_[2], interior_words_[2];
   BitMaskView leg_[2], interior_[2];
   RowRange rows_;
+  float retention_ = 0.97F;  // per frame with a crossing
   float evidence_ = 0;
   bool decided_ = false;
   int near_chain_ = 0;

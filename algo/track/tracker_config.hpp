@@ -73,6 +73,10 @@ struct TrackerConfig {
   // The paper's continuity rule (section 2.5) applied after registration:
   // exchange the legs when that fits the predicted angles clearly better.
   bool continuity_swap_check = true;
+  // The near-leg evidence (LegIdentityResolver) is remembered this long. At
+  // 0.97 a frame (0.14 s at 240 fps) a wrong burst once a stride turned the
+  // labels over for a quarter stride (docs/experiments.md, 2026-12-24 (2)).
+  float leg_identity_memory_s = 1.0F;
   // Absolute rotation bounds from the reference pose (running range of motion).
   float rotation_limit_deg = 120.0F;
 

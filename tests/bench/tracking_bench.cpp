@@ -1,4 +1,5 @@
-// stridecam-bench tracking [--scenario NAME] [--input seg|truth] [--frames N]
+// stridecam-bench tracking [--scenario NAME] [--set dev|holdout [--only CLIP,...]] [--input
+// seg|truth] [--frames N]
 //                          [--clips DIR] [--particles P] [--iterations I] [--passes L]
 //                          [--trunk-particles P] [--trunk-iterations I]
 //                          [--foot-particles P] [--foot-iterations I] [--fixed-budget]
@@ -60,6 +61,7 @@ struct Options {
   TrackerConfig tracker;
   long instr_per_frame = 0;
   bool callgrind = false;  // the script's run: nominal only, no table
+  std::string only;        // --only a,b: just these clips of the set (comma-separated)
 };
 
 }  // namespace
@@ -250,9 +252,14 @@ int run_set(const Options& o) {
                  clips.status().message().data());
     return 1;
   }
+  std::vector<SetClip> chosen;
+  for (const SetClip& c : clips.value()) {
+    if (o.only.empty() || ("," + o.only + ",").find("," + c.name + ",") != std::string::npos)
+      chosen.push_back(c);
+  }
   std::vector<ScenarioScore> scores;
   std::vector<double> r_min, valid, swaps;
-  for (const SetClip& c : clips.value()) {
+  for (const SetClip& c : chosen) {
     ScenarioScore s;
     const UnpackedClip unpacked(c);
     const Status status =
@@ -272,15 +279,15 @@ int run_set(const Options& o) {
   std::printf("  %-11s %-13s %-11s %-6s %-12s %8s %6s %8s %9s\n", "clip", "trial", "encoding",
               "scene", "body", "valid_%", "swaps", "r_min", "joint_max");
   for (std::size_t i = 0; i < scores.size(); ++i) {
-    const SetClip& c = clips.value()[i];
+    const SetClip& c = chosen[i];
     std::printf("  %-11s %-13s %-11s %-6s %-12s %8.1f %6d %8.4f %9.2f\n", c.name.c_str(),
                 c.trial.c_str(), c.encoding.c_str(), c.scene_kind.c_str(), c.body_kind.c_str(),
                 scores[i].valid_pct, scores[i].swap_episodes, r_min[i],
                 largest_joint_rmse_deg(scores[i]));
   }
-  print_axis_breakdown(clips.value(), r_min, "r_min", true);
-  print_axis_breakdown(clips.value(), valid, "valid_%", true);
-  print_axis_breakdown(clips.value(), swaps, "swaps", false);
+  print_axis_breakdown(chosen, r_min, "r_min", true);
+  print_axis_breakdown(chosen, valid, "valid_%", true);
+  print_axis_breakdown(chosen, swaps, "swaps", false);
   print_final_line(scores, o.instr_per_frame);
   return 0;
 }
@@ -308,6 +315,10 @@ bool parse(int argc, char** argv, Options* o) {
       o->scenario = v;
     else if (a == "--set")
       o->set = v;
+    else if (a == "--only")
+      o->only = v;
+    else if (a == "--identity-memory")
+      o->tracker.leg_identity_memory_s = static_cast<float>(std::atof(v));
     else if (a == "--input")
       o->truth_input = std::strcmp(v, "truth") == 0;
     else if (a == "--frames")

@@ -66,7 +66,7 @@ TEST(LegIdentity, TheOccludingLegIsTheNearOne) {
   for (int near_chain = 0; near_chain < 2; ++near_chain) {
     CrossingScene scene(near_chain);
     LegIdentityResolver resolver;
-    ASSERT_TRUE(resolver.configure(kWidth, kHeight).is_ok());
+    ASSERT_TRUE(resolver.configure(kWidth, kHeight, 120.0F, 1.0F).is_ok());
     for (int f = 0; f < 10 && !resolver.decided(); ++f) {
       const OcclusionScore s = resolver.observe(scene.cost, scene.pose, scene.luma_view());
       EXPECT_GT(s.pixels[0], LegIdentityResolver::kMinOutlinePixels);
@@ -77,10 +77,36 @@ TEST(LegIdentity, TheOccludingLegIsTheNearOne) {
   }
 }
 
+// Evidence is remembered for a second: a contrary quarter stride (a wrong
+// burst once a stride turned the labels over on dev clips) leaves the
+// decision alone, while evidence that stays contrary turns it over.
+TEST(LegIdentity, AShortContraryBurstDoesNotTurnTheDecisionOver) {
+  CrossingScene near0(0), near1(1);
+  LegIdentityResolver resolver;
+  ASSERT_TRUE(resolver.configure(kWidth, kHeight, 120.0F, 1.0F).is_ok());
+  for (int f = 0; f < 240; ++f)
+    resolver.observe(near0.cost, near0.pose, near0.luma_view());
+  ASSERT_TRUE(resolver.decided());
+  ASSERT_EQ(resolver.near_chain(), 0);
+  for (int f = 0; f < 30; ++f) {
+    resolver.observe(near1.cost, near1.pose, near1.luma_view());
+    ASSERT_EQ(resolver.near_chain(), 0) << "contrary frame " << f;
+  }
+  for (int f = 0; f < 300 && resolver.near_chain() == 0; ++f)
+    resolver.observe(near1.cost, near1.pose, near1.luma_view());
+  EXPECT_EQ(resolver.near_chain(), 1);
+}
+
+TEST(LegIdentity, RefusesAMemoryOrFrameRateOfZero) {
+  LegIdentityResolver resolver;
+  EXPECT_FALSE(resolver.configure(kWidth, kHeight, 0.0F, 1.0F).is_ok());
+  EXPECT_FALSE(resolver.configure(kWidth, kHeight, 120.0F, 0.0F).is_ok());
+}
+
 TEST(LegIdentity, NoLumaNoDecision) {
   CrossingScene scene(0);
   LegIdentityResolver resolver;
-  ASSERT_TRUE(resolver.configure(kWidth, kHeight).is_ok());
+  ASSERT_TRUE(resolver.configure(kWidth, kHeight, 120.0F, 1.0F).is_ok());
   for (int f = 0; f < 10; ++f)
     resolver.observe(scene.cost, scene.pose, {});
   EXPECT_FALSE(resolver.decided());
