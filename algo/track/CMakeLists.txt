@@ -3,6 +3,7 @@ add_library(stridecam_track STATIC
   contract_angles.cpp
   leg_identity.cpp
   polygon_raster.cpp
+  fit_quality.cpp
   pose_cost.cpp
   pose_search.cpp
   tracker.cpp

@@ -131,6 +131,24 @@ std::uint32_t PoseCost::uncovered_from_row(int first_row) const {
   return count;
 }
 
+Overlap PoseCost::overlap_in_rows(int first_row, int last_row) const {
+  // Only rows holding silhouette or model pixels count anything.
+  RowRange rows = moving_drawn_;
+  rows.include(stats_.rows.first, stats_.rows.last);
+  const int first = std::max({first_row, rows.first, 0});
+  const int last = std::min({last_row, rows.last, height_});
+  Overlap o;
+  if (first >= last) return o;
+  const std::size_t words =
+      static_cast<std::size_t>(last - first) * static_cast<std::size_t>(silhouette_.words_per_row);
+  const std::uint64_t* s = silhouette_.row(first);
+  const std::uint64_t* m = moving_.row(first);
+  o.silhouette_px = static_cast<std::uint32_t>(overlap_count(s, s, words));
+  o.model_px = static_cast<std::uint32_t>(overlap_count(m, m, words));
+  o.shared_px = static_cast<std::uint32_t>(overlap_count(s, m, words));
+  return o;
+}
+
 void PoseCost::begin_leg_stage(const BodyPose& pose, int chain, int first_moving) {
   STRIDECAM_CHECK(chain == 0 || chain == 1);
   STRIDECAM_CHECK(first_moving >= 0 && first_moving < 3);

@@ -24,6 +24,22 @@ inline constexpr BodySegment kLegChain[2][3] = {
     {BodySegment::kRightThigh, BodySegment::kRightShank, BodySegment::kRightFoot},
     {BodySegment::kLeftThigh, BodySegment::kLeftShank, BodySegment::kLeftFoot}};
 
+// Pixels of the silhouette, of the posed model and of both, in some rows.
+struct Overlap {
+  std::uint32_t silhouette_px = 0;
+  std::uint32_t model_px = 0;
+  std::uint32_t shared_px = 0;
+  std::uint32_t mismatch_px() const { return silhouette_px + model_px - 2 * shared_px; }
+  Overlap operator+(const Overlap& o) const {
+    return {silhouette_px + o.silhouette_px, model_px + o.model_px, shared_px + o.shared_px};
+  }
+  // Intersection over union; 0 when both are empty.
+  float iou() const {
+    const std::uint32_t either = silhouette_px + model_px - shared_px;
+    return either > 0 ? static_cast<float>(shared_px) / static_cast<float>(either) : 0.0F;
+  }
+};
+
 struct SilhouetteStats {
   std::uint32_t area_px = 0;
   RowRange rows;
@@ -63,6 +79,9 @@ class PoseCost {
   // Silhouette pixels the pose drawn by the last full_mismatch() leaves
   // uncovered in rows [first_row, height): a leg the search has lost.
   std::uint32_t uncovered_from_row(int first_row) const;
+  // The silhouette and the pose drawn by the last full_mismatch() in rows
+  // [first_row, last_row) (no floor cost).
+  Overlap overlap_in_rows(int first_row, int last_row) const;
 
   // Leg stage: draws everything except leg `chain` (from its segment
   // `first_moving` on: 0 the whole leg, 2 the foot alone) at `pose` into the

@@ -5,6 +5,7 @@
 #include "algo/body/proportional_model.hpp"
 #include "algo/core/math_constants.hpp"
 #include "algo/track/contract_angles.hpp"
+#include "algo/track/fit_quality.hpp"
 
 namespace stridecam {
 namespace {
@@ -228,10 +229,7 @@ void Tracker::recover_lost_leg(BodyPose* pose) {
   // jump in uncovered pixels below the hips, each chain gets a wide search
   // inside the range of motion and the better result is kept.
   const float full = static_cast<float>(cost_.full_mismatch(*pose));
-  const SegmentTransforms t = segment_transforms(cost_.model(), cost_.trunk_pivot(), *pose);
-  const int hip_row = static_cast<int>(
-      t[index_of(BodySegment::kPelvis)].apply(landmark(cost_.model(), Landmark::kRightHip)).y);
-  const auto deficit = static_cast<float>(cost_.uncovered_from_row(hip_row));
+  const auto deficit = static_cast<float>(cost_.uncovered_from_row(hip_row(*pose)));
   const bool lost =
       typical_deficit_px_ >= 0 &&
       deficit > config_.lost_leg_factor * typical_deficit_px_ + config_.lost_leg_margin_px;
@@ -244,6 +242,12 @@ void Tracker::recover_lost_leg(BodyPose* pose) {
   float cost = full;
   wide_leg_search(pose, &cost);
   ++recoveries_;
+}
+
+int Tracker::hip_row(const BodyPose& pose) const {
+  const SegmentTransforms t = segment_transforms(cost_.model(), cost_.trunk_pivot(), pose);
+  return static_cast<int>(
+      t[index_of(BodySegment::kPelvis)].apply(landmark(cost_.model(), Landmark::kRightHip)).y);
 }
 
 void Tracker::wide_leg_search(BodyPose* pose, float* cost) {
@@ -267,11 +271,19 @@ void Tracker::wide_leg_search(BodyPose* pose, float* cost) {
   *cost = best_cost;
 }
 
-PoseEstimate Tracker::make_estimate(const BodyPose& pose, bool valid, float mismatch_fraction) {
+float Tracker::fit_of_drawn(const BodyPose& pose) const {
+  const int hips = hip_row(pose);
+  const Overlap legs = cost_.overlap_in_rows(hips, config_.height_px);
+  return fit_quality(cost_.overlap_in_rows(0, hips) + legs, legs);
+}
+
+PoseEstimate Tracker::make_estimate(const BodyPose& pose, bool valid, float mismatch_fraction,
+                                    float fit) {
   PoseEstimate e;
   e.state = state_;
   e.valid = valid;
   e.mismatch_fraction = mismatch_fraction;
+  e.fit = fit;
   e.cost_evaluations = search_.evaluations();
   if (!valid) return e;
   e.pose = pose;
@@ -353,9 +365,11 @@ Result<PoseEstimate> Tracker::track(const SilhouetteFrame& frame) {
   BodyPose pose;
   bool registered = register_frame(index, &pose);
   float fraction = 1.0F;
+  float fit = 0.0F;
   if (registered) {
     fraction = static_cast<float>(cost_.full_mismatch(pose)) /
                static_cast<float>(stats.area_px > 0 ? stats.area_px : 1);
+    fit = fit_of_drawn(pose);
     const float limit = typical_mismatch_ < 0 ? config_.max_mismatch_fraction
                                               : typical_mismatch_ + config_.mismatch_rise;
     registered = fraction <= limit && fraction <= config_.max_mismatch_fraction;
@@ -366,10 +380,12 @@ Result<PoseEstimate> Tracker::track(const SilhouetteFrame& frame) {
       lost_since_ = index + 1;
       history_ = 0;
     }
-    return make_estimate(pose, false, fraction);
+    return make_estimate(pose, false, fraction, 0.0F);
   }
   keep_pose(fraction, frame.luma, &pose);
-  return make_estimate(pose, true, fraction);
+  // Too poor a fit to trust the angles, not enough to call the runner lost
+  // (the mismatch rule above does that): tracked from, not output.
+  return make_estimate(pose, fit >= config_.min_fit, fraction, fit);
 }
 
 }  // namespace stridecam

@@ -52,6 +52,10 @@ struct PoseEstimate {
   bool right_is_model_right = true;                 // anatomical right = the model's right chain
   bool sides_decided = false;                       // near leg known from occlusion evidence yet
   float mismatch_fraction = 1.0F;                   // mismatched pixels / silhouette area
+  // The frame's fit quality in [0, 1] (fit_quality.hpp) when registered,
+  // else 0. A frame registered with a fit below TrackerConfig::min_fit is
+  // not valid (its angles are not output) but still tracked from.
+  float fit = 0;
   int cost_evaluations = 0;
   TrackState state = TrackState::kNoModel;
 };
@@ -132,7 +136,10 @@ class Tracker {
   void wide_leg_search(BodyPose* pose, float* cost);
   SearchWindow window_for(const BodyPose& centre) const;
   BodyPose predicted_pose() const;
-  PoseEstimate make_estimate(const BodyPose& pose, bool valid, float mismatch_fraction);
+  PoseEstimate make_estimate(const BodyPose& pose, bool valid, float mismatch_fraction, float fit);
+  int hip_row(const BodyPose& pose) const;  // the image row of the posed hips
+  // fit_quality() of the pose drawn by the last cost_.full_mismatch().
+  float fit_of_drawn(const BodyPose& pose) const;
   float model_area_px() const;
   void keep_for_calibration(const BodyPose& pose);
   void calibrate_stature(BodyPose* pose);

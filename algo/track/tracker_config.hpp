@@ -124,6 +124,11 @@ struct TrackerConfig {
   float mismatch_rise = 0.2F;
   float min_area_ratio = 0.55F;
   float max_area_ratio = 1.6F;
+  // A registered frame whose fit quality (PoseEstimate::fit) is below this
+  // is output invalid, but tracking goes on from it. Chosen on the dev set:
+  // 0.3 % of its frames, whose mean thigh/shank/foot error is 69 deg against
+  // 10 deg for the rest (docs/design/tracking.md, "Fit quality").
+  float min_fit = 0.45F;
   // A model is generated only from a silhouette shaped like a runner: at
   // least this fraction of the frame's height, and taller than
   // `min_generation_aspect` x its width. A speck of encoder noise in the

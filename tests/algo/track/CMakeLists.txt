@@ -6,5 +6,6 @@ stridecam_add_test(NAME track_kernels_test
 stridecam_add_test(NAME ankle_slack_test SOURCES ankle_slack_test.cpp LIBS stridecam_track)
 stridecam_add_test(NAME tracker_test SOURCES tracker_test.cpp
                    LIBS stridecam_track stridecam_allocation_guard)
+stridecam_add_test(NAME fit_quality_test SOURCES fit_quality_test.cpp LIBS stridecam_track)
 stridecam_add_test(NAME tracker_mocap_test SOURCES tracker_mocap_test.cpp
                    LIBS stridecam_track stridecam_synth OFFLINE)
