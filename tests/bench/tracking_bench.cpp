@@ -270,18 +270,21 @@ int run_set(const Options& o) {
     scores.push_back(s);
   }
   std::printf("set %s (%s):\n", o.set.c_str(), o.truth_input ? "truth masks" : "segmentation");
-  std::printf("  %-11s %-13s %-11s %-6s %-12s %8s %6s %8s %9s\n", "clip", "trial", "encoding",
-              "scene", "body", "valid_%", "swaps", "r_min", "joint_max");
+  std::printf("  %-11s %-13s %-11s %-6s %-12s %8s %6s %7s %8s %9s %6s\n", "clip", "trial",
+              "encoding", "scene", "body", "valid_%", "swaps", "ident_%", "r_min", "joint_max",
+              "fit_rho");
   for (std::size_t i = 0; i < scores.size(); ++i) {
     const SetClip& c = clips.value()[i];
-    std::printf("  %-11s %-13s %-11s %-6s %-12s %8.1f %6d %8.4f %9.2f\n", c.name.c_str(),
-                c.trial.c_str(), c.encoding.c_str(), c.scene_kind.c_str(), c.body_kind.c_str(),
-                scores[i].valid_pct, scores[i].swap_episodes, r_min[i],
-                largest_joint_rmse_deg(scores[i]));
+    std::printf("  %-11s %-13s %-11s %-6s %-12s %8.1f %6d %7.2f %8.4f %9.2f %6.3f\n",
+                c.name.c_str(), c.trial.c_str(), c.encoding.c_str(), c.scene_kind.c_str(),
+                c.body_kind.c_str(), scores[i].valid_pct, scores[i].swap_episodes,
+                scores[i].identity_error_pct, r_min[i], largest_joint_rmse_deg(scores[i]),
+                scores[i].fit_spearman);
   }
   print_axis_breakdown(clips.value(), r_min, "r_min", true);
   print_axis_breakdown(clips.value(), valid, "valid_%", true);
   print_axis_breakdown(clips.value(), swaps, "swaps", false);
+  print_fit_line(scores);
   print_final_line(scores, o.instr_per_frame);
   return 0;
 }
@@ -394,6 +397,7 @@ int run_tracking_bench(int argc, char** argv) {
     scores.push_back(s);
   }
   if (o.callgrind) return 0;
+  print_fit_line(scores);
   print_final_line(scores, o.instr_per_frame);
   return 0;
 }

@@ -3,6 +3,7 @@
 #include "algo/gait/gait_defaults.hpp"
 #include "algo/gait/series_smoother.hpp"
 #include "algo/track/contract_angles.hpp"
+#include "tests/bench/rank_correlation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -27,6 +28,7 @@ void fill_row(const SegmentAngles& a, AngleRow* row) {
 
 void ScoreInput::add(const AngleRow& t, const PoseEstimate& e) {
   truth.push_back(t);
+  fit.push_back(e.valid ? e.fit : 0.0F);
   AngleRow row;
   row.valid = e.valid;
   if (e.valid && !e.sides_decided) {
@@ -81,6 +83,20 @@ bool frame_swapped(const AngleRow& t, const AngleRow& e) {
     swap += sr * sr + sl * sl;
   }
   return keep > 200.0 && swap * 4.0 < keep;
+}
+
+// The mean |error| of thighs, shanks and feet (columns 2..7), with the
+// estimate's legs exchanged if that fits the truth better.
+float limb_error_deg(const AngleRow& t, const AngleRow& e) {
+  double keep = 0;
+  double swap = 0;
+  for (int c = 2; c < 8; c += 2) {
+    keep += std::fabs(std::remainder(e.value[c] - t.value[c], 360.0)) +
+            std::fabs(std::remainder(e.value[c + 1] - t.value[c + 1], 360.0));
+    swap += std::fabs(std::remainder(e.value[c] - t.value[c + 1], 360.0)) +
+            std::fabs(std::remainder(e.value[c + 1] - t.value[c], 360.0));
+  }
+  return static_cast<float>(std::min(keep, swap) / 6.0);
 }
 
 // Each column's RMSE over the frames where truth and estimate are valid,
@@ -153,6 +169,8 @@ void score_scenario(const ScoreInput& in, ScenarioScore* s) {
     if (swapped) ++s->swapped_frames;
     if (swapped && !in_episode) ++s->swap_episodes;
     in_episode = swapped;
+    s->fit_values.push_back(in.fit[f]);
+    s->frame_errors_deg.push_back(limb_error_deg(t, e));
     for (int c = 0; c < kColumns; ++c) {
       const double a = t.value[c];
       const double b = e.value[c];
@@ -167,6 +185,8 @@ void score_scenario(const ScoreInput& in, ScenarioScore* s) {
   }
   s->compared_frames = both_valid;
   s->valid_pct = truth_valid > 0 ? 100.0 * both_valid / truth_valid : 0;
+  s->identity_error_pct = both_valid > 0 ? 100.0 * s->swapped_frames / both_valid : 0;
+  s->fit_spearman = spearman_rho(s->fit_values, s->frame_errors_deg);
   if (both_valid < 2) return;
   score_smoothed(in, first_valid, s);
   const double n = both_valid;
@@ -202,7 +222,12 @@ void print_scenario(const ScenarioScore& s, const char* input_name) {
         "r_min %.4f, worst joint RMSE %.2f deg\n",
         s.uncalibrated_r_min, s.uncalibrated_joint_rmse_max);
   }
-  std::printf("  swaps: %d episodes (%d frames)\n", s.swap_episodes, s.swapped_frames);
+  std::printf("  swaps: %d episodes (%d frames, identity wrong in %.2f%% of compared frames)\n",
+              s.swap_episodes, s.swapped_frames, s.identity_error_pct);
+  std::printf(
+      "  fit: spearman %.3f against the frame's mean |thigh, shank, foot error| (legs as "
+      "they fit best)\n",
+      s.fit_spearman);
   std::printf("  cost: segmentation %.0f ns/frame, registration %.0f ns/frame, frame %.0f ns\n",
               s.segmentation_ns, s.registration_ns, s.segmentation_ns + s.registration_ns);
 }
@@ -219,6 +244,20 @@ double largest_joint_rmse_deg(const ScenarioScore& s) {
   for (int c = 8; c < kColumns; ++c)
     joint_max = std::max(joint_max, s.column[c].rmse_deg);
   return joint_max;
+}
+
+void print_fit_line(const std::vector<ScenarioScore>& scores) {
+  double identity_max = 0;
+  double rho_worst = -1;
+  std::vector<float> fit, error;
+  for (const ScenarioScore& s : scores) {
+    identity_max = std::max(identity_max, s.identity_error_pct);
+    rho_worst = std::max(rho_worst, s.fit_spearman);
+    fit.insert(fit.end(), s.fit_values.begin(), s.fit_values.end());
+    error.insert(error.end(), s.frame_errors_deg.begin(), s.frame_errors_deg.end());
+  }
+  std::printf("tracking identity_error_pct=%.2f fit_spearman=%.3f fit_spearman_worst=%.3f\n",
+              identity_max, spearman_rho(fit, error), scores.empty() ? 0.0 : rho_worst);
 }
 
 void print_final_line(const std::vector<ScenarioScore>& scores, long instr_per_frame) {

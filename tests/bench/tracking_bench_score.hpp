@@ -19,6 +19,7 @@ struct ScoreInput {
   double fps = 120;  // for the smoothing `analyze` applies
   std::vector<AngleRow> truth;
   std::vector<AngleRow> estimate;
+  std::vector<float> fit;  // per frame, the estimate's fit quality (0 when invalid)
   // Offline, frames tracked before the near leg was known are re-labelled
   // once it is (what `stridecam analyze` does before writing angles.csv).
   std::vector<std::size_t> undecided;   // valid frames output before sides_decided
@@ -43,6 +44,13 @@ struct ScenarioScore {
   int compared_frames = 0;
   int swap_episodes = 0;
   int swapped_frames = 0;
+  double identity_error_pct = 0;  // swapped frames, % of the compared ones
+  // Spearman's rho of the compared frames' fit against their angle error:
+  // the mean |error| of both thighs, shanks and feet, the legs labelled as
+  // they fit the truth best (a swap is an identity error, which no
+  // silhouette fit can see). Clearly negative when fit means something.
+  double fit_spearman = 0;
+  std::vector<float> fit_values, frame_errors_deg;  // the compared frames', for a set's rho
   double valid_pct = 0;
   double segmentation_ns = 0;
   double registration_ns = 0;
@@ -61,6 +69,9 @@ void print_scenario(const ScenarioScore& score, const char* input_name);
 // The lowest thigh/shank/foot r and the largest hip/knee/ankle RMSE.
 double lowest_limb_r(const ScenarioScore& score);
 double largest_joint_rmse_deg(const ScenarioScore& score);
+// The worst identity error and the fit's rho over all the clips' frames
+// pooled (and the least negative clip's), the line before the final one.
+void print_fit_line(const std::vector<ScenarioScore>& scores);
 void print_final_line(const std::vector<ScenarioScore>& scores, long instr_per_frame);
 
 }  // namespace stridecam::bench::tracking

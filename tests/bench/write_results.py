@@ -121,6 +121,11 @@ def parse_tracking(text):
             columns = words[1:]
         elif words[0] == "swaps:":
             cur["swaps"] = words[1]
+            m = re.search(r"identity wrong in ([\d.]+)%", line)
+            cur["identity_pct"] = m.group(1) if m else ""
+        elif words[0] == "fit:":
+            m = re.search(r"spearman (-?[\d.]+)", line)
+            cur["fit_rho"] = m.group(1) if m else ""
         elif words[0] == "cost:":
             nums = re.findall(r"([\d.]+) ns", line)
             cur["cost_ns"] = nums[-1] if nums else ""
@@ -135,9 +140,10 @@ def parse_tracking(text):
 def tracking_md(tr):
     sc = tr["scenarios"]
     out = [table(["scenario", "input", "frames", "valid %", "facing (truth)", "swap episodes",
-                  "frame ns"],
+                  "identity wrong %", "fit ρ", "frame ns"],
                  [[s["name"], s["input"], s["frames"], s["valid_pct"],
                    f'{s["facing"]} ({s["facing_truth"]})', s.get("swaps", ""),
+                   s.get("identity_pct", ""), s.get("fit_rho", ""),
                    s.get("cost_ns", "")] for s in sc])]
     angles = []
     for s in sc:
