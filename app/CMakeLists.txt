@@ -18,6 +18,7 @@ add_library(stridecam_app STATIC
   analyze/overlay_video.cpp
   analyze/report_html.cpp
   analyze/svg_plot.cpp
+  analyze/timeline_plot.cpp
   calibrate/camera_calibration.cpp
   cli/analyze_command.cpp
   cli/calibrate_command.cpp

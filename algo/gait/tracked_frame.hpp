@@ -22,10 +22,15 @@ inline constexpr int kJointCount = kLandmarkCount;
 
 using PixelPoint = Point2f;  // x, y
 
+// A tracked frame whose fit quality is below this is marked in report.html
+// and the overlay video (docs/design/tracking.md, "Fit quality").
+inline constexpr float kLowFit = 0.6F;
+
 struct TrackedFrame {
   bool valid = false;
   SegmentAngles angles;
   std::array<PixelPoint, kJointCount> joints_px{};  // by Joint, anatomical sides
+  float fit = 0;  // the tracker's fit quality in [0, 1] (PoseEstimate::fit); 0 when invalid
 
   const PixelPoint& joint(Joint j) const { return joints_px[static_cast<int>(j)]; }
   PixelPoint& joint(Joint j) { return joints_px[static_cast<int>(j)]; }

@@ -12,6 +12,7 @@ TrackedFrame tracked_from(const PoseEstimate& pose, float scale) {
   TrackedFrame t;
   t.valid = true;
   t.angles = pose.angles;
+  t.fit = pose.fit;
   t.joints_px = anatomical_landmarks(pose, scale);
   return t;
 }

@@ -53,13 +53,14 @@ Result<GaitOutputsReport> write_gait_outputs(std::span<const TrackedFrame> frame
     // The contract's valid = tracked: a gap the spline bridges stays empty here
     // (its filled values feed the gait-cycle curves only).
     const bool tracked = frames[i].valid && a.angles_valid[i];
-    const std::size_t n = contract::format_angles_row(row, sizeof row, static_cast<std::int64_t>(i),
-                                                      a.fps, tracked ? &a.angles[i] : nullptr);
+    const std::size_t n =
+        contract::format_angles_row(row, sizeof row, static_cast<std::int64_t>(i), a.fps,
+                                    tracked ? &a.angles[i] : nullptr, frames[i].fit);
     STRIDECAM_RETURN_IF_ERROR(angles.write({row, n}));
   }
   STRIDECAM_RETURN_IF_ERROR(events.write(contract::format_events_csv(a.events)));
   STRIDECAM_RETURN_IF_ERROR(summary.write(contract::format_summary_json(a)));
-  STRIDECAM_RETURN_IF_ERROR(report.write(format_report_html(a, scene)));
+  STRIDECAM_RETURN_IF_ERROR(report.write(format_report_html(a, scene, frames)));
   if (!overlay.out_path.empty()) STRIDECAM_RETURN_IF_ERROR(write_overlay_video(overlay, frames, a));
   STRIDECAM_RETURN_IF_ERROR(angles.commit());
   STRIDECAM_RETURN_IF_ERROR(events.commit());

@@ -1,5 +1,6 @@
 #include "app/analyze/overlay_video.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -18,6 +19,7 @@ namespace {
 
 const cv::Scalar kSideColour[2] = {{43, 57, 192}, {176, 98, 32}};  // BGR: right red, left blue
 const cv::Scalar kBodyColour{60, 200, 60};
+const cv::Scalar kLowFitColour{34, 126, 230};  // BGR: orange, as report.html's shading
 
 // Image positions of undistorted measurements (unchanged without a lens).
 class ImagePoints {
@@ -50,6 +52,28 @@ void draw_model(cv::Mat& img, const TrackedFrame& f, const ImagePoints& image) {
     for (const Joint j : chain)
       cv::circle(img, at(f, j), 3, kSideColour[side], cv::FILLED, cv::LINE_AA);
   }
+}
+
+// Top right: the frame's fit quality as a bar and a number, orange below
+// kLowFit; "not tracked" for a frame without a pose.
+void draw_fit(cv::Mat& img, const TrackedFrame* f) {
+  constexpr int kBarW = 120, kBarH = 10, kMargin = 10;
+  const cv::Point origin{img.cols - kBarW - kMargin, kMargin};
+  const cv::Scalar grey{160, 160, 160};
+  if (f == nullptr || !f->valid) {
+    cv::putText(img, "not tracked", {origin.x, origin.y + kBarH + 18}, cv::FONT_HERSHEY_SIMPLEX,
+                0.5, grey, 1, cv::LINE_AA);
+    return;
+  }
+  const float fit = f->fit < 0 ? 0.0F : (f->fit > 1 ? 1.0F : f->fit);
+  const cv::Scalar colour = fit < kLowFit ? kLowFitColour : kBodyColour;
+  cv::rectangle(img, {origin, cv::Size{kBarW, kBarH}}, grey, 1);
+  cv::rectangle(img, {origin, cv::Size{static_cast<int>(std::lround(fit * kBarW)), kBarH}}, colour,
+                cv::FILLED);
+  char label[32];
+  std::snprintf(label, sizeof label, "fit %.2f", static_cast<double>(fit));
+  cv::putText(img, label, {origin.x, origin.y + kBarH + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, colour,
+              1, cv::LINE_AA);
 }
 
 }  // namespace
@@ -93,6 +117,7 @@ Status write_overlay_video(const OverlayRequest& request, std::span<const Tracke
                image({static_cast<float>(x + kBeltStepPx), belt_y}), {0, 200, 255}, 1);
     }
     if (index < frames.size() && frames[index].valid) draw_model(bgr, frames[index], image);
+    draw_fit(bgr, index < frames.size() ? &frames[index] : nullptr);
     int row = 0;
     for (const GaitEvent& e : analysis.events) {
       const double since_s = static_cast<double>(index) / analysis.fps - e.time_s;

@@ -1,6 +1,7 @@
 // --overlay FILE: the input video again with the fitted model drawn on it
 // (the smoothed joints as a stick figure, right red and left blue, the belt
-// line, and each gait event named for a few frames). Host build only: it
+// line, each gait event named for a few frames, and the frame's fit quality
+// top right, orange below kLowFit). Host build only: it
 // writes through OpenCV's FFmpeg writer (mp4v), first beside the final name,
 // renamed when complete. With a lens calibration the joints and the belt
 // line (undistorted measurements) are drawn where the lens imaged them.

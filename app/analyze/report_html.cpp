@@ -1,11 +1,14 @@
 #include "app/analyze/report_html.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "algo/gait/cycle_curves.hpp"
 #include "app/analyze/published_norms.hpp"
 #include "app/analyze/svg_plot.hpp"
+#include "app/analyze/timeline_plot.hpp"
 
 namespace stridecam {
 namespace {
@@ -25,6 +28,8 @@ thead th{background:#eee}
 .yl{font-size:11px;text-anchor:end}.grid{stroke:#e4e4e4;stroke-width:1}
 .band{opacity:0.18;stroke:none}.mean{fill:none;stroke-width:2}
 .toeoff{stroke-dasharray:4 3;stroke-width:1}
+.untracked{fill:#bbb;opacity:0.35}.lowfit{fill:#e67e22;opacity:0.35}
+.fitline{fill:none;stroke-width:1}
 .key span{display:inline-block;width:18px;height:3px;vertical-align:middle;margin:0 4px 0 12px}
 ul.notes{color:#8a4b00}
 </style>)";
@@ -127,9 +132,32 @@ std::string plots(const CycleCurves& c, int first, int last) {
   return s + "</div>\n";
 }
 
+std::string knee_timeline(const GaitAnalysis& a, std::span<const TrackedFrame> frames) {
+  const std::size_t n = std::min(frames.size(), a.angles.size());
+  std::vector<double> knee[2];
+  std::vector<std::uint8_t> tracked(n);
+  std::vector<float> fit(n);
+  for (int side = 0; side < 2; ++side)
+    knee[side].resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    tracked[i] = frames[i].valid && a.angles_valid[i] ? 1 : 0;  // as angles.csv's valid
+    fit[i] = frames[i].fit;
+    const JointAngles j = joint_angles_from(a.angles[i]);
+    for (int side = 0; side < 2; ++side)
+      knee[side][i] = j.knee_deg[side];
+  }
+  char title[128];
+  std::snprintf(title, sizeof title,
+                "Knee angle over the session (s); shaded: fit below %.2f, grey: not tracked",
+                static_cast<double>(kLowFit));
+  return "<h2>Tracking over the session</h2>\n" +
+         timeline_plot_svg(title, {a.fps, knee[kRight], knee[kLeft], tracked, fit, kLowFit});
+}
+
 }  // namespace
 
-std::string format_report_html(const GaitAnalysis& a, const AnalysisScene& scene) {
+std::string format_report_html(const GaitAnalysis& a, const AnalysisScene& scene,
+                               std::span<const TrackedFrame> frames) {
   std::string s =
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
       "<title>stridecam report</title>\n";
@@ -155,17 +183,18 @@ std::string format_report_html(const GaitAnalysis& a, const AnalysisScene& scene
     s += "</ul>\n";
   }
   s += "<h2>Spatio-temporal parameters</h2>\n" + parameter_table(a);
+  const std::string timeline = knee_timeline(a, frames);
   if (a.strides.empty()) {
     s += "<p class=\"meta\" id=\"no-curves\">No complete stride in the video, so no angle "
          "curves over the gait cycle (angles.csv has every tracked frame).</p>\n";
-    return s + kAngleConventions + "</body></html>\n";
+    return s + timeline + kAngleConventions + "</body></html>\n";
   }
   const CycleCurves curves = cycle_curves(a);
   s += "<p class=\"key\">Mean &plusmn; 1 SD over strides:<span style=\"background:#c0392b\">"
        "</span>right<span style=\"background:#2062b0\"></span>left; dashed: toe-off</p>\n";
   s += "<h2>Segment angles over the gait cycle</h2>\n" + plots(curves, kCycTrunk, kCycFoot);
   s += "<h2>Joint angles over the gait cycle</h2>\n" + plots(curves, kCycHip, kCycAnkle);
-  return s + kAngleConventions + "</body></html>\n";
+  return s + timeline + kAngleConventions + "</body></html>\n";
 }
 
 }  // namespace stridecam

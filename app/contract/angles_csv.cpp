@@ -16,7 +16,7 @@ std::array<float, kAngleColumns> angle_columns(const SegmentAngles& s) {
 }
 
 std::size_t format_angles_row(char* out, std::size_t capacity, std::int64_t frame, double fps,
-                              const SegmentAngles* angles) {
+                              const SegmentAngles* angles, float fit) {
   std::size_t used = 0;
   const auto print = [&](const char* format, auto... values) {
     const int n = std::snprintf(out + used, capacity - used, format, values...);
@@ -26,18 +26,19 @@ std::size_t format_angles_row(char* out, std::size_t capacity, std::int64_t fram
   print("%lld,%.6f,%c", static_cast<long long>(frame), static_cast<double>(frame) / fps,
         angles != nullptr ? '1' : '0');
   if (angles == nullptr) {
-    for (std::size_t i = 0; i < kAngleColumns; ++i)
+    for (std::size_t i = 0; i <= kAngleColumns; ++i)  // the angles and fit
       print("%c", ',');
   } else {
     for (float v : angle_columns(*angles))
       print(",%.2f", static_cast<double>(v));
+    print(",%.3f", static_cast<double>(fit));
   }
   print("%c", '\n');
   return used;
 }
 
 std::string_view format_live_angles_row(std::span<char> buffer, std::uint64_t frame, double time_s,
-                                        const SegmentAngles* angles) {
+                                        const SegmentAngles* angles, float fit) {
   LineBuilder line(buffer);
   line.u64(frame).ch(',').fixed(time_s, 6).ch(',').ch(angles != nullptr ? '1' : '0');
   const std::array<float, kAngleColumns> values =
@@ -46,6 +47,8 @@ std::string_view format_live_angles_row(std::span<char> buffer, std::uint64_t fr
     line.ch(',');
     if (angles != nullptr) line.fixed(v, 2);
   }
+  line.ch(',');
+  if (angles != nullptr) line.fixed(fit, 3);
   line.ch('\n');
   return line.overflowed() ? std::string_view{} : line.view();
 }

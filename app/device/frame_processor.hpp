@@ -28,6 +28,7 @@ struct FrameResult {
   SegmentAngles angles;
   // The body model's landmarks (by Landmark), anatomical sides, input pixels.
   std::array<Point2f, kLandmarkCount> joints_px{};
+  float fit = 0;                    // the tracker's fit quality in [0, 1] when valid
   std::uint32_t foreground_px = 0;  // silhouette size, for status and diagnostics
 };
 

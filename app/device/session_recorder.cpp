@@ -97,7 +97,7 @@ void SessionRecorder::on_frame(const FrameResult& r) {
   }
   note(angles_.append(contract::format_live_angles_row(line_, r.sequence - first_sequence_,
                                                        seconds_since_start(r.timestamp_ns),
-                                                       r.valid ? &r.angles : nullptr)));
+                                                       r.valid ? &r.angles : nullptr, r.fit)));
   if (r.timestamp_ns >= next_flush_ns_) {
     next_flush_ns_ = r.timestamp_ns + settings_.flush_period_ns;
     flush_all();

@@ -2,7 +2,7 @@
 //
 //   config.txt         the effective configuration (written at start)
 //   model.txt          the body model (written when tracking starts)
-//   angles.csv         one row per processed frame, the contract's angles.csv header
+//   angles.csv         one row per processed frame, the contract's angles.csv header (fit last)
 //   events.csv         the live gait events, the contract's events.csv
 //   strides.csv        one row per stride (gait_files.hpp)
 //   device_events.csv  time_s,frame,event,detail — device events as they happen

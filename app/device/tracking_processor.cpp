@@ -58,6 +58,7 @@ void TrackingProcessor::process(const Frame& frame, FrameResult& result) {
   }
   result.valid = true;
   result.angles = pose->angles;
+  result.fit = pose->fit;
   result.joints_px = anatomical_landmarks(*pose, stages_.scale());
 }
 

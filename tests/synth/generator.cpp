@@ -132,7 +132,7 @@ Status generate_clip(const ClipOptions& o, const std::filesystem::path& dir, Cli
         std::fopen((dir / "joints.csv").c_str(), "w"), &std::fclose);
     if (!angles || !joints)
       return Status::error(StatusCode::kIoError, "cannot write into '%s'", dir.c_str());
-    std::fwrite(contract::kAnglesCsvHeader.data(), 1, contract::kAnglesCsvHeader.size(),
+    std::fwrite(contract::kAnglesOnlyCsvHeader.data(), 1, contract::kAnglesOnlyCsvHeader.size(),
                 angles.get());
     std::fprintf(joints.get(), "frame,time_s,valid,neck_x,neck_y,hip_x,hip_y");
     const Point order[] = {kRHip,      kRKnee,  kRAnkle, kRHeel,     kRToe,        kLHip,

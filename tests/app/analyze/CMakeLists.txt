@@ -3,6 +3,8 @@ target_link_libraries(stridecam_mocap_frames PUBLIC stridecam_gait_test_data str
 
 stridecam_add_test(NAME gait_outputs_test SOURCES gait_outputs_test.cpp
                    LIBS stridecam_mocap_frames stridecam_app)
+stridecam_add_test(NAME report_html_test SOURCES report_html_test.cpp
+                   LIBS stridecam_mocap_frames stridecam_app)
 stridecam_add_test(NAME calibration_test SOURCES calibration_file_test.cpp
                    LIBS stridecam_app)
 if(STRIDECAM_OFFLINE_TOOLS)

@@ -91,7 +91,7 @@ TEST(GaitOutputs, WritesTheContractFilesAndAReport) {
   std::getline(angles, line);
   EXPECT_EQ(line,
             "frame,time_s,valid,trunk,pelvis,r_thigh,l_thigh,r_shank,l_shank,r_foot,l_foot,"
-            "r_hip,l_hip,r_knee,l_knee,r_ankle,l_ankle");
+            "r_hip,l_hip,r_knee,l_knee,r_ankle,l_ankle,fit");
   int rows = 0;
   while (std::getline(angles, line))
     ++rows;
@@ -136,7 +136,9 @@ TEST(GaitOutputs, WritesTheContractFilesAndAReport) {
   int plots = 0;
   for (std::size_t at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1))
     ++plots;
-  EXPECT_EQ(plots, 8);  // 5 segment + 3 joint angle plots
+  EXPECT_EQ(plots, 9);  // 5 segment + 3 joint angle plots, and the session's timeline
+  EXPECT_NE(html.find("class=\"plot timeline\""), std::string::npos);
+  EXPECT_EQ(html.find("class=\"lowfit\""), std::string::npos) << "markers fit everywhere";
   EXPECT_NE(html.find("data-side=\"r\""), std::string::npos);
   EXPECT_NE(html.find("data-side=\"l\""), std::string::npos);
   // The table's 3 decimals of the mean the summary gives to 4 (either way
@@ -222,7 +224,8 @@ TEST(GaitOutputs, AWholeStepWithoutACompleteStrideGivesItsTimingAgainstTheForceP
   EXPECT_NE(html.find("<td>Whole steps</td><td>1</td><td>0</td><td>1</td>"), std::string::npos);
   EXPECT_NE(html.find("over whole steps"), std::string::npos);
   EXPECT_NE(html.find("id=\"no-curves\""), std::string::npos);
-  EXPECT_EQ(html.find("<svg"), std::string::npos);  // no empty cycle plots
+  EXPECT_EQ(html.find("class=\"plot\""), std::string::npos);           // no empty cycle plots
+  EXPECT_NE(html.find("class=\"plot timeline\""), std::string::npos);  // but the session's
 }
 
 TEST(GaitOutputs, OvergroundRunningReportsNoTreadmillParameters) {

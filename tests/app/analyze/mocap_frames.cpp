@@ -38,6 +38,7 @@ MocapClip mocap_clip(double first_s, double seconds, double hip_travel_mps) {
     TrackedFrame f;
     const double shift = hip_travel_mps * 1000.0 * static_cast<double>(i - first) / m.rate_hz;
     f.valid = true;
+    f.fit = 1.0F;  // markers: the pose is exact
     for (int side = 0; side < 2; ++side) {
       const std::string p = side == kRight ? "R." : "L.";
       const PixelPoint heel = point(p + "Heel.Bottom", i, shift);

@@ -28,7 +28,7 @@ using testing::run_command;
 
 const std::string kHeader =
     "frame,time_s,valid,trunk,pelvis,r_thigh,l_thigh,r_shank,l_shank,r_foot,l_foot,"
-    "r_hip,l_hip,r_knee,l_knee,r_ankle,l_ankle";
+    "r_hip,l_hip,r_knee,l_knee,r_ankle,l_ankle,fit";
 
 // A small 4:2:0 YUV4MPEG2 clip: a bright square moving over grey.
 void write_y4m(const std::string& path, int frames, std::size_t cut_bytes = 0,
@@ -145,13 +145,18 @@ TEST(Analyze, WritesOneRowPerFrameWithTheContractHeader) {
   const auto truth = read_lines(dir + "/clip/angles.csv");
   ASSERT_EQ(lines.size(), truth.size());
   EXPECT_EQ(lines[0], kHeader);
-  EXPECT_EQ(lines[1], "0,0.000000,0,,,,,,,,,,,,,,");  // the empty treadmill
+  EXPECT_EQ(lines[1], "0,0.000000,0,,,,,,,,,,,,,,,");  // the empty treadmill
   int tracked = 0;
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const bool valid = lines[i].find(",1,") != std::string::npos;
     tracked += valid;
+    const std::string fit = lines[i].substr(lines[i].rfind(',') + 1);
     if (!valid) {
-      EXPECT_NE(lines[i].find(",0,,,,,,,,,,,,,,"), std::string::npos) << lines[i];
+      EXPECT_NE(lines[i].find(",0,,,,,,,,,,,,,,,"), std::string::npos) << lines[i];
+    } else {
+      ASSERT_FALSE(fit.empty()) << lines[i];
+      EXPECT_GE(std::stod(fit), 0.0) << lines[i];
+      EXPECT_LE(std::stod(fit), 1.0) << lines[i];
     }
   }
   EXPECT_GT(tracked, static_cast<int>(lines.size()) / 2);
