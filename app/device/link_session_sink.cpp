@@ -9,11 +9,12 @@
 namespace stridecam::protocol {
 
 FrameSample frame_sample_from(const SegmentAngles& angles, std::uint32_t frame,
-                              std::uint64_t sensor_time_us, bool valid) {
+                              std::uint64_t sensor_time_us, bool valid, float fit) {
   FrameSample s;
   s.frame = frame;
   s.sensor_time_us = sensor_time_us;
   s.valid = valid;
+  s.fit = fit;
   static_assert(kSegmentCount == kSegmentAngleChannels);
   for (int c = 0; c < kSegmentAngleChannels; ++c)
     s.segment_deg[static_cast<std::size_t>(c)] = segment_angle(angles, c);
@@ -131,7 +132,8 @@ void LinkSessionSink::on_frame(const device::FrameResult& result) {
   last_time_us_ = session_time_us(result.timestamp_ns);
   ++frames_;
   if (result.valid) ++valid_frames_;
-  streamer_.post_frame(frame_sample_from(result.angles, frame, last_time_us_, result.valid));
+  streamer_.post_frame(
+      frame_sample_from(result.angles, frame, last_time_us_, result.valid, result.fit));
 }
 
 void LinkSessionSink::on_event(const device::DeviceEvent& event) {

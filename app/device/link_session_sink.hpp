@@ -53,9 +53,9 @@ class LinkSessionSink final : public device::SessionSink {
 };
 
 // Contract order on the wire: trunk, pelvis, r_thigh, l_thigh, r_shank,
-// l_shank, r_foot, l_foot.
+// l_shank, r_foot, l_foot; then the fit quality.
 FrameSample frame_sample_from(const SegmentAngles& angles, std::uint32_t frame,
-                              std::uint64_t sensor_time_us, bool valid);
+                              std::uint64_t sensor_time_us, bool valid, float fit);
 
 // The live gait stage's output as link messages; times and frames already
 // session-relative (seconds, frames). Unknown lengths and angles are 0.

@@ -30,6 +30,8 @@ void FramePacker::fill_frame(const FrameSample& sample) {
   for (pb_size_t i = 0; i < f.segment_cdeg_count; ++i) {
     f.segment_cdeg[i] = to_centidegrees(sample.segment_deg[i]);
   }
+  f.has_fit_percent = sample.valid;
+  f.fit_percent = sample.valid ? to_fit_percent(sample.fit) : 0;
 }
 
 std::uint32_t FramePacker::next_batch_frame() const {
@@ -59,6 +61,7 @@ void FramePacker::append_to_batch(const FrameSample& sample) {
     for (std::size_t i = 0; i < kSegmentCount; ++i) {
       b.segment_cdeg[b.segment_cdeg_count++] = to_centidegrees(sample.segment_deg[i]);
     }
+    b.fit_percent[b.fit_percent_count++] = to_fit_percent(sample.fit);
   }
   ++b.entry_count;
   batch_entries_ = b.entry_count;

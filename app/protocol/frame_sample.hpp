@@ -20,7 +20,15 @@ struct FrameSample {
   std::uint64_t sensor_time_us = 0;                // from session start
   bool valid = false;                              // angles are ignored when false
   std::array<float, kSegmentCount> segment_deg{};  // indexed by index_of(BodySegment)
+  float fit = 0;                                   // fit quality in [0, 1]; ignored when invalid
 };
+
+// Fit quality [0, 1] to the wire's percent, rounded and clamped (one varint byte).
+inline std::uint8_t to_fit_percent(float fit) {
+  if (!(fit > 0)) return 0;  // NaN too
+  if (fit >= 1) return kMaxFitPercent;
+  return static_cast<std::uint8_t>(std::lround(static_cast<double>(fit) * 100.0));
+}
 
 // Degrees to centidegrees, wrapped into (-180, 180] as the contract states.
 inline std::int32_t to_centidegrees(float deg) {

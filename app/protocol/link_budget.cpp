@@ -36,6 +36,8 @@ std::uint32_t worst_frame_angles_wire_bytes() {
   f.segment_cdeg_count = kSegmentCount;
   for (std::int32_t& a : f.segment_cdeg)
     a = -kWorstAngleCdeg;
+  f.has_fit_percent = true;
+  f.fit_percent = kMaxFitPercent;
   return wire_bytes(packet);
 }
 
@@ -57,6 +59,9 @@ std::uint32_t worst_frame_batch_wire_bytes(std::uint32_t entries, std::uint32_t 
   b.segment_cdeg_count = static_cast<pb_size_t>(entries * kSegmentCount);
   for (pb_size_t i = 0; i < b.segment_cdeg_count; ++i)
     b.segment_cdeg[i] = -kWorstAngleCdeg;
+  b.fit_percent_count = static_cast<pb_size_t>(entries);
+  for (pb_size_t i = 0; i < b.fit_percent_count; ++i)
+    b.fit_percent[i] = kMaxFitPercent;
   return wire_bytes(packet);
 }
 

@@ -76,8 +76,17 @@ bool is_event_kind(const stridecam_link_GaitEvent_Kind& kind) {
 
 bool frame_is_well_formed(const stridecam_link_FrameAngles& frame) {
   const std::size_t expected = frame.valid ? kSegmentCount : 0;
-  return frame.segment_cdeg_count == expected &&
+  const bool fit_ok = frame.has_fit_percent ? frame.valid && frame.fit_percent <= kMaxFitPercent
+                                            : true;  // absent: an older device
+  return frame.segment_cdeg_count == expected && fit_ok &&
          angles_in_range(frame.segment_cdeg, frame.segment_cdeg_count);
+}
+
+bool fits_in_range(const std::uint8_t* percent, std::size_t count) {
+  for (std::size_t i = 0; i < count; ++i) {
+    if (percent[i] > kMaxFitPercent) return false;
+  }
+  return true;
 }
 
 bool batch_is_well_formed(const stridecam_link_FrameBatch& batch) {
@@ -86,7 +95,11 @@ bool batch_is_well_formed(const stridecam_link_FrameBatch& batch) {
   if (batch.sensor_time_delta_us_count != batch.entry_count - 1) return false;
   if (batch.valid_mask >> batch.entry_count != 0) return false;
   const auto valid_entries = static_cast<std::size_t>(std::popcount(batch.valid_mask));
-  return batch.segment_cdeg_count == valid_entries * kSegmentCount &&
+  // No fit at all (an older device) or one per valid entry.
+  const bool fit_count_ok =
+      batch.fit_percent_count == 0 || batch.fit_percent_count == valid_entries;
+  return batch.segment_cdeg_count == valid_entries * kSegmentCount && fit_count_ok &&
+         fits_in_range(batch.fit_percent, batch.fit_percent_count) &&
          angles_in_range(batch.segment_cdeg, batch.segment_cdeg_count);
 }
 

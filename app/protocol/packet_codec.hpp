@@ -16,6 +16,7 @@ namespace stridecam::protocol {
 constexpr std::size_t kSegmentCount = 8;
 constexpr std::int32_t kMaxAbsAngleCdeg = 18000;
 constexpr std::size_t kMaxBatchEntries = 8;
+constexpr std::uint8_t kMaxFitPercent = 100;
 // device_id and firmware_version: at most 24 bytes of UTF-8 (nanopb's
 // max_size counts the terminating NUL).
 constexpr std::size_t kMaxWireStringBytes = 24;
@@ -44,8 +45,8 @@ std::size_t encoded_packet_size(const stridecam_link_Packet& packet);
 bool decode_packet(std::span<const std::uint8_t> payload, stridecam_link_Packet& out);
 
 // The rules the .proto comments state: angle counts match validity, batch
-// fields agree, enums are known, angles are within (-180, 180] degrees,
-// strings are UTF-8.
+// fields agree, enums are known, angles are within (-180, 180] degrees, a
+// fit (absent, or one per valid frame) within 0..100, strings are UTF-8.
 bool is_well_formed(const stridecam_link_Packet& packet);
 
 }  // namespace stridecam::protocol

@@ -160,6 +160,7 @@ void json_frame(const stridecam_link_FrameAngles& f, TextSink& out) {
   out.append("{\"frame\":%" PRIu32 ",\"sensor_time_us\":%" PRIu64 ",\"valid\":%s,\"segment_cdeg\":",
              f.frame, f.sensor_time_us, f.valid ? "true" : "false");
   json_array(out, f.segment_cdeg, f.segment_cdeg_count);
+  if (f.has_fit_percent) out.append(",\"fit_percent\":%u", static_cast<unsigned>(f.fit_percent));
   out.append("}");
 }
 
@@ -170,7 +171,9 @@ void json_frame_batch(const stridecam_link_FrameBatch& b, TextSink& out) {
   json_array(out, b.sensor_time_delta_us, b.sensor_time_delta_us_count);
   out.append(",\"valid_mask\":%" PRIu32 ",\"segment_cdeg\":", b.valid_mask);
   json_array(out, b.segment_cdeg, b.segment_cdeg_count);
-  out.append(",\"entry_count\":%" PRIu32 "}", b.entry_count);
+  out.append(",\"entry_count\":%" PRIu32 ",\"fit_percent\":", b.entry_count);
+  json_array(out, b.fit_percent, b.fit_percent_count);
+  out.append("}");
 }
 
 void json_stride(const stridecam_link_StrideParameters& s, TextSink& out) {
@@ -241,8 +244,9 @@ int type_index(const stridecam_link_Packet& p) {
   return static_cast<int>(p.which_body) & 7;
 }
 
+// `fit_percent` null: no fit (an invalid frame, or an older device's).
 void csv_frame_row(std::uint32_t frame, std::uint64_t time_us, bool valid, const std::int32_t* cdeg,
-                   TextSink& out) {
+                   const std::uint8_t* fit_percent, TextSink& out) {
   out.append("frame,%" PRIu32 ",%.6f,%d", frame, static_cast<double>(time_us) / 1e6, valid ? 1 : 0);
   for (std::size_t i = 0; i < kSegmentCount; ++i) {
     if (valid)
@@ -250,11 +254,14 @@ void csv_frame_row(std::uint32_t frame, std::uint64_t time_us, bool valid, const
     else
       out.append(",");
   }
-  out.append("\n");
+  if (valid && fit_percent != nullptr)
+    out.append(",%.2f\n", static_cast<double>(*fit_percent) / 100.0);
+  else
+    out.append(",\n");
 }
 
 constexpr const char* kFrameHeader =
-    "#frame,frame,time_s,valid,trunk,pelvis,r_thigh,l_thigh,r_shank,l_shank,r_foot,l_foot";
+    "#frame,frame,time_s,valid,trunk,pelvis,r_thigh,l_thigh,r_shank,l_shank,r_foot,l_foot,fit";
 constexpr const char* kSessionStartHeader =
     "#session_start,protocol_version,device_id,firmware_version,fps,width_px,height_px,link_baud,"
     "frame_mode,frame_decimation,frames_per_batch";
@@ -284,8 +291,11 @@ void csv_frame_batch(const stridecam_link_FrameBatch& b, TextSink& out) {
   for (std::uint32_t i = 0; i < b.entry_count; ++i) {
     if (i > 0) time_us += b.sensor_time_delta_us[i - 1];
     const bool valid = (b.valid_mask >> i) & 1U;
-    csv_frame_row(b.first_frame + i * b.frame_step, time_us, valid,
-                  valid ? &b.segment_cdeg[angle_index] : nullptr, out);
+    const pb_size_t valid_index = angle_index / kSegmentCount;
+    csv_frame_row(
+        b.first_frame + i * b.frame_step, time_us, valid,
+        valid ? &b.segment_cdeg[angle_index] : nullptr,
+        valid && valid_index < b.fit_percent_count ? &b.fit_percent[valid_index] : nullptr, out);
     if (valid) angle_index += kSegmentCount;
   }
 }
@@ -378,7 +388,8 @@ void CsvPacketWriter::append(const stridecam_link_Packet& p, TextSink& out) {
     case stridecam_link_Packet_frame_tag: {
       header_once(stridecam_link_Packet_frame_tag, kFrameHeader, out);
       const auto& f = p.body.frame;
-      csv_frame_row(f.frame, f.sensor_time_us, f.valid, f.segment_cdeg, out);
+      csv_frame_row(f.frame, f.sensor_time_us, f.valid, f.segment_cdeg,
+                    f.has_fit_percent ? &f.fit_percent : nullptr, out);
       return;
     }
     case stridecam_link_Packet_frame_batch_tag:

@@ -6,8 +6,9 @@
 // unset optional or submessage is left out), raw wire units.
 //
 // CSV: one row per packet, or per frame for a FrameBatch; first column the
-// packet type. Frame rows follow angles.csv (frame, time_s, valid and the
-// eight segment angles in degrees); other types have their own columns,
+// packet type. Frame rows follow angles.csv (frame, time_s, valid, the eight
+// segment angles in degrees, then fit in [0, 1], empty when the frame is
+// invalid or its device older than the field); other types have their own columns,
 // announced by a "#<type>,..." header row the first time the type appears.
 #pragma once
 

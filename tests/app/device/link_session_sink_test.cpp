@@ -13,7 +13,7 @@
 namespace stridecam::protocol {
 namespace {
 
-TEST(FrameSampleFrom, PutsTheSegmentsInContractOrder) {
+TEST(FrameSampleFrom, PutsTheSegmentsInContractOrderThenTheFit) {
   SegmentAngles a;
   a.trunk_deg = 1;
   a.pelvis_deg = 2;
@@ -23,9 +23,10 @@ TEST(FrameSampleFrom, PutsTheSegmentsInContractOrder) {
   a.shank_deg[kLeft] = 6;
   a.foot_deg[kRight] = 7;
   a.foot_deg[kLeft] = 8;
-  const FrameSample s = frame_sample_from(a, 9, 10, true);
+  const FrameSample s = frame_sample_from(a, 9, 10, true, 0.75F);
   for (std::size_t i = 0; i < kSegmentCount; ++i)
     EXPECT_EQ(s.segment_deg[i], static_cast<float>(i + 1));
+  EXPECT_EQ(s.fit, 0.75F);
   EXPECT_EQ(s.frame, 9U);
   EXPECT_EQ(s.sensor_time_us, 10U);
 }

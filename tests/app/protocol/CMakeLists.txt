@@ -13,6 +13,8 @@ stridecam_add_test(NAME protocol_link_budget_test SOURCES link_budget_test.cpp
                    LIBS stridecam_protocol_test_support)
 stridecam_add_test(NAME protocol_frame_packer_test SOURCES frame_packer_test.cpp
                    LIBS stridecam_protocol)
+stridecam_add_test(NAME protocol_fit_percent_test SOURCES fit_percent_test.cpp
+                   LIBS stridecam_protocol)
 stridecam_add_test(NAME protocol_wire_segment_order_test SOURCES wire_segment_order_test.cpp
                    LIBS stridecam_protocol stridecam_body)
 target_compile_definitions(protocol_wire_segment_order_test PRIVATE

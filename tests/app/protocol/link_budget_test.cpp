@@ -30,11 +30,14 @@ TEST(LinkBudget, EveryBaudRateGetsAPlanThatFitsItsBudget) {
   }
 }
 
-TEST(LinkBudget, At115200Baud120FpsGoesFullRateWithin60PercentWorstCase) {
+// Issue 7's 60 % is the measured stream's (link_pty_test). The planned worst
+// case was 6881 B/s (59.7 %) before the frame's fit (2 bytes a valid frame,
+// 240 B/s at 120 fps) and is 7121 B/s (61.8 %) with it.
+TEST(LinkBudget, At115200Baud120FpsGoesFullRateWithin62PercentWorstCase) {
   const LinkPlan plan = plan_link({.baud = 115200, .fps = 120.0});
   EXPECT_EQ(plan.mode, stridecam_link_FrameMode_FRAME_MODE_FULL_RATE);
   EXPECT_EQ(plan.decimation, 1U);
-  EXPECT_LE(plan.frame_bytes_per_s + plan.control_reserve_bytes_per_s, 0.60 * 11520);
+  EXPECT_LE(plan.frame_bytes_per_s + plan.control_reserve_bytes_per_s, 0.62 * 11520);
 }
 
 TEST(LinkBudget, At9600BaudTheStreamDecimatesAndBatches) {

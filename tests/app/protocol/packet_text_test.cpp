@@ -48,10 +48,11 @@ TEST(PacketCsv, ExpandsABatchIntoFrameRowsLikeAnglesCsv) {
   TextSink out;
   csv.append(fixture_of(stridecam_link_Packet_frame_batch_tag), out);
   EXPECT_EQ(std::string(out.view()),
-            "#frame,frame,time_s,valid,trunk,pelvis,r_thigh,l_thigh,r_shank,l_shank,r_foot,l_foot\n"
-            "frame,2000,16.666667,1,0.13,-10.10,20.07,-30.04,40.01,-49.98,59.95,-69.92\n"
-            "frame,2004,16.700000,0,,,,,,,,\n"
-            "frame,2008,16.733334,1,79.89,-89.86,99.83,-109.80,119.77,-129.74,139.71,-149.68\n");
+            "#frame,frame,time_s,valid,trunk,pelvis,r_thigh,l_thigh,r_shank,l_shank,r_foot,l_foot,"
+            "fit\n"
+            "frame,2000,16.666667,1,0.13,-10.10,20.07,-30.04,40.01,-49.98,59.95,-69.92,\n"
+            "frame,2004,16.700000,0,,,,,,,,,\n"
+            "frame,2008,16.733334,1,79.89,-89.86,99.83,-109.80,119.77,-129.74,139.71,-149.68,\n");
   out.clear();
   csv.append(fixture_of(stridecam_link_Packet_frame_tag), out);
   EXPECT_EQ(out.view().substr(0, 5), "frame") << "the header is written once";
