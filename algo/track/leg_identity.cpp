@@ -32,13 +32,15 @@ int gradient_at(ConstGrayView luma, int x, int y) {
 
 }  // namespace
 
-Status LegIdentityResolver::configure(int width_px, int height_px, float fps, float memory_s) {
+Status LegIdentityResolver::configure(int width_px, int height_px, float fps, float memory_s,
+                                      float shading_weight) {
   if (!(fps > 0.0F) || !(memory_s > 0.0F)) {
     return Status::error(StatusCode::kInvalidArgument,
                          "leg identity needs a frame rate and a memory above 0 (got %g fps, %g s)",
                          static_cast<double>(fps), static_cast<double>(memory_s));
   }
   retention_ = std::exp(-1.0F / (fps * memory_s));
+  shading_weight_ = shading_weight;
   width_ = width_px;
   height_ = height_px;
   const std::size_t words = BitMaskView::words_for(width_px, height_px);
@@ -48,6 +50,8 @@ Status LegIdentityResolver::configure(int width_px, int height_px, float fps, fl
     leg_[c] = BitMaskView::over(leg_words_[c], width_px, height_px);
     interior_[c] = BitMaskView::over(interior_words_[c], width_px, height_px);
   }
+  part_words_.assign(words, 0);
+  part_ = BitMaskView::over(part_words_, width_px, height_px);
   reset();
   return Status::ok();
 }
@@ -80,10 +84,60 @@ void LegIdentityResolver::outline_inside_other(int chain, ConstGrayView luma,
   score->mean_gradient[chain] = count > 0 ? static_cast<float>(sum) / static_cast<float>(count) : 0;
 }
 
+float LegIdentityResolver::mean_luma_outside(const BitMaskView& part, const BitMaskView& other,
+                                             RowRange rows, ConstGrayView luma) const {
+  long sum = 0;
+  int count = 0;
+  for (int y = rows.first; y < rows.last; ++y) {
+    for (int w = 0; w < part.words_per_row; ++w) {
+      std::uint64_t bits = part.row(y)[w] & ~other.row(y)[w];
+      while (bits != 0) {
+        const int x = w * 64 + std::countr_zero(bits);
+        bits &= bits - 1;
+        sum += luma.at(x, y);
+        ++count;
+      }
+    }
+  }
+  return count >= kMinShadingPixels ? static_cast<float>(sum) / static_cast<float>(count) : 0.0F;
+}
+
+void LegIdentityResolver::shading(PoseCost& cost, const BodyPose& pose, ConstGrayView luma,
+                                  OcclusionScore* score) {
+  const BitMaskView& sil = cost.silhouette_bits();
+  float evidence = 0;
+  for (int c = 0; c < 2; ++c) {
+    for (int k = 0; k < 2; ++k) {  // thigh, shank
+      const BodySegment segment[1] = {kLegChain[c][k]};
+      RowRange rows;
+      cost.draw_segments(pose, segment, part_, &rows);
+      for (int y = rows.first; y < rows.last; ++y) {
+        for (int w = 0; w < part_.words_per_row; ++w)
+          part_.row(y)[w] &= sil.row(y)[w];
+      }
+      (k == 0 ? score->thigh_luma : score->shank_luma)[c] =
+          mean_luma_outside(part_, leg_[1 - c], rows, luma);
+    }
+  }
+  for (const float* m : {score->thigh_luma, score->shank_luma}) {
+    if (m[0] > 0 && m[1] > 0) evidence += (m[0] - m[1]) / (m[0] + m[1] + 8.0F);
+  }
+  score->shading = evidence;
+}
+
+bool LegIdentityResolver::legs_together(const BodyPose& pose) {
+  const auto apart = [&](int k) {
+    return std::fabs(pose.rotation_rad[index_of(kLegChain[0][k])] -
+                     pose.rotation_rad[index_of(kLegChain[1][k])]);
+  };
+  return apart(0) < kTogetherThighRad && apart(1) < kTogetherShankRad;
+}
+
 OcclusionScore LegIdentityResolver::observe(PoseCost& cost, const BodyPose& pose,
                                             ConstGrayView luma) {
   OcclusionScore score;
   if (luma.empty() || !luma.same_size(width_, height_)) return score;
+  if (legs_together(pose)) evidence_ = std::clamp(evidence_, -kTogetherEvidence, kTogetherEvidence);
   RowRange drawn[2];
   for (int c = 0; c < 2; ++c) {
     const BodySegment leg[2] = {kLegChain[c][0], kLegChain[c][1]};
@@ -104,12 +158,16 @@ OcclusionScore LegIdentityResolver::observe(PoseCost& cost, const BodyPose& pose
   }
   outline_inside_other(0, luma, &score);
   outline_inside_other(1, luma, &score);
-  if (score.pixels[0] >= kMinOutlinePixels && score.pixels[1] >= kMinOutlinePixels) {
+  if (shading_weight_ > 0.0F) shading(cost, pose, luma, &score);
+  const bool edges_seen =
+      score.pixels[0] >= kMinOutlinePixels && score.pixels[1] >= kMinOutlinePixels;
+  if (edges_seen || score.shading != 0.0F) {
     const float a = score.mean_gradient[0];
     const float b = score.mean_gradient[1];
-    // A leaky sum: old crossings fade, so if the optimiser ever exchanges
-    // the two chains, the next few crossings turn the decision over.
-    evidence_ = retention_ * evidence_ + (a - b) / (a + b + 4.0F);
+    const float edges = edges_seen ? (a - b) / (a + b + 4.0F) : 0.0F;
+    // A leaky sum: old evidence fades, so if the optimiser ever exchanges
+    // the two chains, the evidence after it turns the decision over.
+    evidence_ = retention_ * evidence_ + edges + shading_weight_ * score.shading;
     if (evidence_ >= kDecisionEvidence) {
       decided_ = true;
       near_chain_ = 0;

@@ -21,16 +21,33 @@ namespace stridecam {
 struct OcclusionScore {
   float mean_gradient[2] = {0, 0};  // per leg chain, over its outline inside the other leg
   int pixels[2] = {0, 0};
+  // Shading: the far leg is further from the light and in the near one's
+  // shadow. Per chain, the mean luma of its thigh and of its shank where the
+  // other leg is not drawn (0 where too few pixels are seen).
+  float thigh_luma[2] = {0, 0};
+  float shank_luma[2] = {0, 0};
+  float shading = 0;  // this frame's shading evidence, > 0: chain 0 is the brighter
 };
 
 class LegIdentityResolver {
  public:
   static constexpr int kMinOutlinePixels = 6;
   static constexpr float kDecisionEvidence = 2.0F;
+  static constexpr int kMinShadingPixels = 24;
+  // Legs together: both chains' thighs within kTogetherThighRad and shanks
+  // within kTogetherShankRad of each other. Only there can the optimiser
+  // exchange the chains (both drawn on one leg, then parting), so there the
+  // evidence is held within +-kTogetherEvidence: what follows decides anew.
+  static constexpr float kTogetherThighRad = 0.21F;  // 12 degrees
+  static constexpr float kTogetherShankRad = 0.26F;  // 15 degrees
+  static constexpr float kTogetherEvidence = 2.5F;
 
   // `memory_s`: how long the evidence is remembered (the leaky sum's time
   // constant), in seconds of video at `fps`.
-  Status configure(int width_px, int height_px, float fps, float memory_s);
+  // `shading_weight`: the shading evidence's weight beside the occlusion
+  // edges' (0: edges alone).
+  Status configure(int width_px, int height_px, float fps, float memory_s,
+                   float shading_weight = 0.0F);
   void reset();
 
   // Scores one registered frame; `luma` may be empty (no evidence then).
@@ -41,17 +58,24 @@ class LegIdentityResolver {
   int near_chain() const { return near_chain_; }
   float evidence() const { return evidence_; }
 
+  static bool legs_together(const BodyPose& pose);
+
   // The paper's continuity rule (section 2.5): true when exchanging the legs
   // of `pose` brings both closer to their predicted angles and velocities.
   static bool prefers_swap(const BodyPose& pose, const BodyPose& predicted);
 
  private:
   void outline_inside_other(int chain, ConstGrayView luma, OcclusionScore* score) const;
+  void shading(PoseCost& cost, const BodyPose& pose, ConstGrayView luma, OcclusionScore* score);
+  // Mean luma where `part` is set and `other` is not (0 below kMinShadingPixels).
+  float mean_luma_outside(const BitMaskView& part, const BitMaskView& other, RowRange rows,
+                          ConstGrayView luma) const;
 
   int width_ = 0;
   int height_ = 0;
-  std::vector<std::uint64_t> leg_words_[2], interior_words_[2];
-  BitMaskView leg_[2], interior_[2];
+  std::vector<std::uint64_t> leg_words_[2], interior_words_[2], part_words_;
+  BitMaskView leg_[2], interior_[2], part_;
+  float shading_weight_ = 0;
   RowRange rows_;
   float retention_ = 0.97F;  // per frame with a crossing
   float evidence_ = 0;

@@ -73,10 +73,19 @@ struct TrackerConfig {
   // The paper's continuity rule (section 2.5) applied after registration:
   // exchange the legs when that fits the predicted angles clearly better.
   bool continuity_swap_check = true;
-  // The near-leg evidence (LegIdentityResolver) is remembered this long. At
-  // 0.97 a frame (0.14 s at 240 fps) a wrong burst once a stride turned the
-  // labels over for a quarter stride (docs/experiments.md, 2026-12-24 (2)).
+  // Which chain is the near leg (LegIdentityResolver): its evidence is
+  // remembered this long, except where the legs come together (the only
+  // place the chains can exchange). At 0.97 a frame (0.14 s at 240 fps) a
+  // wrong burst once a stride turned the labels over for a quarter stride.
+  // Dev set, edges alone: swap episodes 76 (0.97/frame), 44 (1 s), 34 (2 s);
+  // with shading 3, frames with the identity wrong (mean over clips): 0.25 s
+  // 3.8 %, 0.5 s 4.7 %, 1 s 5.4 %; with the legs-together hold as well: 1 s
+  // 3.6 %, 2 s 4.1 % (docs/experiments.md).
   float leg_identity_memory_s = 1.0F;
+  // The weight of the shading cue (the near leg is the brighter: the far one
+  // is further from the light and in its shadow) beside the occlusion
+  // edges'; 0: edges alone. Dev: 1 -> 8.5 %, 3 -> 5.4 % (memory 1 s).
+  float leg_identity_shading_weight = 3.0F;
   // Absolute rotation bounds from the reference pose (running range of motion).
   float rotation_limit_deg = 120.0F;
 

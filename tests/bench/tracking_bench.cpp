@@ -320,6 +320,8 @@ bool parse(int argc, char** argv, Options* o) {
       o->set = v;
     else if (a == "--only")
       o->only = v;
+    else if (a == "--shading-weight")
+      o->tracker.leg_identity_shading_weight = static_cast<float>(std::atof(v));
     else if (a == "--identity-memory")
       o->tracker.leg_identity_memory_s = static_cast<float>(std::atof(v));
     else if (a == "--input")

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "algo/body/proportional_model.hpp"
@@ -16,7 +17,7 @@ constexpr int kHeight = 180;
 // Legs crossing (thighs +-8 degrees); the near leg is painted over the far
 // one, brighter, as on a real side view where the far leg is in shadow.
 struct CrossingScene {
-  explicit CrossingScene(int near_chain) {
+  explicit CrossingScene(int near_chain, float thigh_rad = 0.14F) {
     ProportionalModelSpec spec;
     spec.stature_px = 118;
     spec.floor_below_hip_px = {160, 172};
@@ -24,9 +25,9 @@ struct CrossingScene {
     spec.height_px = kHeight;
     EXPECT_TRUE(cost.configure(kWidth, kHeight).is_ok());
     cost.set_model(proportional_body_model(spec));
-    pose.rotation_rad[index_of(BodySegment::kRightThigh)] = -0.14F;
+    pose.rotation_rad[index_of(BodySegment::kRightThigh)] = -thigh_rad;
     pose.rotation_rad[index_of(BodySegment::kRightShank)] = 0.10F;
-    pose.rotation_rad[index_of(BodySegment::kLeftThigh)] = 0.14F;
+    pose.rotation_rad[index_of(BodySegment::kLeftThigh)] = thigh_rad;
     pose.rotation_rad[index_of(BodySegment::kLeftShank)] = 0.30F;
     std::vector<std::uint64_t> words(BitMaskView::words_for(kWidth, kHeight));
     const BitMaskView bits = BitMaskView::over(words, kWidth, kHeight);
@@ -97,10 +98,55 @@ TEST(LegIdentity, AShortContraryBurstDoesNotTurnTheDecisionOver) {
   EXPECT_EQ(resolver.near_chain(), 1);
 }
 
+// Where the legs come together the optimiser can exchange the chains, so the
+// evidence gathered before counts for little: a few frames after decide.
+TEST(LegIdentity, LegsTogetherHoldTheEvidenceNearTheDecision) {
+  CrossingScene near0(0), together(0, 0.0F);
+  ASSERT_TRUE(LegIdentityResolver::legs_together(together.pose));
+  ASSERT_FALSE(LegIdentityResolver::legs_together(near0.pose));
+  LegIdentityResolver resolver;
+  ASSERT_TRUE(resolver.configure(kWidth, kHeight, 120.0F, 1.0F).is_ok());
+  for (int f = 0; f < 240; ++f)
+    resolver.observe(near0.cost, near0.pose, near0.luma_view());
+  ASSERT_GT(resolver.evidence(), 3.0F * LegIdentityResolver::kTogetherEvidence);
+  resolver.observe(together.cost, together.pose, together.luma_view());
+  EXPECT_LE(std::fabs(resolver.evidence()), LegIdentityResolver::kTogetherEvidence + 1.0F);
+  EXPECT_EQ(resolver.near_chain(), 0);
+}
+
 TEST(LegIdentity, RefusesAMemoryOrFrameRateOfZero) {
   LegIdentityResolver resolver;
   EXPECT_FALSE(resolver.configure(kWidth, kHeight, 0.0F, 1.0F).is_ok());
   EXPECT_FALSE(resolver.configure(kWidth, kHeight, 120.0F, 0.0F).is_ok());
+}
+
+// Legs wide apart: no outline of one runs inside the other below the hips,
+// but the near leg is the brighter (the far one is in its shadow).
+TEST(LegIdentity, TheBrighterLegIsTheNearOneWhenShadingCounts) {
+  for (int near_chain = 0; near_chain < 2; ++near_chain) {
+    CrossingScene scene(near_chain, 0.6F);
+    LegIdentityResolver resolver;
+    ASSERT_TRUE(resolver.configure(kWidth, kHeight, 120.0F, 1.0F, 2.0F).is_ok());
+    for (int f = 0; f < 10; ++f) {
+      const OcclusionScore s = resolver.observe(scene.cost, scene.pose, scene.luma_view());
+      EXPECT_GT(s.thigh_luma[near_chain], s.thigh_luma[1 - near_chain]);
+      EXPECT_GT(s.shank_luma[near_chain], s.shank_luma[1 - near_chain]);
+      EXPECT_GT(near_chain == 0 ? s.shading : -s.shading, 0.3F);
+    }
+    EXPECT_TRUE(resolver.decided());
+    EXPECT_EQ(resolver.near_chain(), near_chain);
+  }
+}
+
+TEST(LegIdentity, ShadingIsNotMeasuredAtWeightZero) {
+  CrossingScene scene(1, 0.6F);
+  LegIdentityResolver resolver;
+  ASSERT_TRUE(resolver.configure(kWidth, kHeight, 120.0F, 1.0F, 0.0F).is_ok());
+  for (int f = 0; f < 10; ++f) {
+    const OcclusionScore s = resolver.observe(scene.cost, scene.pose, scene.luma_view());
+    EXPECT_EQ(s.shading, 0.0F);
+    EXPECT_EQ(s.thigh_luma[0], 0.0F);
+  }
 }
 
 TEST(LegIdentity, NoLumaNoDecision) {
