@@ -3,6 +3,8 @@
 // Degrees throughout. Sides are anatomical: index 0 = right, 1 = left.
 #pragma once
 
+#include "algo/body/angle_wrap.hpp"
+
 namespace stridecam {
 
 enum Side : int { kRight = 0, kLeft = 1 };
@@ -27,6 +29,11 @@ inline float& segment_angle(SegmentAngles& s, int channel) {
 inline float segment_angle(const SegmentAngles& s, int channel) {
   return segment_angle(const_cast<SegmentAngles&>(s), channel);
 }
+// Every segment angle wrapped to (-180, 180].
+inline void wrap_segment_angles(SegmentAngles& s) {
+  for (int c = 0; c < kSegmentAngleChannels; ++c)
+    segment_angle(s, c) = wrap_deg(segment_angle(s, c));
+}
 
 struct JointAngles {
   float hip_deg[2] = {};    // thigh + trunk: flexion +
@@ -34,12 +41,14 @@ struct JointAngles {
   float ankle_deg[2] = {};  // foot - shank - 90: dorsiflexion +
 };
 
+// Each joint wrapped to (-180, 180]: segment angles wrapped on their own
+// (a foot at 181 reads -179) still give the joint's one value.
 inline JointAngles joint_angles_from(const SegmentAngles& s) {
   JointAngles j;
   for (int side = 0; side < 2; ++side) {
-    j.hip_deg[side] = s.thigh_deg[side] + s.trunk_deg;
-    j.knee_deg[side] = s.thigh_deg[side] - s.shank_deg[side];
-    j.ankle_deg[side] = s.foot_deg[side] - s.shank_deg[side] - 90.0f;
+    j.hip_deg[side] = wrap_deg(s.thigh_deg[side] + s.trunk_deg);
+    j.knee_deg[side] = wrap_deg(s.thigh_deg[side] - s.shank_deg[side]);
+    j.ankle_deg[side] = wrap_deg(s.foot_deg[side] - s.shank_deg[side] - 90.0f);
   }
   return j;
 }

@@ -16,13 +16,14 @@ Axis axis_between(Point2f from, Point2f to, float forward_sign) {
   return {forward_sign * (to.x - from.x), to.y - from.y};
 }
 
-// 0 when the axis points down, + when its end is ahead.
+// 0 when the axis points down, + when its end is ahead; in (-180, 180]
+// (atan2 gives -180 for an axis along -0 forward).
 float down_angle_deg(Axis a) {
-  return std::atan2(a.forward, a.down) * kDegPerRad;
+  return wrap_deg(std::atan2(a.forward, a.down) * kDegPerRad);
 }
 // 0 when the axis points up, + when its top is ahead.
 float up_angle_deg(Axis a) {
-  return std::atan2(a.forward, -a.down) * kDegPerRad;
+  return wrap_deg(std::atan2(a.forward, -a.down) * kDegPerRad);
 }
 
 }  // namespace
@@ -48,10 +49,10 @@ SegmentAngles contract_segment_angles(const std::array<Point2f, kLandmarkCount>&
         down_angle_deg(axis_between(at(hips[model_side]), at(knees[model_side]), sign));
     a.shank_deg[side] =
         down_angle_deg(axis_between(at(knees[model_side]), at(ankles[model_side]), sign));
-    // A foot reads (-90, 270]: flat +90, toe raised beyond 180 stays continuous.
-    const float foot =
+    // Like every segment, a foot reads (-180, 180]: flat +90, toe raised past
+    // the vertical (beyond +180) reads from -180 up. Smoothing unwraps first.
+    a.foot_deg[side] =
         down_angle_deg(axis_between(at(heels[model_side]), at(toes[model_side]), sign));
-    a.foot_deg[side] = foot <= -90.0F ? foot + 360.0F : foot;
   }
   return a;
 }

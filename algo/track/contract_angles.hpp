@@ -1,6 +1,7 @@
 // From a posed model to the contract's segment angles (shared/docs/contract.md
 // section 1): every axis is measured between posed landmarks, exactly as the
-// contract defines it, in the runner's frame (forward = the facing direction).
+// contract defines it, in the runner's frame (forward = the facing direction),
+// each in (-180, 180].
 #pragma once
 
 #include <array>

@@ -61,17 +61,32 @@ TEST(ContractAngles, SwappedSidesExchangeTheLegs) {
 
 // Each angle has one value per orientation, whatever came before (a series
 // unwrapped from an earlier, wrong pose kept a 360-degree offset for good):
-// segments in (-180, 180], the foot in (-90, 270].
-TEST(ContractAngles, FootReadsFromMinus90To270) {
+// every segment, the foot too, in (-180, 180] (the contract's range).
+TEST(ContractAngles, FootReadsFromMinus180To180) {
   std::array<Point2f, kLandmarkCount> p = sample_pose();
   const Point2f heel = p[index_of(Landmark::kRightHeel)];
-  auto foot_towards = [&](float dx, float dy) {
+  auto foot_towards = [&](float dx, float dy, Facing facing) {
     p[index_of(Landmark::kRightToe)] = {heel.x + dx, heel.y + dy};
-    return contract_segment_angles(p, Facing::kRight, true).foot_deg[kRight];
+    return contract_segment_angles(p, facing, true).foot_deg[kRight];
   };
-  EXPECT_NEAR(foot_towards(10, 0), 90, 1e-3);      // flat, toe ahead
-  EXPECT_NEAR(foot_towards(-10, -1), 264.3, 0.1);  // toe raised past vertical, behind
-  EXPECT_NEAR(foot_towards(-10, 1), -84.3, 0.1);   // toe down, behind the heel
+  EXPECT_NEAR(foot_towards(10, 0, Facing::kRight), 90, 1e-3);      // flat, toe ahead
+  EXPECT_NEAR(foot_towards(-10, -1, Facing::kRight), -95.7, 0.1);  // toe raised past vertical
+  EXPECT_NEAR(foot_towards(-10, 1, Facing::kRight), -84.3, 0.1);   // toe down, behind the heel
+  // Toe straight up: +180 either way, never -180 (facing left reads forward = -0).
+  EXPECT_EQ(foot_towards(0, -10, Facing::kRight), 180.0F);
+  EXPECT_EQ(foot_towards(0, -10, Facing::kLeft), 180.0F);
+}
+
+// Joints of wrapped segments are wrapped too: a foot just past +180 (read
+// -179) over a shank at 0 is an ankle of +91, not -269.
+TEST(ContractAngles, JointsOfWrappedSegmentsAreWrapped) {
+  SegmentAngles a;
+  a.foot_deg[kRight] = -179;
+  a.thigh_deg[kLeft] = 170;
+  a.shank_deg[kLeft] = -175;  // knee 345 -> -15
+  const JointAngles j = joint_angles_from(a);
+  EXPECT_FLOAT_EQ(j.ankle_deg[kRight], 91);
+  EXPECT_FLOAT_EQ(j.knee_deg[kLeft], -15);
 }
 
 // The channels run in angles.csv's column order, each naming its own field.
