@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 
+#include "algo/body/range_of_motion.hpp"
 #include "algo/track/body_pose.hpp"
 #include "algo/track/pose_cost.hpp"
 #include "algo/track/swarm_optimizer.hpp"
@@ -22,15 +23,6 @@ struct SearchWindow {
   float pelvis_rad = 0;            // of the pelvis relative to the trunk
   std::array<float, 3> leg_rad{};  // thigh, shank, foot
   float ankle_slack_px = 0;        // of the foot's joint, each axis (search_foot)
-};
-
-// Anatomical range of motion in running (contract angles, degrees): the leg
-// stages search the thigh and the knee and ankle angles inside these, so a
-// knee never bends forwards and a foot never folds up onto the shin.
-struct RangeOfMotion {
-  float thigh_min_deg = -60, thigh_max_deg = 95;
-  float knee_min_deg = -8, knee_max_deg = 150;
-  float ankle_min_deg = -55, ankle_max_deg = 45;
 };
 
 struct StageBudget {
@@ -48,8 +40,13 @@ class PoseSearch {
   // running range of motion).
   void set_rotation_limit(float limit_rad) { rotation_limit_rad_ = limit_rad; }
   // The model's reference-pose angles and facing turn rotations into the
-  // contract's joint angles; call after every PoseCost::set_model().
+  // contract's joint angles; call after every PoseCost::set_model(). Every
+  // stage then searches only poses whose hips, knees and ankles are inside
+  // `range` (hips from the trunk line, as the contract measures them).
   void set_model_geometry(const BodyModel& model, const RangeOfMotion& range);
+  // The nearest pose inside the bounds, joint by joint from the trunk down
+  // (each stage starts from its pose projected so).
+  void project_into_range(BodyPose* pose) const;
   // Prior strength: pixels of cost for a deviation of one window half-width.
   void set_prior_px(float prior_px) { prior_px_ = prior_px; }
   // Cost per pixel a moving leg shares with the other leg: keeps one chain
@@ -78,15 +75,27 @@ class PoseSearch {
     return x < -rotation_limit_rad_ ? -rotation_limit_rad_
                                     : (x > rotation_limit_rad_ ? rotation_limit_rad_ : x);
   }
+  // The contract's trunk angle of `pose` (it moves with the pelvis's tilt too).
+  float trunk_deg(const BodyPose& pose) const;
+  // The thigh rotations that keep the hip in range under a trunk at `trunk_deg`.
+  void thigh_limits(int chain, float trunk_deg, float* lo, float* hi) const;
+  // The trunk rotations that keep both hips of `pose` in range for every
+  // pelvic tilt in [tilt_lo, tilt_hi]; false if there is none.
+  bool trunk_limits(const BodyPose& pose, float tilt_lo, float tilt_hi, float* lo, float* hi) const;
 
   PoseCost& cost_;
   SwarmOptimizer swarm_;
   Xorshift64 rng_;
   float rotation_limit_rad_ = 2.1F;
   float pelvis_tilt_limit_rad_ = 0.26F;  // pelvis vs trunk, +-15 degrees
-  // Per chain: limits of (thigh rotation, shank - thigh, foot - shank), radians.
+  // Per chain: limits of (unused, shank - thigh, foot - shank), radians; the
+  // thigh's depend on the trunk (thigh_limits).
   float leg_lower_[2][3] = {};
   float leg_upper_[2][3] = {};
+  // Contract thigh angle = ref_thigh_deg_ - facing_sign_ * rotation (degrees).
+  float ref_thigh_deg_[2] = {};
+  float facing_sign_ = 1;
+  float hip_min_deg_ = 0, hip_max_deg_ = 0;
   float prior_px_ = 0;
   float overlap_weight_ = 0;
   float ankle_slack_limit_px_ = 0;

@@ -76,7 +76,7 @@ Status Tracker::set_model(const BodyModel& model) {
   }
   const float factor = static_cast<float>(config_.width_px) / static_cast<float>(model.width_px);
   cost_.set_model(scaled(model, factor, config_.width_px, config_.height_px));
-  search_.set_model_geometry(cost_.model(), RangeOfMotion{});
+  search_.set_model_geometry(cost_.model(), config_.range_of_motion);
   model_given_ = true;
   reset();
   return Status::ok();
@@ -285,6 +285,13 @@ PoseEstimate Tracker::make_estimate(const BodyPose& pose, bool valid, float mism
   return e;
 }
 
+bool Tracker::within_range_of_motion(const BodyPose& pose) const {
+  const SegmentTransforms t = segment_transforms(cost_.model(), cost_.trunk_pivot(), pose);
+  const SegmentAngles a =
+      contract_segment_angles(posed_landmarks(cost_.model(), t), cost_.model().facing, true);
+  return stridecam::within_range_of_motion(joint_angles_from(a), config_.range_of_motion);
+}
+
 // The silhouette into the cost function: the segmenter's bits when they fit.
 void Tracker::load_silhouette(const SilhouetteFrame& frame) {
   const BitMaskView& bits = frame.silhouette_bits;
@@ -359,6 +366,11 @@ Result<PoseEstimate> Tracker::track(const SilhouetteFrame& frame) {
     const float limit = typical_mismatch_ < 0 ? config_.max_mismatch_fraction
                                               : typical_mismatch_ + config_.mismatch_rise;
     registered = fraction <= limit && fraction <= config_.max_mismatch_fraction;
+    // The last guard: an impossible pose is refused, not output or clamped.
+    if (registered && !within_range_of_motion(pose)) {
+      ++out_of_range_frames_;
+      registered = false;
+    }
   }
   if (!registered) {
     if (state_ == TrackState::kTracking) {

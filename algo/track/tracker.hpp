@@ -91,6 +91,9 @@ class Tracker {
   Facing facing() const { return cost_.model().facing; }
   const TrackerConfig& config() const { return config_; }
   int lost_leg_recoveries() const { return recoveries_; }
+  // Registered frames refused because a joint was outside the range of
+  // motion (output invalid, never clamped); the search should leave none.
+  int out_of_range_frames() const { return out_of_range_frames_; }
   // The generated model's stature in processing pixels (after calibration,
   // the fitted one); 0 for a given model.
   float generated_stature_px() const { return model_given_ ? 0.0F : model_spec_.stature_px; }
@@ -102,6 +105,7 @@ class Tracker {
   bool register_frame(std::int64_t index, BodyPose* pose);
   void keep_pose(float fraction, ConstGrayView luma, BodyPose* pose);
   bool silhouette_plausible() const;
+  bool within_range_of_motion(const BodyPose& pose) const;
   bool shaped_like_a_runner() const;  // fit to generate a model from
   void forget_a_model_that_fits_nothing(std::int64_t index);
   void update_floor();
@@ -161,6 +165,7 @@ class Tracker {
   float typical_mismatch_ = -1;    // running mean over valid frames; < 0 before the first
   float typical_deficit_px_ = -1;  // running mean of uncovered leg pixels
   int recoveries_ = 0;
+  int out_of_range_frames_ = 0;
   // Scale calibration over the first stride (tracker_calibrate.cpp).
   ProportionalModelSpec model_spec_;
   bool calibrated_ = false;

@@ -110,7 +110,7 @@ float Tracker::screen_model(Facing facing, float stature_px, const BodyPose* fro
   spec.height_px = config_.height_px;
   const Point2f old_pivot = cost_.trunk_pivot();
   cost_.set_model(proportional_body_model(spec));
-  search_.set_model_geometry(cost_.model(), RangeOfMotion{});
+  search_.set_model_geometry(cost_.model(), config_.range_of_motion);
   BodyPose pose;
   float c;
   if (from) {
@@ -188,7 +188,7 @@ bool Tracker::generate_model() {
   }
   cost_.set_model(best.model);
   model_spec_ = best.spec;
-  search_.set_model_geometry(cost_.model(), RangeOfMotion{});
+  search_.set_model_geometry(cost_.model(), config_.range_of_motion);
   BodyPose refined = best.pose;
   BodyPose pose = best.pose;
   if (settle({config_.acquisition_particles, config_.acquisition_iterations}, &refined) <=

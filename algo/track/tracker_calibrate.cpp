@@ -50,7 +50,7 @@ float Tracker::calibration_mismatch(const ProportionalModelSpec& spec,
                                     const BodyModel& tracked_with) {
   const Point2f old_pivot = trunk_centroid(tracked_with);
   cost_.set_model(proportional_body_model(spec));
-  search_.set_model_geometry(cost_.model(), RangeOfMotion{});
+  search_.set_model_geometry(cost_.model(), config_.range_of_motion);
   const Point2f new_pivot = cost_.trunk_pivot();
   search_.reseed(config_.seed);
   const StageBudget budget{config_.calibration_particles, config_.calibration_iterations};
@@ -103,7 +103,7 @@ void Tracker::calibrate_stature(BodyPose* pose) {
   const Point2f old_pivot = trunk_centroid(tracked_with);
   model_spec_.stature_px = generated * best_scale;
   cost_.set_model(proportional_body_model(model_spec_));
-  search_.set_model_geometry(cost_.model(), RangeOfMotion{});
+  search_.set_model_geometry(cost_.model(), config_.range_of_motion);
   BitMaskView view = now;
   view.words = current;
   cost_.set_silhouette_bits(view);

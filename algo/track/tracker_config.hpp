@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "algo/body/body_model.hpp"
+#include "algo/body/range_of_motion.hpp"
 
 namespace stridecam {
 
@@ -73,8 +74,12 @@ struct TrackerConfig {
   // The paper's continuity rule (section 2.5) applied after registration:
   // exchange the legs when that fits the predicted angles clearly better.
   bool continuity_swap_check = true;
-  // Absolute rotation bounds from the reference pose (running range of motion).
+  // The trunk's rotation bound from the reference pose (it has no proximal
+  // segment); every other segment is bounded relative to its proximal one.
   float rotation_limit_deg = 120.0F;
+  // Anatomical joint ranges: no stage searches outside them, and a frame
+  // whose output joints fall outside is invalid (Tracker::out_of_range_frames).
+  RangeOfMotion range_of_motion;
 
   // The floor: the lowest silhouette row of recent frames (it follows a
   // lower one at once and lets go of it at `floor_release_px_per_s`). Each
