@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "algo/body/range_of_motion.hpp"
 #include "algo/core/math_constants.hpp"
 #include "algo/gait/belt_line.hpp"
 #include "algo/gait/belt_speed.hpp"
@@ -111,12 +112,21 @@ Status smooth_angles(std::span<const TrackedFrame> frames, double fps, GaitAnaly
       SegmentAngles a = frames[i].angles;
       raw[i] = segment_angle(a, c);
     }
-    unwrap_degrees(raw, valid);
-    STRIDECAM_RETURN_IF_ERROR(smooth_series(
+    // Smoothed unwrapped (continuous through +-180), then wrapped back.
+    STRIDECAM_RETURN_IF_ERROR(smooth_angle_series_deg(
         raw, valid, {fps, kAngleSmoothingCutoffHz, kMaxFilledGapS}, smooth, smooth_valid));
     for (std::size_t i = 0; i < n; ++i) {
       segment_angle(out.angles[i], c) = static_cast<float>(smooth[i]);
       out.angles_valid[i] = smooth_valid[i];  // the same mask for every channel
+    }
+  }
+  // The final guard: a frame whose joints are impossible is output invalid.
+  const RangeOfMotion range;
+  out.out_of_range_frames = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (out.angles_valid[i] && !within_range_of_motion(joint_angles_from(out.angles[i]), range)) {
+      out.angles_valid[i] = 0;
+      ++out.out_of_range_frames;
     }
   }
   return Status::ok();

@@ -26,8 +26,10 @@ enum class ScaleSource { kCalibration, kSubjectHeight, kNone };
 struct GaitAnalysis {
   double fps = 0;
   std::int64_t frames = 0, valid_frames = 0;
-  std::vector<SegmentAngles> angles;  // smoothed, per frame
+  std::vector<SegmentAngles> angles;  // smoothed, per frame, each in (-180, 180]
   std::vector<std::uint8_t> angles_valid;
+  // Frames whose smoothed joints left the range of motion: invalid, not clamped.
+  std::int64_t out_of_range_frames = 0;
   double belt_line_y_px = 0;
   double contact_threshold_px = 0;
   double foot_length_px = 0, leg_length_px = 0;

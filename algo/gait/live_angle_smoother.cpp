@@ -1,5 +1,6 @@
 #include "algo/gait/live_angle_smoother.hpp"
 
+#include "algo/body/range_of_motion.hpp"
 #include "algo/gait/gait_defaults.hpp"
 
 namespace stridecam {
@@ -31,6 +32,7 @@ void LiveAngleSmoother::reset() {
     s.reset();
   have_previous_ = false;
   pushed_ = 0;
+  out_of_range_frames_ = 0;
 }
 
 LiveSmoothedFrame LiveAngleSmoother::push(bool valid, const SegmentAngles& angles) {
@@ -49,9 +51,14 @@ LiveSmoothedFrame LiveAngleSmoother::push(bool valid, const SegmentAngles& angle
     if (valid) previous_[c] = v;
     const SmoothedSample s = channels_[c].push(valid, v);
     out.valid = out.valid && s.valid;
-    *channel(out.angles, c) = static_cast<float>(s.value);
+    *channel(out.angles, c) = static_cast<float>(wrap_deg(s.value));  // smoothed, then wrapped
   }
   have_previous_ = have_previous_ || valid;
+  // The final guard: impossible joints make the frame invalid, never clamped.
+  if (out.valid && !within_range_of_motion(joint_angles_from(out.angles), RangeOfMotion{})) {
+    out.valid = false;
+    ++out_of_range_frames_;
+  }
   if (!out.valid) out.angles = SegmentAngles{};
   return out;
 }

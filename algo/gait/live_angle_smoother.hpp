@@ -1,7 +1,9 @@
 // The live stream's smoothing of all eight segment angles: one
 // FixedLagSmoother per angle, the same cutoff as the offline analysis, a
 // fixed lag (kLiveSmoothingLagS). push() returns the frame `lag` frames
-// older, smoothed, and never allocates; angles are unwrapped on the way in.
+// older, smoothed, and never allocates; angles are unwrapped on the way in
+// and the smoothed ones wrapped to (-180, 180] on the way out. A smoothed
+// frame whose joints leave the range of motion comes out invalid.
 #pragma once
 
 #include <array>
@@ -26,6 +28,7 @@ class LiveAngleSmoother {
   void reset();
   LiveSmoothedFrame push(bool valid, const SegmentAngles& angles);
   int lag_frames() const { return channels_[0].lag(); }
+  std::int64_t out_of_range_frames() const { return out_of_range_frames_; }
 
  private:
   static constexpr int kChannels = 8;
@@ -33,6 +36,7 @@ class LiveAngleSmoother {
   std::array<double, kChannels> previous_{};  // for unwrapping
   bool have_previous_ = false;
   std::int64_t pushed_ = 0;
+  std::int64_t out_of_range_frames_ = 0;
 };
 
 }  // namespace stridecam

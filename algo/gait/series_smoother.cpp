@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "algo/body/angle_wrap.hpp"
 #include "algo/gait/smoothing_spline.hpp"
 
 namespace stridecam {
@@ -67,6 +68,22 @@ void unwrap_degrees(std::span<double> values, std::span<const std::uint8_t> vali
     previous = values[i];
     have_previous = true;
   }
+}
+
+Status smooth_angle_series_deg(std::span<const double> values_deg,
+                               std::span<const std::uint8_t> valid,
+                               const SeriesSmoothingOptions& options,
+                               std::span<double> smoothed_deg,
+                               std::span<std::uint8_t> smoothed_valid) {
+  if (valid.size() != values_deg.size()) {
+    return Status::error(StatusCode::kInvalidArgument, "series smoothing: mismatched inputs");
+  }
+  std::vector<double> unwrapped(values_deg.begin(), values_deg.end());
+  unwrap_degrees(unwrapped, valid);
+  STRIDECAM_RETURN_IF_ERROR(smooth_series(unwrapped, valid, options, smoothed_deg, smoothed_valid));
+  for (double& v : smoothed_deg)
+    v = wrap_deg(v);
+  return Status::ok();
 }
 
 }  // namespace stridecam

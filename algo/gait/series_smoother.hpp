@@ -25,4 +25,12 @@ Status smooth_series(std::span<const double> values, std::span<const std::uint8_
 // Removes 360-degree jumps between consecutive valid samples in place.
 void unwrap_degrees(std::span<double> values, std::span<const std::uint8_t> valid);
 
+// An angle series (degrees) smoothed across the +-180 wrap: unwrapped (a copy),
+// smoothed as smooth_series, and each result wrapped back to (-180, 180].
+Status smooth_angle_series_deg(std::span<const double> values_deg,
+                               std::span<const std::uint8_t> valid,
+                               const SeriesSmoothingOptions& options,
+                               std::span<double> smoothed_deg,
+                               std::span<std::uint8_t> smoothed_valid);
+
 }  // namespace stridecam

@@ -108,11 +108,18 @@ TEST(LiveAngleSmoother, AllEightAnglesLagByTheMeasuredLatencyWithoutAllocating) 
   LiveAngleSmoother live;
   ASSERT_TRUE(live.configure(120).is_ok());
   EXPECT_EQ(live.lag_frames(), 9);  // 75 ms at 120 fps
+  // Joints inside the range of motion (the smoother's last guard refuses
+  // others): the right knee flexed 40, the left shank horizontal ahead with
+  // its foot near +180 (toe up), crossing the wrap.
   auto truth = [](int i) {
     SegmentAngles a;
     const double t = i / 120.0;
     a.trunk_deg = 5;
     a.thigh_deg[kRight] = static_cast<float>(30 * std::sin(2 * std::numbers::pi * 1.4 * t));
+    a.shank_deg[kRight] = a.thigh_deg[kRight] - 40;
+    a.foot_deg[kRight] = a.shank_deg[kRight] + 90;
+    a.thigh_deg[kLeft] = 110;
+    a.shank_deg[kLeft] = 90;
     a.foot_deg[kLeft] = static_cast<float>(178 + 6 * std::sin(2 * std::numbers::pi * 1.4 * t));
     return a;
   };
@@ -130,12 +137,34 @@ TEST(LiveAngleSmoother, AllEightAnglesLagByTheMeasuredLatencyWithoutAllocating) 
     EXPECT_EQ(out.frame, i - 9);
     if (out.frame < 60) continue;
     const SegmentAngles t = truth(static_cast<int>(out.frame));
+    // Wrapped back to (-180, 180] on the way out, and equal to the truth there.
+    EXPECT_GT(out.angles.foot_deg[kLeft], -180.0F);
+    EXPECT_LE(out.angles.foot_deg[kLeft], 180.0F);
+    const double foot_error =
+        std::remainder(double{out.angles.foot_deg[kLeft]} - t.foot_deg[kLeft], 360.0);
     worst = std::max({worst, std::abs(double{out.angles.thigh_deg[kRight]} - t.thigh_deg[kRight]),
-                      std::abs(double{out.angles.foot_deg[kLeft]} - t.foot_deg[kLeft]),
-                      std::abs(double{out.angles.trunk_deg} - 5.0)});
+                      std::abs(foot_error), std::abs(double{out.angles.trunk_deg} - 5.0)});
   }
   EXPECT_EQ(guard.allocations(), 0U);
+  EXPECT_EQ(live.out_of_range_frames(), 0);
   EXPECT_LT(worst, 0.5);  // continuous through the +-180 wrap, 10 Hz keeps 1.4 Hz intact
+}
+
+// A smoothed frame whose joints leave the range of motion is refused, not
+// clamped: a knee bent backwards 30 degrees comes out invalid and counted.
+TEST(LiveAngleSmoother, RefusesFramesWithImpossibleJoints) {
+  LiveAngleSmoother live;
+  ASSERT_TRUE(live.configure(120).is_ok());
+  SegmentAngles backward;
+  backward.thigh_deg[kRight] = 10;
+  backward.shank_deg[kRight] = 40;  // knee = thigh - shank = -30
+  backward.foot_deg[kRight] = 130;
+  backward.foot_deg[kLeft] = 90;
+  int valid = 0;
+  for (int i = 0; i < 60; ++i)
+    valid += live.push(true, backward).valid ? 1 : 0;
+  EXPECT_EQ(valid, 0);
+  EXPECT_EQ(live.out_of_range_frames(), 60 - live.lag_frames());
 }
 
 }  // namespace

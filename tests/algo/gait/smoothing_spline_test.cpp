@@ -154,5 +154,29 @@ TEST(SeriesSmoother, UnwrapRemovesFullTurns) {
   EXPECT_DOUBLE_EQ(v[5], 195);
 }
 
+// An angle swinging across +-180 (a toe raised past the vertical), given
+// wrapped: smoothed continuous through the wrap (the spline of the raw
+// numbers would cut through 0) and returned wrapped to (-180, 180].
+TEST(SeriesSmoother, AnglesAreSmoothedAcrossTheWrapAndWrappedBack) {
+  const std::size_t n = 360;
+  std::vector<double> truth(n), wrapped(n), out(n);
+  std::vector<std::uint8_t> valid(n, 1), out_valid(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    truth[i] = 175 + 15 * std::sin(2 * std::numbers::pi * 1.4 * static_cast<double>(i) / 120);
+    wrapped[i] = truth[i] > 180 ? truth[i] - 360 : truth[i];
+  }
+  valid[200] = 0;  // a gap inside the track
+  ASSERT_TRUE(smooth_angle_series_deg(wrapped, valid, {120, 12, 0.1}, out, out_valid).is_ok());
+  int crossings = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    ASSERT_TRUE(out_valid[i]) << i;
+    EXPECT_GT(out[i], -180.0) << i;
+    EXPECT_LE(out[i], 180.0) << i;
+    EXPECT_NEAR(std::remainder(out[i] - truth[i], 360.0), 0, 0.3) << i;
+    if (i > 0 && std::abs(out[i] - out[i - 1]) > 180) ++crossings;  // a wrap, not a jump
+  }
+  EXPECT_GT(crossings, 2);  // the series does cross the wrap, and comes out wrapped
+}
+
 }  // namespace
 }  // namespace stridecam

@@ -264,7 +264,10 @@ TEST(Analyze, RunsToCompletionOnTheRealOutdoorClip) {
   int tracked = 0;
   for (std::size_t i = 1; i < lines.size(); ++i)
     tracked += lines[i].find(",1,") != std::string::npos;
-  EXPECT_GE(tracked, 25);  // of the 35 frames she is in view
+  // Of the 35 frames she is in view. Her right ankle runs against its +45
+  // dorsiflexion bound through the first step, and the smoothed angle of
+  // frame 4 reads 45.9: refused by the range-of-motion guard, not clamped.
+  EXPECT_GE(tracked, 24);
   std::ifstream in(dir + "/out/summary.json");
   const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(summary.find("\"treadmill\": false"), std::string::npos) << summary;
