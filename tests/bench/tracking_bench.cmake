@@ -1,6 +1,7 @@
 # The tracking benchmark (issue 5): a sub-command of stridecam-bench, and its
 # callgrind twin without OpenCV (see callgrind_tracking.sh).
-set(STRIDECAM_TRACKING_BENCH_SOURCES tracking_bench.cpp tracking_bench_io.cpp tracking_bench_score.cpp)
+set(STRIDECAM_TRACKING_BENCH_SOURCES tracking_bench.cpp tracking_bench_bounds.cpp tracking_bench_io.cpp
+                                     tracking_bench_score.cpp)
 target_sources(stridecam-bench PRIVATE ${STRIDECAM_TRACKING_BENCH_SOURCES})
 target_link_libraries(stridecam-bench PRIVATE stridecam_track stridecam_gait stridecam_y4m)
 add_executable(stridecam-bench-tracking-cg tracking_callgrind_main.cpp

@@ -233,7 +233,17 @@ Status run_clip(const std::string& name, const std::filesystem::path& dir, const
   score->registration_ns = timed > 0 ? reg_ns / timed : 0;
   score->facing_detected_right = pipeline->tracker.facing() == Facing::kRight;
   score->model_stature_px = pipeline->tracker.generated_stature_px();
+  score->range_of_motion.add_truth(truth, tc.range_of_motion);
+  score->range_of_motion.refused_frames = pipeline->tracker.out_of_range_frames();
   return Status::ok();
+}
+
+// The range-of-motion line, over every clip, just before the final line.
+void print_range_of_motion_of(const std::vector<ScenarioScore>& scores) {
+  RangeOfMotionTally all;
+  for (const ScenarioScore& s : scores)
+    all.merge(s.range_of_motion);
+  print_range_of_motion(all);
 }
 
 Status run_scenario(const std::string& name, const Options& o, ScenarioScore* score) {
@@ -282,6 +292,7 @@ int run_set(const Options& o) {
   print_axis_breakdown(clips.value(), r_min, "r_min", true);
   print_axis_breakdown(clips.value(), valid, "valid_%", true);
   print_axis_breakdown(clips.value(), swaps, "swaps", false);
+  print_range_of_motion_of(scores);
   print_final_line(scores, o.instr_per_frame);
   return 0;
 }
@@ -394,6 +405,7 @@ int run_tracking_bench(int argc, char** argv) {
     scores.push_back(s);
   }
   if (o.callgrind) return 0;
+  print_range_of_motion_of(scores);
   print_final_line(scores, o.instr_per_frame);
   return 0;
 }

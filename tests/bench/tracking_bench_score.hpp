@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "algo/track/tracker.hpp"
+#include "tests/bench/tracking_bench_bounds.hpp"
 #include "tests/bench/tracking_bench_io.hpp"
 
 namespace stridecam::bench::tracking {
@@ -49,6 +50,7 @@ struct ScenarioScore {
   bool facing_detected_right = true;
   bool facing_truth_right = true;
   double model_stature_px = 0;  // the generated model's (after calibration)
+  RangeOfMotionTally range_of_motion;
   // A lens clip is scored as `analyze --calibration` reports it (the tracked
   // joints undistorted); these are the figures of the recorded image.
   bool through_calibration = false;
