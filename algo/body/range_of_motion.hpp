@@ -12,12 +12,15 @@ namespace stridecam {
 
 struct RangeOfMotion {
   // Hip from the trunk line (the pelvis shows no landmark): flexion to 130
-  // (the passive limit; running peaks near 60), extension to 40 (passive
-  // 10-30 plus the trunk line's offset from the pelvis; dev truth -33).
-  float hip_min_deg = -40, hip_max_deg = 130;
-  // Knee 0-160 flexion, 8 degrees of hyperextension for measurement noise
-  // (dev truth reaches -5).
-  float knee_min_deg = -8, knee_max_deg = 160;
+  // (the passive limit; running peaks near 60), extension to 50 (passive
+  // 10-30 from the pelvis, plus pelvic tilt and the lumbar spine between it
+  // and the trunk line). Dev truth reaches -33; at -40 the mirrored facing
+  // won model generation on two dev clips.
+  float hip_min_deg = -50, hip_max_deg = 130;
+  // Knee flexion 0-150 (passive flexion ends near 150), 8 degrees of
+  // hyperextension for measurement noise (dev truth: -5 to 121). At 160 a
+  // shank folded onto its thigh held a leg on a dev clip.
+  float knee_min_deg = -8, knee_max_deg = 150;
   float ankle_min_deg = -60, ankle_max_deg = 45;  // plantarflexion -, dorsiflexion +
 };
 
