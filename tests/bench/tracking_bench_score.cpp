@@ -161,8 +161,10 @@ void score_scenario(const ScoreInput& in, ScenarioScore* s) {
       sum_tt[c] += a * a;
       sum_ee[c] += b * b;
       sum_te[c] += a * b;
-      sum_d[c] += b - a;
-      sum_dd[c] += (b - a) * (b - a);
+      // Angles are wrapped to (-180, 180]: the error is the shorter way round.
+      const double d = std::remainder(b - a, 360.0);
+      sum_d[c] += d;
+      sum_dd[c] += d * d;
     }
   }
   s->compared_frames = both_valid;
