@@ -163,7 +163,9 @@ TEST(FitQuality, TrackingItsOwnRendersFitsNearlyPerfectlyAndNoRunnerFitsNothing)
     lowest = std::min(lowest, r->fit);
     EXPECT_LE(r->fit, 1.0F);
   }
-  EXPECT_GT(lowest, 0.9F);
+  // 0.88 at worst since the search keeps to the range of motion (frames where
+  // one knee is nearly straight); above 0.9 before.
+  EXPECT_GT(lowest, 0.87F);
   std::vector<std::uint8_t> empty(kWidth * kHeight, 0);
   const Result<PoseEstimate> none = tracker.track({{empty.data(), kWidth, kHeight, kWidth}, {}});
   ASSERT_TRUE(none.is_ok());
