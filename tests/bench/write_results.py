@@ -114,6 +114,8 @@ def parse_tracking(text):
                    "stature_px": m.group(7), "angles": {}, "notes": []}
             scenarios.append(cur)
             continue
+        if line.startswith("set "):  # the set's summary table: no scenario's notes
+            cur = None
         if cur is None or not line.startswith("  "):
             continue
         words = line.split()
