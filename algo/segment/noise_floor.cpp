@@ -70,12 +70,21 @@ void BlockNoise::reset() {
   std::fill(floor_.begin(), floor_.end(), static_cast<std::uint8_t>(min_floor_));
 }
 
-void BlockNoise::mark_samples(const std::uint8_t* gate, const std::uint8_t* silhouette) {
+void BlockNoise::mark_samples(const std::uint8_t* gate, const std::uint8_t* silhouette,
+                              Rows closable) {
   const int c = kClearancePx;
   const std::size_t dy = static_cast<std::size_t>(c) * width_;
-  std::uint8_t* out = samples_.data();
-  for (int y = 0; y < height_; y += kSampleRows) {
-    for (int x = 0; x < width_; x += kSampleColumns) {
+  std::fill(samples_.begin(), samples_.end(), 1);
+  const int grid_width = (width_ + kSampleColumns - 1) / kSampleColumns;
+  // The first sample row and column at or after the box's start.
+  const int y_first = (std::max(0, closable.y0) + kSampleRows - 1) / kSampleRows * kSampleRows;
+  const int x_first =
+      (std::max(0, closable.x0) + kSampleColumns - 1) / kSampleColumns * kSampleColumns;
+  const int y_end = std::min(height_, closable.y1), x_end = std::min(width_, closable.x1);
+  for (int y = y_first; y < y_end; y += kSampleRows) {
+    std::uint8_t* out = samples_.data() + static_cast<std::size_t>(y / kSampleRows) * grid_width +
+                        x_first / kSampleColumns;
+    for (int x = x_first; x < x_end; x += kSampleColumns) {
       const std::size_t i = static_cast<std::size_t>(y) * width_ + x;
       bool clear = gate[i] == kGateOpen;
       if (!clear && x >= c && y >= c && x + c < width_ && y + c < height_) {

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "algo/core/status.hpp"
@@ -38,11 +39,18 @@ class BlockNoise {
   // silhouette, nonzero = runner) lies within kClearancePx; the encoder's
   // blotches gather around the moving runner, inside the zone the gate
   // closes. Dense planes, width x height. Marked once a frame, for every
-  // BlockNoise of the same size (update's `samples`).
+  // BlockNoise of the same size (update's `samples`). The gate is open
+  // outside columns [x0, x1) of rows [y0, y1) (`closable`: the segmenter
+  // closes it only around the runner), so only there is it looked at.
+  struct Rows {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  };
   static constexpr int kClearancePx = 3;
   static constexpr int kSampleColumns = 4;
   static constexpr int kSampleRows = 2;
-  void mark_samples(const std::uint8_t* gate, const std::uint8_t* silhouette);
+  void mark_samples(const std::uint8_t* gate, const std::uint8_t* silhouette, Rows closable);
+  // Read access for tests: the marks, row-major over the sample grid.
+  std::span<const std::uint8_t> samples() const { return samples_; }
   // One frame: `contrast` = each pixel's difference from the background (the
   // model's contrast plane, dense), at the samples `samples` marked.
   // `runner_gated`: the last frame found the runner (the gate holds him), so

@@ -148,7 +148,8 @@ void Segmenter::track() {
   model_.classify_and_update(model_input_.data(), gate_.data(), raw_.data(), contrast_.data(),
                              {shadow_rim_begin_, shadow_row_begin_, shadow_row_end_});
   // The background samples of the encoder-noise estimates (luma and colour).
-  noise_.mark_samples(gate_.data(), silhouette_.data());
+  noise_.mark_samples(gate_.data(), silhouette_.data(),
+                      {gated_box_.x0, gated_box_.y0, gated_box_.x1, gated_box_.y1});
   drop_encoder_noise();
   add_cues();
   add_colour();

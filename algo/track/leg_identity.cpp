@@ -152,10 +152,9 @@ OcclusionScore LegIdentityResolver::observe(PoseCost& cost, const BodyPose& pose
   rows_ = drawn[0];
   rows_.include(drawn[1].first, drawn[1].last);
   if (rows_.empty()) return score;
-  for (int c = 0; c < 2; ++c) {
-    std::fill(interior_words_[c].begin(), interior_words_[c].end(), 0);
+  // erode4 writes every word of rows_, the only rows read below.
+  for (int c = 0; c < 2; ++c)
     erode4(leg_[c], interior_[c], rows_);
-  }
   outline_inside_other(0, luma, &score);
   outline_inside_other(1, luma, &score);
   if (shading_weight_ > 0.0F) shading(cost, pose, luma, &score);

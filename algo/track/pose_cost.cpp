@@ -218,7 +218,7 @@ void PoseCost::draw_segments(const BodyPose& pose, std::span<const BodySegment> 
                              const BitMaskView& out, RowRange* drawn) {
   const SegmentTransforms t = segment_transforms(model_, trunk_pivot_, pose);
   const PolygonRasterizer raster;
-  std::fill(out.words, out.words + out.word_count(), 0);
+  clear_rows(out, {0, out.height});  // a word loop: no memset (see clear_rows)
   *drawn = {};
   for (const BodySegment s : segments) {
     raster.draw_segment(model_.shapes[index_of(s)], t[index_of(s)], out, drawn);

@@ -4,4 +4,4 @@ stridecam_add_test(NAME segment_parts_test SOURCES background_model_test.cpp mas
 stridecam_add_test(NAME segment_segmenter_test SOURCES segmenter_test.cpp
                    LIBS stridecam_segment stridecam_allocation_guard)
 stridecam_add_test(NAME segment_colour_and_noise_test SOURCES segmenter_colour_test.cpp
-                   LIBS stridecam_segment)
+                   noise_floor_test.cpp LIBS stridecam_segment)
