@@ -47,7 +47,7 @@ Status Tracker::configure(const TrackerConfig& config) {
   STRIDECAM_RETURN_IF_ERROR(cost_.configure(config.width_px, config.height_px));
   STRIDECAM_RETURN_IF_ERROR(identity_.configure(config.width_px, config.height_px, config.fps,
                                                 config.leg_identity_memory_s,
-                                                     config.leg_identity_shading_weight));
+                                                config.leg_identity_shading_weight));
   if (config.calibration_frames < 0 || config.calibration_interval_frames < 1 ||
       (config.calibration_frames > 0 &&
        (config.calibration_particles < 2 || config.calibration_particles > kSwarmMaxParticles ||
