@@ -10,26 +10,15 @@
 
 #include "algo/body/proportional_model.hpp"
 #include "algo/track/tracker.hpp"
+#include "tests/algo/track/track_test_scene.hpp"
 
 namespace stridecam {
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 180;
-constexpr float kRad = 0.017453292F;
-constexpr BodySegment kAll[] = {BodySegment::kTrunk,      BodySegment::kPelvis,
-                                BodySegment::kRightThigh, BodySegment::kLeftThigh,
-                                BodySegment::kRightShank, BodySegment::kLeftShank,
-                                BodySegment::kRightFoot,  BodySegment::kLeftFoot};
+using namespace track_test;  // NOLINT(google-build-using-namespace)
 
 BodyModel model() {
-  ProportionalModelSpec spec;
-  spec.stature_px = 118;
-  spec.facing = Facing::kRight;
-  spec.floor_below_hip_px = {160, 172};
-  spec.width_px = kWidth;
-  spec.height_px = kHeight;
-  return proportional_body_model(spec);
+  return test_model();
 }
 
 BodyPose stride_pose(float phase) {

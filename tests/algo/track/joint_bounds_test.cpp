@@ -12,17 +12,12 @@
 #include "algo/track/contract_angles.hpp"
 #include "algo/track/pose_cost.hpp"
 #include "algo/track/pose_search.hpp"
+#include "tests/algo/track/track_test_scene.hpp"
 
 namespace stridecam {
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 180;
-constexpr float kRad = 0.017453292F;
-constexpr BodySegment kAll[] = {BodySegment::kTrunk,      BodySegment::kPelvis,
-                                BodySegment::kRightThigh, BodySegment::kLeftThigh,
-                                BodySegment::kRightShank, BodySegment::kLeftShank,
-                                BodySegment::kRightFoot,  BodySegment::kLeftFoot};
+using namespace track_test;  // NOLINT(google-build-using-namespace)
 
 // Contract angles wanted for one leg (degrees), the other leg and trunk at
 // a mid-stance default.
@@ -33,14 +28,8 @@ struct LegAngles {
 class JointBounds : public ::testing::TestWithParam<Facing> {
  protected:
   void SetUp() override {
-    ProportionalModelSpec spec;
-    spec.stature_px = 118;
-    spec.facing = GetParam();
-    spec.floor_below_hip_px = {160, 172};
-    spec.width_px = kWidth;
-    spec.height_px = kHeight;
     ASSERT_TRUE(cost_.configure(kWidth, kHeight).is_ok());
-    cost_.set_model(proportional_body_model(spec));
+    cost_.set_model(test_model(GetParam()));
     search_.set_model_geometry(cost_.model(), range_);
     search_.set_rotation_limit(120 * kRad);
     search_.set_prior_px(0);

@@ -13,24 +13,13 @@
 #include "algo/body/range_of_motion.hpp"
 #include "algo/track/contract_angles.hpp"
 #include "algo/track/tracker.hpp"
+#include "tests/algo/track/track_test_scene.hpp"
 
 namespace stridecam {
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 180;
-constexpr float kRad = 0.017453292F;
+using namespace track_test;  // NOLINT(google-build-using-namespace)
 constexpr float kPi = 3.14159265F;
-
-BodyModel model_facing(Facing facing) {
-  ProportionalModelSpec spec;
-  spec.stature_px = 118;
-  spec.facing = facing;
-  spec.floor_below_hip_px = {160, 172};
-  spec.width_px = kWidth;
-  spec.height_px = kHeight;
-  return proportional_body_model(spec);
-}
 
 // Image rotations (facing right, + turns the distal end backwards).
 BodyPose impossible_pose(int frame, Facing facing) {
@@ -59,14 +48,10 @@ TEST_P(ImpossibleSilhouettes, NoOutputLeavesTheRangeOfMotion) {
   const Facing facing = GetParam();
   PoseCost drawer;
   ASSERT_TRUE(drawer.configure(kWidth, kHeight).is_ok());
-  drawer.set_model(model_facing(facing));
+  drawer.set_model(test_model(facing));
   std::vector<std::uint64_t> words(BitMaskView::words_for(kWidth, kHeight), 0);
   BitMaskView bits = BitMaskView::over(words, kWidth, kHeight);
   std::vector<std::uint8_t> bytes(kWidth * kHeight, 0);
-  static constexpr BodySegment kAll[] = {BodySegment::kTrunk,      BodySegment::kPelvis,
-                                         BodySegment::kRightThigh, BodySegment::kLeftThigh,
-                                         BodySegment::kRightShank, BodySegment::kLeftShank,
-                                         BodySegment::kRightFoot,  BodySegment::kLeftFoot};
   TrackerConfig config;
   config.width_px = kWidth;
   config.height_px = kHeight;

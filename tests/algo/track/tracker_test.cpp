@@ -14,23 +14,16 @@
 #include "algo/body/model_text_format.hpp"
 #include "algo/body/proportional_model.hpp"
 #include "algo/track/contract_angles.hpp"
+#include "tests/algo/track/track_test_scene.hpp"
 #include "tests/support/allocation_guard.hpp"
 
 namespace stridecam {
 namespace {
 
-constexpr int kWidth = 320;
-constexpr int kHeight = 180;
-constexpr float kRad = 0.017453292F;
+using namespace track_test;  // NOLINT(google-build-using-namespace)
 
 BodyModel truth_model(Facing facing) {
-  ProportionalModelSpec spec;
-  spec.stature_px = 118;
-  spec.facing = facing;
-  spec.floor_below_hip_px = {160, 172};
-  spec.width_px = kWidth;
-  spec.height_px = kHeight;
-  return proportional_body_model(spec);
+  return test_model(facing);
 }
 
 // A running-like cycle (image rotations; facing right, + turns the distal end backwards).
@@ -63,10 +56,6 @@ class Renderer {
     bits_ = BitMaskView::over(words_, kWidth, kHeight);
   }
   ConstGrayView render(const BodyPose& pose) {
-    static constexpr BodySegment kAll[] = {BodySegment::kTrunk,      BodySegment::kPelvis,
-                                           BodySegment::kRightThigh, BodySegment::kLeftThigh,
-                                           BodySegment::kRightShank, BodySegment::kLeftShank,
-                                           BodySegment::kRightFoot,  BodySegment::kLeftFoot};
     RowRange rows;
     cost_.draw_segments(pose, kAll, bits_, &rows);
     for (int y = 0; y < kHeight; ++y) {
