@@ -46,7 +46,7 @@ if(STRIDECAM_OFFLINE_TOOLS)
 endif()
 # The silhouettes' digests of a y4m clip, in every build (host = arm64 check).
 add_executable(stridecam-segment-masks bench/segment_masks.cpp)
-target_link_libraries(stridecam-segment-masks PRIVATE stridecam_segment stridecam_y4m)
+target_link_libraries(stridecam-segment-masks PRIVATE stridecam_segment stridecam_track stridecam_y4m)
 
 # The layering of the source tree (which folder may include which).
 add_test(NAME layering_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})

@@ -1,15 +1,20 @@
 // stridecam-segment-masks: our segmenter over a y4m clip, printing a digest of
 // every silhouette, so two builds (host and arm64 under qemu) can be held
 // equal mask for mask. No OpenCV: it builds for the board's target too.
+// With --track the tracker (default configuration, seed 1) poses every
+// silhouette as well, and each frame's pose, angles, fit and validity join
+// a second digest: the tracker held equal across builds too.
 //
-//   stridecam-segment-masks VIDEO.y4m [--frames N]
-//   -> one line per tracked frame "frame digest area", then "total digest frames"
+//   stridecam-segment-masks VIDEO.y4m [--frames N] [--track]
+//   -> one line per tracked frame "frame digest area", then "total digest frames",
+//      and with --track "poses digest valid_frames"
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
 #include "algo/segment/segmenter.hpp"
+#include "algo/track/tracker.hpp"
 #include "drivers/camera/y4m_file_source.hpp"
 
 namespace {
@@ -29,7 +34,17 @@ int main(int argc, char** argv) {
     return 2;
   }
   long limit = -1;
-  if (argc == 4 && std::strcmp(argv[2], "--frames") == 0) limit = std::atol(argv[3]);
+  bool track = false;
+  for (int i = 2; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--frames") == 0 && i + 1 < argc) {
+      limit = std::atol(argv[++i]);
+    } else if (std::strcmp(argv[i], "--track") == 0) {
+      track = true;
+    } else {
+      std::fprintf(stderr, "stridecam-segment-masks: unknown option %s\n", argv[i]);
+      return 2;
+    }
+  }
   auto opened = stridecam::Y4mFileSource::open(argv[1]);
   if (!opened) {
     std::fprintf(stderr, "stridecam-segment-masks: %.*s\n",
@@ -43,6 +58,10 @@ int main(int argc, char** argv) {
   config.learning_s = 1.5F;  // the generator's clips start with 2 s of empty treadmill
   stridecam::Segmenter segmenter;
   if (!segmenter.configure(config, source.info().width, source.info().height)) return 1;
+  stridecam::Tracker tracker;
+  bool tracker_configured = false;
+  std::uint64_t poses = 1469598103934665603ULL;
+  long valid_frames = 0;
   std::uint64_t total = 1469598103934665603ULL;
   long frames = 0;
   stridecam::Frame frame;
@@ -62,7 +81,32 @@ int main(int argc, char** argv) {
     total = fnv1a(total, reinterpret_cast<const std::uint8_t*>(&h), sizeof h);
     std::printf("%lld %016llx %d\n", static_cast<long long>(r->frame_index),
                 static_cast<unsigned long long>(h), r->runner_area_px);
+    if (!track) continue;
+    if (!tracker_configured) {
+      stridecam::TrackerConfig tc;
+      tc.width_px = s.width;
+      tc.height_px = s.height;
+      tc.fps = static_cast<float>(source.info().fps);
+      if (!tracker.configure(tc)) return 1;
+      tracker_configured = true;
+    }
+    auto e = tracker.track({r->silhouette, r->luma, r->silhouette_bits});
+    if (!e) return 1;
+    const auto add = [&](const void* p, std::size_t n) {
+      poses = fnv1a(poses, static_cast<const std::uint8_t*>(p), n);
+    };
+    const std::uint8_t valid = e->valid ? 1 : 0;
+    add(&valid, 1);
+    valid_frames += valid;
+    if (!e->valid) continue;
+    add(e->pose.rotation_rad.data(), sizeof(float) * e->pose.rotation_rad.size());
+    add(&e->pose.tx_px, sizeof(float));
+    add(&e->pose.ty_px, sizeof(float));
+    add(&e->fit, sizeof(float));
+    add(&e->angles, sizeof(e->angles));
   }
   std::printf("total %016llx %ld\n", static_cast<unsigned long long>(total), frames);
+  if (track)
+    std::printf("poses %016llx %ld\n", static_cast<unsigned long long>(poses), valid_frames);
   return 0;
 }
