@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "algo/core/math_constants.hpp"
-
 namespace stridecam {
 namespace {
 
@@ -16,14 +14,21 @@ Axis axis_between(Point2f from, Point2f to, float forward_sign) {
   return {forward_sign * (to.x - from.x), to.y - from.y};
 }
 
+// atan2 in degrees, in double: glibc's atan2f differs by an ulp between its
+// x86-64 and arm64 builds (the board's angles differed from the host's in 2
+// of 380 frames); the double result rounded to float agrees.
+float atan2_deg(float y, float x) {
+  return static_cast<float>(std::atan2(static_cast<double>(y), static_cast<double>(x)) *
+                            (180.0 / 3.14159265358979323846));
+}
 // 0 when the axis points down, + when its end is ahead; in (-180, 180]
 // (atan2 gives -180 for an axis along -0 forward).
 float down_angle_deg(Axis a) {
-  return wrap_deg(std::atan2(a.forward, a.down) * kDegPerRad);
+  return wrap_deg(atan2_deg(a.forward, a.down));
 }
 // 0 when the axis points up, + when its top is ahead.
 float up_angle_deg(Axis a) {
-  return wrap_deg(std::atan2(a.forward, -a.down) * kDegPerRad);
+  return wrap_deg(atan2_deg(a.forward, -a.down));
 }
 
 }  // namespace

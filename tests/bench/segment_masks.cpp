@@ -6,8 +6,9 @@
 // a second digest: the tracker held equal across builds too.
 //
 //   stridecam-segment-masks VIDEO.y4m [--frames N] [--track]
-//   -> one line per tracked frame "frame digest area", then "total digest frames",
-//      and with --track "poses digest valid_frames"
+//   -> one line per tracked frame "frame digest area", then "total digest frames";
+//      with --track also "pose frame rotations... | thighs feet fit" per valid
+//      frame (to find the first that differs) and "poses digest valid_frames"
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -104,6 +105,11 @@ int main(int argc, char** argv) {
     add(&e->pose.ty_px, sizeof(float));
     add(&e->fit, sizeof(float));
     add(&e->angles, sizeof(e->angles));
+    std::printf("pose %lld", static_cast<long long>(r->frame_index));
+    for (const float v : e->pose.rotation_rad)
+      std::printf(" %.9g", v);
+    std::printf(" | %.9g %.9g %.9g %.9g %.9g\n", e->angles.thigh_deg[0], e->angles.thigh_deg[1],
+                e->angles.foot_deg[0], e->angles.foot_deg[1], e->fit);
   }
   std::printf("total %016llx %ld\n", static_cast<unsigned long long>(total), frames);
   if (track)
