@@ -93,12 +93,17 @@ TEST(FitPercent, CostsTwoBytesAValidFrame) {
   EXPECT_EQ(encoded_packet_size(p), without + 2);
 }
 
-TEST(FitPercent, AnOlderDevicesPacketsWithoutFitStillDecode) {
+// A valid frame packet, and a batch of two valid entries, as a device that
+// sends no fit writes them.
+stridecam_link_Packet valid_frame_without_fit() {
   stridecam_link_Packet frame = stridecam_link_Packet_init_zero;
   frame.which_body = stridecam_link_Packet_frame_tag;
   frame.body.frame.valid = true;
   frame.body.frame.segment_cdeg_count = kSegmentCount;
-  EXPECT_TRUE(is_well_formed(frame));
+  return frame;
+}
+
+stridecam_link_Packet two_valid_entries_without_fit() {
   stridecam_link_Packet batch = stridecam_link_Packet_init_zero;
   batch.which_body = stridecam_link_Packet_frame_batch_tag;
   batch.body.frame_batch.frame_step = 1;
@@ -106,6 +111,13 @@ TEST(FitPercent, AnOlderDevicesPacketsWithoutFitStillDecode) {
   batch.body.frame_batch.sensor_time_delta_us_count = 1;
   batch.body.frame_batch.valid_mask = 0b11;
   batch.body.frame_batch.segment_cdeg_count = 2 * kSegmentCount;
+  return batch;
+}
+
+TEST(FitPercent, AnOlderDevicesPacketsWithoutFitStillDecode) {
+  stridecam_link_Packet frame = valid_frame_without_fit();
+  EXPECT_TRUE(is_well_formed(frame));
+  stridecam_link_Packet batch = two_valid_entries_without_fit();
   EXPECT_TRUE(is_well_formed(batch));
   CsvPacketWriter csv;
   TextSink out;
@@ -115,10 +127,7 @@ TEST(FitPercent, AnOlderDevicesPacketsWithoutFitStillDecode) {
 }
 
 TEST(FitPercent, AFitOutOfRangeOrOnAnInvalidFrameOrMiscountedIsRejected) {
-  stridecam_link_Packet frame = stridecam_link_Packet_init_zero;
-  frame.which_body = stridecam_link_Packet_frame_tag;
-  frame.body.frame.valid = true;
-  frame.body.frame.segment_cdeg_count = kSegmentCount;
+  stridecam_link_Packet frame = valid_frame_without_fit();
   frame.body.frame.has_fit_percent = true;
   frame.body.frame.fit_percent = 101;
   EXPECT_FALSE(is_well_formed(frame));
@@ -127,13 +136,7 @@ TEST(FitPercent, AFitOutOfRangeOrOnAnInvalidFrameOrMiscountedIsRejected) {
   frame.body.frame.valid = false;
   frame.body.frame.segment_cdeg_count = 0;
   EXPECT_FALSE(is_well_formed(frame)) << "a fit without angles";
-  stridecam_link_Packet batch = stridecam_link_Packet_init_zero;
-  batch.which_body = stridecam_link_Packet_frame_batch_tag;
-  batch.body.frame_batch.frame_step = 1;
-  batch.body.frame_batch.entry_count = 2;
-  batch.body.frame_batch.sensor_time_delta_us_count = 1;
-  batch.body.frame_batch.valid_mask = 0b11;
-  batch.body.frame_batch.segment_cdeg_count = 2 * kSegmentCount;
+  stridecam_link_Packet batch = two_valid_entries_without_fit();
   batch.body.frame_batch.fit_percent_count = 1;  // two valid entries
   EXPECT_FALSE(is_well_formed(batch));
 }
