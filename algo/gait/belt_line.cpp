@@ -31,19 +31,17 @@ std::optional<BeltLine> find_belt_line(std::span<const double> lowest_foot_y_px)
   return belt;
 }
 
-std::vector<double> rolling_belt_line(std::span<const double> right_y_px,
-                                      std::span<const double> left_y_px, std::size_t half_window,
+std::vector<double> rolling_belt_line(std::span<const double> y_px, std::size_t half_window,
                                       double fallback) {
-  const std::size_t n = std::min(right_y_px.size(), left_y_px.size());
+  const std::size_t n = y_px.size();
   std::vector<double> level(n, fallback), window;
-  window.reserve(2 * (2 * half_window + 1));
+  window.reserve(2 * half_window + 1);
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t a = i > half_window ? i - half_window : 0;
     const std::size_t b = std::min(n, i + half_window + 1);
     window.clear();
-    for (const std::span<const double> y : {right_y_px, left_y_px})
-      for (std::size_t j = a; j < b; ++j)
-        if (std::isfinite(y[j])) window.push_back(y[j]);
+    for (std::size_t j = a; j < b; ++j)
+      if (std::isfinite(y_px[j])) window.push_back(y_px[j]);
     if (window.size() >= kMinBeltSamples) level[i] = belt_line_y_in_place(window);
   }
   return level;

@@ -20,15 +20,17 @@ struct BeltLine {
 // where untracked. Empty when there are too few samples to say.
 std::optional<BeltLine> find_belt_line(std::span<const double> lowest_foot_y_px);
 
-// Per frame, the belt line of both feet's samples within +-half_window
+// Per frame, the belt line of one foot point's samples within +-half_window
 // frames, so a level that drifts (light changing how much of the sole the
-// segmentation keeps) is followed; `fallback` where there are too few.
-std::vector<double> rolling_belt_line(std::span<const double> right_y_px,
-                                      std::span<const double> left_y_px, std::size_t half_window,
+// segmentation keeps) is followed; `fallback` where there are too few. Each
+// foot has its own: seen from the side, the far foot lands on the belt
+// further from the camera, so a camera above the belt sees it land higher
+// in the image (10 px at 320x240 in the generator's scenes).
+std::vector<double> rolling_belt_line(std::span<const double> y_px, std::size_t half_window,
                                       double fallback);
 
 // The belt line's y from finite samples, reordering them in place (no
-// allocation: the live detector's rolling level). Needs a non-empty span.
+// allocation: the live detector's rolling levels). Needs a non-empty span.
 double belt_line_y_in_place(std::span<double> finite_y_px);
 
 }  // namespace stridecam

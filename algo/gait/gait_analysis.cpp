@@ -183,16 +183,20 @@ std::vector<double> hip_midpoint_x(std::span<const TrackedFrame> frames) {
   return hip_x;
 }
 
-// Clearances from each point's stance level over the surrounding stride or so.
+// Clearances from each foot point's own stance level over the surrounding
+// stride or so (the far foot lands higher in the image: belt_line.hpp).
+// Where a foot has too few samples, its level over the clip, else both feet's.
 void foot_clearances(const FootSeries& f, double heel_level_px, double ball_level_px, double fps,
                      std::vector<double> clearance[2]) {
   const auto half_window = static_cast<std::size_t>(std::lround(kStanceLevelHalfWindowS * fps));
-  const std::vector<double> heel_at =
-      rolling_belt_line(f.heel[0], f.heel[1], half_window, heel_level_px);
-  const std::vector<double> ball_at =
-      rolling_belt_line(f.ball[0], f.ball[1], half_window, ball_level_px);
+  auto level_of = [&](const std::vector<double>& y, double both) {
+    const auto own = find_belt_line(y);
+    return rolling_belt_line(y, half_window, own ? own->y_px : both);
+  };
   const std::size_t n = f.heel[0].size();
   for (int s = 0; s < 2; ++s) {
+    const std::vector<double> heel_at = level_of(f.heel[s], heel_level_px);
+    const std::vector<double> ball_at = level_of(f.ball[s], ball_level_px);
     clearance[s].assign(n, kNaN);
     for (std::size_t i = 0; i < n; ++i)
       if (std::isfinite(f.heel[s][i]))

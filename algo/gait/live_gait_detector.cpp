@@ -76,18 +76,23 @@ Status LiveGaitDetector::configure(const LiveGaitOptions& options) {
   noise_gain_ = std::sqrt(sum_sq);
   for (Ring& r : second_differences_)
     r.allocate(kSecondDifferenceCapacity);
-  heel_levels_.allocate(kLevelCapacity);
-  ball_levels_.allocate(kLevelCapacity);
+  for (int side = 0; side < 2; ++side) {
+    heel_levels_[side].allocate(kLevelCapacity / 2);
+    ball_levels_[side].allocate(kLevelCapacity / 2);
+  }
   foot_lengths_.allocate(kFootLengthCapacity);
   belt_speeds_.allocate(kLevelCapacity);
   scratch_.assign(kLevelCapacity, 0.0);
-  // Both feet go into one level ring: keep the last level_window_s of them.
-  const double per_window = 2.0 * options.level_window_s * options.fps;
-  level_decimation_ = std::max(1, static_cast<int>(std::ceil(per_window / kLevelCapacity)));
+  // Each foot point has its own level ring (belt_line.hpp: the far foot lands
+  // higher in the image): keep the last level_window_s of it.
+  const double per_window = options.level_window_s * options.fps;
+  level_decimation_ = std::max(1, static_cast<int>(std::ceil(per_window / (kLevelCapacity / 2))));
   const auto kept = static_cast<std::size_t>(std::ceil(per_window / level_decimation_));
-  heel_levels_.limit_to(kept);
-  ball_levels_.limit_to(kept);
-  belt_speeds_.limit_to(kept);
+  for (int side = 0; side < 2; ++side) {
+    heel_levels_[side].limit_to(kept);
+    ball_levels_[side].limit_to(kept);
+  }
+  belt_speeds_.limit_to(2 * kept);
   statistics_period_frames_ =
       std::max(1, static_cast<int>(std::lround(options.statistics_period_s * options.fps)));
   warm_up_frames_ = std::max(20, static_cast<int>(std::lround(options.warm_up_s * options.fps)));
@@ -101,8 +106,11 @@ void LiveGaitDetector::reset() {
   raw_history_ = 0;
   for (Ring& r : second_differences_)
     r.clear();
-  heel_levels_.clear();
-  ball_levels_.clear();
+  for (int side = 0; side < 2; ++side) {
+    heel_levels_[side].clear();
+    ball_levels_[side].clear();
+    heel_level_px_[side] = ball_level_px_[side] = 0;
+  }
   foot_lengths_.clear();
   belt_speeds_.clear();
   belt_px_per_frame_ = 0;
@@ -111,7 +119,7 @@ void LiveGaitDetector::reset() {
   frames_since_statistics_ = 0;
   tracked_frames_ = 0;
   levels_ready_ = false;
-  heel_level_px_ = ball_level_px_ = threshold_px_ = leave_threshold_px_ = 0;
+  threshold_px_ = leave_threshold_px_ = 0;
   toe_off_threshold_px_ = 0;
   for (SideState& s : sides_)
     s = SideState{};
@@ -200,8 +208,8 @@ void LiveGaitDetector::learn(const Smoothed& s) {
   ++tracked_frames_;
   if (level_phase_++ % level_decimation_ == 0) {
     for (int side = 0; side < 2; ++side) {
-      heel_levels_.push(s.heel[side]);
-      ball_levels_.push(s.ball[side]);
+      heel_levels_[side].push(s.heel[side]);
+      ball_levels_[side].push(s.ball[side]);
     }
   }
   if (++frames_since_statistics_ >= statistics_period_frames_ ||
@@ -219,8 +227,10 @@ void LiveGaitDetector::update_statistics() {
   double sigma = 0;
   for (const Ring& r : second_differences_)
     sigma = std::max(sigma, noise_sigma_from_second_differences(in_scratch(r.values())));
-  heel_level_px_ = belt_line_y_in_place(in_scratch(heel_levels_.values()));
-  ball_level_px_ = belt_line_y_in_place(in_scratch(ball_levels_.values()));
+  for (int side = 0; side < 2; ++side) {
+    heel_level_px_[side] = belt_line_y_in_place(in_scratch(heel_levels_[side].values()));
+    ball_level_px_[side] = belt_line_y_in_place(in_scratch(ball_levels_[side].values()));
+  }
   const std::span<double> lengths = in_scratch(foot_lengths_.values());
   const auto middle = lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2);
   std::nth_element(lengths.begin(), middle, lengths.end());
@@ -281,7 +291,8 @@ bool LiveGaitDetector::lifted(Contact c) {
 void LiveGaitDetector::step_side(int side, const Smoothed& s) {
   SideState& st = sides_[side];
   const bool have_previous = st.contact != Contact::kNoHistory;
-  const double clearance = std::min(heel_level_px_ - s.heel[side], ball_level_px_ - s.ball[side]);
+  const double clearance =
+      std::min(heel_level_px_[side] - s.heel[side], ball_level_px_[side] - s.ball[side]);
   // A Schmitt trigger: on the belt below the contact threshold, off it only
   // beyond the leave threshold.
   const bool was_on = on_belt(st.contact);

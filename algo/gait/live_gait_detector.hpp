@@ -5,8 +5,8 @@
 //   * Foot points (heel and ball of each foot, image y down) are smoothed by a
 //     centred binomial kernel (zero phase like the offline spline; half-gain
 //     near kFootSmoothingCutoffHz), which delays them by `smoothing_delay_frames()`.
-//   * Stance levels (heel, ball) are the belt line (find_belt_line's deepest-
-//     fifth median) of the smoothed points of both feet over the last
+//   * Stance levels (heel, ball) are each foot's own belt line (find_belt_line's
+//     deepest-fifth median; the far foot lands higher in the image) over the last
 //     `level_window_s`; the contact threshold is max(0.05 foot length, 3 sigma
 //     of the smoothed points' noise), sigma from the MAD of second differences;
 //     the leave threshold is that plus 3 sigma more (kContactLeaveNoiseSigmas).
@@ -103,8 +103,8 @@ class LiveGaitDetector {
 
   int smoothing_delay_frames() const { return taps_ / 2; }
   bool levels_ready() const { return levels_ready_; }
-  double heel_level_px() const { return heel_level_px_; }
-  double ball_level_px() const { return ball_level_px_; }
+  double heel_level_px(int side) const { return heel_level_px_[side]; }
+  double ball_level_px(int side) const { return ball_level_px_[side]; }
   double contact_threshold_px() const { return threshold_px_; }
   double leave_threshold_px() const { return leave_threshold_px_; }
   double toe_off_threshold_px() const { return toe_off_threshold_px_; }
@@ -202,14 +202,15 @@ class LiveGaitDetector {
   int raw_history_ = 0;
 
   Ring second_differences_[4];  // heel r, heel l, ball r, ball l
-  Ring heel_levels_, ball_levels_, foot_lengths_, belt_speeds_;
+  Ring heel_levels_[2], ball_levels_[2], foot_lengths_, belt_speeds_;
   std::vector<double> scratch_;
   int level_decimation_ = 1, level_phase_ = 0;
   int statistics_period_frames_ = 1, frames_since_statistics_ = 0;
   std::int64_t tracked_frames_ = 0;
   int warm_up_frames_ = 1;
   bool levels_ready_ = false;
-  double heel_level_px_ = 0, ball_level_px_ = 0, threshold_px_ = 0, leave_threshold_px_ = 0;
+  double heel_level_px_[2] = {}, ball_level_px_[2] = {};
+  double threshold_px_ = 0, leave_threshold_px_ = 0;
   double toe_off_threshold_px_ = 0;
   double belt_px_per_frame_ = 0;
   double toe_ahead_sum_px_ = 0;  // its sign: the runner's facing in the image

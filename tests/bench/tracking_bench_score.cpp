@@ -134,8 +134,8 @@ void score_smoothed(const ScoreInput& in, std::size_t first, ScenarioScore* s) {
 
 void score_scenario(const ScoreInput& in, ScenarioScore* s) {
   s->facing_truth_right = in.facing_right_truth;
-  // STRIDECAM_BENCH_DUMP=PREFIX writes truth and estimate side by side, for
-  // plots, to PREFIX-<clip>.csv.
+  // STRIDECAM_BENCH_DUMP=PREFIX writes truth and estimate side by side, and
+  // the estimate's fit last, for plots, to PREFIX-<clip>.csv.
   if (const char* dump = std::getenv("STRIDECAM_BENCH_DUMP")) {
     const std::string path = std::string(dump) + "-" + s->name + ".csv";
     if (std::FILE* out = std::fopen(path.c_str(), "w")) {
@@ -144,7 +144,7 @@ void score_scenario(const ScoreInput& in, ScenarioScore* s) {
         for (int c = 0; c < kColumns; ++c) {
           std::fprintf(out, ",%.2f,%.2f", in.truth[f].value[c], in.estimate[f].value[c]);
         }
-        std::fprintf(out, "\n");
+        std::fprintf(out, ",%.3f\n", f < in.fit.size() ? in.fit[f] : 0.0F);
       }
       std::fclose(out);
     }

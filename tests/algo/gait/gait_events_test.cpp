@@ -226,7 +226,7 @@ TEST(BeltLine, RollingLevelFollowsADriftingBelt) {
     }
   }
   y[0][500] = NAN;
-  const auto level = rolling_belt_line(y[0], y[1], 120, -1.0);
+  const auto level = rolling_belt_line(y[0], 120, -1.0);
   ASSERT_EQ(level.size(), y[0].size());
   for (const std::size_t f : {150U, 600U, 1050U}) {
     const double belt = 300.0 + 6.0 * static_cast<double>(f) / static_cast<double>(level.size());
@@ -237,7 +237,7 @@ TEST(BeltLine, RollingLevelFollowsADriftingBelt) {
   EXPECT_GT(std::abs(global->y_px - 300.3), 2.0);  // one level for the clip misses by ~3 px
   // Too few samples in the window: the fallback.
   const std::vector<double> sparse(50, NAN);
-  const auto none = rolling_belt_line(sparse, sparse, 10, 42.0);
+  const auto none = rolling_belt_line(sparse, 10, 42.0);
   for (double v : none)
     EXPECT_EQ(v, 42.0);
 }

@@ -185,7 +185,8 @@ TEST(LiveGaitDetector, NothingBeforeTheWarmUpAndLatencyIsBounded) {
     }
   }
   EXPECT_TRUE(live.levels_ready());
-  EXPECT_DOUBLE_EQ(live.heel_level_px(), kBeltY);
+  for (int side = 0; side < 2; ++side)
+    EXPECT_DOUBLE_EQ(live.heel_level_px(side), kBeltY) << side;
   EXPECT_DOUBLE_EQ(live.contact_threshold_px(), kThreshold);
   // The swing rule's 0.12 s plus the smoothing's two frames, within a frame,
   // from the leave crossing; the toe-off is timed up to (16 - 10) px / v later.
@@ -417,13 +418,16 @@ TEST(LiveGaitDetector, TheLevelsForgetWhatIsOlderThanTheirWindow) {
     s.feet[kLeft] = {belt - left[i], belt - left[i], kFootLength};
     live.push(s);
     if (std::abs(t - 4.9) < 0.5 / fps) {
-      EXPECT_DOUBLE_EQ(live.heel_level_px(), kBeltY);
+      EXPECT_DOUBLE_EQ(live.heel_level_px(kRight), kBeltY);
+      EXPECT_DOUBLE_EQ(live.heel_level_px(kLeft), kBeltY);
     }
     // A window and a statistics period after the step only the new level is
     // left (a window of 4 s would still hold 1.8 s of the old one).
     if (std::abs(t - 7.5) < 0.5 / fps) {
-      EXPECT_DOUBLE_EQ(live.heel_level_px(), kBeltY - 10);
-      EXPECT_DOUBLE_EQ(live.ball_level_px(), kBeltY - 10);
+      for (int side = 0; side < 2; ++side) {
+        EXPECT_DOUBLE_EQ(live.heel_level_px(side), kBeltY - 10) << side;
+        EXPECT_DOUBLE_EQ(live.ball_level_px(side), kBeltY - 10) << side;
+      }
     }
   }
 }
@@ -477,6 +481,53 @@ TEST(LiveGaitDetector, PushNeverAllocates) {
 // the metatarsal point nearest the sole) heights as image rows, 150 Hz, frame
 // by frame into the live detector; events vs the force plate. (The lower
 // marker: the others sit higher above the sole.)
+struct MarkerRun {
+  std::vector<GaitEvent> found;
+  std::vector<Stride> strides;
+  double max_latency_s = 0;
+  double elapsed_s = 0;
+  double threshold_px = 0;
+};
+
+// The markers frame by frame into `live`; the left foot `left_raise_mm`
+// higher in the image (a far foot, seen by a camera above the belt).
+MarkerRun run_markers(const testing::MarkerTable& markers, LiveGaitDetector& live,
+                      double left_raise_mm) {
+  MarkerRun run;
+  const std::size_t n = markers.frames();
+  const double fps = markers.rate_hz;
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < n; ++i) {
+    LiveGaitSample s;
+    s.time_s = static_cast<double>(i) / fps;
+    s.frame = static_cast<double>(i);
+    s.valid = true;
+    for (int side = 0; side < 2; ++side) {
+      const std::string p = side == kRight ? "R." : "L.";
+      auto at = [&](const char* m, const char* axis) { return markers.column(p + m + axis)[i]; };
+      const double raise = side == kLeft ? left_raise_mm : 0.0;
+      // Image rows grow downwards: y = -height (mm as pixels).
+      const double heel_x = at("Heel.Bottom", "_X"), heel_y = -at("Heel.Bottom", "_Y") - raise;
+      const double ball_x = 0.5 * (at("MT1", "_X") + at("MT5", "_X"));
+      const double ball_y = std::max(-at("MT1", "_Y"), -at("MT5", "_Y")) - raise;
+      const double length = std::hypot(ball_x - heel_x, ball_y - heel_y) / kBallOfFootFraction;
+      s.feet[side] = {heel_y, ball_y, length};
+      s.valid = s.valid && std::isfinite(heel_y) && std::isfinite(ball_y);
+    }
+    live.push(s);
+    for (const GaitEvent& e : live.events()) {
+      run.found.push_back(e);
+      run.max_latency_s = std::max(run.max_latency_s, s.time_s - e.time_s);
+    }
+    run.strides.insert(run.strides.end(), live.strides().begin(), live.strides().end());
+  }
+  run.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.threshold_px = live.contact_threshold_px();
+  std::sort(run.found.begin(), run.found.end(),
+            [](const GaitEvent& a, const GaitEvent& b) { return a.time_s < b.time_s; });
+  return run;
+}
+
 TEST(LiveGaitDetector, RealFootMarkersAgainstTheForcePlate) {
   if (!testing::fukuchi_available()) GTEST_SKIP() << "no ../shared/data/fukuchi-rbds001";
   const auto markers = testing::load_markers(testing::fukuchi_dir() + "/RBDS001runT35_markers.csv");
@@ -487,38 +538,12 @@ TEST(LiveGaitDetector, RealFootMarkersAgainstTheForcePlate) {
   o.fps = markers.rate_hz;
   o.belt_speed_mps = 3.5;
   ASSERT_TRUE(live.configure(o).is_ok());
-  std::vector<GaitEvent> found;
-  std::vector<Stride> strides;
-  double max_latency_s = 0;
+  const MarkerRun run = run_markers(markers, live, 0.0);
+  const std::vector<GaitEvent>& found = run.found;
+  const std::vector<Stride>& strides = run.strides;
+  const double max_latency_s = run.max_latency_s;
+  const double elapsed_s = run.elapsed_s;
   const std::size_t n = markers.frames();
-  const auto start = std::chrono::steady_clock::now();
-  for (std::size_t i = 0; i < n; ++i) {
-    LiveGaitSample s;
-    s.time_s = static_cast<double>(i) / o.fps;
-    s.frame = static_cast<double>(i);
-    s.valid = true;
-    for (int side = 0; side < 2; ++side) {
-      const std::string p = side == kRight ? "R." : "L.";
-      auto at = [&](const char* m, const char* axis) { return markers.column(p + m + axis)[i]; };
-      // Image rows grow downwards: y = -height (mm as pixels).
-      const double heel_x = at("Heel.Bottom", "_X"), heel_y = -at("Heel.Bottom", "_Y");
-      const double ball_x = 0.5 * (at("MT1", "_X") + at("MT5", "_X"));
-      const double ball_y = std::max(-at("MT1", "_Y"), -at("MT5", "_Y"));
-      const double length = std::hypot(ball_x - heel_x, ball_y - heel_y) / kBallOfFootFraction;
-      s.feet[side] = {heel_y, ball_y, length};
-      s.valid = s.valid && std::isfinite(heel_y) && std::isfinite(ball_y);
-    }
-    live.push(s);
-    for (const GaitEvent& e : live.events()) {
-      found.push_back(e);
-      max_latency_s = std::max(max_latency_s, s.time_s - e.time_s);
-    }
-    strides.insert(strides.end(), live.strides().begin(), live.strides().end());
-  }
-  const double elapsed_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::sort(found.begin(), found.end(),
-            [](const GaitEvent& a, const GaitEvent& b) { return a.time_s < b.time_s; });
   // The first 1.5 s are the warm-up (levels learnt from 1 s of frames).
   const auto m = testing::match_events(truth, found, 0.06, 1.5, 29.9);
   const auto fs = testing::match_events(
@@ -552,6 +577,26 @@ TEST(LiveGaitDetector, RealFootMarkersAgainstTheForcePlate) {
               0.003);
   EXPECT_NEAR(live_params.contact_time_s.mean / truth_params.contact_time_s.mean, 1.0, 0.05);
   EXPECT_NEAR(live_params.flight_time_s.mean / truth_params.flight_time_s.mean, 1.0, 0.1);
+}
+
+// Each foot its own stance level: a far foot 60 mm higher in the image (1.2 x
+// the contact threshold's 5 % of a foot) still lands, as offline.
+TEST(LiveGaitDetector, AFarFootLandingHigherInTheImageStillMatchesTheForcePlate) {
+  if (!testing::fukuchi_available()) GTEST_SKIP() << "no ../shared/data/fukuchi-rbds001";
+  const auto markers = testing::load_markers(testing::fukuchi_dir() + "/RBDS001runT35_markers.csv");
+  const auto truth =
+      testing::load_force_plate_events(testing::fukuchi_dir() + "/RBDS001runT35_events.csv");
+  LiveGaitDetector live;
+  LiveGaitOptions o;
+  o.fps = markers.rate_hz;
+  o.belt_speed_mps = 3.5;
+  ASSERT_TRUE(live.configure(o).is_ok());
+  const MarkerRun run = run_markers(markers, live, 60.0);
+  const auto m = testing::match_events(truth, run.found, 0.06, 1.5, 29.9);
+  EXPECT_EQ(m.missed, 0);
+  EXPECT_EQ(m.false_events, 0);
+  EXPECT_LT(m.mae_s(), 0.008) << "MAE " << 1e3 * m.mae_s() << " ms";
+  EXPECT_NEAR(live.heel_level_px(kRight) - live.heel_level_px(kLeft), 60.0, 5.0);
 }
 
 }  // namespace

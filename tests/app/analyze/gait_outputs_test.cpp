@@ -59,6 +59,30 @@ TEST(GaitOutputs, EventsAndParametersOfRealRunningMatchTheForcePlate) {
               m.errors_s.size());
 }
 
+// Seen from the side by a camera above the belt, the far foot lands further
+// away and so higher in the image (10 px at 320x240 in the generator's
+// scenes): each foot has its own stance level, or the far foot never lands.
+TEST(GaitOutputs, AFarFootLandingHigherInTheImageStillMatchesTheForcePlate) {
+  SKIP_WITHOUT_DATA();
+  auto clip = testing::mocap_clip(0, 12);
+  const double raise_px = 0.06 * clip.px_per_m;  // 6 cm: 1.2 x the contact threshold's foot share
+  for (TrackedFrame& f : clip.frames)
+    for (const Joint j :
+         {Joint::kLeftHip, Joint::kLeftKnee, Joint::kLeftAnkle, Joint::kLeftHeel, Joint::kLeftToe})
+      f.joint(j).y -= raise_px;
+  AnalysisScene scene = scene_for(clip);
+  scene.belt_speed_mps = 3.5;
+  auto a = analyze_gait(clip.frames, scene);
+  ASSERT_TRUE(a.is_ok()) << a.status().message();
+  const auto truth =
+      testing::load_force_plate_events(testing::fukuchi_dir() + "/RBDS001runT35_events.csv");
+  const auto m = testing::match_events(truth, a->events, 0.06, 0.05, 11.95);
+  EXPECT_EQ(m.missed, 0);
+  EXPECT_EQ(m.false_events, 0);
+  EXPECT_LT(m.mae_s(), 0.008) << 1e3 * m.mae_s() << " ms";
+  EXPECT_NEAR(a->all.contact_time_s.mean / 0.233, 1, 0.05);
+}
+
 TEST(GaitOutputs, BeltSpeedIsEstimatedFromTheStanceFootWithACalibratedScale) {
   SKIP_WITHOUT_DATA();
   const auto clip = testing::mocap_clip(0, 12);
