@@ -1,6 +1,7 @@
 #include "algo/track/polygon_raster.hpp"
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <utility>
 
@@ -42,7 +43,10 @@ struct ChainWalker {
     b = next(top);
     update();
   }
-  int next(int i) const { return (i + step + n) % n; }
+  int next(int i) const {
+    const int j = i + step;
+    return j < 0 ? n - 1 : (j == n ? 0 : j);
+  }
   void update() {
     const float dy = v[b].y - v[a].y;
     slope = dy > 0 ? (v[b].x - v[a].x) / dy : 0.0F;
@@ -80,6 +84,37 @@ int first_row_at_or_below(float y) {
   return r;
 }
 
+// Sets bits [x_begin, x_end) of one row (x_begin < x_end, already clipped).
+inline void set_bits(std::uint64_t* row, int x_begin, int x_end) {
+  const int w_first = x_begin >> 6;
+  const int w_last = (x_end - 1) >> 6;
+  const std::uint64_t first_mask = ~std::uint64_t{0} << (x_begin & 63);
+  const std::uint64_t last_mask = ~std::uint64_t{0} >> (-x_end & 63);
+  if (w_first == w_last) {
+    row[w_first] |= first_mask & last_mask;
+    return;
+  }
+  row[w_first] |= first_mask;
+  for (int w = w_first + 1; w < w_last; ++w)
+    row[w] = ~std::uint64_t{0};
+  row[w_last] |= last_mask;
+}
+
+// The rows of a band whose sides stay inside [0, width] (no clipping): each
+// row spans the pixels whose centre x + 0.5 lies in [xa, xb), in 16.16 fixed
+// point, the rounding half folded into the edges. Returns the rows done.
+int fill_band_unclipped(std::uint64_t* row, int words_per_row, int rows, std::int64_t xa,
+                        std::int64_t da, std::int64_t xb, std::int64_t db) {
+  xa += kFixedHalf;
+  xb += kFixedHalf;
+  for (int i = 0; i < rows; ++i, xa += da, xb += db, row += words_per_row) {
+    const int x_begin = static_cast<int>(xa >> kFixedBits);
+    const int x_end = static_cast<int>(xb >> kFixedBits);
+    if (x_begin < x_end) set_bits(row, x_begin, x_end);
+  }
+  return rows;
+}
+
 }  // namespace
 
 void PolygonRasterizer::draw(const ConvexPolygon& polygon, const Rigid2& transform,
@@ -108,6 +143,8 @@ void PolygonRasterizer::draw(const ConvexPolygon& polygon, const Rigid2& transfo
   left.start(top);
   right.start(top);
   const std::int64_t width_fixed = std::int64_t{mask.width} << kFixedBits;
+  std::uint64_t* const words = mask.words;
+  const int words_per_row = mask.words_per_row;
   const float beyond = height_f + 1.0F;
   // Bands of rows between vertices: inside one, both sides are one edge each.
   for (int y = row_first; y < row_last;) {
@@ -131,15 +168,23 @@ void PolygonRasterizer::draw(const ConvexPolygon& polygon, const Rigid2& transfo
       std::swap(xa, xb);
       std::swap(da, db);
     }
-    for (; y < band_end; ++y, xa += da, xb += db) {
+    std::uint64_t* row = words + static_cast<std::ptrdiff_t>(y) * words_per_row;
+    // x is linear over the band, so its ends bound every row's.
+    const std::int64_t last_step = band_end - 1 - y;
+    const bool inside = xa >= 0 && xa + last_step * da >= 0 && xb <= width_fixed &&
+                        xb + last_step * db <= width_fixed;
+    if (inside) {
+      y = fill_band_unclipped(row, words_per_row, band_end - y, xa, da, xb, db) + y;
+      continue;
+    }
+    for (; y < band_end; ++y, xa += da, xb += db, row += words_per_row) {
       // Pixels whose centre x + 0.5 lies in [xl, xr).
       const std::int64_t xl = xa < 0 ? 0 : xa;
       const std::int64_t xr = xb > width_fixed ? width_fixed : xb;
-      if (xl >= xr) continue;
-      const int x_first = static_cast<int>((xl + kFixedHalf) >> kFixedBits);
-      const int x_last = static_cast<int>((xr + kFixedHalf) >> kFixedBits) - 1;
-      if (x_first > x_last) continue;
-      set_bit_span(mask.row(y), x_first, x_last);
+      const int x_begin = static_cast<int>((xl + kFixedHalf) >> kFixedBits);
+      const int x_end = static_cast<int>((xr + kFixedHalf) >> kFixedBits);
+      // (xl >= xr rounds to an empty span too.)
+      if (x_begin < x_end) set_bits(row, x_begin, x_end);
     }
   }
   drawn->include(row_first, row_last);

@@ -42,21 +42,6 @@ class PolygonRasterizer {
   }
 };
 
-// Sets bits [x_first, x_last] of one row (inclusive, already clipped).
-inline void set_bit_span(std::uint64_t* row, int x_first, int x_last) {
-  const int w_first = x_first >> 6;
-  const int w_last = x_last >> 6;
-  const std::uint64_t first_mask = ~std::uint64_t{0} << (x_first & 63);
-  const std::uint64_t last_mask = ~std::uint64_t{0} >> (63 - (x_last & 63));
-  if (w_first == w_last) {
-    row[w_first] |= first_mask & last_mask;
-    return;
-  }
-  row[w_first] |= first_mask;
-  for (int w = w_first + 1; w < w_last; ++w)
-    row[w] = ~std::uint64_t{0};
-  row[w_last] |= last_mask;
-}
 // Clears rows of a mask.
 void clear_rows(const BitMaskView& mask, RowRange rows);
 

@@ -4,9 +4,11 @@
 
 #include <bit>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "algo/track/fast_trig.hpp"
+#include "tests/algo/track/polygon_raster_reference.hpp"
 
 namespace stridecam {
 namespace {
@@ -70,6 +72,68 @@ TEST(PolygonRaster, ClipsAtTheBorders) {
   EXPECT_EQ(c.count(), 30U * 15U + 10U * 10U);
   EXPECT_EQ(rows.first, 0);
   EXPECT_EQ(rows.last, 40);
+}
+
+// A convex polygon: n points around an ellipse, at sorted random angles.
+ConvexPolygon random_convex(std::mt19937& rng, float width, float height) {
+  std::uniform_real_distribution<float> unit(0.0F, 1.0F);
+  ConvexPolygon p;
+  p.count = 3 + static_cast<int>(unit(rng) * (ConvexPolygon::kMaxVertices - 3 + 0.999F));
+  const float cx = -0.2F * width + 1.4F * width * unit(rng);
+  const float cy = -0.2F * height + 1.4F * height * unit(rng);
+  const float rx = 0.5F + 60.0F * unit(rng);
+  const float ry = 0.5F + 60.0F * unit(rng);
+  // Increasing angles below 2 pi: cumulative random steps, normalised.
+  float steps[ConvexPolygon::kMaxVertices + 1];
+  float total = 0;
+  for (int i = 0; i <= p.count; ++i) {
+    steps[i] = 0.05F + unit(rng);
+    total += steps[i];
+  }
+  float angles[ConvexPolygon::kMaxVertices];
+  float sum = 0;
+  for (int i = 0; i < p.count; ++i) {
+    sum += steps[i];
+    angles[i] = 6.2831853F * sum / total;
+  }
+  for (int i = 0; i < p.count; ++i) {
+    float s = 0;
+    float c = 0;
+    sin_cos(angles[i], &s, &c);
+    p.vertices[i] = {cx + rx * c, cy + ry * s};
+  }
+  return p;
+}
+
+TEST(PolygonRaster, MatchesTheReferenceRasterizerBitForBit) {
+  std::mt19937 rng(20261224);
+  std::uniform_real_distribution<float> unit(0.0F, 1.0F);
+  std::uint64_t drawn_px = 0;
+  for (const auto& [w, h] : {std::pair{200, 150}, std::pair{384, 216}, std::pair{64, 40}}) {
+    Canvas fast(w, h);
+    Canvas ref(w, h);
+    for (int trial = 0; trial < 3000; ++trial) {
+      Rigid2 r;
+      sin_cos(6.2831853F * unit(rng), &r.s, &r.c);
+      r.tx = 40.0F * (unit(rng) - 0.5F);
+      r.ty = 40.0F * (unit(rng) - 0.5F);
+      if (trial % 4 == 0) r = Rigid2{};
+      const ConvexPolygon p = random_convex(rng, static_cast<float>(w), static_cast<float>(h));
+      RowRange fast_rows;
+      RowRange ref_rows;
+      PolygonRasterizer().draw(p, r, fast.mask, &fast_rows);
+      reference::draw(p, r, ref.mask, &ref_rows);
+      ASSERT_EQ(fast.words, ref.words) << w << "x" << h << " trial " << trial;
+      ASSERT_EQ(fast_rows.first, ref_rows.first) << trial;
+      ASSERT_EQ(fast_rows.last, ref_rows.last) << trial;
+      drawn_px += fast.count();
+      if (trial % 8 == 7) {  // start over now and then, so sparse masks get tested too
+        clear_rows(fast.mask, {0, h});
+        clear_rows(ref.mask, {0, h});
+      }
+    }
+  }
+  EXPECT_GT(drawn_px, 1000000U);  // the polygons are not all off the canvas
 }
 
 TEST(FastTrig, MatchesLibmClosely) {
