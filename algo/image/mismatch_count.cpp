@@ -26,4 +26,26 @@ std::uint64_t mismatch_count_neon(const std::uint64_t* a, const std::uint64_t* b
   });
 }
 
+std::uint64_t mismatch_count_window_scalar(const std::uint64_t* a, const std::uint64_t* b,
+                                           std::size_t row_words, std::size_t rows,
+                                           std::size_t words) {
+  std::uint64_t count = 0;
+  for (std::size_t r = 0; r < rows; ++r)
+    count += mismatch_count_scalar(a + r * row_words, b + r * row_words, words);
+  return count;
+}
+
+std::uint64_t mismatch_count_window_neon(const std::uint64_t* a, const std::uint64_t* b,
+                                         std::size_t row_words, std::size_t rows,
+                                         std::size_t words) {
+  STRIDECAM_CHECK(words % 2 == 0 && row_words % 2 == 0);
+  const auto* pa = reinterpret_cast<const std::uint8_t*>(a);
+  const auto* pb = reinterpret_cast<const std::uint8_t*>(b);
+  const std::size_t row_bytes = 8 * row_words;
+  return popcount_window_neon(rows, words / 2, [&](std::size_t r, std::size_t v) {
+    const std::size_t at = r * row_bytes + 16 * v;
+    return veorq_u8(vld1q_u8(pa + at), vld1q_u8(pb + at));
+  });
+}
+
 }  // namespace stridecam

@@ -19,4 +19,20 @@ inline std::uint64_t mismatch_count(const std::uint64_t* a, const std::uint64_t*
   return mismatch_count_neon(a, b, words);
 }
 
+// The same over a window of `words` words (even) in each of `rows` rows that
+// start `row_words` words apart (a BitMaskView's words_per_row): the count
+// where only those columns can differ.
+std::uint64_t mismatch_count_window_scalar(const std::uint64_t* a, const std::uint64_t* b,
+                                           std::size_t row_words, std::size_t rows,
+                                           std::size_t words);
+std::uint64_t mismatch_count_window_neon(const std::uint64_t* a, const std::uint64_t* b,
+                                         std::size_t row_words, std::size_t rows,
+                                         std::size_t words);
+
+inline std::uint64_t mismatch_count_window(const std::uint64_t* a, const std::uint64_t* b,
+                                           std::size_t row_words, std::size_t rows,
+                                           std::size_t words) {
+  return mismatch_count_window_neon(a, b, row_words, rows, words);
+}
+
 }  // namespace stridecam

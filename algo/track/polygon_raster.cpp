@@ -9,21 +9,38 @@
 
 namespace stridecam {
 
+namespace {
+
 // A plain word loop, kept from becoming a memset call: the ranges are a few
 // hundred words, where glibc's x86 memset takes `rep stosb`, which callgrind
 // counts per byte (and which has a start-up cost on real cores too).
-[[gnu::optimize("no-tree-loop-distribute-patterns")]] void clear_rows(const BitMaskView& mask,
-                                                                      RowRange rows) {
-  if (rows.empty()) return;
-  std::uint64_t* words = mask.row(rows.first);
-  const std::size_t count = static_cast<std::size_t>(rows.last - rows.first) *
-                            static_cast<std::size_t>(mask.words_per_row);
+[[gnu::optimize("no-tree-loop-distribute-patterns")]] void clear_words(std::uint64_t* words,
+                                                                       std::size_t count) {
   // Rows are whole 128-bit vectors (BitMaskView), so words come in pairs.
 #pragma GCC unroll 4
   for (std::size_t i = 0; i < count; i += 2) {
     words[i] = 0;
     words[i + 1] = 0;
   }
+}
+
+}  // namespace
+
+void clear_rows(const BitMaskView& mask, RowRange rows) {
+  if (rows.empty()) return;
+  clear_words(mask.row(rows.first), static_cast<std::size_t>(rows.last - rows.first) *
+                                        static_cast<std::size_t>(mask.words_per_row));
+}
+
+// One run of words from the window's start in the first row to its end in
+// the last: the rows in between are whole, which the flat loop clears faster
+// than it could skip their other words.
+void clear_rows(const BitMaskView& mask, RowRange rows, ColumnRange columns) {
+  const WordWindow w = vector_words(columns);
+  if (rows.empty() || w.words() <= 0) return;
+  clear_words(mask.row(rows.first) + w.first, static_cast<std::size_t>(rows.last - 1 - rows.first) *
+                                                      static_cast<std::size_t>(mask.words_per_row) +
+                                                  static_cast<std::size_t>(w.words()));
 }
 
 namespace {
@@ -118,14 +135,18 @@ int fill_band_unclipped(std::uint64_t* row, int words_per_row, int rows, std::in
 }  // namespace
 
 void PolygonRasterizer::draw(const ConvexPolygon& polygon, const Rigid2& transform,
-                             const BitMaskView& mask, RowRange* drawn) const {
+                             const BitMaskView& mask, RowRange* drawn, ColumnRange* columns) const {
   Point2f v[ConvexPolygon::kMaxVertices];
   int top = 0;
   int bottom = 0;
+  float x_min = 0;
+  float x_max = 0;
   for (int i = 0; i < polygon.count; ++i) {
     v[i] = transform.apply(polygon.vertices[i]);
     if (v[i].y < v[top].y) top = i;
     if (v[i].y > v[bottom].y) bottom = i;
+    x_min = i == 0 || v[i].x < x_min ? v[i].x : x_min;
+    x_max = i == 0 || v[i].x > x_max ? v[i].x : x_max;
   }
   // Rows whose centre y + 0.5 lies in [y_top, y_bottom).
   // ceil(t - 0.5) as a truncating conversion of t + 0.5 on a clamped,
@@ -188,6 +209,14 @@ void PolygonRasterizer::draw(const ConvexPolygon& polygon, const Rigid2& transfo
     }
   }
   drawn->include(row_first, row_last);
+  if (columns != nullptr) {
+    // A set pixel's centre lies inside the polygon, give or take the
+    // fixed-point steps (< 1/16 px): a pixel of margin each side covers it.
+    const auto width_f = static_cast<float>(mask.width);
+    const float lo = x_min < 1.0F ? 0.0F : (x_min > width_f ? width_f : x_min - 1.0F);
+    const float hi = x_max < 0.0F ? 0.0F : (x_max + 2.0F > width_f ? width_f : x_max + 2.0F);
+    columns->include(static_cast<int>(lo), static_cast<int>(hi));
+  }
 }
 
 }  // namespace stridecam

@@ -26,9 +26,11 @@ Status PoseCost::configure(int width_px, int height_px) {
   silhouette_ = BitMaskView::over(silhouette_words_, width_px, height_px);
   base_ = BitMaskView::over(base_words_, width_px, height_px);
   moving_ = BitMaskView::over(moving_words_, width_px, height_px);
-  base_row_prefix_.assign(static_cast<std::size_t>(height_px) + 1, 0);
+  area_stride_ = base_.words_per_row / 2 + 1;
+  base_area_.assign(static_cast<std::size_t>(height_px + 1) * area_stride_, 0);
   base_drawn_ = {};
   moving_drawn_ = {};
+  moving_columns_ = {};
   return Status::ok();
 }
 
@@ -93,19 +95,24 @@ void PoseCost::set_model(const BodyModel& model) {
 std::uint32_t PoseCost::full_mismatch(const BodyPose& pose) {
   const SegmentTransforms t = segment_transforms(model_, trunk_pivot_, pose);
   const PolygonRasterizer raster;
-  clear_rows(moving_, moving_drawn_);
+  clear_rows(moving_, moving_drawn_, moving_columns_);
   moving_drawn_ = {};
+  moving_columns_ = {};
   for (int i = 0; i < kBodySegmentCount; ++i) {
-    raster.draw_segment(model_.shapes[i], t[i], moving_, &moving_drawn_);
+    raster.draw_segment(model_.shapes[i], t[i], moving_, &moving_drawn_, &moving_columns_);
   }
+  // Outside the rows and columns of both, model and silhouette are empty.
   RowRange rows = moving_drawn_;
   rows.include(stats_.rows.first, stats_.rows.last);
+  ColumnRange columns = moving_columns_;
+  columns.include(stats_.x_first, stats_.x_last + 1);
   if (rows.empty()) return 0;
-  const std::size_t words = static_cast<std::size_t>(rows.last - rows.first) *
-                            static_cast<std::size_t>(moving_.words_per_row);
-  return static_cast<std::uint32_t>(
-             mismatch_count(moving_.row(rows.first), silhouette_.row(rows.first), words)) +
-         below_floor_cost(moving_, moving_drawn_);
+  const WordWindow w = vector_words(columns);
+  const auto mismatch = static_cast<std::uint32_t>(mismatch_count_window(
+      moving_.row(rows.first) + w.first, silhouette_.row(rows.first) + w.first,
+      static_cast<std::size_t>(moving_.words_per_row),
+      static_cast<std::size_t>(rows.last - rows.first), static_cast<std::size_t>(w.words())));
+  return mismatch + below_floor_cost(moving_, moving_drawn_);
 }
 
 std::uint32_t PoseCost::below_floor_cost(const BitMaskView& mask, RowRange drawn) const {
@@ -173,33 +180,52 @@ void PoseCost::begin_leg_stage(const BodyPose& pose, int chain, int first_moving
     raster.draw_segment(model_.shapes[index_of(s)], t[index_of(s)], other_leg_, &other_drawn_);
   }
   base_below_floor_ = below_floor_cost(base_, base_drawn_);
-  const auto wpr = static_cast<std::size_t>(base_.words_per_row);
-  base_row_prefix_[0] = 0;
+  const int vectors = area_stride_ - 1;
+  std::uint32_t* area = base_area_.data();  // row 0 and column 0 stay 0
   for (int y = 0; y < height_; ++y) {
-    base_row_prefix_[y + 1] = base_row_prefix_[y] + static_cast<std::uint32_t>(mismatch_count(
-                                                        base_.row(y), silhouette_.row(y), wpr));
+    const std::uint64_t* b = base_.row(y);
+    const std::uint64_t* s = silhouette_.row(y);
+    const std::uint32_t* above = area + static_cast<std::ptrdiff_t>(y) * area_stride_;
+    std::uint32_t* here = area + static_cast<std::ptrdiff_t>(y + 1) * area_stride_;
+    std::uint32_t run = 0;
+    for (int v = 0; v < vectors; ++v) {
+      run += static_cast<std::uint32_t>(std::popcount(b[2 * v] ^ s[2 * v]) +
+                                        std::popcount(b[2 * v + 1] ^ s[2 * v + 1]));
+      here[v + 1] = above[v + 1] + run;
+    }
   }
+}
+
+std::uint32_t PoseCost::base_area_mismatch(RowRange rows, WordWindow words) const {
+  const auto at = [&](int y, int word) {
+    return base_area_[static_cast<std::size_t>(y) * area_stride_ + word / 2];
+  };
+  return at(rows.last, words.last) - at(rows.first, words.last) - at(rows.last, words.first) +
+         at(rows.first, words.first);
 }
 
 std::uint32_t PoseCost::leg_mismatch(const BodyPose& pose) {
   Rigid2 t[3];
   chain_transforms(model_, leg_parent_, pose, kLegChain[leg_chain_], t);
   const PolygonRasterizer raster;
-  clear_rows(moving_, moving_drawn_);
+  clear_rows(moving_, moving_drawn_, moving_columns_);
   moving_drawn_ = {};
+  moving_columns_ = {};
   for (int k = first_moving_; k < 3; ++k) {
     raster.draw_segment(model_.shapes[index_of(kLegChain[leg_chain_][k])], t[k], moving_,
-                        &moving_drawn_);
+                        &moving_drawn_, &moving_columns_);
   }
-  const std::uint32_t total = base_row_prefix_[height_] + base_below_floor_;
+  const std::uint32_t total =
+      base_area_mismatch({0, height_}, {0, 2 * (area_stride_ - 1)}) + base_below_floor_;
   if (moving_drawn_.empty()) return total;
+  // Outside the leg's rows and columns the body is the base alone.
   const RowRange r = moving_drawn_;
-  const std::size_t words =
-      static_cast<std::size_t>(r.last - r.first) * static_cast<std::size_t>(moving_.words_per_row);
-  const auto inside = static_cast<std::uint32_t>(union_mismatch_count(
-      base_.row(r.first), moving_.row(r.first), silhouette_.row(r.first), words));
-  return total - (base_row_prefix_[r.last] - base_row_prefix_[r.first]) + inside +
-         below_floor_cost(moving_, r);
+  const WordWindow w = vector_words(moving_columns_);
+  const auto inside = static_cast<std::uint32_t>(union_mismatch_count_window(
+      base_.row(r.first) + w.first, moving_.row(r.first) + w.first,
+      silhouette_.row(r.first) + w.first, static_cast<std::size_t>(moving_.words_per_row),
+      static_cast<std::size_t>(r.last - r.first), static_cast<std::size_t>(w.words())));
+  return total - base_area_mismatch(r, w) + inside + below_floor_cost(moving_, r);
 }
 
 std::uint32_t PoseCost::leg_overlap() const {

@@ -103,6 +103,8 @@ class PoseCost {
   void update_stats();
   // Set bits of `mask` in the rows of `drawn` below the floor, times the weight.
   std::uint32_t below_floor_cost(const BitMaskView& mask, RowRange drawn) const;
+  // Mismatch of base vs silhouette in a window (from the summed-area table).
+  std::uint32_t base_area_mismatch(RowRange rows, WordWindow words) const;
 
   int width_ = 0;
   int height_ = 0;
@@ -111,9 +113,14 @@ class PoseCost {
   std::vector<std::uint64_t> silhouette_words_, base_words_, moving_words_, other_leg_words_;
   BitMaskView silhouette_, base_, moving_, other_leg_;
   RowRange other_drawn_;
-  std::vector<std::uint32_t> base_row_prefix_;  // mismatch of base vs silhouette, rows [0, y)
+  // Mismatch of base vs silhouette in rows [0, y) and 128-bit vectors [0, v)
+  // of each row, at y * (vectors per row + 1) + v: a summed-area table, so
+  // any window of it costs four reads.
+  std::vector<std::uint32_t> base_area_;
+  int area_stride_ = 0;
   RowRange base_drawn_;
   RowRange moving_drawn_;
+  ColumnRange moving_columns_;  // holds every bit set in moving_
   int leg_chain_ = 0;
   int first_moving_ = 0;
   Rigid2 leg_parent_;  // the moving leg's parent (pelvis) transform in this leg stage

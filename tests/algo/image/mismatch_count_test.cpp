@@ -53,5 +53,36 @@ TEST(MismatchCount, ScalarTwinCountsBits) {
   EXPECT_EQ(mismatch_count_scalar(a.data(), b.data(), 2), 3U);
 }
 
+// Windows of a few rows' words against the scalar twin; the full window is
+// the flat count.
+TEST(MismatchCount, WindowNeonEqualsScalarOnRandomMasks) {
+  std::mt19937_64 rng(99);
+  struct Shape {
+    std::size_t row_words, rows, first, words;
+  };
+  for (const Shape& s :
+       {Shape{2, 1, 0, 2}, Shape{6, 37, 2, 2}, Shape{6, 180, 0, 4}, Shape{6, 180, 0, 6},
+        Shape{8, 300, 4, 4}, Shape{64, 9, 10, 40}, Shape{600, 3, 2, 520}, Shape{6, 5, 2, 0}}) {
+    const std::size_t n = s.row_words * s.rows;
+    std::vector<std::uint64_t> a(n), b(n), c(n);
+    for (int trial = 0; trial < 10; ++trial) {
+      for (std::size_t i = 0; i < n; ++i) {
+        a[i] = rng() & rng();
+        b[i] = trial % 2 ? rng() : 0;
+        c[i] = trial % 3 ? rng() : ~std::uint64_t{0};
+      }
+      const std::uint64_t scalar = mismatch_count_window_scalar(
+          a.data() + s.first, c.data() + s.first, s.row_words, s.rows, s.words);
+      EXPECT_EQ(mismatch_count_window_neon(a.data() + s.first, c.data() + s.first, s.row_words,
+                                           s.rows, s.words),
+                scalar)
+          << s.row_words << " " << s.rows << " " << s.words;
+      if (s.words == s.row_words) {
+        EXPECT_EQ(scalar, mismatch_count_scalar(a.data(), c.data(), n));
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace stridecam

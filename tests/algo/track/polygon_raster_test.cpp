@@ -112,6 +112,7 @@ TEST(PolygonRaster, MatchesTheReferenceRasterizerBitForBit) {
   for (const auto& [w, h] : {std::pair{200, 150}, std::pair{384, 216}, std::pair{64, 40}}) {
     Canvas fast(w, h);
     Canvas ref(w, h);
+    ColumnRange columns;  // of every draw since the canvas was last cleared
     for (int trial = 0; trial < 3000; ++trial) {
       Rigid2 r;
       sin_cos(6.2831853F * unit(rng), &r.s, &r.c);
@@ -121,15 +122,22 @@ TEST(PolygonRaster, MatchesTheReferenceRasterizerBitForBit) {
       const ConvexPolygon p = random_convex(rng, static_cast<float>(w), static_cast<float>(h));
       RowRange fast_rows;
       RowRange ref_rows;
-      PolygonRasterizer().draw(p, r, fast.mask, &fast_rows);
+      PolygonRasterizer().draw(p, r, fast.mask, &fast_rows, &columns);
       reference::draw(p, r, ref.mask, &ref_rows);
       ASSERT_EQ(fast.words, ref.words) << w << "x" << h << " trial " << trial;
       ASSERT_EQ(fast_rows.first, ref_rows.first) << trial;
       ASSERT_EQ(fast_rows.last, ref_rows.last) << trial;
       drawn_px += fast.count();
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+          const bool outside = x < columns.first || x >= columns.last;
+          ASSERT_FALSE(outside && fast.mask.get(x, y)) << x << "," << y << " trial " << trial;
+        }
+      }
       if (trial % 8 == 7) {  // start over now and then, so sparse masks get tested too
         clear_rows(fast.mask, {0, h});
         clear_rows(ref.mask, {0, h});
+        columns = {};
       }
     }
   }
