@@ -139,14 +139,15 @@ void PolygonRasterizer::draw(const ConvexPolygon& polygon, const Rigid2& transfo
   Point2f v[ConvexPolygon::kMaxVertices];
   int top = 0;
   int bottom = 0;
-  float x_min = 0;
-  float x_max = 0;
-  for (int i = 0; i < polygon.count; ++i) {
+  v[0] = transform.apply(polygon.vertices[0]);
+  float x_min = v[0].x;
+  float x_max = v[0].x;
+  for (int i = 1; i < polygon.count; ++i) {
     v[i] = transform.apply(polygon.vertices[i]);
     if (v[i].y < v[top].y) top = i;
     if (v[i].y > v[bottom].y) bottom = i;
-    x_min = i == 0 || v[i].x < x_min ? v[i].x : x_min;
-    x_max = i == 0 || v[i].x > x_max ? v[i].x : x_max;
+    x_min = v[i].x < x_min ? v[i].x : x_min;
+    x_max = v[i].x > x_max ? v[i].x : x_max;
   }
   // Rows whose centre y + 0.5 lies in [y_top, y_bottom).
   // ceil(t - 0.5) as a truncating conversion of t + 0.5 on a clamped,
