@@ -19,6 +19,18 @@ struct BodyPose {
   std::array<Point2f, 2> ankle_slack_px{};
 };
 
+// Every field equal (bit for bit, as floats compare).
+inline bool same_pose(const BodyPose& a, const BodyPose& b) {
+  if (a.tx_px != b.tx_px || a.ty_px != b.ty_px) return false;
+  for (int i = 0; i < kBodySegmentCount; ++i)
+    if (a.rotation_rad[i] != b.rotation_rad[i]) return false;
+  for (int c = 0; c < 2; ++c)
+    if (a.ankle_slack_px[c].x != b.ankle_slack_px[c].x ||
+        a.ankle_slack_px[c].y != b.ankle_slack_px[c].y)
+      return false;
+  return true;
+}
+
 // The leg chain a foot belongs to, or -1 for any other segment.
 inline int foot_chain(BodySegment segment) {
   return segment == BodySegment::kRightFoot ? 0 : (segment == BodySegment::kLeftFoot ? 1 : -1);

@@ -31,12 +31,14 @@ Status PoseCost::configure(int width_px, int height_px) {
   base_drawn_ = {};
   moving_drawn_ = {};
   moving_columns_ = {};
+  last_full_valid_ = false;
   return Status::ok();
 }
 
 void PoseCost::set_silhouette(ConstGrayView mask) {
   STRIDECAM_CHECK(mask.same_size(width_, height_));
   pack_mask(mask, silhouette_);
+  last_full_valid_ = false;
   update_stats();
 }
 
@@ -44,6 +46,7 @@ void PoseCost::set_silhouette_bits(const BitMaskView& bits) {
   STRIDECAM_CHECK(bits.width == width_ && bits.height == height_);
   STRIDECAM_CHECK(bits.words_per_row == silhouette_.words_per_row);
   std::copy(bits.words, bits.words + bits.word_count(), silhouette_.words);
+  last_full_valid_ = false;
   update_stats();
 }
 
@@ -90,9 +93,11 @@ void PoseCost::update_stats() {
 void PoseCost::set_model(const BodyModel& model) {
   model_ = model;
   trunk_pivot_ = trunk_centroid(model);
+  last_full_valid_ = false;
 }
 
 std::uint32_t PoseCost::full_mismatch(const BodyPose& pose) {
+  if (last_full_valid_ && same_pose(pose, last_full_pose_)) return last_full_mismatch_;
   const SegmentTransforms t = segment_transforms(model_, trunk_pivot_, pose);
   const PolygonRasterizer raster;
   clear_rows(moving_, moving_drawn_, moving_columns_);
@@ -112,7 +117,10 @@ std::uint32_t PoseCost::full_mismatch(const BodyPose& pose) {
       moving_.row(rows.first) + w.first, silhouette_.row(rows.first) + w.first,
       static_cast<std::size_t>(moving_.words_per_row),
       static_cast<std::size_t>(rows.last - rows.first), static_cast<std::size_t>(w.words())));
-  return mismatch + below_floor_cost(moving_, moving_drawn_);
+  last_full_pose_ = pose;
+  last_full_mismatch_ = mismatch + below_floor_cost(moving_, moving_drawn_);
+  last_full_valid_ = true;
+  return last_full_mismatch_;
 }
 
 std::uint32_t PoseCost::below_floor_cost(const BitMaskView& mask, RowRange drawn) const {
@@ -161,6 +169,7 @@ void PoseCost::begin_leg_stage(const BodyPose& pose, int chain, int first_moving
   STRIDECAM_CHECK(first_moving >= 0 && first_moving < 3);
   leg_chain_ = chain;
   first_moving_ = first_moving;
+  last_full_valid_ = false;  // moving_ is the leg's from here
   const SegmentTransforms t = segment_transforms(model_, trunk_pivot_, pose);
   leg_parent_ = t[static_cast<std::size_t>(parent_segment(kLegChain[chain][0]))];
   const PolygonRasterizer raster;
@@ -208,6 +217,7 @@ std::uint32_t PoseCost::leg_mismatch(const BodyPose& pose) {
   Rigid2 t[3];
   chain_transforms(model_, leg_parent_, pose, kLegChain[leg_chain_], t);
   const PolygonRasterizer raster;
+  last_full_valid_ = false;
   clear_rows(moving_, moving_drawn_, moving_columns_);
   moving_drawn_ = {};
   moving_columns_ = {};

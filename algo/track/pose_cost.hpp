@@ -69,11 +69,14 @@ class PoseCost {
   // foot cannot go through the belt, even where the silhouette lost the
   // shoe). A negative row or weight 0: no floor.
   void set_floor(int row, std::uint32_t weight) {
+    if (row != floor_row_ || weight != floor_weight_) last_full_valid_ = false;
     floor_row_ = row;
     floor_weight_ = weight;
   }
 
   // Whole-body mismatch (every segment drawn per call), plus the floor's cost.
+  // The same pose again, with nothing drawn or changed in between, returns
+  // the last result without drawing (the drawing it left is that pose's).
   std::uint32_t full_mismatch(const BodyPose& pose);
 
   // Silhouette pixels the pose drawn by the last full_mismatch() leaves
@@ -128,6 +131,9 @@ class PoseCost {
   std::uint32_t floor_weight_ = 0;
   std::uint32_t base_below_floor_ = 0;
   SilhouetteStats stats_;
+  BodyPose last_full_pose_;
+  std::uint32_t last_full_mismatch_ = 0;
+  bool last_full_valid_ = false;
 };
 
 }  // namespace stridecam

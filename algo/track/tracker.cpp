@@ -218,14 +218,14 @@ void Tracker::track_one_frame(BodyPose* pose) {
     for (int chain = 0; chain < 2; ++chain)
       search_.search_foot(chain, centre, window, foot_budget_, pose);
   }
-  recover_lost_leg(pose);
+  if (!recover_lost_leg(pose)) search_a_leg_over_its_range(pose);
   if (config_.continuity_swap_check && history_ >= 2 &&
       LegIdentityResolver::prefers_swap(*pose, centre)) {
     *pose = with_legs_swapped(*pose);
   }
 }
 
-void Tracker::recover_lost_leg(BodyPose* pose) {
+bool Tracker::recover_lost_leg(BodyPose* pose) {
   // Where the legs cross, one chain can latch onto the other leg and follow
   // it away: the silhouette's real leg is then left uncovered. Seen as a
   // jump in uncovered pixels below the hips, each chain gets a wide search
@@ -239,11 +239,27 @@ void Tracker::recover_lost_leg(BodyPose* pose) {
     typical_deficit_px_ = typical_deficit_px_ < 0
                               ? deficit
                               : typical_deficit_px_ + 0.05F * (deficit - typical_deficit_px_);
-    return;
+    return false;
   }
   float cost = full;
-  wide_leg_search(pose, &cost);
+  wide_leg_search(pose, &cost, {config_.recovery_particles, config_.recovery_iterations});
   ++recoveries_;
+  return true;
+}
+
+// TrackerConfig::range_search_interval_frames: one leg in turn, now and then.
+void Tracker::search_a_leg_over_its_range(BodyPose* pose) {
+  if (config_.range_search_interval_frames <= 0) return;
+  const auto interval = std::max<std::int64_t>(
+      1,
+      std::lround(static_cast<float>(config_.range_search_interval_frames) * config_.fps / 120.0F));
+  if (frame_index_ % interval != 0) return;
+  float cost = static_cast<float>(cost_.full_mismatch(*pose));
+  const int chain = static_cast<int>((frame_index_ / interval) % 2);
+  const float min_gain =
+      config_.range_search_min_gain * static_cast<float>(cost_.silhouette_stats().area_px);
+  wide_leg_search(pose, &cost, {config_.range_search_particles, config_.range_search_iterations},
+                  chain, min_gain);
 }
 
 int Tracker::hip_row(const BodyPose& pose) const {
@@ -252,14 +268,15 @@ int Tracker::hip_row(const BodyPose& pose) const {
       t[index_of(BodySegment::kPelvis)].apply(landmark(cost_.model(), Landmark::kRightHip)).y);
 }
 
-void Tracker::wide_leg_search(BodyPose* pose, float* cost) {
+void Tracker::wide_leg_search(BodyPose* pose, float* cost, StageBudget budget, int only_chain,
+                              float min_gain_px) {
   SearchWindow wide;
   wide.leg_rad = {2.6F, 2.8F, 1.8F};  // the range of motion bounds
-  const StageBudget budget{config_.recovery_particles, config_.recovery_iterations};
   search_.set_prior_px(0.0F);
   BodyPose best = *pose;
   float best_cost = *cost;
   for (int chain = 0; chain < 2; ++chain) {
+    if (only_chain >= 0 && chain != only_chain) continue;
     BodyPose trial = *pose;
     search_.search_leg(chain, *pose, wide, budget, &trial);
     const float c = static_cast<float>(cost_.full_mismatch(trial));
@@ -269,6 +286,7 @@ void Tracker::wide_leg_search(BodyPose* pose, float* cost) {
     }
   }
   search_.set_prior_px(config_.prior_px);
+  if (!(best_cost < *cost - min_gain_px)) return;
   *pose = best;
   *cost = best_cost;
 }

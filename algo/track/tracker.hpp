@@ -134,10 +134,14 @@ class Tracker {
   // The medium and fine stages of an acquisition, around *pose.
   float settle(StageBudget budget, BodyPose* pose);
   void track_one_frame(BodyPose* pose);
-  void recover_lost_leg(BodyPose* pose);
-  // Each leg searched over its whole range of motion from *pose; the better
-  // of the two results replaces *pose if it lowers *cost (the full mismatch).
-  void wide_leg_search(BodyPose* pose, float* cost);
+  // True when a leg was found lost (and searched for).
+  bool recover_lost_leg(BodyPose* pose);
+  void search_a_leg_over_its_range(BodyPose* pose);
+  // Each leg (or only `only_chain`, if >= 0) searched over its whole range
+  // of motion from *pose; the best result replaces *pose if it lowers *cost
+  // (the full mismatch) by more than `min_gain_px`.
+  void wide_leg_search(BodyPose* pose, float* cost, StageBudget budget, int only_chain = -1,
+                       float min_gain_px = 0.0F);
   SearchWindow window_for(const BodyPose& centre) const;
   BodyPose predicted_pose() const;
   PoseEstimate make_estimate(const BodyPose& pose, bool valid, float mismatch_fraction, float fit);

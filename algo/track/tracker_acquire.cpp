@@ -41,7 +41,7 @@ void Tracker::recheck_legs(BodyPose* pose) {
   const float before = static_cast<float>(cost_.full_mismatch(*pose));
   float after = before;
   const std::uint64_t rng = search_.rng_state();
-  wide_leg_search(pose, &after);
+  wide_leg_search(pose, &after, {config_.recovery_particles, config_.recovery_iterations});
   if (!(after < before)) search_.reseed(rng);
 }
 

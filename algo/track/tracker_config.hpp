@@ -110,6 +110,19 @@ struct TrackerConfig {
   float lost_leg_margin_px = 40.0F;
   int recovery_particles = 24;
   int recovery_iterations = 12;
+  // A leg can settle into a wrong fit the per-frame window cannot leave (a
+  // shank folded up into loose shorts, a far leg lying on the near one) with
+  // no jump in uncovered pixels to call it lost. So every
+  // `range_search_interval_frames` (at 120 fps; 0: never) one leg, the two
+  // in turn, is searched over its whole range of motion, and the result is
+  // kept only if it lowers the mismatch by more than `range_search_min_gain`
+  // of the silhouette's area. Dev set, tracker seeds 1-3: the mean over clips
+  // of the worst limb r 0.689 -> 0.719, frames with the identity wrong 5.6 %
+  // -> 4.9 % (docs/experiments.md); about 14 cost evaluations a frame.
+  int range_search_interval_frames = 10;
+  float range_search_min_gain = 0.03F;
+  int range_search_particles = 16;
+  int range_search_iterations = 8;
 
   // One-off budget of model generation and of re-acquisition after a loss.
   int acquisition_particles = 32;

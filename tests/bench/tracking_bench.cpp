@@ -2,6 +2,7 @@
 // seg|truth] [--frames N]
 //                          [--clips DIR] [--particles P] [--iterations I] [--passes L]
 //                          [--trunk-particles P] [--trunk-iterations I]
+//                          [--range-search-interval N]
 //                          [--foot-particles P] [--foot-iterations I] [--fixed-budget]
 //                          [--prior-px X] [--floor-weight W] [--pelvis-window D]
 //                          [--calibration-frames N] [--seed S]
@@ -349,6 +350,8 @@ bool parse(int argc, char** argv, Options* o) {
       o->tracker.trunk_particles = std::atoi(v);
     else if (a == "--trunk-iterations")
       o->tracker.trunk_iterations = std::atoi(v);
+    else if (a == "--range-search-interval")
+      o->tracker.range_search_interval_frames = std::atoi(v);
     else if (a == "--foot-particles")
       o->tracker.foot_particles = std::atoi(v);
     else if (a == "--foot-iterations")
@@ -387,7 +390,7 @@ int run_tracking_bench(int argc, char** argv) {
     std::fprintf(stderr,
                  "usage: stridecam-bench tracking [--scenario NAME] [--input seg|truth] "
                  "[--frames N] [--clips DIR] [--particles P] [--iterations I] [--passes L] "
-                 "[--trunk-particles P] [--trunk-iterations I] "
+                 "[--trunk-particles P] [--trunk-iterations I] [--range-search-interval N] "
                  "[--foot-particles P] [--foot-iterations I] [--fixed-budget] "
                  "[--prior-px X] [--floor-weight W] [--pelvis-window D] [--calibration-frames N] "
                  "[--seed S] [--facing auto|right|left] [--instr-per-frame N] "

@@ -6,7 +6,7 @@ stridecam_add_test(NAME track_kernels_test
 stridecam_add_test(NAME ankle_slack_test SOURCES ankle_slack_test.cpp LIBS stridecam_track)
 stridecam_add_test(NAME joint_bounds_test SOURCES joint_bounds_test.cpp tracker_bounds_test.cpp
                    LIBS stridecam_track)
-stridecam_add_test(NAME tracker_test SOURCES tracker_test.cpp
+stridecam_add_test(NAME tracker_test SOURCES tracker_test.cpp tracker_range_search_test.cpp
                    LIBS stridecam_track stridecam_allocation_guard)
 stridecam_add_test(NAME fit_quality_test SOURCES fit_quality_test.cpp LIBS stridecam_track)
 stridecam_add_test(NAME tracker_mocap_test SOURCES tracker_mocap_test.cpp
