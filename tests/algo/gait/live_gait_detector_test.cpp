@@ -528,16 +528,24 @@ MarkerRun run_markers(const testing::MarkerTable& markers, LiveGaitDetector& liv
   return run;
 }
 
-TEST(LiveGaitDetector, RealFootMarkersAgainstTheForcePlate) {
-  if (!testing::fukuchi_available()) GTEST_SKIP() << "no ../shared/data/fukuchi-rbds001";
-  const auto markers = testing::load_markers(testing::fukuchi_dir() + "/RBDS001runT35_markers.csv");
-  const auto truth =
-      testing::load_force_plate_events(testing::fukuchi_dir() + "/RBDS001runT35_events.csv");
-  LiveGaitDetector live;
+// RBDS001's markers and force-plate events, and a live detector for them.
+class Rbds001Live : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!testing::fukuchi_available()) GTEST_SKIP() << "no ../shared/data/fukuchi-rbds001";
+    markers = testing::load_markers(testing::fukuchi_dir() + "/RBDS001runT35_markers.csv");
+    truth = testing::load_force_plate_events(testing::fukuchi_dir() + "/RBDS001runT35_events.csv");
+    o.fps = markers.rate_hz;
+    o.belt_speed_mps = 3.5;
+    ASSERT_TRUE(live.configure(o).is_ok());
+  }
+  testing::MarkerTable markers;
+  std::vector<GaitEvent> truth;
   LiveGaitOptions o;
-  o.fps = markers.rate_hz;
-  o.belt_speed_mps = 3.5;
-  ASSERT_TRUE(live.configure(o).is_ok());
+  LiveGaitDetector live;
+};
+
+TEST_F(Rbds001Live, RealFootMarkersAgainstTheForcePlate) {
   const MarkerRun run = run_markers(markers, live, 0.0);
   const std::vector<GaitEvent>& found = run.found;
   const std::vector<Stride>& strides = run.strides;
@@ -581,16 +589,7 @@ TEST(LiveGaitDetector, RealFootMarkersAgainstTheForcePlate) {
 
 // Each foot its own stance level: a far foot 60 mm higher in the image (1.2 x
 // the contact threshold's 5 % of a foot) still lands, as offline.
-TEST(LiveGaitDetector, AFarFootLandingHigherInTheImageStillMatchesTheForcePlate) {
-  if (!testing::fukuchi_available()) GTEST_SKIP() << "no ../shared/data/fukuchi-rbds001";
-  const auto markers = testing::load_markers(testing::fukuchi_dir() + "/RBDS001runT35_markers.csv");
-  const auto truth =
-      testing::load_force_plate_events(testing::fukuchi_dir() + "/RBDS001runT35_events.csv");
-  LiveGaitDetector live;
-  LiveGaitOptions o;
-  o.fps = markers.rate_hz;
-  o.belt_speed_mps = 3.5;
-  ASSERT_TRUE(live.configure(o).is_ok());
+TEST_F(Rbds001Live, AFarFootLandingHigherInTheImageStillMatchesTheForcePlate) {
   const MarkerRun run = run_markers(markers, live, 60.0);
   const auto m = testing::match_events(truth, run.found, 0.06, 1.5, 29.9);
   EXPECT_EQ(m.missed, 0);

@@ -3,8 +3,12 @@
 // rows 160-172 below the hip).
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "algo/body/body_model.hpp"
 #include "algo/body/proportional_model.hpp"
+#include "algo/track/pose_cost.hpp"
 
 namespace stridecam::track_test {
 
@@ -25,5 +29,33 @@ inline BodyModel test_model(Facing facing = Facing::kRight) {
   spec.height_px = kHeight;
   return proportional_body_model(spec);
 }
+
+// Silhouettes of a model's poses, as the segmenter's byte masks.
+class SilhouetteCanvas {
+ public:
+  explicit SilhouetteCanvas(const BodyModel& model)
+      : words_(BitMaskView::words_for(kWidth, kHeight), 0), bytes_(kWidth * kHeight, 0) {
+    ok_ = drawer_.configure(kWidth, kHeight).is_ok();
+    drawer_.set_model(model);
+    bits_ = BitMaskView::over(words_, kWidth, kHeight);
+  }
+  bool ok() const { return ok_; }
+  const PoseCost& drawer() const { return drawer_; }
+  ConstGrayView draw(const BodyPose& pose) {
+    RowRange rows;
+    drawer_.draw_segments(pose, kAll, bits_, &rows);
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x)
+        bytes_[y * kWidth + x] = bits_.get(x, y) ? 255 : 0;
+    return {bytes_.data(), kWidth, kHeight, kWidth};
+  }
+
+ private:
+  PoseCost drawer_;
+  std::vector<std::uint64_t> words_;
+  BitMaskView bits_;
+  std::vector<std::uint8_t> bytes_;
+  bool ok_ = false;
+};
 
 }  // namespace stridecam::track_test

@@ -46,12 +46,9 @@ class ImpossibleSilhouettes : public ::testing::TestWithParam<Facing> {};
 
 TEST_P(ImpossibleSilhouettes, NoOutputLeavesTheRangeOfMotion) {
   const Facing facing = GetParam();
-  PoseCost drawer;
-  ASSERT_TRUE(drawer.configure(kWidth, kHeight).is_ok());
-  drawer.set_model(test_model(facing));
-  std::vector<std::uint64_t> words(BitMaskView::words_for(kWidth, kHeight), 0);
-  BitMaskView bits = BitMaskView::over(words, kWidth, kHeight);
-  std::vector<std::uint8_t> bytes(kWidth * kHeight, 0);
+  SilhouetteCanvas canvas(test_model(facing));
+  ASSERT_TRUE(canvas.ok());
+  const PoseCost& drawer = canvas.drawer();
   TrackerConfig config;
   config.width_px = kWidth;
   config.height_px = kHeight;
@@ -66,12 +63,7 @@ TEST_P(ImpossibleSilhouettes, NoOutputLeavesTheRangeOfMotion) {
     const JointAngles drawn_joints = joint_angles_from(
         contract_segment_angles(posed_landmarks(drawer.model(), t), facing, true));
     drawn_outside += within_range_of_motion(drawn_joints, config.range_of_motion) ? 0 : 1;
-    RowRange rows;
-    drawer.draw_segments(drawn, kAll, bits, &rows);
-    for (int y = 0; y < kHeight; ++y)
-      for (int x = 0; x < kWidth; ++x)
-        bytes[y * kWidth + x] = bits.get(x, y) ? 255 : 0;
-    Result<PoseEstimate> r = tracker.track({{bytes.data(), kWidth, kHeight, kWidth}, {}});
+    Result<PoseEstimate> r = tracker.track({canvas.draw(drawn), {}});
     ASSERT_TRUE(r.is_ok());
     if (!r->valid) continue;
     ++valid;

@@ -40,12 +40,9 @@ BodyPose standing_pose(float right_knee_deg) {
 // where the silhouette has nothing, so the frame window's search stays
 // folded, its shank's pixels still inside the thigh's.
 float knee_error_after_the_fold(int range_search_interval_frames) {
-  PoseCost drawer;
-  EXPECT_TRUE(drawer.configure(kWidth, kHeight).is_ok());
-  drawer.set_model(test_model(Facing::kRight));
-  std::vector<std::uint64_t> words(BitMaskView::words_for(kWidth, kHeight), 0);
-  BitMaskView bits = BitMaskView::over(words, kWidth, kHeight);
-  std::vector<std::uint8_t> bytes(kWidth * kHeight, 0);
+  SilhouetteCanvas canvas(test_model(Facing::kRight));
+  EXPECT_TRUE(canvas.ok());
+  const PoseCost& drawer = canvas.drawer();
   TrackerConfig config;
   config.width_px = kWidth;
   config.height_px = kHeight;
@@ -64,12 +61,7 @@ float knee_error_after_the_fold(int range_search_interval_frames) {
     const SegmentTransforms t = segment_transforms(drawer.model(), drawer.trunk_pivot(), drawn);
     const JointAngles truth = joint_angles_from(
         contract_segment_angles(posed_landmarks(drawer.model(), t), Facing::kRight, true));
-    RowRange rows;
-    drawer.draw_segments(drawn, kAll, bits, &rows);
-    for (int y = 0; y < kHeight; ++y)
-      for (int x = 0; x < kWidth; ++x)
-        bytes[y * kWidth + x] = bits.get(x, y) ? 255 : 0;
-    Result<PoseEstimate> r = tracker.track({{bytes.data(), kWidth, kHeight, kWidth}, {}});
+    Result<PoseEstimate> r = tracker.track({canvas.draw(drawn), {}});
     EXPECT_TRUE(r.is_ok());
     if (!r.is_ok() || !r->valid) {
       error = 180;

@@ -35,21 +35,38 @@ AnalysisScene scene_for(const testing::MocapClip& clip) {
 #define SKIP_WITHOUT_DATA() \
   if (!testing::fukuchi_available()) GTEST_SKIP() << "no ../shared/data/fukuchi-rbds001"
 
-TEST(GaitOutputs, EventsAndParametersOfRealRunningMatchTheForcePlate) {
-  SKIP_WITHOUT_DATA();
-  const auto clip = testing::mocap_clip(0, 12);
+// The clip analysed at the trial's belt speed: every event found within the
+// force plate's timing, none invented, and the contact time right.
+struct ForcePlateCheck {
+  GaitAnalysis analysis;
+  std::vector<GaitEvent> truth;
+  testing::EventMatch match;
+};
+bool check_against_the_force_plate(const testing::MocapClip& clip, ForcePlateCheck* out) {
   AnalysisScene scene = scene_for(clip);
   scene.belt_speed_mps = 3.5;
   auto a = analyze_gait(clip.frames, scene);
-  ASSERT_TRUE(a.is_ok()) << a.status().message();
-  const auto truth =
+  EXPECT_TRUE(a.is_ok()) << a.status().message();
+  if (!a.is_ok()) return false;
+  out->analysis = std::move(a.value());
+  out->truth =
       testing::load_force_plate_events(testing::fukuchi_dir() + "/RBDS001runT35_events.csv");
-  const auto m = testing::match_events(truth, a->events, 0.06, 0.05, 11.95);
-  EXPECT_EQ(m.missed, 0);
-  EXPECT_EQ(m.false_events, 0);
-  EXPECT_LT(m.mae_s(), 0.008) << 1e3 * m.mae_s() << " ms";
-  const GaitParameters t = summarize_strides(strides_from_events(truth, 3.5), std::nullopt);
-  EXPECT_NEAR(a->all.contact_time_s.mean / 0.233, 1, 0.05);
+  out->match = testing::match_events(out->truth, out->analysis.events, 0.06, 0.05, 11.95);
+  EXPECT_EQ(out->match.missed, 0);
+  EXPECT_EQ(out->match.false_events, 0);
+  EXPECT_LT(out->match.mae_s(), 0.008) << 1e3 * out->match.mae_s() << " ms";
+  EXPECT_NEAR(out->analysis.all.contact_time_s.mean / 0.233, 1, 0.05);
+  return true;
+}
+
+TEST(GaitOutputs, EventsAndParametersOfRealRunningMatchTheForcePlate) {
+  SKIP_WITHOUT_DATA();
+  const auto clip = testing::mocap_clip(0, 12);
+  ForcePlateCheck check;
+  ASSERT_TRUE(check_against_the_force_plate(clip, &check));
+  const GaitAnalysis* a = &check.analysis;
+  const auto& m = check.match;
+  const GaitParameters t = summarize_strides(strides_from_events(check.truth, 3.5), std::nullopt);
   EXPECT_NEAR(a->all.flight_time_s.mean / 0.116, 1, 0.05);
   EXPECT_NEAR(a->all.stride_frequency_hz.mean / t.stride_frequency_hz.mean, 1, 0.01);
   EXPECT_NEAR(a->all.stride_length_m.mean, 3.5 / a->all.stride_frequency_hz.mean, 1e-9);
@@ -70,17 +87,8 @@ TEST(GaitOutputs, AFarFootLandingHigherInTheImageStillMatchesTheForcePlate) {
     for (const Joint j :
          {Joint::kLeftHip, Joint::kLeftKnee, Joint::kLeftAnkle, Joint::kLeftHeel, Joint::kLeftToe})
       f.joint(j).y -= raise_px;
-  AnalysisScene scene = scene_for(clip);
-  scene.belt_speed_mps = 3.5;
-  auto a = analyze_gait(clip.frames, scene);
-  ASSERT_TRUE(a.is_ok()) << a.status().message();
-  const auto truth =
-      testing::load_force_plate_events(testing::fukuchi_dir() + "/RBDS001runT35_events.csv");
-  const auto m = testing::match_events(truth, a->events, 0.06, 0.05, 11.95);
-  EXPECT_EQ(m.missed, 0);
-  EXPECT_EQ(m.false_events, 0);
-  EXPECT_LT(m.mae_s(), 0.008) << 1e3 * m.mae_s() << " ms";
-  EXPECT_NEAR(a->all.contact_time_s.mean / 0.233, 1, 0.05);
+  ForcePlateCheck check;
+  EXPECT_TRUE(check_against_the_force_plate(clip, &check));
 }
 
 TEST(GaitOutputs, BeltSpeedIsEstimatedFromTheStanceFootWithACalibratedScale) {
