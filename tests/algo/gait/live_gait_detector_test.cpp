@@ -587,8 +587,8 @@ TEST_F(Rbds001Live, RealFootMarkersAgainstTheForcePlate) {
   EXPECT_NEAR(live_params.flight_time_s.mean / truth_params.flight_time_s.mean, 1.0, 0.1);
 }
 
-// Each foot its own stance level: a far foot 60 mm higher in the image (1.2 x
-// the contact threshold's 5 % of a foot) still lands, as offline.
+// Each foot its own stance level: a far foot 60 mm higher in the image (the
+// contact threshold is 12.5 mm here) still lands, as offline.
 TEST_F(Rbds001Live, AFarFootLandingHigherInTheImageStillMatchesTheForcePlate) {
   const MarkerRun run = run_markers(markers, live, 60.0);
   const auto m = testing::match_events(truth, run.found, 0.06, 1.5, 29.9);

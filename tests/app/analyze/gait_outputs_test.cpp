@@ -82,8 +82,8 @@ TEST(GaitOutputs, EventsAndParametersOfRealRunningMatchTheForcePlate) {
 TEST(GaitOutputs, AFarFootLandingHigherInTheImageStillMatchesTheForcePlate) {
   SKIP_WITHOUT_DATA();
   auto clip = testing::mocap_clip(0, 12);
-  const auto raise_px =
-      static_cast<float>(0.06 * clip.px_per_m);  // 6 cm: 1.2 x the contact threshold's foot share
+  // 6 cm, several times the contact threshold (5 % of a foot length).
+  const auto raise_px = static_cast<float>(0.06 * clip.px_per_m);
   for (TrackedFrame& f : clip.frames)
     for (const Joint j :
          {Joint::kLeftHip, Joint::kLeftKnee, Joint::kLeftAnkle, Joint::kLeftHeel, Joint::kLeftToe})
