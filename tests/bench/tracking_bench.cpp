@@ -2,7 +2,8 @@
 // seg|truth] [--frames N]
 //                          [--clips DIR] [--particles P] [--iterations I] [--passes L]
 //                          [--trunk-particles P] [--trunk-iterations I]
-//                          [--range-search-interval N]
+//                          [--range-search-interval N] [--range-search-particles P]
+//                          [--range-search-iterations I]
 //                          [--foot-particles P] [--foot-iterations I] [--fixed-budget]
 //                          [--prior-px X] [--floor-weight W] [--pelvis-window D]
 //                          [--calibration-frames N] [--seed S]
@@ -352,6 +353,10 @@ bool parse(int argc, char** argv, Options* o) {
       o->tracker.trunk_iterations = std::atoi(v);
     else if (a == "--range-search-interval")
       o->tracker.range_search_interval_frames = std::atoi(v);
+    else if (a == "--range-search-particles")
+      o->tracker.range_search_particles = std::atoi(v);
+    else if (a == "--range-search-iterations")
+      o->tracker.range_search_iterations = std::atoi(v);
     else if (a == "--foot-particles")
       o->tracker.foot_particles = std::atoi(v);
     else if (a == "--foot-iterations")
@@ -391,6 +396,7 @@ int run_tracking_bench(int argc, char** argv) {
                  "usage: stridecam-bench tracking [--scenario NAME] [--input seg|truth] "
                  "[--frames N] [--clips DIR] [--particles P] [--iterations I] [--passes L] "
                  "[--trunk-particles P] [--trunk-iterations I] [--range-search-interval N] "
+                 "[--range-search-particles P] [--range-search-iterations I] "
                  "[--foot-particles P] [--foot-iterations I] [--fixed-budget] "
                  "[--prior-px X] [--floor-weight W] [--pelvis-window D] [--calibration-frames N] "
                  "[--seed S] [--facing auto|right|left] [--instr-per-frame N] "
