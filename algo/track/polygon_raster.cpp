@@ -45,43 +45,6 @@ void clear_rows(const BitMaskView& mask, RowRange rows, ColumnRange columns) {
 
 namespace {
 
-// One side of a convex polygon, walked from its top vertex to its bottom one.
-struct ChainWalker {
-  const Point2f* v;
-  int n;
-  int step;  // +1 or -1 around the polygon
-  int bottom;
-  int a;
-  int b;
-  float slope = 0;
-
-  void start(int top) {
-    a = top;
-    b = next(top);
-    update();
-  }
-  int next(int i) const {
-    const int j = i + step;
-    return j < 0 ? n - 1 : (j == n ? 0 : j);
-  }
-  void update() {
-    const float dy = v[b].y - v[a].y;
-    slope = dy > 0 ? (v[b].x - v[a].x) / dy : 0.0F;
-  }
-  // Moves to the side's edge that spans row centre yc.
-  void advance_to(float yc) {
-    while (v[b].y <= yc && b != bottom) {
-      a = b;
-      b = next(b);
-      update();
-    }
-  }
-  // y where the current edge ends (the walk moves on at the first row
-  // centre at or below it); the bottom edge never ends.
-  float end_y(float beyond) const { return b == bottom ? beyond : v[b].y; }
-  float x_at(float yc) const { return v[a].x + (yc - v[a].y) * slope; }
-};
-
 constexpr int kFixedBits = 16;
 constexpr std::int64_t kFixedHalf = std::int64_t{1} << (kFixedBits - 1);
 // Slopes of edges flatter than this span at most one row of a band, where
@@ -91,6 +54,32 @@ constexpr float kMaxSlope = 65536.0F;
 std::int64_t to_fixed(float x) {
   const float c = x < -kMaxSlope ? -kMaxSlope : (x > kMaxSlope ? kMaxSlope : x);
   return static_cast<std::int64_t>(c * static_cast<float>(std::int64_t{1} << kFixedBits));
+}
+
+// One edge of a side of the polygon, from its upper vertex down, with what
+// every band it spans needs, worked out once per polygon, not per band.
+struct SideEdge {
+  float x0;  // the upper vertex
+  float y0;
+  float slope;        // dx / dy, 0 for a horizontal edge
+  float end_y;        // the lower vertex's y; past the mask for the side's last edge
+  std::int64_t step;  // the slope in 16.16 fixed point
+};
+
+// The edges of one side, from vertex `top` to vertex `bottom` (top != bottom),
+// going `dir` (+1 or -1) around the polygon.
+void build_side(const Point2f* v, int n, int top, int bottom, int dir, float beyond,
+                SideEdge* out) {
+  int a = top;
+  int b = 0;
+  do {
+    b = a + dir;
+    b = b < 0 ? n - 1 : (b == n ? 0 : b);
+    const float dy = v[b].y - v[a].y;
+    const float slope = dy > 0 ? (v[b].x - v[a].x) / dy : 0.0F;
+    *out++ = {v[a].x, v[a].y, slope, b == bottom ? beyond : v[b].y, to_fixed(slope)};
+    a = b;
+  } while (b != bottom);
 }
 
 // The first row whose centre y + 0.5 is at or below `y` (y >= 0), exactly as
@@ -160,32 +149,45 @@ void PolygonRasterizer::draw(const ConvexPolygon& polygon, const Rigid2& transfo
   int row_last = static_cast<int>(y_bottom + 0.5F);
   if (row_last > mask.height) row_last = mask.height;
   if (row_first >= row_last) return;
-  ChainWalker left{v, polygon.count, 1, bottom, 0, 0};
-  ChainWalker right{v, polygon.count, -1, bottom, 0, 0};
-  left.start(top);
-  right.start(top);
   const std::int64_t width_fixed = std::int64_t{mask.width} << kFixedBits;
   std::uint64_t* const words = mask.words;
   const int words_per_row = mask.words_per_row;
+  // The last edge of each side ends past every row centre, so the walk down a
+  // side needs no end test.
   const float beyond = height_f + 1.0F;
+  // Every row's sides lie between the vertices' x extremes, give or take the
+  // fixed-point steps (< 1/16 px): a pixel of margin keeps them inside the
+  // mask without a test per band. That needs every row centre within the
+  // polygon's y extent: the last one can pass the bottom vertex where
+  // y_bottom + 0.5 rounds up to a whole row (y_bottom just below 0.5), and
+  // a flat bottom edge then reaches far beyond its ends.
+  const auto width_f = static_cast<float>(mask.width);
+  const bool whole_polygon_inside = x_min >= 1.0F && x_max <= width_f - 1.0F &&
+                                    static_cast<float>(row_last) - 0.5F <= v[bottom].y;
+  SideEdge left_edges[ConvexPolygon::kMaxVertices];
+  SideEdge right_edges[ConvexPolygon::kMaxVertices];
+  build_side(v, polygon.count, top, bottom, 1, beyond, left_edges);
+  build_side(v, polygon.count, top, bottom, -1, beyond, right_edges);
+  const SideEdge* left = left_edges;
+  const SideEdge* right = right_edges;
   // Bands of rows between vertices: inside one, both sides are one edge each.
   for (int y = row_first; y < row_last;) {
     const float yc0 = static_cast<float>(y) + 0.5F;
-    left.advance_to(yc0);
-    right.advance_to(yc0);
-    const float l_end = left.end_y(beyond);
-    const float r_end = right.end_y(beyond);
-    const float band_end_y = l_end < r_end ? l_end : r_end;
+    while (left->end_y <= yc0)
+      ++left;  // to the edges that span row centre yc0
+    while (right->end_y <= yc0)
+      ++right;
+    const float band_end_y = left->end_y < right->end_y ? left->end_y : right->end_y;
     int band_end = band_end_y >= beyond ? row_last : first_row_at_or_below(band_end_y);
     if (band_end > row_last) band_end = row_last;
     if (band_end <= y) band_end = y + 1;
     // Inside a band the sides are straight: step their x per row in 16.16
     // fixed point (exact adds, the same on every ISA) from the exact x at
     // the band's first row centre.
-    std::int64_t xa = to_fixed(left.x_at(yc0));
-    std::int64_t xb = to_fixed(right.x_at(yc0));
-    std::int64_t da = to_fixed(left.slope);
-    std::int64_t db = to_fixed(right.slope);
+    std::int64_t xa = to_fixed(left->x0 + (yc0 - left->y0) * left->slope);
+    std::int64_t xb = to_fixed(right->x0 + (yc0 - right->y0) * right->slope);
+    std::int64_t da = left->step;
+    std::int64_t db = right->step;
     if (xa > xb || (xa == xb && da > db)) {  // which side is left holds for the band
       std::swap(xa, xb);
       std::swap(da, db);
@@ -193,8 +195,9 @@ void PolygonRasterizer::draw(const ConvexPolygon& polygon, const Rigid2& transfo
     std::uint64_t* row = words + static_cast<std::ptrdiff_t>(y) * words_per_row;
     // x is linear over the band, so its ends bound every row's.
     const std::int64_t last_step = band_end - 1 - y;
-    const bool inside = xa >= 0 && xa + last_step * da >= 0 && xb <= width_fixed &&
-                        xb + last_step * db <= width_fixed;
+    const bool inside =
+        whole_polygon_inside || (xa >= 0 && xa + last_step * da >= 0 && xb <= width_fixed &&
+                                 xb + last_step * db <= width_fixed);
     if (inside) {
       y = fill_band_unclipped(row, words_per_row, band_end - y, xa, da, xb, db) + y;
       continue;
@@ -213,7 +216,6 @@ void PolygonRasterizer::draw(const ConvexPolygon& polygon, const Rigid2& transfo
   if (columns != nullptr) {
     // A set pixel's centre lies inside the polygon, give or take the
     // fixed-point steps (< 1/16 px): a pixel of margin each side covers it.
-    const auto width_f = static_cast<float>(mask.width);
     const float lo = x_min < 1.0F ? 0.0F : (x_min > width_f ? width_f : x_min - 1.0F);
     const float hi = x_max < 0.0F ? 0.0F : (x_max + 2.0F > width_f ? width_f : x_max + 2.0F);
     columns->include(static_cast<int>(lo), static_cast<int>(hi));

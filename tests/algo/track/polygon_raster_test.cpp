@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "algo/track/fast_trig.hpp"
@@ -72,6 +73,35 @@ TEST(PolygonRaster, ClipsAtTheBorders) {
   EXPECT_EQ(c.count(), 30U * 15U + 10U * 10U);
   EXPECT_EQ(rows.first, 0);
   EXPECT_EQ(rows.last, 40);
+}
+
+// y_bottom + 0.5 rounds up to 1 for a bottom vertex just below 0.5, so row
+// 0's centre lies past it, where the flat bottom edge's line runs 30 px left
+// of the mask: the row must be clipped (the reference's span, nothing
+// written before the row), though every vertex is well inside.
+TEST(PolygonRaster, ClipsARowCentrePastAFlatBottomEdge) {
+  Canvas fast(64, 9);
+  Canvas ref(64, 9);
+  // The drawn mask starts at the canvas's second row: its row 0's word -1 is
+  // the canvas's row 0, so a write before the row shows.
+  const std::size_t row_words = static_cast<std::size_t>(fast.mask.words_per_row);
+  const BitMaskView fast_view = BitMaskView::over(std::span(fast.words).subspan(row_words), 64, 8);
+  const BitMaskView ref_view = BitMaskView::over(std::span(ref.words).subspan(row_words), 64, 8);
+  const float y_bottom = std::nextafter(0.5F, 0.0F);
+  ASSERT_EQ(y_bottom + 0.5F, 1.0F);
+  ConvexPolygon p;
+  p.count = 3;
+  p.vertices[0] = {40.0F, -10.0F};
+  p.vertices[1] = {40.0F, std::nextafter(y_bottom, 0.0F)};
+  p.vertices[2] = {5.0F, y_bottom};
+  RowRange fast_rows;
+  RowRange ref_rows;
+  PolygonRasterizer().draw(p, Rigid2{}, fast_view, &fast_rows);
+  reference::draw(p, Rigid2{}, ref_view, &ref_rows);
+  EXPECT_EQ(fast.words, ref.words);
+  EXPECT_EQ(fast_rows.first, ref_rows.first);
+  EXPECT_EQ(fast_rows.last, ref_rows.last);
+  EXPECT_EQ(ref_rows.last, 1);
 }
 
 // A convex polygon: n points around an ellipse, at sorted random angles.
