@@ -91,34 +91,34 @@ int first_row_at_or_below(float y) {
 }
 
 // Sets bits [x_begin, x_end) of one row (x_begin < x_end, already clipped).
-inline void set_bits(std::uint64_t* row, int x_begin, int x_end) {
-  const int w_first = x_begin >> 6;
-  const int w_last = (x_end - 1) >> 6;
+inline void set_bits(std::uint64_t* row, std::int64_t x_begin, std::int64_t x_end) {
+  std::uint64_t* const first = row + (x_begin >> 6);
+  std::uint64_t* const last = row + ((x_end - 1) >> 6);
   const std::uint64_t first_mask = ~std::uint64_t{0} << (x_begin & 63);
   const std::uint64_t last_mask = ~std::uint64_t{0} >> (-x_end & 63);
-  if (w_first == w_last) {
-    row[w_first] |= first_mask & last_mask;
+  if (first == last) {
+    *first |= first_mask & last_mask;
     return;
   }
-  row[w_first] |= first_mask;
-  for (int w = w_first + 1; w < w_last; ++w)
-    row[w] = ~std::uint64_t{0};
-  row[w_last] |= last_mask;
+  *first |= first_mask;
+  for (std::uint64_t* w = first + 1; w < last; ++w)
+    *w = ~std::uint64_t{0};
+  *last |= last_mask;
 }
 
-// The rows of a band whose sides stay inside [0, width] (no clipping): each
-// row spans the pixels whose centre x + 0.5 lies in [xa, xb), in 16.16 fixed
-// point, the rounding half folded into the edges. Returns the rows done.
-int fill_band_unclipped(std::uint64_t* row, int words_per_row, int rows, std::int64_t xa,
-                        std::int64_t da, std::int64_t xb, std::int64_t db) {
+// The rows [row, row_end) of a band whose sides stay inside [0, width] (no
+// clipping): each row spans the pixels whose centre x + 0.5 lies in [xa, xb),
+// in 16.16 fixed point, the rounding half folded into the edges.
+void fill_band_unclipped(std::uint64_t* row, std::ptrdiff_t words_per_row,
+                         const std::uint64_t* row_end, std::int64_t xa, std::int64_t da,
+                         std::int64_t xb, std::int64_t db) {
   xa += kFixedHalf;
   xb += kFixedHalf;
-  for (int i = 0; i < rows; ++i, xa += da, xb += db, row += words_per_row) {
-    const int x_begin = static_cast<int>(xa >> kFixedBits);
-    const int x_end = static_cast<int>(xb >> kFixedBits);
+  for (; row != row_end; row += words_per_row, xa += da, xb += db) {
+    const std::int64_t x_begin = xa >> kFixedBits;
+    const std::int64_t x_end = xb >> kFixedBits;
     if (x_begin < x_end) set_bits(row, x_begin, x_end);
   }
-  return rows;
 }
 
 }  // namespace
@@ -199,7 +199,10 @@ void PolygonRasterizer::draw(const ConvexPolygon& polygon, const Rigid2& transfo
         whole_polygon_inside || (xa >= 0 && xa + last_step * da >= 0 && xb <= width_fixed &&
                                  xb + last_step * db <= width_fixed);
     if (inside) {
-      y = fill_band_unclipped(row, words_per_row, band_end - y, xa, da, xb, db) + y;
+      fill_band_unclipped(row, words_per_row,
+                          row + static_cast<std::ptrdiff_t>(band_end - y) * words_per_row, xa, da,
+                          xb, db);
+      y = band_end;
       continue;
     }
     for (; y < band_end; ++y, xa += da, xb += db, row += words_per_row) {
