@@ -67,19 +67,20 @@ struct SideEdge {
 };
 
 // The edges of one side, from vertex `top` to vertex `bottom` (top != bottom),
-// going `dir` (+1 or -1) around the polygon.
-void build_side(const Point2f* v, int n, int top, int bottom, int dir, float beyond,
-                SideEdge* out) {
-  int a = top;
-  int b = 0;
+// going kDir (+1 or -1) around the polygon.
+template <int kDir>
+void build_side(const Point2f* v, int n, int top, int bottom, float beyond, SideEdge* out) {
+  int b = top;
+  Point2f upper = v[top];
   do {
-    b = a + dir;
-    b = b < 0 ? n - 1 : (b == n ? 0 : b);
-    const float dy = v[b].y - v[a].y;
-    const float slope = dy > 0 ? (v[b].x - v[a].x) / dy : 0.0F;
-    *out++ = {v[a].x, v[a].y, slope, b == bottom ? beyond : v[b].y, to_fixed(slope)};
-    a = b;
+    b = kDir > 0 ? (b + 1 == n ? 0 : b + 1) : (b == 0 ? n - 1 : b - 1);
+    const Point2f lower = v[b];
+    const float dy = lower.y - upper.y;
+    const float slope = dy > 0 ? (lower.x - upper.x) / dy : 0.0F;
+    *out++ = {upper.x, upper.y, slope, lower.y, to_fixed(slope)};
+    upper = lower;
   } while (b != bottom);
+  out[-1].end_y = beyond;  // the side's last edge never ends
 }
 
 // The first row whose centre y + 0.5 is at or below `y` (y >= 0), exactly as
@@ -166,8 +167,8 @@ void PolygonRasterizer::draw(const ConvexPolygon& polygon, const Rigid2& transfo
                                     static_cast<float>(row_last) - 0.5F <= v[bottom].y;
   SideEdge left_edges[ConvexPolygon::kMaxVertices];
   SideEdge right_edges[ConvexPolygon::kMaxVertices];
-  build_side(v, polygon.count, top, bottom, 1, beyond, left_edges);
-  build_side(v, polygon.count, top, bottom, -1, beyond, right_edges);
+  build_side<1>(v, polygon.count, top, bottom, beyond, left_edges);
+  build_side<-1>(v, polygon.count, top, bottom, beyond, right_edges);
   const SideEdge* left = left_edges;
   const SideEdge* right = right_edges;
   // Bands of rows between vertices: inside one, both sides are one edge each.
