@@ -97,7 +97,7 @@ inline void set_bits(std::uint64_t* row, std::int64_t x_begin, std::int64_t x_en
   std::uint64_t* const last = row + ((x_end - 1) >> 6);
   const std::uint64_t first_mask = ~std::uint64_t{0} << (x_begin & 63);
   const std::uint64_t last_mask = ~std::uint64_t{0} >> (-x_end & 63);
-  if (first == last) {
+  if (first == last) [[likely]] {  // most spans: a limb is narrower than a word
     *first |= first_mask & last_mask;
     return;
   }
