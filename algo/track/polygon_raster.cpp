@@ -91,20 +91,24 @@ int first_row_at_or_below(float y) {
   return r;
 }
 
-// Sets bits [x_begin, x_end) of one row (x_begin < x_end, already clipped).
+// Sets bits [x_begin, x_end) of one row, both clipped to [0, width]; an empty
+// span (x_begin >= x_end) sets nothing, so callers need not test for it: in
+// one word its mask is 0 (x_end's bit index is then above 0 and at most
+// x_begin's), and across words the last comes before the first.
 inline void set_bits(std::uint64_t* row, std::int64_t x_begin, std::int64_t x_end) {
-  std::uint64_t* const first = row + (x_begin >> 6);
-  std::uint64_t* const last = row + ((x_end - 1) >> 6);
+  const std::int64_t w_first = x_begin >> 6;
+  const std::int64_t w_last = (x_end - 1) >> 6;
   const std::uint64_t first_mask = ~std::uint64_t{0} << (x_begin & 63);
   const std::uint64_t last_mask = ~std::uint64_t{0} >> (-x_end & 63);
-  if (first == last) [[likely]] {  // most spans: a limb is narrower than a word
-    *first |= first_mask & last_mask;
+  if (w_first == w_last) [[likely]] {  // most spans: a limb is narrower than a word
+    row[w_first] |= first_mask & last_mask;
     return;
   }
-  *first |= first_mask;
-  for (std::uint64_t* w = first + 1; w < last; ++w)
-    *w = ~std::uint64_t{0};
-  *last |= last_mask;
+  if (w_last < w_first) return;
+  row[w_first] |= first_mask;
+  for (std::int64_t w = w_first + 1; w < w_last; ++w)
+    row[w] = ~std::uint64_t{0};
+  row[w_last] |= last_mask;
 }
 
 // The rows [row, row_end) of a band whose sides stay inside [0, width] (no
@@ -116,9 +120,7 @@ void fill_band_unclipped(std::uint64_t* row, std::ptrdiff_t words_per_row,
   xa += kFixedHalf;
   xb += kFixedHalf;
   for (; row != row_end; row += words_per_row, xa += da, xb += db) {
-    const std::int64_t x_begin = xa >> kFixedBits;
-    const std::int64_t x_end = xb >> kFixedBits;
-    if (x_begin < x_end) set_bits(row, x_begin, x_end);
+    set_bits(row, xa >> kFixedBits, xb >> kFixedBits);
   }
 }
 
@@ -213,7 +215,7 @@ void PolygonRasterizer::draw(const ConvexPolygon& polygon, const Rigid2& transfo
       const int x_begin = static_cast<int>((xl + kFixedHalf) >> kFixedBits);
       const int x_end = static_cast<int>((xr + kFixedHalf) >> kFixedBits);
       // (xl >= xr rounds to an empty span too.)
-      if (x_begin < x_end) set_bits(row, x_begin, x_end);
+      set_bits(row, x_begin, x_end);
     }
   }
   drawn->include(row_first, row_last);
