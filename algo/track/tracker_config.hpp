@@ -116,10 +116,11 @@ struct TrackerConfig {
   // `range_search_interval_frames` (at 120 fps; 0: never) one leg, the two
   // in turn, is searched over its whole range of motion, and the result is
   // kept only if it lowers the mismatch by more than `range_search_min_gain`
-  // of the silhouette's area. Dev set, tracker seeds 1-3: the mean over clips
-  // of the worst limb r 0.689 -> 0.719, frames with the identity wrong 5.6 %
-  // -> 4.9 % (docs/experiments.md); about 14 cost evaluations a frame.
-  int range_search_interval_frames = 10;
+  // of the silhouette's area. Dev set, tracker seeds 1-3, mean over seeds of
+  // the mean over clips of the worst limb r: none 0.689, every 10 frames
+  // 0.719, every 5 0.746, every 3 0.740; frames with the identity wrong 5.6,
+  // 4.9, 3.9, 4.9 % (docs/experiments.md). Every 5: ~29 evaluations a frame.
+  int range_search_interval_frames = 5;
   float range_search_min_gain = 0.03F;
   int range_search_particles = 16;
   int range_search_iterations = 8;

@@ -35,7 +35,7 @@ BodyPose standing_pose(float right_knee_deg) {
 }
 
 // The worse knee's error after 20 frames of the right one folded (140
-// degrees, the shank up behind the thigh) and 120 (1 s: six searches of each
+// degrees, the shank up behind the thigh) and 120 (1 s: a dozen searches of each
 // leg by default) nearly straight (30). Every angle between puts the shank
 // where the silhouette has nothing, so the frame window's search stays
 // folded, its shank's pixels still inside the thigh's.
@@ -80,7 +80,7 @@ float knee_error_after_the_fold(int range_search_interval_frames) {
 }
 
 TEST(TrackerRangeSearch, FindsALegTheFrameWindowCannotFollow) {
-  EXPECT_LT(knee_error_after_the_fold(10), 10.0F);
+  EXPECT_LT(knee_error_after_the_fold(TrackerConfig{}.range_search_interval_frames), 10.0F);
 }
 
 TEST(TrackerRangeSearch, WithoutItTheLegStaysWhereItWas) {
