@@ -255,6 +255,9 @@ int steady_evaluations(float fps, bool per_frame_period) {
   TrackerConfig config = config_for(FacingChoice::kRight);
   config.fps = fps;
   config.budget_per_frame_period = per_frame_period;
+  // The stages' budget alone: the range search runs on some frames only (at
+  // 30 fps on every one), on top of it.
+  config.range_search_interval_frames = 0;
   EXPECT_TRUE(tracker.configure(config).is_ok());
   int fewest = 1 << 30;
   for (int f = 0; f < 40; ++f) {
