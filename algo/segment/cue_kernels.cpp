@@ -22,7 +22,7 @@ void brighter_row_neon(const std::uint8_t* luma, const std::uint8_t* background,
 }
 
 void reject_fringe_row_scalar(ThreeRows contrast, ThreeRows brighter, int width,
-                              std::uint8_t* foreground) {
+                              std::uint8_t ratio_sixteenths, std::uint8_t* foreground) {
   const std::uint8_t* c[3] = {contrast.above, contrast.row, contrast.below};
   const std::uint8_t* b[3] = {brighter.above, brighter.row, brighter.below};
   for (int x = 1; x + 1 < width; ++x) {
@@ -32,7 +32,7 @@ void reject_fringe_row_scalar(ThreeRows contrast, ThreeRows brighter, int width,
         if (b[r][x + dx] == brighter.row[x]) largest = std::max(largest, int{c[r][x + dx]});
       }
     }
-    if (2 * contrast.row[x] < largest) foreground[x] = 0;
+    if (16 * contrast.row[x] < ratio_sixteenths * largest) foreground[x] = 0;
   }
 }
 
@@ -45,7 +45,7 @@ inline uint8x16_t same_side_contrast(const std::uint8_t* contrast, const std::ui
 }
 
 // The fringe test for the 16 pixels from x (x >= 1, x + 17 <= width).
-inline void reject_fringe_16(ThreeRows contrast, ThreeRows brighter, int x,
+inline void reject_fringe_16(ThreeRows contrast, ThreeRows brighter, int x, uint8x8_t ratio,
                              std::uint8_t* foreground) {
   const uint8x16_t fg = vld1q_u8(foreground + x);
   const uint64x2_t any = vreinterpretq_u64_u8(fg);
@@ -59,25 +59,30 @@ inline void reject_fringe_16(ThreeRows contrast, ThreeRows brighter, int x,
       largest = vmaxq_u8(largest, same_side_contrast(c[r], b[r], x + dx, side));
   }
   const uint8x16_t centre = vld1q_u8(contrast.row + x);
-  // 2c < largest <=> c < ceil(largest / 2), without overflowing a byte.
-  const uint8x16_t fringe = vcltq_u8(centre, vrhaddq_u8(largest, vdupq_n_u8(0)));
+  // 16 c < ratio x largest, in 16 bits.
+  const uint16x8_t low =
+      vcltq_u16(vshll_n_u8(vget_low_u8(centre), 4), vmull_u8(vget_low_u8(largest), ratio));
+  const uint16x8_t high =
+      vcltq_u16(vshll_n_u8(vget_high_u8(centre), 4), vmull_u8(vget_high_u8(largest), ratio));
+  const uint8x16_t fringe = vcombine_u8(vmovn_u16(low), vmovn_u16(high));
   vst1q_u8(foreground + x, vbicq_u8(fg, fringe));
 }
 
 }  // namespace
 
 void reject_fringe_row_neon(ThreeRows contrast, ThreeRows brighter, int width,
-                            std::uint8_t* foreground) {
+                            std::uint8_t ratio_sixteenths, std::uint8_t* foreground) {
   if (width < 18) {
-    reject_fringe_row_scalar(contrast, brighter, width, foreground);
+    reject_fringe_row_scalar(contrast, brighter, width, ratio_sixteenths, foreground);
     return;
   }
+  const uint8x8_t ratio = vdup_n_u8(ratio_sixteenths);
   // Reads reach x + 16, so stop 17 short of the row's end; the last pixels
   // are one more block that overlaps the previous (clearing is idempotent).
   int x = 1;
   for (; x + 17 <= width; x += 16)
-    reject_fringe_16(contrast, brighter, x, foreground);
-  if (x + 1 < width) reject_fringe_16(contrast, brighter, width - 17, foreground);
+    reject_fringe_16(contrast, brighter, x, ratio, foreground);
+  if (x + 1 < width) reject_fringe_16(contrast, brighter, width - 17, ratio, foreground);
 }
 
 void gradient_row_scalar(const std::uint8_t* above, const std::uint8_t* row,

@@ -21,19 +21,19 @@ void brighter_row_neon(const std::uint8_t* luma, const std::uint8_t* background,
                        std::uint8_t* out);
 
 // The fringe test of row y: a foreground byte of `foreground` is cleared when
-// twice its contrast is below the largest contrast of its 3x3 neighbourhood
-// among the neighbours on the same side of the background (both brighter or
-// both not). Smoothing and partial coverage spread a contrasty runner by a
-// pixel that carries about a quarter of the step; its inner neighbour
-// carries three quarters, so this takes the spread back without an erosion.
-// A blend lies between the runner and the background, so a pixel brighter
-// than the background beside a darker one is no fringe of it: a white shoe's
-// upper beside its dark sole, only a little lighter than the wall, stays.
-// The first and last columns are left as they are.
+// its contrast is below ratio_sixteenths / 16 of the largest contrast of its
+// 3x3 neighbourhood among the neighbours on the same side of the background
+// (both brighter or both not). Smoothing and partial coverage spread a
+// contrasty runner by a pixel that carries about a quarter of the step; its
+// inner neighbour carries three quarters, so this takes the spread back
+// without an erosion. A blend lies between the runner and the background, so
+// a pixel brighter than the background beside a darker one is no fringe of
+// it: a white shoe's upper beside its dark sole, only a little lighter than
+// the wall, stays. The first and last columns are left as they are.
 void reject_fringe_row_scalar(ThreeRows contrast, ThreeRows brighter, int width,
-                              std::uint8_t* foreground);
+                              std::uint8_t ratio_sixteenths, std::uint8_t* foreground);
 void reject_fringe_row_neon(ThreeRows contrast, ThreeRows brighter, int width,
-                            std::uint8_t* foreground);
+                            std::uint8_t ratio_sixteenths, std::uint8_t* foreground);
 
 // A cheap edge response of row y for the texture test (the input is already
 // smoothed): min(255, |row[x+1] - row[x-1]| + |below[x] - above[x]|); the

@@ -70,10 +70,11 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
   smooth_rows_.assign(static_cast<std::size_t>(width_), 0);
   frame_edges_.assign(static_cast<std::size_t>(width_), 0);
   cue_row_.assign(static_cast<std::size_t>(width_), 0);
+  zero_row_.assign(static_cast<std::size_t>(width_), 0);
   rim_scratch_.assign(4 * static_cast<std::size_t>(width_) + 4, 0);
-  for (auto* p :
-       {&luma_, &model_input_, &previous_luma_, &raw_, &silhouette_, &contrast_, &background_luma_,
-        &background_edges_, &brighter_, &chroma_u_, &chroma_v_, &chroma_contrast_}) {
+  for (auto* p : {&luma_, &model_input_, &previous_luma_, &raw_, &silhouette_, &contrast_,
+                  &background_luma_, &background_edges_, &brighter_, &chroma_u_, &chroma_v_,
+                  &chroma_contrast_, &colour_foreground_}) {
     p->assign(pixels, 0);
   }
   gate_.assign(pixels, kGateOpen);

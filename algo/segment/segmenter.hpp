@@ -126,6 +126,7 @@ class Segmenter {
   void estimate_brightness();
   void drop_encoder_noise();
   void add_colour();
+  void add_colour_foreground(const PixelBox& box);
   void clear_outputs();
   BitMaskView bits(std::vector<std::uint64_t>& storage) const;
   GrayView plane(std::vector<std::uint8_t>& storage) const;
@@ -149,6 +150,9 @@ class Segmenter {
   ChromaModel chroma_;
   BlockNoise chroma_noise_;
   std::vector<std::uint8_t> chroma_u_, chroma_v_, chroma_contrast_;
+  // What colour alone finds in the search box, before its fringe test.
+  std::vector<std::uint8_t> colour_foreground_;
+  std::vector<std::uint8_t> zero_row_;  // "not brighter": one side for every colour contrast
   bool frame_has_chroma_ = false;
   int chroma_learning_frames_ = 0;
   std::vector<std::uint8_t> background_chroma_samples_;  // u then v, per sample

@@ -123,6 +123,10 @@ struct SegmenterConfig {
   // such a fringe and is dropped. Unlike an erosion, this leaves faint
   // regions (where there is no fringe) whole.
   bool reject_fringe = true;
+  // The fringe's share of the neighbourhood's largest contrast, in sixteenths
+  // (8: half), for luma and for colour.
+  int fringe_ratio_sixteenths = 8;
+  int colour_fringe_ratio_sixteenths = 8;
 
   // Clean-up on the bit-packed mask: a pixel is kept when at least
   // min_neighbours_set of its 3x3 neighbourhood (itself included) are

@@ -112,8 +112,10 @@ void Segmenter::add_cues() {
     for (int y = 1; y + 1 < height_; ++y) {
       const std::uint8_t* c = contrast_.data() + std::ptrdiff_t{y} * width_;
       const std::uint8_t* b = brighter_.data() + std::ptrdiff_t{y} * width_;
-      reject_fringe_row_neon({c - width_, c, c + width_}, {b - width_, b, b + width_}, width_,
-                             raw_.data() + std::ptrdiff_t{y} * width_);
+      reject_fringe_row_neon(
+          {c - width_, c, c + width_}, {b - width_, b, b + width_}, width_,
+          static_cast<std::uint8_t>(std::clamp(config_.fringe_ratio_sixteenths, 0, 16)),
+          raw_.data() + std::ptrdiff_t{y} * width_);
     }
   }
   if (!config_.texture_cue) return;

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "algo/segment/bit_morphology.hpp"
+#include "algo/segment/cue_kernels.hpp"
 #include "algo/segment/mask_kernels.hpp"
 #include "algo/segment/segmenter.hpp"
 #include "algo/segment/segmenter_stages.hpp"
@@ -194,22 +195,54 @@ void Segmenter::add_colour() {
         in_rows
             ? std::min(width_, (box.x1 + kColourVectorPx - 1) / kColourVectorPx * kColourVectorPx)
             : 0;
-    const auto run = [&](int from, int to, int rate_multiplier) {
+    const auto run = [&](int from, int to, int rate_multiplier, std::uint8_t* foreground) {
       if (to <= from) return;
       const std::ptrdiff_t at = std::ptrdiff_t{y} * width_ + from;
       chroma_.classify(static_cast<std::size_t>(at), static_cast<std::size_t>(to - from),
                        chroma_u_.data() + at, chroma_v_.data() + at, gate_.data() + at,
-                       floor_row_.data() + from, rate_multiplier, raw_.data() + at,
+                       floor_row_.data() + from, rate_multiplier, foreground + at,
                        chroma_contrast_.data() + at);
     };
-    run(x0, x1, 1);
+    if (x1 > x0)
+      std::fill_n(colour_foreground_.data() + std::ptrdiff_t{y} * width_ + x0, x1 - x0,
+                  std::uint8_t{0});
+    run(x0, x1, 1, colour_foreground_.data());
     if (learn_all) {
-      run(0, x0, kColourLearningStride);
-      run(x1, width_, kColourLearningStride);
+      run(0, x0, kColourLearningStride, raw_.data());
+      run(x1, width_, kColourLearningStride, raw_.data());
     }
   }
+  add_colour_foreground(box);
   if (frame_index_ % 2 == 1)
     chroma_noise_.update(chroma_contrast_.data(), noise_, frames_since_runner_ == 0, 2);
+}
+
+// Colour is blurrier than luma: 4:2:0 chroma is a quarter of the samples,
+// and cameras and encoders filter it further (the generator's point-sampled
+// chroma even sits half a luma pixel off). So the colour found in the search
+// box goes through the fringe test too before it joins the luma's: a pixel
+// whose colour contrast is under half its neighbourhood's largest is the
+// runner's colour bleeding onto the background, not the runner.
+void Segmenter::add_colour_foreground(const PixelBox& box) {
+  const int x0 = std::max(0, box.x0 / kColourVectorPx * kColourVectorPx - 1);
+  const int x1 =
+      std::min(width_, (box.x1 + kColourVectorPx - 1) / kColourVectorPx * kColourVectorPx + 1);
+  if (x1 - x0 < 3) return;
+  const std::uint8_t* zero = zero_row_.data() + x0;
+  for (int y = std::max(1, box.y0); y < std::min(height_ - 1, box.y1); ++y) {
+    const std::ptrdiff_t at = std::ptrdiff_t{y} * width_ + x0;
+    std::uint8_t* colour = colour_foreground_.data() + at;
+    if (config_.reject_fringe) {
+      const std::uint8_t* c = chroma_contrast_.data() + at;
+      reject_fringe_row_neon(
+          {c - width_, c, c + width_}, {zero, zero, zero}, x1 - x0,
+          static_cast<std::uint8_t>(std::clamp(config_.colour_fringe_ratio_sixteenths, 0, 16)),
+          colour);
+    }
+    std::uint8_t* raw = raw_.data() + at;
+    for (int i = 1; i + 1 < x1 - x0; ++i)
+      raw[i] |= colour[i];
+  }
 }
 
 void Segmenter::clean_up() {

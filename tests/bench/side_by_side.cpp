@@ -26,12 +26,16 @@ double fraction_on(ConstGrayView v, std::uint8_t on_value) {
   return static_cast<double>(on) / (static_cast<double>(v.width) * v.height);
 }
 
+void write_plane(std::FILE* f, ConstGrayView v) {
+  for (int y = 0; y < v.height; ++y)
+    std::fwrite(v.row(y), 1, static_cast<std::size_t>(v.width), f);
+}
+
 void write_pgm(const char* path, ConstGrayView v) {
   std::FILE* f = std::fopen(path, "wb");
   if (!f) return;
   std::fprintf(f, "P5\n%d %d\n255\n", v.width, v.height);
-  for (int y = 0; y < v.height; ++y)
-    std::fwrite(v.row(y), 1, static_cast<std::size_t>(v.width), f);
+  write_plane(f, v);
   std::fclose(f);
 }
 
@@ -105,6 +109,17 @@ Result<StepResult> SideBySide::step(ConstYuvView luma, ConstGrayView truth, Cons
       s = s >= 128 ? 255 : 0;
     if (ours) ours->add_shadow(frame->silhouette, small_shadow, small);
     if (mog2) mog2->add_shadow(mog2_mask, small_shadow, small, kMog2Foreground);
+  }
+  // STRIDECAM_BENCH_MASKS=FILE appends every scored frame's luma, silhouette,
+  // truth and shadow truth (4 planes at the processing size) for offline study.
+  if (const char* masks = std::getenv("STRIDECAM_BENCH_MASKS")) {
+    if (!masks_file_) masks_file_ = std::fopen(masks, "wb");
+    if (masks_file_) {
+      write_plane(masks_file_, frame->luma);
+      write_plane(masks_file_, frame->silhouette);
+      write_plane(masks_file_, small);
+      write_plane(masks_file_, {small_shadow_.data(), width_, height_, width_});
+    }
   }
   return step;
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <vector>
 
 #include <opencv2/video/background_segm.hpp>
@@ -25,6 +26,12 @@ struct StepResult {
 
 class SideBySide {
  public:
+  SideBySide() = default;
+  SideBySide(const SideBySide&) = delete;
+  SideBySide& operator=(const SideBySide&) = delete;
+  ~SideBySide() {
+    if (masks_file_) std::fclose(masks_file_);
+  }
   Status configure(const SegmenterConfig& config, int width, int height);
   // One frame through both. Scores into ours/mog2 when the frame has truth
   // and our segmenter is past learning.
@@ -46,6 +53,7 @@ class SideBySide {
   std::vector<std::uint8_t> small_truth_, small_shadow_;
   cv::Mat mog2_input_;
   int width_ = 0, height_ = 0;
+  std::FILE* masks_file_ = nullptr;  // STRIDECAM_BENCH_MASKS
 };
 
 // MOG2's foreground value; its shadows (127) are background here.

@@ -187,21 +187,26 @@ TEST(SegmentKernels, FringeRejectionVectorEqualsScalar) {
   std::mt19937 rng(10);
   for (int n : kLengths) {
     for (int density : {50, -1}) {
-      std::vector<std::uint8_t> c[3], b[3];
-      for (int r = 0; r < 3; ++r) {
-        c[r] = random_bytes(rng, n, density);
-        b[r] = random_bytes(rng, n, 50);
+      for (const int sixteenths : {0, 8, 10, 16}) {
+        const auto ratio = static_cast<std::uint8_t>(sixteenths);
+        std::vector<std::uint8_t> c[3], b[3];
+        for (int r = 0; r < 3; ++r) {
+          c[r] = random_bytes(rng, n, density);
+          b[r] = random_bytes(rng, n, 50);
+        }
+        std::vector<std::uint8_t> s = random_bytes(rng, n, 70);
+        std::vector<std::uint8_t> v = s;
+        const ThreeRows contrast{c[0].data(), c[1].data(), c[2].data()};
+        const ThreeRows brighter{b[0].data(), b[1].data(), b[2].data()};
+        reject_fringe_row_scalar(contrast, brighter, n, ratio, s.data());
+        reject_fringe_row_neon(contrast, brighter, n, ratio, v.data());
+        ASSERT_EQ(s, v) << "n=" << n << " ratio=" << int{ratio};
       }
-      std::vector<std::uint8_t> s = random_bytes(rng, n, 70);
-      std::vector<std::uint8_t> v = s;
-      const ThreeRows contrast{c[0].data(), c[1].data(), c[2].data()};
-      const ThreeRows brighter{b[0].data(), b[1].data(), b[2].data()};
-      reject_fringe_row_scalar(contrast, brighter, n, s.data());
-      reject_fringe_row_neon(contrast, brighter, n, v.data());
-      ASSERT_EQ(s, v) << "n=" << n;
     }
   }
 }
+
+constexpr std::uint8_t kHalf = 8;  // sixteenths
 
 TEST(SegmentKernels, FringeRejectionDropsTheSpreadOfAStepOnly) {
   // A smoothed step of 40 half-levels: 0, 10, 30, 40, 40 (the fringe carries a quarter).
@@ -211,7 +216,7 @@ TEST(SegmentKernels, FringeRejectionDropsTheSpreadOfAStepOnly) {
     std::vector<std::uint8_t> fg = {0, 0, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};
     const ThreeRows c{contrast.data(), contrast.data(), contrast.data()};
     const ThreeRows b{side->data(), side->data(), side->data()};
-    reject_fringe_row_neon(c, b, 8, fg.data());
+    reject_fringe_row_neon(c, b, 8, kHalf, fg.data());
     EXPECT_EQ(fg, (std::vector<std::uint8_t>{0, 0, 0, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF}));
   }
   // A faint region with no fringe keeps every pixel.
@@ -219,8 +224,16 @@ TEST(SegmentKernels, FringeRejectionDropsTheSpreadOfAStepOnly) {
   std::vector<std::uint8_t> all(8, 0xFF);
   const ThreeRows f{faint.data(), faint.data(), faint.data()};
   const ThreeRows d{darker.data(), darker.data(), darker.data()};
-  reject_fringe_row_neon(f, d, 8, all.data());
+  reject_fringe_row_neon(f, d, 8, kHalf, all.data());
   EXPECT_EQ(all, std::vector<std::uint8_t>(8, 0xFF));
+  // A stricter ratio drops a pixel with half the step beside a full one.
+  const std::vector<std::uint8_t> half_step = {0, 0, 20, 40, 40, 40, 40, 40};
+  const ThreeRows h{half_step.data(), half_step.data(), half_step.data()};
+  for (const std::uint8_t ratio : {std::uint8_t{8}, std::uint8_t{10}}) {
+    std::vector<std::uint8_t> fg = {0, 0, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};
+    reject_fringe_row_neon(h, d, 8, ratio, fg.data());
+    EXPECT_EQ(fg[2], ratio == 8 ? 0xFF : 0) << "ratio " << int{ratio};
+  }
 }
 
 TEST(SegmentKernels, FringeRejectionKeepsALightPartBesideADarkOne) {
@@ -231,12 +244,12 @@ TEST(SegmentKernels, FringeRejectionKeepsALightPartBesideADarkOne) {
   std::vector<std::uint8_t> fg = {0, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0, 0};
   const ThreeRows c{contrast.data(), contrast.data(), contrast.data()};
   const ThreeRows b{side.data(), side.data(), side.data()};
-  reject_fringe_row_neon(c, b, 8, fg.data());
+  reject_fringe_row_neon(c, b, 8, kHalf, fg.data());
   EXPECT_EQ(fg, (std::vector<std::uint8_t>{0, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0, 0}));
   // The same upper darker than the wall is the sole's fringe where it touches it.
   const std::vector<std::uint8_t> dark(8, 0);
   std::vector<std::uint8_t> fg2 = {0, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0, 0};
-  reject_fringe_row_neon(c, {dark.data(), dark.data(), dark.data()}, 8, fg2.data());
+  reject_fringe_row_neon(c, {dark.data(), dark.data(), dark.data()}, 8, kHalf, fg2.data());
   EXPECT_EQ(fg2, (std::vector<std::uint8_t>{0, 0xFF, 0xFF, 0, 0xFF, 0xFF, 0, 0}));
 }
 
