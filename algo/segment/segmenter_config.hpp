@@ -124,9 +124,11 @@ struct SegmenterConfig {
   // regions (where there is no fringe) whole.
   bool reject_fringe = true;
   // The fringe's share of the neighbourhood's largest contrast, in sixteenths
-  // (8: half), for luma and for colour.
+  // (8: half). Colour, blurrier than luma (4:2:0, the camera's and the
+  // encoder's filters), bleeds further onto the background: dev F1 median
+  // with 8 / 12 / 16 sixteenths 0.938 / 0.943 / 0.916 (luma's at 10: 0.940).
   int fringe_ratio_sixteenths = 8;
-  int colour_fringe_ratio_sixteenths = 8;
+  int colour_fringe_ratio_sixteenths = 12;
 
   // Clean-up on the bit-packed mask: a pixel is kept when at least
   // min_neighbours_set of its 3x3 neighbourhood (itself included) are

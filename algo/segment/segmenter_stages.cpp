@@ -125,12 +125,14 @@ void Segmenter::estimate_brightness() {
   for (std::size_t k = 0; k < count; ++k)
     fit_keep_[k] = fit_residual_[k] <= inlier;
   if (!fit_reference(fit_value_, fit_reference_, fit_keep_, count, a, b)) return;
-  // The transform after this frame's fit, approached at kBrightnessSmoothing.
-  const double gain = a * gain_, offset = a * offset_ + b;
-  gain_ =
-      std::clamp(gain_ + kBrightnessSmoothing * (static_cast<float>(gain) - gain_), 0.5F, 1.99F);
-  offset_ = std::clamp(offset_ + kBrightnessSmoothing * (static_cast<float>(offset) - offset_),
-                       -kBrightnessMaxOffset, kBrightnessMaxOffset);
+  // The transform after this frame's fit, taken whole: mains flicker at 240
+  // fps alternates the light from one frame to the next, which a transform
+  // approached by a fifth a frame followed by a ninth (the tune set's 240 fps
+  // clip with 6 % flicker: F1 0.42, half its frames all foreground; taken
+  // whole 0.93). Some 900 samples with their outliers dropped hardly jitter.
+  gain_ = std::clamp(static_cast<float>(a * gain_), 0.5F, 1.99F);
+  offset_ =
+      std::clamp(static_cast<float>(a * offset_ + b), -kBrightnessMaxOffset, kBrightnessMaxOffset);
   model_.set_input_transform(gain_, offset_);
 }
 

@@ -5,9 +5,8 @@ namespace stridecam::segmenter_detail {
 
 // After this many frames without a runner, search everywhere again.
 inline constexpr int kAutoRoiMemoryFrames = 15;
-// Brightness is sampled on every 4th row and column and followed smoothly.
+// Brightness is sampled on every 4th row and column.
 inline constexpr int kBrightnessGridStep = 4;
-inline constexpr float kBrightnessSmoothing = 0.2F;
 // The brightness fit needs this many background samples (of a grid of ~900).
 inline constexpr int kBrightnessMinSamples = 64;
 // Outside the search box, colour learns on every this many'th row a frame.

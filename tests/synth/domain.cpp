@@ -184,11 +184,16 @@ Result<std::vector<DomainClip>> domain_set(std::string_view name) {
   if (name == "dev") {
     base = 22001;
     trials = {DomainTrial::kRbds001At35, DomainTrial::kRbds0041At25, DomainTrial::kRbds0041At45};
+  } else if (name == "tune") {
+    // More clips like dev's (its trials, other seeds): for a failure that dev
+    // shows too rarely to tune on. Tuning data, like dev.
+    base = 22501;
+    trials = {DomainTrial::kRbds001At35, DomainTrial::kRbds0041At25, DomainTrial::kRbds0041At45};
   } else if (name == "holdout") {
     base = 22901;
     trials = {DomainTrial::kRbds0041At35};
   } else {
-    return Status::error(StatusCode::kNotFound, "no set named '%.*s' (dev or holdout)",
+    return Status::error(StatusCode::kNotFound, "no set named '%.*s' (dev, tune or holdout)",
                          static_cast<int>(name.size()), name.data());
   }
   std::vector<DomainClip> set;
