@@ -43,7 +43,7 @@ struct BenchOptions {
   unsigned seed = 1;
   std::uint64_t tracker_seed = TrackerConfig{}.seed;
   bool tracker_input = true;  // --input truth: the clip's truth joints with simulated noise
-  std::string set;            // the domain's dev or holdout set instead of a scenario
+  std::string set;            // the domain's dev, tune or holdout set instead of a scenario
   fs::path clip_dir;          // a set's clip (already rendered)
 };
 
@@ -259,7 +259,7 @@ int usage() {
       stderr,
       "usage: stridecam-bench analysis [--scenario NAME|all] [--seconds S] "
       "[--input tracker|truth] [--joint-noise-px X] [--angle-noise-deg X] [--seed N]\n"
-      "                                [--tracker-seed S] [--set dev|holdout]\n"
+      "                                [--tracker-seed S] [--set dev|tune|holdout]\n"
       "  --seed N          the simulated noise's seed (--input truth)\n"
       "  --tracker-seed S  the tracker's random sequence (--input tracker; default %llu)\n",
       static_cast<unsigned long long>(TrackerConfig{}.seed));

@@ -20,7 +20,7 @@ namespace {
 
 constexpr const char* kUsage =
     R"(usage: stridecam-bench segmentation [--scenario NAME] [--seconds S]
-                                    [--clip DIR] [--instructions FILE] [--set dev|holdout]
+                                    [--clip DIR] [--instructions FILE] [--set dev|tune|holdout]
 
 Runs our segmenter and OpenCV MOG2 side by side on each scenario (rendered in
 memory by the synthetic generator) and on the real clip, and prints F1/IoU
@@ -31,7 +31,7 @@ has no OpenCV videoio: valgrind 3.19 cannot load it).
                    1080p-wide long-presence real, or all
   --seconds S      clip length for the synthetic scenarios (default per scenario)
   --clip DIR       a generated clip directory (video.y4m + masks.y4m) instead
-  --set NAME       the randomised domain's dev or holdout set (rendered on first use;
+  --set NAME       the randomised domain's dev, tune or holdout set (rendered on first use;
                    default: holdout when neither --scenario nor --clip is given)
 )";
 

@@ -1,4 +1,4 @@
-// stridecam-bench tracking [--scenario NAME] [--set dev|holdout [--only CLIP,...]] [--input
+// stridecam-bench tracking [--scenario NAME] [--set dev|tune|holdout [--only CLIP,...]] [--input
 // seg|truth] [--frames N]
 //                          [--clips DIR] [--particles P] [--iterations I] [--passes L]
 //                          [--trunk-particles P] [--trunk-iterations I]
@@ -52,7 +52,7 @@ using Clock = std::chrono::steady_clock;
 
 struct Options {
   std::string scenario;  // empty: every scenario with masks
-  std::string set;       // the domain's dev or holdout set instead
+  std::string set;       // the domain's dev, tune or holdout set instead
   bool truth_input = false;
   int max_frames = 0;
 #ifdef STRIDECAM_BENCH_CACHE_DIR
@@ -400,7 +400,7 @@ int run_tracking_bench(int argc, char** argv) {
                  "[--foot-particles P] [--foot-iterations I] [--fixed-budget] "
                  "[--prior-px X] [--floor-weight W] [--pelvis-window D] [--calibration-frames N] "
                  "[--seed S] [--facing auto|right|left] [--instr-per-frame N] "
-                 "[--set dev|holdout]\n");
+                 "[--set dev|tune|holdout]\n");
     return 2;
   }
 #if !STRIDECAM_TRACKING_BENCH_NO_SYNTH
