@@ -2,6 +2,7 @@
 // clean-up, the runner's blob, holes, the output maps and the next gate.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "algo/segment/bit_morphology.hpp"
@@ -241,8 +242,17 @@ void Segmenter::add_colour_foreground(const PixelBox& box) {
           static_cast<std::uint8_t>(std::clamp(config_.colour_fringe_ratio_sixteenths, 0, 16)),
           colour);
     }
+    // Eight bytes an operation: a byte loop here cost 0.18 M instructions a frame.
     std::uint8_t* raw = raw_.data() + at;
-    for (int i = 1; i + 1 < x1 - x0; ++i)
+    int i = 1;
+    for (; i + 8 < x1 - x0; i += 8) {
+      std::uint64_t a = 0, b = 0;
+      std::memcpy(&a, raw + i, sizeof a);
+      std::memcpy(&b, colour + i, sizeof b);
+      a |= b;
+      std::memcpy(raw + i, &a, sizeof a);
+    }
+    for (; i + 1 < x1 - x0; ++i)
       raw[i] |= colour[i];
   }
 }
