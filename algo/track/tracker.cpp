@@ -61,6 +61,12 @@ Status Tracker::configure(const TrackerConfig& config) {
   kept_words_.assign(words * static_cast<std::size_t>(config.calibration_frames + 1), 0);
   kept_poses_.assign(static_cast<std::size_t>(config.calibration_frames), BodyPose{});
   config_ = config;
+  // The belt carries a stance foot at up to ~7 m/s, a runner fills at most
+  // the frame's height (~1.5 m of it): 4.7 heights a second. A quarter of the
+  // frame's height travelled over a quarter of a second of steps decides.
+  const auto height = static_cast<float>(config.height_px);
+  belt_.configure(4.7F * height / config.fps, 0.25F * height,
+                  std::max(1, static_cast<int>(0.25F * config.fps)));
   const bool scale = config.budget_per_frame_period;
   trunk_budget_ =
       for_frame_period(config.trunk_particles, config.trunk_iterations, config.fps, scale);
@@ -94,6 +100,7 @@ void Tracker::reset() {
   typical_mismatch_ = -1;
   typical_deficit_px_ = -1;
   floor_row_ = -1;
+  belt_.reset();
   calibrated_ = false;
   facing_evidence_ = {};
   kept_ = 0;
@@ -140,6 +147,20 @@ void Tracker::forget_a_model_that_fits_nothing(std::int64_t index) {
   if (model_given_ || state_ != TrackState::kLost || !(config_.regenerate_after_s > 0)) return;
   const auto stuck_frames = static_cast<std::int64_t>(config_.regenerate_after_s * config_.fps);
   if (index - lost_since_ < std::max<std::int64_t>(1, stuck_frames)) return;
+  forget_model();
+}
+
+// A generated model facing against the belt's travel (BeltDirection) is
+// dropped and made again, facing the belt's way: the screening's choice of
+// facing is a close call on a side view, the belt's travel is not.
+void Tracker::forget_a_model_facing_the_wrong_way() {
+  if (model_given_ || state_ == TrackState::kNoModel || config_.facing != FacingChoice::kAuto)
+    return;
+  const std::optional<Facing> belt = belt_.facing();
+  if (belt && *belt != cost_.model().facing) forget_model();
+}
+
+void Tracker::forget_model() {
   state_ = TrackState::kNoModel;
   history_ = 0;
   reference_area_px_ = 0;
@@ -339,6 +360,7 @@ void Tracker::load_silhouette(const SilhouetteFrame& frame) {
 // and then while lost a new acquisition. False: no pose this frame.
 bool Tracker::register_frame(std::int64_t index, BodyPose* pose) {
   forget_a_model_that_fits_nothing(index);
+  forget_a_model_facing_the_wrong_way();
   if (!silhouette_plausible()) return false;  // nothing to register
   if (state_ == TrackState::kNoModel) {
     if (!shaped_like_a_runner() || !generate_model()) return false;
@@ -389,6 +411,7 @@ Result<PoseEstimate> Tracker::track(const SilhouetteFrame& frame) {
   const std::int64_t index = frame_index_++;
   const SilhouetteStats& stats = cost_.silhouette_stats();
   update_floor();
+  belt_.observe(cost_.silhouette_bits(), stats.rows, floor_row_);
   BodyPose pose;
   bool registered = register_frame(index, &pose);
   float fraction = 1.0F;

@@ -25,6 +25,7 @@
 #include "algo/body/proportional_model.hpp"
 #include "algo/core/image_view.hpp"
 #include "algo/core/status.hpp"
+#include "algo/track/belt_direction.hpp"
 #include "algo/track/body_pose.hpp"
 #include "algo/track/leg_identity.hpp"
 #include "algo/track/pose_cost.hpp"
@@ -112,6 +113,8 @@ class Tracker {
   bool within_range_of_motion(const BodyPose& pose) const;
   bool shaped_like_a_runner() const;  // fit to generate a model from
   void forget_a_model_that_fits_nothing(std::int64_t index);
+  void forget_a_model_facing_the_wrong_way();
+  void forget_model();
   void update_floor();
   void apply_floor();
   // Model generation's best screened candidate so far.
@@ -172,6 +175,7 @@ class Tracker {
   std::int64_t frame_index_ = 0;
   std::int64_t lost_since_ = 0;
   float reference_area_px_ = 0;
+  BeltDirection belt_;             // the facing the stance foot's travel shows
   float floor_row_ = -1;           // the floor's row (see TrackerConfig::floor_weight)
   float typical_mismatch_ = -1;    // running mean over valid frames; < 0 before the first
   float typical_deficit_px_ = -1;  // running mean of uncovered leg pixels

@@ -132,10 +132,18 @@ void Tracker::screen_facings(float stature_px, float scale, ModelCandidate* best
   int facing_count = 2;
   if (config_.facing == FacingChoice::kLeft) facings[0] = Facing::kLeft;
   if (config_.facing != FacingChoice::kAuto) facing_count = 1;
+  // Once the belt has shown which way the runner faces, only that way.
+  const std::optional<Facing> belt =
+      config_.facing == FacingChoice::kAuto ? belt_.facing() : std::nullopt;
+  if (belt) {
+    facings[0] = *belt;
+    facing_count = 1;
+  }
   float facing_cost[2] = {0, 0};
   for (int f = 0; f < facing_count; ++f)
     facing_cost[f] = screen_model(facings[f], stature_px * scale, nullptr, best);
-  if (facing_count == 1) screen_mirrored_facing(facings[0], stature_px * scale, facing_cost[0]);
+  if (facing_count == 1 && !belt)
+    screen_mirrored_facing(facings[0], stature_px * scale, facing_cost[0]);
   // A screening swarm now and then misses the pose, and the mirrored model
   // wins. A close call is screened once more; each facing keeps its better
   // fit (both are screened again: the winner's second try also gives the

@@ -1,0 +1,76 @@
+#include "algo/track/belt_direction.hpp"
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+namespace stridecam {
+namespace {
+
+// Rows within this many of the belt's row count as on the belt.
+constexpr int kOnBeltRows = 2;
+
+// The mean column of the set bits of row y; false when the row is empty.
+bool row_centre(const BitMaskView& mask, int y, double* sum_x, int* count) {
+  const std::uint64_t* words = mask.row(y);
+  const int used = (mask.width + 63) / 64;
+  for (int w = 0; w < used; ++w) {
+    std::uint64_t bits = words[w];
+    while (bits != 0) {
+      *sum_x += 64 * w + std::countr_zero(bits);
+      ++*count;
+      bits &= bits - 1;
+    }
+  }
+  return *count > 0;
+}
+
+}  // namespace
+
+void BeltDirection::configure(float max_step_px, float min_travel_px, int min_steps) {
+  max_step_px_ = max_step_px;
+  min_travel_px_ = min_travel_px;
+  min_steps_ = min_steps;
+  reset();
+}
+
+void BeltDirection::reset() {
+  previous_bottom_ = -1;
+  travel_px_ = 0.0F;
+  steps_ = 0;
+}
+
+void BeltDirection::observe(const BitMaskView& silhouette, RowRange rows, float floor_row) {
+  const int bottom = rows.last - 1;
+  if (rows.first >= rows.last || floor_row < 0 ||
+      static_cast<float>(bottom) < floor_row - static_cast<float>(kOnBeltRows)) {
+    previous_bottom_ = -1;  // no foot on the belt
+    return;
+  }
+  double sum_x = 0;
+  int count = 0;
+  row_centre(silhouette, bottom, &sum_x, &count);
+  if (bottom - 1 >= rows.first) row_centre(silhouette, bottom - 1, &sum_x, &count);
+  if (count == 0) {
+    previous_bottom_ = -1;
+    return;
+  }
+  const auto x = static_cast<float>(sum_x / count);
+  if (previous_bottom_ >= 0 && std::abs(bottom - previous_bottom_) <= 1) {
+    const float step = x - previous_x_;
+    if (std::abs(step) <= max_step_px_) {
+      travel_px_ += step;
+      ++steps_;
+    }
+  }
+  previous_x_ = x;
+  previous_bottom_ = bottom;
+}
+
+std::optional<Facing> BeltDirection::facing() const {
+  if (steps_ < min_steps_ || std::abs(travel_px_) < min_travel_px_) return std::nullopt;
+  // Carried to the right: the runner faces left.
+  return travel_px_ > 0 ? Facing::kLeft : Facing::kRight;
+}
+
+}  // namespace stridecam
