@@ -224,9 +224,19 @@ void Segmenter::reduce(ConstYuvView frame) {
 
 void Segmenter::learn(ConstGrayView small) {
   if (learning_seen_ > 0) {
+    // Light that changes from one frame to the next (mains flicker at 240
+    // fps: 7 % of it changed a bright wall by 27 levels) moves every pixel by
+    // one ratio, which is taken out first: nobody moved.
+    std::uint64_t now = 0, before = 0;
+    for (std::size_t i = 0; i < luma_.size(); ++i) {
+      now += luma_[i];
+      before += previous_luma_[i];
+    }
+    const std::uint64_t gain_q16 = before > 0 ? (now << 16) / before : std::uint64_t{1} << 16;
     int moving = 0;
     for (std::size_t i = 0; i < luma_.size(); ++i) {
-      moving += std::abs(luma_[i] - previous_luma_[i]) > config_.presence_change_luma;
+      const auto expected = static_cast<int>((previous_luma_[i] * gain_q16 + 32768) >> 16);
+      moving += std::abs(luma_[i] - expected) > config_.presence_change_luma;
     }
     const auto limit = config_.presence_moving_pixels_fraction * static_cast<float>(luma_.size());
     if (static_cast<float>(moving) > limit) {

@@ -95,10 +95,17 @@ int run_segmentation_bench(int argc, char** argv) {
       Result<ScenarioRow> row =
           unpacked.status().is_ok() ? run_clip_directory(c.dir) : unpacked.status();
       if (!row) {
+        // A clip the segmenter refuses scores nothing, and the set goes on.
         std::fprintf(stderr, "stridecam-bench: %s: %.*s\n", c.name.c_str(),
                      static_cast<int>(row.status().message().size()),
                      row.status().message().data());
-        return 1;
+        ScenarioRow refused;
+        refused.name = c.name;
+        refused.refused = true;
+        refused.note = std::string(row.status().message());
+        rows.push_back(refused);
+        ok = false;
+        continue;
       }
       rows.push_back(row.value());
     }

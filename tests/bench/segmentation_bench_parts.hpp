@@ -22,6 +22,7 @@ struct ScenarioRow {
   double ours_foreground = 0.0, mog2_foreground = 0.0;  // mean fractions (clips without truth)
   bool has_truth = true;
   bool measures_absorption = false;
+  bool refused = false;  // the segmenter refused the clip (scores nothing; note says why)
   MaskScores first_minute, last_minute;  // long presence: after the runner appears, and at the end
   MaskScores mog2_first_minute, mog2_last_minute;
   std::string note;

@@ -49,8 +49,12 @@ void print_table(const std::vector<ScenarioRow>& rows, const InstructionCounts& 
       f1s.push_back(r.ours.f1());
       shadow += r.ours.shadow;
       shadow_as_runner += r.ours.shadow_as_runner;
-      mog2_f1_min = std::min(mog2_f1_min, r.mog2.f1());
-      min_gain = std::min(min_gain, r.ours.f1() - r.mog2.f1());
+      if (r.refused) {
+        std::printf("%-15s   refused: %s\n", "", r.note.c_str());
+      } else {
+        mog2_f1_min = std::min(mog2_f1_min, r.mog2.f1());
+        min_gain = std::min(min_gain, r.ours.f1() - r.mog2.f1());
+      }
     } else {
       std::printf(
           "%-15s %-8s %6d | %7s %7s %6s %6s %7s | %7s %7s | %8s | %10.0f %10.0f | %10s %10s\n",

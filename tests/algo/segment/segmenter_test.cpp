@@ -82,6 +82,50 @@ TEST(Segmenter, AStationaryRunnerIsNeverAbsorbed) {
   EXPECT_NEAR(last, first, 0.01);
 }
 
+// Mains flicker at 240 fps: the light alternates by 16 % from one frame to
+// the next, over a bright wall (a 30-level swing). The empty treadmill is
+// still empty (a frame-to-frame ratio is not somebody moving), and each
+// frame's light is undone whole: a transform that only approached it would
+// leave every other frame lit up foreground.
+TEST(Segmenter, LearnsAndTracksUnderFrameToFrameFlicker) {
+  SceneRun run(160, 120);
+  run.scene.use_grey_wall(190.0F, 2.0F);
+  run.options.runner_luma = 90;
+  ASSERT_TRUE(run.seg.configure(test_config(), 160, 120).is_ok());
+  for (int i = 0; i < kLearningFrames; ++i) {
+    run.options.gain = i % 2 ? 1.08F : 0.92F;
+    auto r = run.seg.process(run.scene.render(run.options));
+    ASSERT_TRUE(r.is_ok()) << "learning frame " << i << ": " << r.status().message();
+  }
+  ASSERT_EQ(run.seg.phase(), SegmentationPhase::kTracking);
+  double worst = 1.0;
+  for (int t = 0; t < 120; ++t) {
+    run.options.gain = t % 2 ? 1.08F : 0.92F;
+    auto r = run.step(t);
+    ASSERT_TRUE(r.is_ok());
+    if (t >= 20) worst = std::min(worst, f1_score(r->silhouette, run.scene.truth()));
+  }
+  EXPECT_GT(worst, 0.9);
+}
+
+// Flicker that starts after learning (the lamps warm up, the camera's
+// exposure changes): each frame's light must be undone whole.
+TEST(Segmenter, TracksWhenFlickerStartsAfterLearning) {
+  SceneRun run(160, 120);
+  run.scene.use_grey_wall(190.0F, 2.0F);
+  run.options.runner_luma = 90;
+  ASSERT_TRUE(run.seg.configure(test_config(), 160, 120).is_ok());
+  run.learn();
+  double worst = 1.0;
+  for (int t = 0; t < 120; ++t) {
+    run.options.gain = t % 2 ? 1.08F : 0.92F;
+    auto r = run.step(t);
+    ASSERT_TRUE(r.is_ok());
+    if (t >= 20) worst = std::min(worst, f1_score(r->silhouette, run.scene.truth()));
+  }
+  EXPECT_GT(worst, 0.9);
+}
+
 TEST(Segmenter, FollowsSlowLightingWithoutLosingTheRunner) {
   SceneRun run(160, 120);
   ASSERT_TRUE(run.seg.configure(test_config(), 160, 120).is_ok());
