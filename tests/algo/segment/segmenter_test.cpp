@@ -83,47 +83,51 @@ TEST(Segmenter, AStationaryRunnerIsNeverAbsorbed) {
 }
 
 // Mains flicker at 240 fps: the light alternates by 16 % from one frame to
-// the next, over a bright wall (a 30-level swing). The empty treadmill is
-// still empty (a frame-to-frame ratio is not somebody moving), and each
-// frame's light is undone whole: a transform that only approached it would
-// leave every other frame lit up foreground.
+// the next, over a bright wall (a 30-level swing).
+float flicker_gain(int frame) {
+  return frame % 2 ? 1.08F : 0.92F;
+}
+
+struct FlickerRun : SceneRun {
+  FlickerRun() : SceneRun(160, 120) {
+    scene.use_grey_wall(190.0F, 2.0F);
+    options.runner_luma = 90;
+  }
+  // The worst F1 over 100 flickering frames after 20 to settle.
+  double worst_f1() {
+    double worst = 1.0;
+    for (int t = 0; t < 120; ++t) {
+      options.gain = flicker_gain(t);
+      auto r = step(t);
+      if (!r.is_ok()) return 0.0;
+      if (t >= 20) worst = std::min(worst, f1_score(r->silhouette, scene.truth()));
+    }
+    return worst;
+  }
+};
+
+// The empty treadmill under flicker is still empty (a frame-to-frame ratio is
+// not somebody moving), and each frame's light is undone whole.
 TEST(Segmenter, LearnsAndTracksUnderFrameToFrameFlicker) {
-  SceneRun run(160, 120);
-  run.scene.use_grey_wall(190.0F, 2.0F);
-  run.options.runner_luma = 90;
+  FlickerRun run;
   ASSERT_TRUE(run.seg.configure(test_config(), 160, 120).is_ok());
   for (int i = 0; i < kLearningFrames; ++i) {
-    run.options.gain = i % 2 ? 1.08F : 0.92F;
+    run.options.gain = flicker_gain(i);
     auto r = run.seg.process(run.scene.render(run.options));
     ASSERT_TRUE(r.is_ok()) << "learning frame " << i << ": " << r.status().message();
   }
   ASSERT_EQ(run.seg.phase(), SegmentationPhase::kTracking);
-  double worst = 1.0;
-  for (int t = 0; t < 120; ++t) {
-    run.options.gain = t % 2 ? 1.08F : 0.92F;
-    auto r = run.step(t);
-    ASSERT_TRUE(r.is_ok());
-    if (t >= 20) worst = std::min(worst, f1_score(r->silhouette, run.scene.truth()));
-  }
-  EXPECT_GT(worst, 0.9);
+  EXPECT_GT(run.worst_f1(), 0.9);
 }
 
 // Flicker that starts after learning (the lamps warm up, the camera's
-// exposure changes): each frame's light must be undone whole.
+// exposure changes): each frame's light must be undone whole; a transform
+// that only approached it left every other frame lit up foreground.
 TEST(Segmenter, TracksWhenFlickerStartsAfterLearning) {
-  SceneRun run(160, 120);
-  run.scene.use_grey_wall(190.0F, 2.0F);
-  run.options.runner_luma = 90;
+  FlickerRun run;
   ASSERT_TRUE(run.seg.configure(test_config(), 160, 120).is_ok());
   run.learn();
-  double worst = 1.0;
-  for (int t = 0; t < 120; ++t) {
-    run.options.gain = t % 2 ? 1.08F : 0.92F;
-    auto r = run.step(t);
-    ASSERT_TRUE(r.is_ok());
-    if (t >= 20) worst = std::min(worst, f1_score(r->silhouette, run.scene.truth()));
-  }
-  EXPECT_GT(worst, 0.9);
+  EXPECT_GT(run.worst_f1(), 0.9);
 }
 
 TEST(Segmenter, FollowsSlowLightingWithoutLosingTheRunner) {
