@@ -224,8 +224,8 @@ void Segmenter::add_colour() {
 // and cameras and encoders filter it further (the generator's point-sampled
 // chroma even sits half a luma pixel off). So the colour found in the search
 // box goes through the fringe test too before it joins the luma's: a pixel
-// whose colour contrast is under half its neighbourhood's largest is the
-// runner's colour bleeding onto the background, not the runner.
+// whose colour contrast is under colour_fringe_ratio_sixteenths / 16 of its
+// neighbourhood's largest is the runner's colour bled onto the background.
 void Segmenter::add_colour_foreground(const PixelBox& box) {
   const int x0 = std::max(0, box.x0 / kColourVectorPx * kColourVectorPx - 1);
   const int x1 =

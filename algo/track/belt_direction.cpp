@@ -10,8 +10,8 @@ namespace {
 // Rows within this many of the belt's row count as on the belt.
 constexpr int kOnBeltRows = 2;
 
-// The mean column of the set bits of row y; false when the row is empty.
-bool row_centre(const BitMaskView& mask, int y, double* sum_x, int* count) {
+// Adds the columns of row y's set bits to *sum_x and their number to *count.
+void add_row_columns(const BitMaskView& mask, int y, double* sum_x, int* count) {
   const std::uint64_t* words = mask.row(y);
   const int used = (mask.width + 63) / 64;
   for (int w = 0; w < used; ++w) {
@@ -22,7 +22,6 @@ bool row_centre(const BitMaskView& mask, int y, double* sum_x, int* count) {
       bits &= bits - 1;
     }
   }
-  return *count > 0;
 }
 
 }  // namespace
@@ -49,8 +48,8 @@ void BeltDirection::observe(const BitMaskView& silhouette, RowRange rows, float 
   }
   double sum_x = 0;
   int count = 0;
-  row_centre(silhouette, bottom, &sum_x, &count);
-  if (bottom - 1 >= rows.first) row_centre(silhouette, bottom - 1, &sum_x, &count);
+  add_row_columns(silhouette, bottom, &sum_x, &count);
+  if (bottom - 1 >= rows.first) add_row_columns(silhouette, bottom - 1, &sum_x, &count);
   if (count == 0) {
     previous_bottom_ = -1;
     return;

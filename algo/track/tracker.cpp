@@ -1,6 +1,7 @@
 #include "algo/track/tracker.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "algo/body/proportional_model.hpp"
 #include "algo/core/math_constants.hpp"

@@ -2,6 +2,7 @@
 // run once when the runner first appears and again after a loss.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <span>
 
 #include "algo/body/proportional_model.hpp"
