@@ -70,6 +70,17 @@ struct SegmenterConfig {
   float noise_floor_per_level = 2.0F;
   float noise_floor_max_luma = 20.0F;  // the floor's cap, luma levels
 
+  // Near full scale a channel clips, and light that changes then moves the
+  // pixel by less than the brightness gain says: on dev-03 (a wall at 229)
+  // 12 % less light left a patch behind the runner's back 7 levels off its
+  // mean, taken as runner (F1 0.915; CRF 23 vs raw gap 0.046). Where the
+  // background's brightest channel (R, G or B, from the learnt luma and
+  // colour), at the frame's light, reaches clip_level, a luma difference is
+  // runner only above clip_limit_per_gain x |1 - brightness gain| levels.
+  // dev-03 with 64 / 128: F1 0.937 / 0.941. clip_limit_per_gain 0 turns it off.
+  int clip_level = 224;
+  float clip_limit_per_gain = 128.0F;
+
   // Colour (algo/segment/chroma_model.hpp), when frames bring chroma: a pixel
   // whose |dCb| + |dCr| from the background exceeds chroma_match_sigmas x
   // its learnt spread, chroma_min_limit levels, and chroma_noise_floor_per_level
@@ -145,6 +156,13 @@ struct SegmenterConfig {
   // within join_margin_fraction of its box (a hand or foot cut off by a gap).
   float min_part_area_fraction = 0.015F;  // dev set: 0.015 F1 worst 0.858, 0.01 0.849, 0.005 0.810
   float join_margin_fraction = 0.35F;
+  // Blobs of at least this fraction of its area join it anywhere in the zone
+  // the runner was held in (the legs cut off by loose shorts the wall's grey:
+  // tune11-14, 240 fps, CRF 28, F1 0.54 by reach alone, 0.72 with the zone).
+  // Smaller ones would not do: the encoder's blotches inside the zone then
+  // joined and widened it, frame after frame (tune7-14 with all parts
+  // joining there: F1 0.39; 0.91 by reach alone; 0.92 with this).
+  float min_held_part_area_fraction = 0.15F;
 
   // Region of interest: blobs are searched inside `roi` only. With auto_roi
   // the search also narrows to the runner's previous box grown by

@@ -178,6 +178,21 @@ ClipOptions draw_domain_clip(std::uint64_t seed, int slot, DomainTrial trial) {
   return o;
 }
 
+namespace {
+
+// "tune2" ... "tune99": that draw's number; otherwise 0.
+int tune_draw(std::string_view name) {
+  if (name.size() < 5 || name.size() > 6 || name.substr(0, 4) != "tune") return 0;
+  int n = 0;
+  for (const char c : name.substr(4)) {
+    if (c < '0' || c > '9') return 0;
+    n = n * 10 + (c - '0');
+  }
+  return n >= 2 && name[4] != '0' ? n : 0;
+}
+
+}  // namespace
+
 Result<std::vector<DomainClip>> domain_set(std::string_view name) {
   std::uint64_t base = 0;
   std::vector<DomainTrial> trials;
@@ -189,11 +204,17 @@ Result<std::vector<DomainClip>> domain_set(std::string_view name) {
     // shows too rarely to tune on. Tuning data, like dev.
     base = 22501;
     trials = {DomainTrial::kRbds001At35, DomainTrial::kRbds0041At25, DomainTrial::kRbds0041At45};
+  } else if (const int draw = tune_draw(name); draw > 0) {
+    // tune2 ... tune99: further draws of tune's kind, for a failure that tune
+    // shows too rarely.
+    base = 22500 + static_cast<std::uint64_t>(draw);
+    trials = {DomainTrial::kRbds001At35, DomainTrial::kRbds0041At25, DomainTrial::kRbds0041At45};
   } else if (name == "holdout") {
     base = 22901;
     trials = {DomainTrial::kRbds0041At35};
   } else {
-    return Status::error(StatusCode::kNotFound, "no set named '%.*s' (dev, tune or holdout)",
+    return Status::error(StatusCode::kNotFound,
+                         "no set named '%.*s' (dev, tune, tune2 ... tune99 or holdout)",
                          static_cast<int>(name.size()), name.data());
   }
   std::vector<DomainClip> set;

@@ -18,9 +18,9 @@ constexpr const char* kUsage = R"(usage: stridecam-synth --scenario NAME --out D
        stridecam-synth --scenario list
        stridecam-synth --validate [--data DIR]
        stridecam-synth --scenario NAME --contact-sheet FILE.png [options]
-       stridecam-synth --set dev|holdout --out DIR [--only CLIP] [--encoding NAME]
-       stridecam-synth --set dev|holdout --contact-sheet FILE.png
-       stridecam-synth --set dev|holdout --list
+       stridecam-synth --set dev|tune|tuneN|holdout --out DIR [--only CLIP] [--encoding NAME]
+       stridecam-synth --set dev|tune|tuneN|holdout --contact-sheet FILE.png
+       stridecam-synth --set dev|tune|tuneN|holdout --list
 
 Renders a synthetic side-view treadmill video with exact truth from real
 running kinematics (default: Fukuchi et al. 2017 RBDS001, PeerJ 5:e3298, CC BY 4.0).

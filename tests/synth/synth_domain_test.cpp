@@ -269,6 +269,34 @@ TEST(SynthDomain, SetsCoverEveryAxisAndTheHoldoutMotionIsNotInDev) {
             holdout.value()[7].options.look.shirt);
 }
 
+// tune2 ... tune99: tune's kind (dev's motions), each draw its own seeds,
+// none of them holdout's.
+TEST(SynthDomain, FurtherTuningDrawsHaveTheirOwnSeedsAndDevsMotions) {
+  auto dev = domain_set("dev");
+  auto holdout = domain_set("holdout");
+  ASSERT_TRUE(dev);
+  ASSERT_TRUE(holdout);
+  std::set<DomainTrial> dev_trials;
+  for (const DomainClip& c : dev.value())
+    dev_trials.insert(c.trial);
+  std::set<std::uint64_t> seeds;
+  for (const DomainClip& c : holdout.value())
+    seeds.insert(c.options.seed);
+  for (const char* name : {"tune", "tune2", "tune11", "tune99"}) {
+    auto set = domain_set(name);
+    ASSERT_TRUE(set) << name;
+    ASSERT_EQ(set->size(), 16u) << name;
+    for (const DomainClip& c : set.value()) {
+      EXPECT_TRUE(seeds.insert(c.options.seed).second) << c.name << ": seed reused";
+      EXPECT_EQ(dev_trials.count(c.trial), 1u) << c.name << " uses a motion dev does not";
+    }
+  }
+  EXPECT_EQ(domain_set("tune11").value()[14].name, "tune11-14");
+  EXPECT_EQ(domain_set("tune11").value()[14].options.seed, 22511014u);
+  for (const char* bad : {"tune0", "tune1", "tune01", "tune100", "tunex", "tune-3"})
+    EXPECT_FALSE(domain_set(bad)) << bad;
+}
+
 TEST(SynthDomain, Rbds0041TruthMatchesTheForcePlateAndTheCycles) {
   require_rbds0041();
   ValidationReport v;

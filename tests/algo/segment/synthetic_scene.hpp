@@ -25,6 +25,10 @@ struct SceneOptions {
   float gain = 1.0F;           // whole-scene brightness, of the levels above:
   float black_level = 0.0F;    // (video luma starts at 16, a sensor has a black level)
   bool shadow = false;         // the runner's shadow on the floor
+  // Rows (in a 240-row scene's units) where the runner wears what lies
+  // behind him (shorts the wall's grey): shown as background, truth still.
+  float hidden_from_row = -1.0F;
+  float hidden_to_row = -1.0F;
 };
 
 class SyntheticScene {
@@ -57,6 +61,14 @@ class SyntheticScene {
             fine(rng_);
   }
 
+  // Paints a rectangle of the background (scene pixels) in stripes one
+  // pixel wide, `even` and `odd` luma by column.
+  void paint_background(int x0, int y0, int x1, int y1, float even, float odd) {
+    for (int y = std::max(0, y0); y < std::min(height_, y1); ++y)
+      for (int x = std::max(0, x0); x < std::min(width_, x1); ++x)
+        texture_[static_cast<std::size_t>(y * width_ + x)] = x % 2 ? odd : even;
+  }
+
   // Renders one frame; returns the luma view (valid until the next call).
   GrayView render(const SceneOptions& o) {
     std::normal_distribution<float> noise(0.0F, o.noise_sigma);
@@ -72,7 +84,8 @@ class SyntheticScene {
             fx < o.runner_x + 60 * s)
           v *= 0.7F;
         if (o.runner_visible && on_runner(o, fx, fy, s)) {
-          v = static_cast<float>(o.runner_luma);
+          if (fy < o.hidden_from_row * s || fy >= o.hidden_to_row * s)
+            v = static_cast<float>(o.runner_luma);
           truth_[i] = 255;
         }
         v = o.black_level + (v - o.black_level) * o.gain + noise(rng_);
