@@ -180,14 +180,6 @@ void ChromaModel::set_gain(float gain) {
   params_.gain_q7 = static_cast<std::int16_t>(std::lround(std::clamp(gain, 0.5F, 1.99F) * 128.0F));
 }
 
-void ChromaModel::brightest_channels(const std::uint8_t* luma, std::uint8_t* out) const {
-  for (std::size_t i = 0; i < mean_u_.size(); ++i) {
-    const float y = luma[i], cb = mean_u_[i] / kQ6, cr = mean_v_[i] / kQ6;
-    const float r = y + 1.402F * cr, g = y - 0.344136F * cb - 0.714136F * cr, b = y + 1.772F * cb;
-    out[i] = static_cast<std::uint8_t>(std::clamp(std::lround(std::max({r, g, b})), 0L, 255L));
-  }
-}
-
 void ChromaModel::classify(std::size_t from, std::size_t count, const std::uint8_t* u,
                            const std::uint8_t* v, const std::uint8_t* gate,
                            const std::uint8_t* floor, int rate_multiplier, std::uint8_t* foreground,

@@ -57,9 +57,6 @@ class ChromaModel {
   // and 1.4826 x median absolute deviations.
   void learn_from_samples(std::span<const std::uint8_t> u, std::span<const std::uint8_t> v,
                           int count);
-  // Each pixel's brightest channel (the largest of R, G and B, BT.601 full
-  // range) from the background's luma and this model's colour.
-  void brightest_channels(const std::uint8_t* luma, std::uint8_t* out) const;
   bool learned() const { return learned_; }
   void forget() { learned_ = false; }
   void set_gain(float gain);

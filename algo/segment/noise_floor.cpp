@@ -41,26 +41,6 @@ void keep_above_floor_row_neon(const std::uint8_t* contrast, const std::uint8_t*
   keep_above_floor_row_scalar(contrast + i, floor + i, count - i, foreground + i);
 }
 
-void raise_floor_near_clip_row_scalar(const std::uint8_t* floor, const std::uint8_t* brightest,
-                                      int count, std::uint8_t clip_level, std::uint8_t least,
-                                      std::uint8_t* out) {
-  for (int i = 0; i < count; ++i)
-    out[i] = brightest[i] >= clip_level ? std::max(floor[i], least) : floor[i];
-}
-
-void raise_floor_near_clip_row_neon(const std::uint8_t* floor, const std::uint8_t* brightest,
-                                    int count, std::uint8_t clip_level, std::uint8_t least,
-                                    std::uint8_t* out) {
-  const uint8x16_t level = vdupq_n_u8(clip_level), raised = vdupq_n_u8(least);
-  int i = 0;
-  for (; i + 16 <= count; i += 16) {
-    const uint8x16_t f = vld1q_u8(floor + i);
-    const uint8x16_t near_clip = vcgeq_u8(vld1q_u8(brightest + i), level);
-    vst1q_u8(out + i, vbslq_u8(near_clip, vmaxq_u8(f, raised), f));
-  }
-  raise_floor_near_clip_row_scalar(floor + i, brightest + i, count - i, clip_level, least, out + i);
-}
-
 Status BlockNoise::configure(int width, int height, float floor_per_level, int min_floor,
                              int max_floor, float frame_rate_hz) {
   if (width < 1 || height < 1 || !(floor_per_level >= 0.0F) || min_floor < 0 ||

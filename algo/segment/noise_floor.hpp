@@ -23,15 +23,6 @@ void keep_above_floor_row_scalar(const std::uint8_t* contrast, const std::uint8_
 void keep_above_floor_row_neon(const std::uint8_t* contrast, const std::uint8_t* floor, int count,
                                std::uint8_t* foreground);
 
-// out[i] = brightest[i] >= clip_level ? max(floor[i], least) : floor[i], one
-// row: the floor raised where the background is near clipping.
-void raise_floor_near_clip_row_scalar(const std::uint8_t* floor, const std::uint8_t* brightest,
-                                      int count, std::uint8_t clip_level, std::uint8_t least,
-                                      std::uint8_t* out);
-void raise_floor_near_clip_row_neon(const std::uint8_t* floor, const std::uint8_t* brightest,
-                                    int count, std::uint8_t clip_level, std::uint8_t least,
-                                    std::uint8_t* out);
-
 class BlockNoise {
  public:
   static constexpr int kBlockPx = 16;

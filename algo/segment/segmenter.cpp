@@ -37,11 +37,6 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
     return Status::error(StatusCode::kInvalidArgument,
                          "processing width must be >= 8, frame rate > 0, learning time >= 0");
   }
-  if (config.clip_level < 1 || config.clip_level > 255 || !(config.clip_limit_per_gain >= 0.0F) ||
-      config.clip_limit_per_gain > 1000.0F) {
-    return Status::error(StatusCode::kInvalidArgument,
-                         "clip level must be 1..255 and its limit per gain 0..1000 levels");
-  }
   config_ = config;
   learning_frames_ =
       config.learning_frames > 0
@@ -62,7 +57,6 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
                                              cap(config.noise_floor_max_luma),
                                              config.frame_rate_hz));
   floor_row_.assign(static_cast<std::size_t>(width_), 0);
-  clipped_floor_row_.assign(static_cast<std::size_t>(width_), 0);
   STRIDECAM_RETURN_IF_ERROR(chroma_downsampler_.configure(
       (input_width + 1) / 2, (input_height + 1) / 2, width_, height_, true));
   STRIDECAM_RETURN_IF_ERROR(chroma_.configure(width_, height_, config_.chroma_min_limit,
@@ -80,7 +74,7 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
   rim_scratch_.assign(4 * static_cast<std::size_t>(width_) + 4, 0);
   for (auto* p : {&luma_, &model_input_, &previous_luma_, &raw_, &silhouette_, &contrast_,
                   &background_luma_, &background_edges_, &brighter_, &chroma_u_, &chroma_v_,
-                  &chroma_contrast_, &colour_foreground_, &background_brightest_}) {
+                  &chroma_contrast_, &colour_foreground_}) {
     p->assign(pixels, 0);
   }
   gate_.assign(pixels, kGateOpen);
@@ -169,7 +163,6 @@ Status Segmenter::set_background(ConstYuvView frame) {
   }
   take_brightness_reference();
   refresh_background_edges(0, height_);
-  find_background_brightest();
   calibrate_texture_threshold(false);  // one image says nothing about noise
   start_tracking_on_given_background();
   return Status::ok();
@@ -274,7 +267,6 @@ void Segmenter::learn(ConstGrayView small) {
   }
   take_brightness_reference();
   refresh_background_edges(0, height_);
-  find_background_brightest();
   calibrate_texture_threshold(true);  // model_input_ still holds the last learning frame
   phase_ = SegmentationPhase::kTracking;
 }

@@ -121,7 +121,6 @@ class Segmenter {
   void unpack_silhouette();
   void prepare_gate();
   void take_brightness_reference();
-  void find_background_brightest();
   void track_runner_zone();
   PixelBox runner_zone() const;
   void estimate_brightness();
@@ -159,9 +158,6 @@ class Segmenter {
   std::vector<std::uint8_t> background_chroma_samples_;  // u then v, per sample
   bool samples_have_chroma_ = true;
   std::vector<std::uint8_t> floor_row_;  // one row of the noise floor
-  // Each pixel's brightest channel as learnt (clip_level), and one row of
-  // the noise floor raised where it is near clipping at this frame's light.
-  std::vector<std::uint8_t> background_brightest_, clipped_floor_row_;
 
   std::vector<std::uint8_t> luma_, previous_luma_, gate_, raw_, silhouette_;
   std::vector<std::uint64_t> raw_bits_, clean_bits_, silhouette_bits_, scratch_bits_;

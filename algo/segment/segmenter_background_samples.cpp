@@ -94,7 +94,6 @@ Status Segmenter::set_background_from_samples() {
   }
   take_brightness_reference();
   refresh_background_edges(0, height_);
-  find_background_brightest();
   // The texture threshold from the noise of the emptiest sample.
   const std::size_t emptiest = emptiest_background_sample();
   std::copy_n(background_samples_.begin() + static_cast<std::ptrdiff_t>(plane * emptiest), plane,

@@ -70,17 +70,6 @@ struct SegmenterConfig {
   float noise_floor_per_level = 2.0F;
   float noise_floor_max_luma = 20.0F;  // the floor's cap, luma levels
 
-  // Near full scale a channel clips, and light that changes then moves the
-  // pixel by less than the brightness gain says: on dev-03 (a wall at 229)
-  // 12 % less light left a patch behind the runner's back 7 levels off its
-  // mean, taken as runner (F1 0.915; CRF 23 vs raw gap 0.046). Where the
-  // background's brightest channel (R, G or B, from the learnt luma and
-  // colour), at the frame's light, reaches clip_level, a luma difference is
-  // runner only above clip_limit_per_gain x |1 - brightness gain| levels.
-  // dev-03 with 64 / 128: F1 0.937 / 0.941. clip_limit_per_gain 0 turns it off.
-  int clip_level = 224;
-  float clip_limit_per_gain = 128.0F;
-
   // Colour (algo/segment/chroma_model.hpp), when frames bring chroma: a pixel
   // whose |dCb| + |dCr| from the background exceeds chroma_match_sigmas x
   // its learnt spread, chroma_min_limit levels, and chroma_noise_floor_per_level

@@ -169,42 +169,14 @@ void Segmenter::track() {
   prepare_gate();
 }
 
-void Segmenter::find_background_brightest() {
-  if (chroma_.learned()) {
-    chroma_.brightest_channels(background_luma_.data(), background_brightest_.data());
-  } else {
-    std::copy(background_luma_.begin(), background_luma_.end(), background_brightest_.begin());
-  }
-}
-
 void Segmenter::drop_encoder_noise() {
-  const bool noise_floor = config_.noise_floor_per_level > 0.0F;
-  // Near clipping (clip_level): gain_ maps the frame onto the learnt light,
-  // so below 1 the frame is brighter and a channel clips that much sooner.
-  const auto clip_level = static_cast<std::uint8_t>(std::clamp(
-      std::lround(static_cast<float>(config_.clip_level) * std::min(1.0F, gain_)), 1L, 255L));
-  const auto clip_least = static_cast<std::uint8_t>(std::clamp(
-      std::lround(2.0F * config_.clip_limit_per_gain * std::fabs(1.0F - gain_)), 0L, 255L));
-  if (!noise_floor && clip_least == 0) return;
+  if (!(config_.noise_floor_per_level > 0.0F)) return;
   // The luma and the colour estimates learn on alternate frames.
-  if (noise_floor && frame_index_ % 2 == 0)
-    noise_.update(contrast_.data(), noise_, frames_since_runner_ == 0, 2);
+  if (frame_index_ % 2 == 0) noise_.update(contrast_.data(), noise_, frames_since_runner_ == 0, 2);
   for (int y = 0; y < height_; ++y) {
     const std::ptrdiff_t row = std::ptrdiff_t{y} * width_;
-    if (y % BlockNoise::kBlockPx == 0) {
-      if (noise_floor) {
-        noise_.floor_row(y, floor_row_.data());
-      } else {
-        std::fill(floor_row_.begin(), floor_row_.end(), std::uint8_t{0});
-      }
-    }
-    const std::uint8_t* floor = floor_row_.data();
-    if (clip_least > 0) {
-      raise_floor_near_clip_row_neon(floor, background_brightest_.data() + row, width_, clip_level,
-                                     clip_least, clipped_floor_row_.data());
-      floor = clipped_floor_row_.data();
-    }
-    keep_above_floor_row_neon(contrast_.data() + row, floor, width_, raw_.data() + row);
+    if (y % BlockNoise::kBlockPx == 0) noise_.floor_row(y, floor_row_.data());
+    keep_above_floor_row_neon(contrast_.data() + row, floor_row_.data(), width_, raw_.data() + row);
   }
 }
 

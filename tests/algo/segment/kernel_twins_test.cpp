@@ -369,24 +369,6 @@ TEST(SegmentKernels, KeepAboveFloorVectorEqualsScalar) {
   }
 }
 
-TEST(SegmentKernels, RaiseFloorNearClipVectorEqualsScalar) {
-  std::mt19937 rng(23);
-  for (int n : kLengths) {
-    const auto floor = random_bytes(rng, n, -1), brightest = random_bytes(rng, n, -1);
-    for (const int level : {1, 128, 224, 255}) {
-      for (const int least : {0, 9, 200}) {
-        std::vector<std::uint8_t> s(static_cast<std::size_t>(n), 1), v(s.size(), 2);
-        const auto l = static_cast<std::uint8_t>(level), m = static_cast<std::uint8_t>(least);
-        raise_floor_near_clip_row_scalar(floor.data(), brightest.data(), n, l, m, s.data());
-        raise_floor_near_clip_row_neon(floor.data(), brightest.data(), n, l, m, v.data());
-        ASSERT_EQ(s, v) << "n=" << n << " level " << level << " least " << least;
-        for (std::size_t i = 0; i < s.size(); ++i)
-          ASSERT_EQ(s[i], brightest[i] >= level ? std::max<int>(floor[i], least) : floor[i]);
-      }
-    }
-  }
-}
-
 TEST(SegmentKernels, ChromaVectorEqualsScalarOverManyFrames) {
   std::mt19937 rng(22);
   std::uniform_int_distribution<int> gain(64, 255), offset(-16320, 16320), limit(0, 4000);

@@ -1,5 +1,5 @@
-// Scenes where a part of the runner or of the background misleads the
-// segmenter: clothing that matches the wall, a wall bright enough to clip.
+// Scenes where a part of the runner misleads the segmenter: clothing that
+// matches the wall.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -47,32 +47,6 @@ TEST(SegmenterHardScenes, LegsCutOffByShortsTheWallsGreyStayWithTheTrunk) {
   std::printf("worst recall: head and trunk %.3f, legs %.3f\n", worst_head, worst_legs);
   EXPECT_GT(worst_head, 0.9);  // measured 0.995 and 0.995; joined by reach alone, 0 and 0
   EXPECT_GT(worst_legs, 0.9);
-}
-
-// A patch of wall beside the trunk bright enough to clip in part at the
-// learnt light (a grain of 200 and 260: 220 and 255 after clipping, 237 on
-// average): when the light drops it darkens by less than the brightness
-// gain says (at 0.85 times the light, 195 is taken back to 253), right where
-// the model may not learn (the runner's zone). It must not join the runner.
-TEST(SegmenterHardScenes, AClippedWallBesideTheRunnerStaysBackgroundWhenTheLightDrops) {
-  SceneRun run(160, 120);
-  run.scene.paint_background(88, 25, 100, 60, 200.0F, 260.0F);  // right of the trunk
-  run.options.gain = 1.1F;
-  ASSERT_TRUE(run.seg.configure(test_config(), 160, 120).is_ok());
-  run.learn();
-  long stripe_taken = 0;
-  for (int t = 0; t < 360; ++t) {
-    run.options.gain = 1.1F - 0.25F * static_cast<float>(std::min(t, 120)) / 120.0F;
-    auto r = run.step(t);
-    ASSERT_TRUE(r.is_ok());
-    if (t < 240) continue;
-    for (int y = 25; y < 60; ++y)
-      for (int x = 88; x < 100; ++x)
-        stripe_taken += r->silhouette.at(x, y) != 0 && run.scene.truth().at(x, y) == 0;
-  }
-  const double share = static_cast<double>(stripe_taken) / (120.0 * 12 * 35);
-  std::printf("stripe taken as runner over the last 120 frames: %.3f\n", share);
-  EXPECT_LT(share, 0.1);  // measured 0.046 (its edge by the trunk); without the clip limit 0.70
 }
 
 }  // namespace

@@ -61,14 +61,6 @@ class SyntheticScene {
             fine(rng_);
   }
 
-  // Paints a rectangle of the background (scene pixels) in stripes one
-  // pixel wide, `even` and `odd` luma by column.
-  void paint_background(int x0, int y0, int x1, int y1, float even, float odd) {
-    for (int y = std::max(0, y0); y < std::min(height_, y1); ++y)
-      for (int x = std::max(0, x0); x < std::min(width_, x1); ++x)
-        texture_[static_cast<std::size_t>(y * width_ + x)] = x % 2 ? odd : even;
-  }
-
   // Renders one frame; returns the luma view (valid until the next call).
   GrayView render(const SceneOptions& o) {
     std::normal_distribution<float> noise(0.0F, o.noise_sigma);
