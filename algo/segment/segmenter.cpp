@@ -278,7 +278,7 @@ void Segmenter::clear_outputs() {
   std::fill(silhouette_.begin(), silhouette_.end(), 0);
   std::fill(silhouette_bits_.begin(), silhouette_bits_.end(), 0U);
   runner_area_px_ = 0;
-  runner_box_ = core_box_ = {};
+  runner_box_ = {};
   search_box_ = configured_roi_;
   shadow_rim_begin_ = shadow_row_begin_ = shadow_row_end_ = 0;
 }

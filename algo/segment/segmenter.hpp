@@ -197,7 +197,6 @@ class Segmenter {
   bool runner_found_ = false;
   int runner_area_px_ = 0;
   PixelBox runner_box_, search_box_;
-  PixelBox core_box_;  // the largest blob and the parts within its reach (track_runner_zone)
   PixelBox drawn_box_, gated_box_;  // where last frame's maps and gate differ from the defaults
   int frames_since_runner_ = 1 << 20;
   int shadow_rim_begin_ = 0;  // where the shadow test runs next frame (ShadowRows)

@@ -145,12 +145,6 @@ struct SegmenterConfig {
   // within join_margin_fraction of its box (a hand or foot cut off by a gap).
   float min_part_area_fraction = 0.015F;  // dev set: 0.015 F1 worst 0.858, 0.01 0.849, 0.005 0.810
   float join_margin_fraction = 0.35F;
-  // Blobs of at least this fraction of its area join it where they meet the
-  // zone the runner was held in (the legs cut off by loose shorts the wall's
-  // grey: tune11-14, 240 fps, CRF 28, F1 0.54 by reach alone, 0.72 with the
-  // zone). Smaller ones would not do: the encoder's blotches there join too
-  // (tune7-14 with any part: 0.77; 0.91 with this).
-  float min_held_part_area_fraction = 0.15F;
 
   // Region of interest: blobs are searched inside `roi` only. With auto_roi
   // the search also narrows to the runner's previous box grown by

@@ -274,7 +274,7 @@ void Segmenter::track_runner_zone() {
   // runner is, even in a frame that misses a foot: the zone the model must
   // not learn, whose bottom is the floor line where shadows fall.
   const float decay_px = 2.0F / config_.frame_rate_hz;
-  const PixelBox& b = core_box_;
+  const PixelBox& b = runner_box_;
   if (!zone_valid_) {
     zone_ = {static_cast<float>(b.x0), static_cast<float>(b.y0), static_cast<float>(b.x1),
              static_cast<float>(b.y1)};
@@ -305,7 +305,7 @@ void Segmenter::select_runner(const PixelBox& search) {
   runner_found_ = main >= 0 && blobs[main].area_px >= min_runner_area_px_;
   runner_area_px_ = 0;
   if (!runner_found_) {
-    runner_box_ = core_box_ = {};
+    runner_box_ = {};
     return;
   }
   const Blob& runner = blobs[main];
@@ -313,30 +313,19 @@ void Segmenter::select_runner(const PixelBox& search) {
       static_cast<int>(config_.join_margin_fraction *
                        static_cast<float>(std::max(runner.box.width(), runner.box.height())));
   const PixelBox near = runner.box.grown(reach, reach);
-  // A large part also joins where it meets the zone held from earlier
-  // frames: clothing that matches the background (loose shorts the wall's
-  // grey) can cut the legs off the trunk by more than the reach, and the
-  // larger piece alone then kept the runner's box to itself for good. What
-  // joins this way does not widen the zone (track_runner_zone follows the
-  // core: the largest blob and the parts within its reach).
-  const PixelBox held = zone_valid_ ? runner_zone() : PixelBox{};
   const float min_part = config_.min_part_area_fraction * static_cast<float>(runner.area_px);
-  const float min_held_part =
-      config_.min_held_part_area_fraction * static_cast<float>(runner.area_px);
-  PixelBox box, core;
+  PixelBox box;
   for (int i = 0; i < count; ++i) {
-    const auto area = static_cast<float>(blobs[i].area_px);
-    const bool part = i == main || (area >= min_part && blobs[i].box.intersects(near));
-    const bool held_part = area >= min_held_part && blobs[i].box.intersects(held);
-    if (!part && !held_part) continue;
+    if (i != main &&
+        (static_cast<float>(blobs[i].area_px) < min_part || !blobs[i].box.intersects(near))) {
+      continue;
+    }
     labeller_.select(i);
     box = box.united(blobs[i].box);
-    if (part) core = core.united(blobs[i].box);
     runner_area_px_ += blobs[i].area_px;
   }
   labeller_.paint_selected(silhouette);
   runner_box_ = box;
-  core_box_ = core;
 }
 
 void Segmenter::fill_holes() {

@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <vector>
 
-#include "tests/algo/segment/scene_run.hpp"
 #include "tests/algo/segment/synthetic_scene.hpp"
 #include "tests/support/allocation_guard.hpp"
 
@@ -15,11 +14,43 @@ namespace stridecam {
 namespace {
 
 using testing::f1_score;
-using testing::kLearningFrames;
 using testing::SceneOptions;
-using testing::SceneRun;
 using testing::SyntheticScene;
-using testing::test_config;
+
+constexpr int kLearningFrames = 30;
+
+SegmenterConfig test_config() {
+  SegmenterConfig c;
+  c.learning_frames = kLearningFrames;
+  return c;
+}
+
+// Learns on an empty scene, then runs `frames` frames with a running figure.
+struct SceneRun {
+  explicit SceneRun(int w = 320, int h = 240) : scene(w, h), options{} {
+    options.width = w;
+    options.height = h;
+  }
+  void learn() {
+    for (int i = 0; i < kLearningFrames; ++i) {
+      auto r = seg.process(scene.render(options));
+      ASSERT_TRUE(r.is_ok()) << r.status().message();
+      ASSERT_EQ(r->phase, i + 1 < kLearningFrames ? SegmentationPhase::kLearning
+                                                  : SegmentationPhase::kTracking);
+    }
+  }
+  // Renders frame `t` of a runner who stays put (treadmill) with swinging legs.
+  Result<SegmentationFrame> step(int t) {
+    options.runner_visible = true;
+    options.leg_phase_rad = 0.1F * static_cast<float>(t);
+    options.runner_x = 160.0F * static_cast<float>(options.width) / 320.0F +
+                       3.0F * std::sin(0.05F * static_cast<float>(t));
+    return seg.process(scene.render(options));
+  }
+  SyntheticScene scene;
+  SceneOptions options;
+  Segmenter seg;
+};
 
 TEST(Segmenter, SegmentsTheRunnerAfterLearning) {
   SceneRun run;

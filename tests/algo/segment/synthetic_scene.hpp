@@ -25,10 +25,6 @@ struct SceneOptions {
   float gain = 1.0F;           // whole-scene brightness, of the levels above:
   float black_level = 0.0F;    // (video luma starts at 16, a sensor has a black level)
   bool shadow = false;         // the runner's shadow on the floor
-  // Rows (in a 240-row scene's units) where the runner wears what lies
-  // behind him (shorts the wall's grey): shown as background, truth still.
-  float hidden_from_row = -1.0F;
-  float hidden_to_row = -1.0F;
 };
 
 class SyntheticScene {
@@ -76,8 +72,7 @@ class SyntheticScene {
             fx < o.runner_x + 60 * s)
           v *= 0.7F;
         if (o.runner_visible && on_runner(o, fx, fy, s)) {
-          if (fy < o.hidden_from_row * s || fy >= o.hidden_to_row * s)
-            v = static_cast<float>(o.runner_luma);
+          v = static_cast<float>(o.runner_luma);
           truth_[i] = 255;
         }
         v = o.black_level + (v - o.black_level) * o.gain + noise(rng_);
