@@ -180,8 +180,10 @@ ClipOptions draw_domain_clip(std::uint64_t seed, int slot, DomainTrial trial) {
 
 namespace {
 
-// "tune2" ... "tune99": that draw's number; otherwise 0.
+// The tuning draw a set's name asks for: "tune" is draw 1, "tune2" ...
+// "tune99" draws 2 to 99; any other name 0.
 int tune_draw(std::string_view name) {
+  if (name == "tune") return 1;
   if (name.size() < 5 || name.size() > 6 || name.substr(0, 4) != "tune") return 0;
   int n = 0;
   for (const char c : name.substr(4)) {
@@ -199,14 +201,10 @@ Result<std::vector<DomainClip>> domain_set(std::string_view name) {
   if (name == "dev") {
     base = 22001;
     trials = {DomainTrial::kRbds001At35, DomainTrial::kRbds0041At25, DomainTrial::kRbds0041At45};
-  } else if (name == "tune") {
-    // More clips like dev's (its trials, other seeds): for a failure that dev
-    // shows too rarely to tune on. Tuning data, like dev.
-    base = 22501;
-    trials = {DomainTrial::kRbds001At35, DomainTrial::kRbds0041At25, DomainTrial::kRbds0041At45};
   } else if (const int draw = tune_draw(name); draw > 0) {
-    // tune2 ... tune99: further draws of tune's kind, for a failure that tune
-    // shows too rarely.
+    // More clips like dev's (its trials, other seeds): for a failure that dev
+    // shows too rarely to tune on (tune2 ... tune99: further draws, when tune
+    // shows it too rarely as well). Tuning data, like dev.
     base = 22500 + static_cast<std::uint64_t>(draw);
     trials = {DomainTrial::kRbds001At35, DomainTrial::kRbds0041At25, DomainTrial::kRbds0041At45};
   } else if (name == "holdout") {
