@@ -196,17 +196,19 @@ int tune_draw(std::string_view name) {
 }  // namespace
 
 Result<std::vector<DomainClip>> domain_set(std::string_view name) {
+  const std::vector<DomainTrial> dev_trials = {
+      DomainTrial::kRbds001At35, DomainTrial::kRbds0041At25, DomainTrial::kRbds0041At45};
   std::uint64_t base = 0;
   std::vector<DomainTrial> trials;
   if (name == "dev") {
     base = 22001;
-    trials = {DomainTrial::kRbds001At35, DomainTrial::kRbds0041At25, DomainTrial::kRbds0041At45};
+    trials = dev_trials;
   } else if (const int draw = tune_draw(name); draw > 0) {
     // More clips like dev's (its trials, other seeds): for a failure that dev
     // shows too rarely to tune on (tune2 ... tune99: further draws, when tune
     // shows it too rarely as well). Tuning data, like dev.
     base = 22500 + static_cast<std::uint64_t>(draw);
-    trials = {DomainTrial::kRbds001At35, DomainTrial::kRbds0041At25, DomainTrial::kRbds0041At45};
+    trials = dev_trials;
   } else if (name == "holdout") {
     base = 22901;
     trials = {DomainTrial::kRbds0041At35};
