@@ -57,6 +57,10 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
                                              cap(config.noise_floor_max_luma),
                                              config.frame_rate_hz));
   floor_row_.assign(static_cast<std::size_t>(width_), 0);
+  for (auto* column : {&core_top_, &core_bottom_, &part_top_, &part_bottom_})
+    column->assign(static_cast<std::size_t>(width_), 0);
+  for (auto* row : {&bridge_left_, &bridge_right_})
+    row->assign(static_cast<std::size_t>(height_), 0);
   STRIDECAM_RETURN_IF_ERROR(chroma_downsampler_.configure(
       (input_width + 1) / 2, (input_height + 1) / 2, width_, height_, true));
   STRIDECAM_RETURN_IF_ERROR(chroma_.configure(width_, height_, config_.chroma_min_limit,
@@ -278,7 +282,7 @@ void Segmenter::clear_outputs() {
   std::fill(silhouette_.begin(), silhouette_.end(), 0);
   std::fill(silhouette_bits_.begin(), silhouette_bits_.end(), 0U);
   runner_area_px_ = 0;
-  runner_box_ = {};
+  runner_box_ = core_box_ = {};
   search_box_ = configured_roi_;
   shadow_rim_begin_ = shadow_row_begin_ = shadow_row_end_ = 0;
 }

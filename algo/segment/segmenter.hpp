@@ -118,6 +118,7 @@ class Segmenter {
   std::size_t emptiest_background_sample() const;
   void select_runner(const PixelBox& search);
   void fill_holes();
+  bool bridge_part(int main, int part);
   void unpack_silhouette();
   void prepare_gate();
   void take_brightness_reference();
@@ -197,6 +198,11 @@ class Segmenter {
   bool runner_found_ = false;
   int runner_area_px_ = 0;
   PixelBox runner_box_, search_box_;
+  PixelBox core_box_;  // the largest blob and the parts within its reach
+  // Bridging (bridge_part): per column, the runner's blob's top and bottom
+  // rows and a part's; per row, the bridge's leftmost and rightmost column.
+  std::vector<std::int16_t> core_top_, core_bottom_, part_top_, part_bottom_;
+  std::vector<std::int16_t> bridge_left_, bridge_right_;
   PixelBox drawn_box_, gated_box_;  // where last frame's maps and gate differ from the defaults
   int frames_since_runner_ = 1 << 20;
   int shadow_rim_begin_ = 0;  // where the shadow test runs next frame (ShadowRows)

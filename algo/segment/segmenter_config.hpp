@@ -145,6 +145,16 @@ struct SegmenterConfig {
   // within join_margin_fraction of its box (a hand or foot cut off by a gap).
   float min_part_area_fraction = 0.015F;  // dev set: 0.015 F1 worst 0.858, 0.01 0.849, 0.005 0.810
   float join_margin_fraction = 0.35F;
+  // Blobs of at least this fraction of its area also join where they meet
+  // the zone the runner was held in, and are bridged to it across a gap of
+  // at most max_bridge_fraction of the zone's height (bridge_part): loose
+  // shorts of the wall's grey cut the legs off the trunk by more than the
+  // reach. tune11-14 (240 fps, CRF 28): F1 0.54 -> 0.80, `analyze` tracked
+  // 354 -> 574 frames (1 -> 5 strides); bridging 0.2 / 0.4 of the zone 0.73 /
+  // 0.83. Bridging the parts joined by reach too cost tune-02 0.07 and
+  // tune9-14's analysis 11 of 27 strides. 0 turns it off.
+  float min_held_part_area_fraction = 0.15F;
+  float max_bridge_fraction = 0.3F;
 
   // Region of interest: blobs are searched inside `roi` only. With auto_roi
   // the search also narrows to the runner's previous box grown by

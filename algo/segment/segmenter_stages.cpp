@@ -274,7 +274,7 @@ void Segmenter::track_runner_zone() {
   // runner is, even in a frame that misses a foot: the zone the model must
   // not learn, whose bottom is the floor line where shadows fall.
   const float decay_px = 2.0F / config_.frame_rate_hz;
-  const PixelBox& b = runner_box_;
+  const PixelBox& b = core_box_;
   if (!zone_valid_) {
     zone_ = {static_cast<float>(b.x0), static_cast<float>(b.y0), static_cast<float>(b.x1),
              static_cast<float>(b.y1)};
@@ -305,7 +305,7 @@ void Segmenter::select_runner(const PixelBox& search) {
   runner_found_ = main >= 0 && blobs[main].area_px >= min_runner_area_px_;
   runner_area_px_ = 0;
   if (!runner_found_) {
-    runner_box_ = {};
+    runner_box_ = core_box_ = {};
     return;
   }
   const Blob& runner = blobs[main];
@@ -314,18 +314,103 @@ void Segmenter::select_runner(const PixelBox& search) {
                        static_cast<float>(std::max(runner.box.width(), runner.box.height())));
   const PixelBox near = runner.box.grown(reach, reach);
   const float min_part = config_.min_part_area_fraction * static_cast<float>(runner.area_px);
-  PixelBox box;
+  // A large part also joins where it meets the zone held from earlier
+  // frames, and large parts are bridged to the runner's blob (bridge_part).
+  // One that joins through the zone widens the zone (track_runner_zone
+  // follows core_box_) only once bridged.
+  const bool hold_parts = zone_valid_ && config_.min_held_part_area_fraction > 0.0F;
+  const PixelBox held = hold_parts ? runner_zone() : PixelBox{};
+  const float min_held_part =
+      config_.min_held_part_area_fraction * static_cast<float>(runner.area_px);
+  int large_parts[kMaxBridgedParts];
+  bool held_only[kMaxBridgedParts];
+  int large_count = 0;
+  PixelBox box, core;
   for (int i = 0; i < count; ++i) {
-    if (i != main &&
-        (static_cast<float>(blobs[i].area_px) < min_part || !blobs[i].box.intersects(near))) {
+    const auto area = static_cast<float>(blobs[i].area_px);
+    const bool part = i == main || (area >= min_part && blobs[i].box.intersects(near));
+    const bool large = !part && hold_parts && area >= min_held_part;
+    const bool held_part = !part && large && blobs[i].box.intersects(held);
+    if (!part && !held_part) continue;
+    if (large && large_count < kMaxBridgedParts) {
+      large_parts[large_count] = i;
+      held_only[large_count++] = held_part;
+    } else if (!part) {
       continue;
     }
     labeller_.select(i);
     box = box.united(blobs[i].box);
     runner_area_px_ += blobs[i].area_px;
+    if (part) core = core.united(blobs[i].box);
   }
   labeller_.paint_selected(silhouette);
   runner_box_ = box;
+  core_box_ = core;
+  for (int k = 0; k < large_count; ++k) {
+    if (bridge_part(main, large_parts[k]) && held_only[k])
+      core_box_ = core_box_.united(blobs[large_parts[k]].box);
+  }
+}
+
+// Clothing between trunk and legs that matches the background leaves a gap
+// the silhouette must not keep: the tracker fits a body, and a trunk and legs
+// apart fit none (tune11-14: 1 of 2096 frames tracked). A large part above or
+// below the runner's blob is joined to it column by column where both have
+// pixels, across a gap of at most max_bridge_fraction of the zone's height,
+// and each row of the bridge is filled from its leftmost to its rightmost
+// pixel (loose shorts span the hips, the thighs leave them at the sides).
+// True if anything was bridged.
+bool Segmenter::bridge_part(int main, int part) {
+  const BitMaskView silhouette = bits(silhouette_bits_);
+  const auto runs = labeller_.runs();
+  const auto extents = [&](int blob, std::vector<std::int16_t>& top,
+                           std::vector<std::int16_t>& bottom) {
+    std::fill(top.begin(), top.end(), std::int16_t{-1});
+    std::fill(bottom.begin(), bottom.end(), std::int16_t{-1});
+    for (const MaskRun& run : runs) {
+      if (run.blob != blob) continue;
+      for (int x = run.x0; x < run.x1; ++x) {
+        const auto xi = static_cast<std::size_t>(x);
+        if (top[xi] < 0) top[xi] = static_cast<std::int16_t>(run.y);  // runs come row by row
+        bottom[xi] = static_cast<std::int16_t>(run.y);
+      }
+    }
+  };
+  extents(main, core_top_, core_bottom_);
+  extents(part, part_top_, part_bottom_);
+  const int max_gap =
+      static_cast<int>(config_.max_bridge_fraction * static_cast<float>(runner_zone().height()));
+  std::fill(bridge_left_.begin(), bridge_left_.end(), std::int16_t{-1});
+  std::fill(bridge_right_.begin(), bridge_right_.end(), std::int16_t{-1});
+  bool bridged = false;
+  for (int x = 0; x < width_; ++x) {
+    const auto xi = static_cast<std::size_t>(x);
+    if (core_top_[xi] < 0 || part_top_[xi] < 0) continue;
+    int from = 0, to = 0;  // the gap's rows [from, to)
+    if (part_top_[xi] > core_bottom_[xi]) {
+      from = core_bottom_[xi] + 1;
+      to = part_top_[xi];
+    } else if (part_bottom_[xi] < core_top_[xi]) {
+      from = part_bottom_[xi] + 1;
+      to = core_top_[xi];
+    }
+    if (to <= from || to - from > max_gap) continue;
+    for (int y = from; y < to; ++y) {
+      const auto yi = static_cast<std::size_t>(y);
+      if (bridge_left_[yi] < 0) bridge_left_[yi] = static_cast<std::int16_t>(x);
+      bridge_right_[yi] = static_cast<std::int16_t>(x);
+    }
+    bridged = true;
+  }
+  if (!bridged) return false;
+  for (int y = 0; y < height_; ++y) {
+    const auto yi = static_cast<std::size_t>(y);
+    for (int x = bridge_left_[yi]; x >= 0 && x <= bridge_right_[yi]; ++x) {
+      if (!silhouette.get(x, y)) ++runner_area_px_;
+      silhouette.set(x, y, true);
+    }
+  }
+  return true;
 }
 
 void Segmenter::fill_holes() {

@@ -192,6 +192,50 @@ TEST(Segmenter, FindsARunnerWhoseLumaMatchesTheBackground) {
   EXPECT_GT(f1, f1_luma_only + 0.3);
 }
 
+// Recall over the runner's hips and F1 over frames 40..99, with the hips
+// like the background from frame 30 on (the zone is held from the frames before).
+struct HipsResult {
+  double f1 = 0.0, hips_recall = 0.0;
+};
+HipsResult hips_like_background_run(const SegmenterConfig& config) {
+  SceneRun run;
+  HipsResult out;
+  if (!run.seg.configure(config, 320, 240).is_ok()) return out;
+  run.learn();
+  long hips = 0, hips_found = 0;
+  for (int t = 0; t < 100; ++t) {
+    run.options.hips_like_background = t >= 30;
+    auto r = run.step(t);
+    if (!r.is_ok()) return {};
+    if (t < 40) continue;
+    const ConstGrayView truth = run.scene.truth();
+    out.f1 += f1_score(r->silhouette, truth) / 60;
+    for (int y = 0; y < truth.height; ++y) {
+      if (!SyntheticScene::in_hips(static_cast<float>(y), 1.0F)) continue;
+      for (int x = 0; x < truth.width; ++x) {
+        if (truth.at(x, y) == 0) continue;
+        ++hips;
+        hips_found += r->silhouette.at(x, y) != 0;
+      }
+    }
+  }
+  out.hips_recall = hips > 0 ? static_cast<double>(hips_found) / static_cast<double>(hips) : 0.0;
+  return out;
+}
+
+// Trunk and legs apart by more than a part's reach: the legs still join
+// through the held zone, and the hips between them are bridged. Measured:
+// F1 0.963 (trunk only 0.584), hips recall 0.786 (trunk only 0).
+TEST(Segmenter, BridgesTrunkAndLegsAcrossHipsThatMatchTheBackground) {
+  SegmenterConfig without = test_config();
+  without.min_held_part_area_fraction = 0.0F;
+  const HipsResult with_bridge = hips_like_background_run(test_config());
+  const HipsResult trunk_only = hips_like_background_run(without);
+  EXPECT_GT(with_bridge.f1, 0.9) << "without: " << trunk_only.f1;
+  EXPECT_GT(with_bridge.hips_recall, 0.7) << "without: " << trunk_only.hips_recall;
+  EXPECT_LT(trunk_only.f1, 0.8);
+}
+
 TEST(Segmenter, ShadowsAreNotPartOfTheSilhouette) {
   SegmenterConfig with = test_config(), without = test_config();
   without.suppress_shadows = false;

@@ -25,6 +25,9 @@ struct SceneOptions {
   float gain = 1.0F;           // whole-scene brightness, of the levels above:
   float black_level = 0.0F;    // (video luma starts at 16, a sensor has a black level)
   bool shadow = false;         // the runner's shadow on the floor
+  // The runner's hips (rows 110 to 150 of 240) keep the background's value,
+  // like loose shorts that match the wall: trunk and legs fall apart.
+  bool hips_like_background = false;
 };
 
 class SyntheticScene {
@@ -72,7 +75,7 @@ class SyntheticScene {
             fx < o.runner_x + 60 * s)
           v *= 0.7F;
         if (o.runner_visible && on_runner(o, fx, fy, s)) {
-          v = static_cast<float>(o.runner_luma);
+          if (!(o.hips_like_background && in_hips(fy, s))) v = static_cast<float>(o.runner_luma);
           truth_[i] = 255;
         }
         v = o.black_level + (v - o.black_level) * o.gain + noise(rng_);
@@ -82,6 +85,7 @@ class SyntheticScene {
     return {frame_.data(), width_, height_, width_};
   }
   ConstGrayView truth() const { return {truth_.data(), width_, height_, width_}; }
+  static bool in_hips(float y, float s) { return y >= 110 * s && y < 150 * s; }
 
  private:
   static bool on_runner(const SceneOptions& o, float x, float y, float s) {
