@@ -198,9 +198,9 @@ struct HipsResult {
   double f1 = 0.0, hips_recall = 0.0;
 };
 HipsResult hips_like_background_run(const SegmenterConfig& config) {
-  SceneRun run;
+  SceneRun run(160, 120);
   HipsResult out;
-  if (!run.seg.configure(config, 320, 240).is_ok()) return out;
+  if (!run.seg.configure(config, 160, 120).is_ok()) return out;
   run.learn();
   long hips = 0, hips_found = 0;
   for (int t = 0; t < 100; ++t) {
@@ -210,8 +210,9 @@ HipsResult hips_like_background_run(const SegmenterConfig& config) {
     if (t < 40) continue;
     const ConstGrayView truth = run.scene.truth();
     out.f1 += f1_score(r->silhouette, truth) / 60;
+    const float scale = static_cast<float>(truth.height) / 240.0F;  // the scene's
     for (int y = 0; y < truth.height; ++y) {
-      if (!SyntheticScene::in_hips(static_cast<float>(y), 1.0F)) continue;
+      if (!SyntheticScene::in_hips(static_cast<float>(y), scale)) continue;
       for (int x = 0; x < truth.width; ++x) {
         if (truth.at(x, y) == 0) continue;
         ++hips;
@@ -225,7 +226,7 @@ HipsResult hips_like_background_run(const SegmenterConfig& config) {
 
 // Trunk and legs apart by more than a part's reach: the legs still join
 // through the held zone, and the hips between them are bridged. Measured:
-// F1 0.963 (trunk only 0.584), hips recall 0.786 (trunk only 0).
+// F1 0.955 (trunk only 0.573), hips recall 0.775 (trunk only 0).
 TEST(Segmenter, BridgesTrunkAndLegsAcrossHipsThatMatchTheBackground) {
   SegmenterConfig without = test_config();
   without.min_held_part_area_fraction = 0.0F;
