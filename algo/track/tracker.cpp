@@ -11,6 +11,10 @@
 namespace stridecam {
 namespace {
 
+// forget_a_model_of_another_size: the running share of silhouettes outside
+// the reference's area range above which the model is made again.
+constexpr float kUnlikeAreaShare = 0.8F;
+
 float abs_f(float x) {
   return x < 0 ? -x : x;
 }
@@ -97,6 +101,7 @@ void Tracker::reset() {
   history_ = 0;
   frame_index_ = 0;
   lost_since_ = 0;
+  unlike_area_rate_ = 0;
   reference_area_px_ = 0;
   typical_mismatch_ = -1;
   typical_deficit_px_ = -1;
@@ -133,11 +138,26 @@ bool Tracker::silhouette_plausible() const {
   if (s.area_px < 64 || s.rows.empty()) return false;
   // A runner cut by the frame's left/right edge or top is not measurable.
   if (s.x_first <= 0 || s.x_last >= config_.width_px - 1 || s.rows.first <= 0) return false;
-  if (reference_area_px_ > 0) {
-    const float ratio = static_cast<float>(s.area_px) / reference_area_px_;
-    if (ratio < config_.min_area_ratio || ratio > config_.max_area_ratio) return false;
-  }
-  return true;
+  return area_like_reference();
+}
+
+bool Tracker::area_like_reference() const {
+  if (!(reference_area_px_ > 0)) return true;
+  const float ratio = static_cast<float>(cost_.silhouette_stats().area_px) / reference_area_px_;
+  return ratio >= config_.min_area_ratio && ratio <= config_.max_area_ratio;
+}
+
+// A generated model whose reference area most silhouettes leave for a while
+// was made from a silhouette unlike the runner's (the trunk alone, the legs
+// cut off by shorts of the wall's grey: tune11-14), and is made again.
+void Tracker::forget_a_model_of_another_size() {
+  if (model_given_ || state_ == TrackState::kNoModel || !(config_.resize_after_s > 0)) return;
+  const SilhouetteStats& s = cost_.silhouette_stats();
+  if (s.area_px < 64) return;
+  const float rate = 1.0F / std::max(1.0F, 0.5F * config_.resize_after_s * config_.fps);
+  const float unlike = area_like_reference() ? 0.0F : 1.0F;
+  unlike_area_rate_ += rate * (unlike - unlike_area_rate_);
+  if (unlike_area_rate_ > kUnlikeAreaShare) forget_model();
 }
 
 // A generated model lost for config_.regenerate_after_s is dropped and made
@@ -163,6 +183,7 @@ void Tracker::forget_a_model_facing_the_wrong_way() {
 
 void Tracker::forget_model() {
   state_ = TrackState::kNoModel;
+  unlike_area_rate_ = 0;
   history_ = 0;
   reference_area_px_ = 0;
   typical_mismatch_ = -1;
@@ -361,6 +382,7 @@ void Tracker::load_silhouette(const SilhouetteFrame& frame) {
 // and then while lost a new acquisition. False: no pose this frame.
 bool Tracker::register_frame(std::int64_t index, BodyPose* pose) {
   forget_a_model_that_fits_nothing(index);
+  forget_a_model_of_another_size();
   forget_a_model_facing_the_wrong_way();
   if (!silhouette_plausible()) return false;  // nothing to register
   if (state_ == TrackState::kNoModel) {

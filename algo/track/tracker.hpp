@@ -110,6 +110,8 @@ class Tracker {
   bool register_frame(std::int64_t index, BodyPose* pose);
   void keep_pose(float fraction, ConstGrayView luma, BodyPose* pose);
   bool silhouette_plausible() const;
+  bool area_like_reference() const;
+  void forget_a_model_of_another_size();
   bool within_range_of_motion(const BodyPose& pose) const;
   bool shaped_like_a_runner() const;  // fit to generate a model from
   void forget_a_model_that_fits_nothing(std::int64_t index);
@@ -175,6 +177,7 @@ class Tracker {
   std::int64_t frame_index_ = 0;
   std::int64_t lost_since_ = 0;
   float reference_area_px_ = 0;
+  float unlike_area_rate_ = 0;     // running share of silhouettes unlike the reference area
   BeltDirection belt_;             // the facing the stance foot's travel shows
   float floor_row_ = -1;           // the floor's row (see TrackerConfig::floor_weight)
   float typical_mismatch_ = -1;    // running mean over valid frames; < 0 before the first

@@ -170,6 +170,13 @@ struct TrackerConfig {
   float min_generation_aspect = 0.8F;
   // A generated model lost this long (seconds) is dropped and generated again.
   float regenerate_after_s = 0.5F;
+  // A generated model is dropped too when most silhouettes (a running share
+  // with a time constant of half this, seconds) are outside the area range
+  // of the one it was made from: tune11-14's first model, made from the
+  // trunk alone, was re-acquired on the few frames that lost the legs and so
+  // never stayed lost long enough (analyze: 574 -> 789 frames tracked, 5 -> 7
+  // strides; the other 29 slot-14 draws and dev unchanged). 0: off.
+  float resize_after_s = 0.5F;
   // While lost, try to re-acquire every this many frames (acquisition is
   // ~50x a tracking frame).
   int reacquire_interval_frames = 6;

@@ -477,5 +477,45 @@ TEST(Tracker, AModelMadeOnAHalfFoundRunnerIsMadeAgain) {
   EXPECT_LT(e.thigh_shank_rms_deg, 5.0F);
 }
 
+// The same, but the segmenter now and then still gives the half runner (the
+// legs cut off by shorts of the wall's grey: tune11-14). Re-acquired on those,
+// the first model never stayed lost long enough to be made again; most
+// silhouettes being unlike its area makes it again (resize_after_s).
+// Measured: 251 of the last 255 whole frames valid; 0 without the rule.
+int valid_after_an_intermittent_half_runner(float resize_after_s) {
+  Renderer renderer(truth_model(Facing::kRight));
+  Tracker tracker;
+  TrackerConfig config = config_for(FacingChoice::kRight);
+  config.resize_after_s = resize_after_s;
+  if (!tracker.configure(config).is_ok()) return -1;
+  const ConstGrayView first = renderer.render(cycle_pose(0.0F, Facing::kRight));
+  int top = kHeight, bottom = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x)
+      if (first.at(x, y)) top = std::min(top, y), bottom = std::max(bottom, y);
+  const int cut = top + (bottom - top) * 11 / 20;
+  int valid = 0;
+  for (int f = 0; f < 600; ++f) {
+    const BodyPose truth = cycle_pose(static_cast<float>(f) * 1.4F / 120.0F, Facing::kRight);
+    const ConstGrayView whole = renderer.render(truth);
+    const std::vector<std::uint8_t> half = cut_below(whole, cut);
+    const bool half_found = f < 3 || f % 40 < 6;  // six frames in forty
+    const ConstGrayView seen =
+        half_found ? ConstGrayView{half.data(), kWidth, kHeight, kWidth} : whole;
+    Result<PoseEstimate> r = tracker.track({seen, {}});
+    if (!r.is_ok()) return -1;
+    if (f >= 300 && !half_found && r->valid) ++valid;
+  }
+  return valid;
+}
+
+TEST(Tracker, AModelMadeOnAHalfFoundRunnerIsMadeAgainThoughHalfFramesRecur) {
+  const int with_rule = valid_after_an_intermittent_half_runner(0.5F);
+  const int without = valid_after_an_intermittent_half_runner(0.0F);
+  // 255 whole frames among the last 300.
+  EXPECT_GE(with_rule, 230) << "without the rule: " << without;
+  EXPECT_LT(without, 100);
+}
+
 }  // namespace
 }  // namespace stridecam
