@@ -1,6 +1,6 @@
 // stridecam-bench tracking [--scenario NAME] [--set dev|tune|holdout [--only CLIP,...]] [--input
 // seg|truth] [--frames N]
-//                          [--clips DIR] [--particles P] [--iterations I] [--passes L]
+//                          [--clips DIR] [--clip DIR] [--particles P] [--iterations I] [--passes L]
 //                          [--trunk-particles P] [--trunk-iterations I]
 //                          [--range-search-interval N] [--range-search-particles P]
 //                          [--range-search-iterations I]
@@ -62,8 +62,9 @@ struct Options {
 #endif
   TrackerConfig tracker;
   long instr_per_frame = 0;
-  bool callgrind = false;  // the script's run: nominal only, no table
-  std::string only;        // --only a,b: just these clips of the set (comma-separated)
+  bool callgrind = false;      // the script's run: nominal only, no table
+  std::string only;            // --only a,b: just these clips of the set (comma-separated)
+  std::filesystem::path clip;  // --clip DIR: one clip directory instead of a set
 };
 
 }  // namespace
@@ -256,19 +257,8 @@ Status run_scenario(const std::string& name, const Options& o, ScenarioScore* sc
 }
 
 #if !STRIDECAM_TRACKING_BENCH_NO_SYNTH
-int run_set(const Options& o) {
-  auto clips = prepare_set(o.set);
-  if (!clips) {
-    std::fprintf(stderr, "tracking bench: %.*s\n",
-                 static_cast<int>(clips.status().message().size()),
-                 clips.status().message().data());
-    return 1;
-  }
-  std::vector<SetClip> chosen;
-  for (const SetClip& c : clips.value()) {
-    if (o.only.empty() || ("," + o.only + ",").find("," + c.name + ",") != std::string::npos)
-      chosen.push_back(c);
-  }
+// The set's table and final line over `chosen` (named `title` in the table).
+int run_clips(const std::vector<SetClip>& chosen, const std::string& title, const Options& o) {
   std::vector<ScenarioScore> scores;
   std::vector<double> r_min, valid, swaps;
   for (const SetClip& c : chosen) {
@@ -287,7 +277,7 @@ int run_set(const Options& o) {
     swaps.push_back(s.swap_episodes);
     scores.push_back(s);
   }
-  std::printf("set %s (%s):\n", o.set.c_str(), o.truth_input ? "truth masks" : "segmentation");
+  std::printf("%s (%s):\n", title.c_str(), o.truth_input ? "truth masks" : "segmentation");
   std::printf("  %-11s %-13s %-11s %-6s %-12s %8s %6s %7s %8s %9s %6s\n", "clip", "trial",
               "encoding", "scene", "body", "valid_%", "swaps", "ident_%", "r_min", "joint_max",
               "fit_rho");
@@ -306,6 +296,35 @@ int run_set(const Options& o) {
   print_range_of_motion_of(scores);
   print_final_line(scores, o.instr_per_frame);
   return 0;
+}
+
+int run_set(const Options& o) {
+  auto clips = prepare_set(o.set);
+  if (!clips) {
+    std::fprintf(stderr, "tracking bench: %.*s\n",
+                 static_cast<int>(clips.status().message().size()),
+                 clips.status().message().data());
+    return 1;
+  }
+  std::vector<SetClip> chosen;
+  for (const SetClip& c : clips.value()) {
+    if (o.only.empty() || ("," + o.only + ",").find("," + c.name + ",") != std::string::npos)
+      chosen.push_back(c);
+  }
+  return run_clips(chosen, "set " + o.set, o);
+}
+
+// One clip directory as stridecam-synth writes it (a further tuning draw):
+// its name is the directory's, its trial, encoding, scene and body unknown.
+int run_clip_dir(const Options& o) {
+  if (!std::filesystem::is_directory(o.clip)) {
+    std::fprintf(stderr, "tracking bench: --clip %s is not a directory\n", o.clip.c_str());
+    return 1;
+  }
+  const std::string name = o.clip.lexically_normal().filename().string().empty()
+                               ? o.clip.lexically_normal().parent_path().filename().string()
+                               : o.clip.lexically_normal().filename().string();
+  return run_clips({SetClip{name, o.clip, "-", "-", "-", "-"}}, "clip " + name, o);
 }
 #endif
 
@@ -343,6 +362,8 @@ bool parse(int argc, char** argv, Options* o) {
       o->max_frames = std::atoi(v);
     else if (a == "--clips")
       o->clips = v;
+    else if (a == "--clip")
+      o->clip = v;
     else if (a == "--particles")
       o->tracker.particles = std::atoi(v);
     else if (a == "--iterations")
@@ -392,18 +413,27 @@ bool parse(int argc, char** argv, Options* o) {
 int run_tracking_bench(int argc, char** argv) {
   Options o;
   if (!parse(argc, argv, &o)) {
-    std::fprintf(stderr,
-                 "usage: stridecam-bench tracking [--scenario NAME] [--input seg|truth] "
-                 "[--frames N] [--clips DIR] [--particles P] [--iterations I] [--passes L] "
-                 "[--trunk-particles P] [--trunk-iterations I] [--range-search-interval N] "
-                 "[--range-search-particles P] [--range-search-iterations I] "
-                 "[--foot-particles P] [--foot-iterations I] [--fixed-budget] "
-                 "[--prior-px X] [--floor-weight W] [--pelvis-window D] [--calibration-frames N] "
-                 "[--seed S] [--facing auto|right|left] [--instr-per-frame N] "
-                 "[--set dev|tune|holdout]\n");
+    std::fprintf(
+        stderr,
+        "usage: stridecam-bench tracking [--scenario NAME] [--input seg|truth] "
+        "[--frames N] [--clips DIR] [--clip DIR] [--particles P] [--iterations I] [--passes L] "
+        "[--trunk-particles P] [--trunk-iterations I] [--range-search-interval N] "
+        "[--range-search-particles P] [--range-search-iterations I] "
+        "[--foot-particles P] [--foot-iterations I] [--fixed-budget] "
+        "[--prior-px X] [--floor-weight W] [--pelvis-window D] [--calibration-frames N] "
+        "[--seed S] [--facing auto|right|left] [--instr-per-frame N] "
+        "[--set dev|tune|holdout]\n");
     return 2;
   }
 #if !STRIDECAM_TRACKING_BENCH_NO_SYNTH
+  if (!o.clip.empty()) {
+    if (!o.set.empty() || !o.scenario.empty() || o.callgrind) {
+      std::fprintf(stderr,
+                   "tracking bench: --clip goes alone, without --set, --scenario or --callgrind\n");
+      return 2;
+    }
+    return run_clip_dir(o);
+  }
   // Neither a scenario nor a set: the domain's holdout set (issue 22).
   if (o.set.empty() && o.scenario.empty() && !o.callgrind) o.set = "holdout";
   if (!o.set.empty() && !o.callgrind) return run_set(o);
