@@ -314,29 +314,24 @@ void Segmenter::select_runner(const PixelBox& search) {
                        static_cast<float>(std::max(runner.box.width(), runner.box.height())));
   const PixelBox near = runner.box.grown(reach, reach);
   const float min_part = config_.min_part_area_fraction * static_cast<float>(runner.area_px);
-  // A large part also joins where it meets the zone held from earlier
-  // frames, and large parts are bridged to the runner's blob (bridge_part).
-  // One that joins through the zone widens the zone (track_runner_zone
-  // follows core_box_) only once bridged.
+  // A large part beyond the reach also joins where it meets the zone held
+  // from earlier frames, and is bridged to the runner's blob (bridge_part).
+  // It widens the zone (track_runner_zone follows core_box_) only once bridged.
   const bool hold_parts = zone_valid_ && config_.min_held_part_area_fraction > 0.0F;
   const PixelBox held = hold_parts ? runner_zone() : PixelBox{};
   const float min_held_part =
       config_.min_held_part_area_fraction * static_cast<float>(runner.area_px);
-  int large_parts[kMaxBridgedParts];
-  bool held_only[kMaxBridgedParts];
-  int large_count = 0;
+  int held_parts[kMaxBridgedParts];
+  int held_count = 0;
   PixelBox box, core;
   for (int i = 0; i < count; ++i) {
     const auto area = static_cast<float>(blobs[i].area_px);
     const bool part = i == main || (area >= min_part && blobs[i].box.intersects(near));
-    const bool large = !part && hold_parts && area >= min_held_part;
-    const bool held_part = !part && large && blobs[i].box.intersects(held);
-    if (!part && !held_part) continue;
-    if (large && large_count < kMaxBridgedParts) {
-      large_parts[large_count] = i;
-      held_only[large_count++] = held_part;
-    } else if (!part) {
-      continue;
+    if (!part) {
+      if (!hold_parts || area < min_held_part || !blobs[i].box.intersects(held) ||
+          held_count == kMaxBridgedParts)
+        continue;
+      held_parts[held_count++] = i;
     }
     labeller_.select(i);
     box = box.united(blobs[i].box);
@@ -346,15 +341,14 @@ void Segmenter::select_runner(const PixelBox& search) {
   labeller_.paint_selected(silhouette);
   runner_box_ = box;
   core_box_ = core;
-  for (int k = 0; k < large_count; ++k) {
-    if (bridge_part(main, large_parts[k]) && held_only[k])
-      core_box_ = core_box_.united(blobs[large_parts[k]].box);
+  for (int k = 0; k < held_count; ++k) {
+    if (bridge_part(main, held_parts[k])) core_box_ = core_box_.united(blobs[held_parts[k]].box);
   }
 }
 
 // Clothing between trunk and legs that matches the background leaves a gap
 // the silhouette must not keep: the tracker fits a body, and a trunk and legs
-// apart fit none (tune11-14: 1 of 2096 frames tracked). A large part above or
+// apart fit none (tune11-14: 1 of 2096 frames tracked). A held part above or
 // below the runner's blob is joined to it column by column where both have
 // pixels, across a gap of at most max_bridge_fraction of the zone's height,
 // and each row of the bridge is filled from its leftmost to its rightmost

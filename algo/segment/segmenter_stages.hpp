@@ -11,7 +11,7 @@ inline constexpr int kBrightnessGridStep = 4;
 inline constexpr int kBrightnessMinSamples = 64;
 // Outside the search box, colour learns on every this many'th row a frame.
 inline constexpr int kColourLearningStride = 4;
-// At most this many large parts are bridged to the runner's blob (bridge_part).
+// At most this many parts join through the held zone (select_runner, bridge_part).
 inline constexpr int kMaxBridgedParts = 4;
 // Pixels per vector step of the colour kernel (classify_chroma_neon).
 inline constexpr int kColourVectorPx = 8;
