@@ -259,7 +259,8 @@ int usage() {
       stderr,
       "usage: stridecam-bench analysis [--scenario NAME|all] [--seconds S] "
       "[--input tracker|truth] [--joint-noise-px X] [--angle-noise-deg X] [--seed N]\n"
-      "                                [--tracker-seed S] [--set dev|tune|holdout]\n"
+      "                                [--tracker-seed S] [--set dev|tune|holdout | --clip DIR]\n"
+      "  --clip DIR        one rendered clip of a set (stridecam-synth --set tuneN --only ...)\n"
       "  --seed N          the simulated noise's seed (--input truth)\n"
       "  --tracker-seed S  the tracker's random sequence (--input tracker; default %llu)\n",
       static_cast<unsigned long long>(TrackerConfig{}.seed));
@@ -271,6 +272,7 @@ int usage() {
 int run_analysis_bench(int argc, char** argv) {
   BenchOptions o;
   bool scenario_given = false;
+  std::filesystem::path clip;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (i + 1 >= argc) return usage();
@@ -279,6 +281,8 @@ int run_analysis_bench(int argc, char** argv) {
       o.scenario = v, scenario_given = true;
     else if (a == "--set")
       o.set = v;
+    else if (a == "--clip")
+      clip = v;
     else if (a == "--seconds")
       o.seconds = std::atof(v);
     else if (a == "--joint-noise-px")
@@ -295,8 +299,17 @@ int run_analysis_bench(int argc, char** argv) {
     else
       return usage();
   }
-  // Neither a scenario nor a set: the domain's holdout set (issue 22).
-  if (!scenario_given && o.set.empty()) o.set = "holdout";
+  if (!clip.empty() && (scenario_given || !o.set.empty())) {
+    std::fprintf(stderr, "stridecam-bench analysis: --clip goes without --set and --scenario\n");
+    return 2;
+  }
+  if (!clip.empty() && !std::filesystem::is_directory(clip)) {
+    std::fprintf(stderr, "stridecam-bench analysis: --clip %s is not a directory\n",
+                 clip.c_str());
+    return 1;
+  }
+  // Neither a scenario, a set nor a clip: the domain's holdout set (issue 22).
+  if (!scenario_given && o.set.empty() && clip.empty()) o.set = "holdout";
   if (o.tracker_input) {
     std::printf(
         "input: the generator's video through the segmenter and the tracker (real "
@@ -310,7 +323,17 @@ int run_analysis_bench(int argc, char** argv) {
   }
   std::vector<std::string> names;
   std::vector<SetClip> set_clips;
-  if (!o.set.empty()) {
+  std::string title = "set " + o.set;
+  if (!clip.empty()) {
+    // A clip directory as stridecam-synth writes it: named after it, its
+    // trial, encoding, scene and body unknown.
+    const std::filesystem::path dir = clip.lexically_normal();
+    const std::string name = dir.filename().empty() ? dir.parent_path().filename().string()
+                                                    : dir.filename().string();
+    set_clips.push_back(SetClip{name, clip, "-", "-", "-", "-"});
+    names.push_back(name);
+    title = "clip " + name;
+  } else if (!o.set.empty()) {
     auto clips = prepare_set(o.set);
     if (!clips) {
       std::fprintf(stderr, "stridecam-bench analysis: %.*s\n",
@@ -374,7 +397,7 @@ int run_analysis_bench(int argc, char** argv) {
         std::max(worst.stride_len_est_err_pct, r->stride_len_est_err_pct);
   }
   if (!set_clips.empty()) {
-    std::printf("set %s:\n  %-11s %-13s %-11s %-6s %-12s %8s %6s %6s %9s %9s\n", o.set.c_str(),
+    std::printf("%s:\n  %-11s %-13s %-11s %-6s %-12s %8s %6s %6s %9s %9s\n", title.c_str(),
                 "clip", "trial", "encoding", "scene", "body", "mae_ms", "missed", "false",
                 "contact_%", "flight_%");
     std::vector<double> mae;
