@@ -62,6 +62,12 @@ Status Tracker::configure(const TrackerConfig& config) {
                          "particles",
                          kSwarmMaxParticles);
   }
+  if (!(config.generation_window_s >= 0) || config.generation_window_s > 10.0F) {
+    return Status::error(StatusCode::kInvalidArgument,
+                         "tracker: the generation window must be 0 to 10 s");
+  }
+  window_areas_.assign(
+      static_cast<std::size_t>(std::max(1.0F, config.generation_window_s * config.fps)), 0);
   const std::size_t words = BitMaskView::words_for(config.width_px, config.height_px);
   kept_words_.assign(words * static_cast<std::size_t>(config.calibration_frames + 1), 0);
   kept_poses_.assign(static_cast<std::size_t>(config.calibration_frames), BodyPose{});
@@ -111,6 +117,7 @@ void Tracker::reset() {
   facing_evidence_ = {};
   kept_ = 0;
   tracked_since_model_ = 0;
+  window_since_ = -1;
   identity_.reset();
   search_.reseed(config_.seed);
   search_.set_rotation_limit(config_.rotation_limit_deg * kRadPerDeg);
@@ -191,6 +198,7 @@ void Tracker::forget_model() {
   calibrated_ = false;
   kept_ = 0;
   tracked_since_model_ = 0;
+  window_since_ = -1;
   identity_.reset();
 }
 
@@ -386,7 +394,8 @@ bool Tracker::register_frame(std::int64_t index, BodyPose* pose) {
   forget_a_model_facing_the_wrong_way();
   if (!silhouette_plausible()) return false;  // nothing to register
   if (state_ == TrackState::kNoModel) {
-    if (!shaped_like_a_runner() || !generate_model()) return false;
+    if (!shaped_like_a_runner() || !typical_after_generation_window(index) || !generate_model())
+      return false;
     *pose = previous_;
     reference_area_px_ = static_cast<float>(cost_.silhouette_stats().area_px);
     return true;

@@ -128,6 +128,9 @@ class Tracker {
     BodyPose pose;
   };
   bool generate_model();
+  // True on the first silhouette after the generation window whose area is
+  // typical of the window's (tracker_acquire.cpp).
+  bool typical_after_generation_window(std::int64_t index);
   void screen_facings(float stature_px, float scale, ModelCandidate* best);
   void screen_mirrored_facing(Facing given, float stature_px, float given_cost);
   float screen_model(Facing facing, float stature_px, const BodyPose* from, ModelCandidate* best);
@@ -191,6 +194,11 @@ class Tracker {
   std::int64_t tracked_since_model_ = 0;   // tracked frames since generation
   std::vector<std::uint64_t> kept_words_;  // kept silhouettes, then the current one
   std::vector<BodyPose> kept_poses_;
+  // Model generation's window: the silhouettes' areas, then their median.
+  std::int64_t window_since_ = -1;  // < 0: no window open
+  int window_count_ = 0;
+  std::uint32_t window_median_px_ = 0;  // 0 until the window closes
+  std::vector<std::uint32_t> window_areas_;
 };
 
 }  // namespace stridecam

@@ -17,6 +17,9 @@ namespace {
 constexpr float kFacingRecheckMargin = 0.2F;
 // Screenings of each facing behind the --facing check (screen_mirrored_facing).
 constexpr int kFacingEvidenceTries = 3;
+// typical_after_generation_window: a silhouette's area within this fraction
+// of the window's median is typical.
+constexpr float kTypicalAreaTolerance = 0.1F;
 
 }  // namespace
 
@@ -208,6 +211,38 @@ bool Tracker::generate_model() {
   state_ = TrackState::kTracking;
   history_ = 0;
   return true;
+}
+
+// The window opens on the first silhouette shaped like a runner and holds
+// generation_window_s of them; the model is then made from the first later
+// one whose area is within kTypicalAreaTolerance of the window's median, or,
+// after as long again, from the next one. The first silhouettes of a runner
+// half found (legs lost against shorts of the wall's grey) are not typical
+// of her; neither is a rare whole one where the segmenter usually finds a
+// part (tune8-14: a model made from the window's largest fitted 2 % of
+// frames).
+bool Tracker::typical_after_generation_window(std::int64_t index) {
+  const std::uint32_t area = cost_.silhouette_stats().area_px;
+  const auto frames = static_cast<std::int64_t>(config_.generation_window_s * config_.fps);
+  if (frames <= 1) return true;
+  if (window_since_ < 0) {
+    window_since_ = index;
+    window_count_ = 0;
+    window_median_px_ = 0;
+  }
+  if (index - window_since_ < frames) {
+    if (static_cast<std::size_t>(window_count_) < window_areas_.size())
+      window_areas_[static_cast<std::size_t>(window_count_++)] = area;
+    return false;
+  }
+  if (window_median_px_ == 0) {
+    const auto middle = window_areas_.begin() + window_count_ / 2;
+    std::nth_element(window_areas_.begin(), middle, window_areas_.begin() + window_count_);
+    window_median_px_ = *middle;
+  }
+  const float off = std::abs(static_cast<float>(area) - static_cast<float>(window_median_px_));
+  return off <= kTypicalAreaTolerance * static_cast<float>(window_median_px_) ||
+         index - window_since_ >= 2 * frames;
 }
 
 }  // namespace stridecam

@@ -168,6 +168,11 @@ struct TrackerConfig {
   // later frame (and whose area made every real silhouette "implausible").
   float min_generation_height_fraction = 0.2F;
   float min_generation_aspect = 0.8F;
+  // The model is generated from a silhouette typical in area of the first
+  // this many seconds after one appears, not from the first: a runner half
+  // found on the first frame (legs lost against shorts of the wall's grey)
+  // made a model of the trunk alone. 0: from the first.
+  float generation_window_s = 0.25F;
   // A generated model lost this long (seconds) is dropped and generated again.
   float regenerate_after_s = 0.5F;
   // A generated model is dropped too when most silhouettes (a running share

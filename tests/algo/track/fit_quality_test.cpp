@@ -136,6 +136,7 @@ TrackerConfig config(float min_fit) {
   c.height_px = kHeight;
   c.facing = FacingChoice::kRight;
   c.min_fit = min_fit;
+  c.generation_window_s = 0;  // the tests count from the first frame
   return c;
 }
 

@@ -66,6 +66,9 @@ TEST(TrackerOnMotionCapture, LegSegmentsFollowTheMarkers) {
                                 {small_gray.data, w, h, static_cast<int>(small_gray.step)}};
     Result<PoseEstimate> pose = tracker.track(frame);
     ASSERT_TRUE(pose.is_ok());
+    // The model is generated at the end of its window (generation_window_s).
+    if (i - renderer.empty_frames() + 1 < static_cast<int>(config.generation_window_s * config.fps))
+      continue;
     ++running;
     if (!pose->valid || !truth.valid) continue;
     ++tracked;

@@ -86,6 +86,9 @@ TrackerConfig config_for(FacingChoice facing) {
   c.height_px = kHeight;
   c.fps = 120;
   c.facing = facing;
+  // These tests count from the first frame: the model is made on it.
+  // AModelIsMadeFromASilhouetteTypicalOfItsWindow tests the window.
+  c.generation_window_s = 0;
   return c;
 }
 
@@ -458,6 +461,7 @@ TEST(Tracker, AModelMadeOnAHalfFoundRunnerIsMadeAgain) {
   Renderer renderer(truth_model(Facing::kRight));
   Tracker tracker;
   TrackerConfig config = config_for(FacingChoice::kRight);
+  config.generation_window_s = 0;  // made on the first frame, the half one
   ASSERT_TRUE(tracker.configure(config).is_ok());
   // The first frames: only the body down to the hips.
   int top = kHeight, bottom = 0;
@@ -487,6 +491,7 @@ int valid_after_an_intermittent_half_runner(float resize_after_s) {
   Tracker tracker;
   TrackerConfig config = config_for(FacingChoice::kRight);
   config.resize_after_s = resize_after_s;
+  config.generation_window_s = 0;  // made on the first frame, a half one
   if (!tracker.configure(config).is_ok()) return -1;
   const ConstGrayView first = renderer.render(cycle_pose(0.0F, Facing::kRight));
   int top = kHeight, bottom = 0;
@@ -515,6 +520,66 @@ TEST(Tracker, AModelMadeOnAHalfFoundRunnerIsMadeAgainThoughHalfFramesRecur) {
   // 255 whole frames among the last 300.
   EXPECT_GE(with_rule, 230) << "without the rule: " << without;
   EXPECT_LT(without, 100);
+}
+
+// The runner half found on her first frames, then whole: the model is made
+// from the largest silhouette of the generation window, so it has her
+// stature, and she is tracked from the window's end. Made from the first
+// frame (a window of 0), it has the stature of her upper half. Measured:
+// stature 0.986 of the truth, 60 of 60 valid; from the first frame 0.571, 0.
+struct GenerationOutcome {
+  float stature_ratio = 0;  // generated stature / the truth model's
+  int valid = 0;            // over the 60 frames after the window
+};
+
+GenerationOutcome generated_after_half_first_frames(float window_s) {
+  Renderer renderer(truth_model(Facing::kRight));
+  Tracker tracker;
+  TrackerConfig config = config_for(FacingChoice::kRight);
+  config.generation_window_s = window_s;
+  config.resize_after_s = 0;  // the later rules off: only generation is measured
+  config.regenerate_after_s = 0;
+  GenerationOutcome out;
+  if (!tracker.configure(config).is_ok()) return out;
+  int top = kHeight, bottom = 0;
+  const ConstGrayView first = renderer.render(cycle_pose(0.0F, Facing::kRight));
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x)
+      if (first.at(x, y)) top = std::min(top, y), bottom = std::max(bottom, y);
+  const int cut = top + (bottom - top) * 11 / 20;
+  const int window = static_cast<int>(0.25F * config.fps);
+  for (int f = 0; f < window + 60; ++f) {
+    const BodyPose truth = cycle_pose(static_cast<float>(f) * 1.4F / 120.0F, Facing::kRight);
+    const ConstGrayView whole = renderer.render(truth);
+    const std::vector<std::uint8_t> half = cut_below(whole, cut);
+    const ConstGrayView seen = f < 4 ? ConstGrayView{half.data(), kWidth, kHeight, kWidth} : whole;
+    Result<PoseEstimate> r = tracker.track({seen, {}});
+    if (!r.is_ok()) return out;
+    if (f >= window && r->valid) ++out.valid;
+  }
+  out.stature_ratio =
+      tracker.generated_stature_px() / model_stature_px(truth_model(Facing::kRight));
+  return out;
+}
+
+TEST(Tracker, AModelIsMadeFromASilhouetteTypicalOfItsWindow) {
+  const GenerationOutcome windowed = generated_after_half_first_frames(0.25F);
+  const GenerationOutcome first = generated_after_half_first_frames(0.0F);
+  EXPECT_NEAR(windowed.stature_ratio, 1.0F, 0.06F);
+  EXPECT_GE(windowed.valid, 55);
+  EXPECT_LT(first.stature_ratio, 0.8F) << "from the first frame: valid " << first.valid;
+  EXPECT_LT(first.valid, 30);
+}
+
+TEST(Tracker, RefusesAGenerationWindowOutOfRange) {
+  Tracker tracker;
+  TrackerConfig config = config_for(FacingChoice::kRight);
+  config.generation_window_s = -0.1F;
+  EXPECT_EQ(tracker.configure(config).code(), StatusCode::kInvalidArgument);
+  config.generation_window_s = 11.0F;
+  EXPECT_EQ(tracker.configure(config).code(), StatusCode::kInvalidArgument);
+  config.generation_window_s = 0.25F;
+  EXPECT_TRUE(tracker.configure(config).is_ok());
 }
 
 }  // namespace
