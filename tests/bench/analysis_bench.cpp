@@ -304,8 +304,7 @@ int run_analysis_bench(int argc, char** argv) {
     return 2;
   }
   if (!clip.empty() && !std::filesystem::is_directory(clip)) {
-    std::fprintf(stderr, "stridecam-bench analysis: --clip %s is not a directory\n",
-                 clip.c_str());
+    std::fprintf(stderr, "stridecam-bench analysis: --clip %s is not a directory\n", clip.c_str());
     return 1;
   }
   // Neither a scenario, a set nor a clip: the domain's holdout set (issue 22).
@@ -328,8 +327,8 @@ int run_analysis_bench(int argc, char** argv) {
     // A clip directory as stridecam-synth writes it: named after it, its
     // trial, encoding, scene and body unknown.
     const std::filesystem::path dir = clip.lexically_normal();
-    const std::string name = dir.filename().empty() ? dir.parent_path().filename().string()
-                                                    : dir.filename().string();
+    const std::string name =
+        dir.filename().empty() ? dir.parent_path().filename().string() : dir.filename().string();
     set_clips.push_back(SetClip{name, clip, "-", "-", "-", "-"});
     names.push_back(name);
     title = "clip " + name;
@@ -397,9 +396,9 @@ int run_analysis_bench(int argc, char** argv) {
         std::max(worst.stride_len_est_err_pct, r->stride_len_est_err_pct);
   }
   if (!set_clips.empty()) {
-    std::printf("%s:\n  %-11s %-13s %-11s %-6s %-12s %8s %6s %6s %9s %9s\n", title.c_str(),
-                "clip", "trial", "encoding", "scene", "body", "mae_ms", "missed", "false",
-                "contact_%", "flight_%");
+    std::printf("%s:\n  %-11s %-13s %-11s %-6s %-12s %8s %6s %6s %9s %9s\n", title.c_str(), "clip",
+                "trial", "encoding", "scene", "body", "mae_ms", "missed", "false", "contact_%",
+                "flight_%");
     std::vector<double> mae;
     for (std::size_t i = 0; i < results.size(); ++i) {
       const SetClip& c = set_clips[i];

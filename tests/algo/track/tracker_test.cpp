@@ -522,11 +522,12 @@ TEST(Tracker, AModelMadeOnAHalfFoundRunnerIsMadeAgainThoughHalfFramesRecur) {
   EXPECT_LT(without, 100);
 }
 
-// The runner half found on her first frames, then whole: the model is made
-// from the largest silhouette of the generation window, so it has her
-// stature, and she is tracked from the window's end. Made from the first
-// frame (a window of 0), it has the stature of her upper half. Measured:
-// stature 0.986 of the truth, 60 of 60 valid; from the first frame 0.571, 0.
+// The runner half found on her first four frames, then whole: the model is
+// made from a silhouette typical in area of the generation window (26 of its
+// 30 are whole), so it has her stature, and she is tracked from the window's
+// end. Made from the first frame (a window of 0), it has the stature of her
+// upper half. Measured: stature 1.004 of the truth, 60 of 60 valid; from the
+// first frame 0.571, 0.
 struct GenerationOutcome {
   float stature_ratio = 0;  // generated stature / the truth model's
   int valid = 0;            // over the 60 frames after the window
@@ -569,6 +570,35 @@ TEST(Tracker, AModelIsMadeFromASilhouetteTypicalOfItsWindow) {
   EXPECT_GE(windowed.valid, 55);
   EXPECT_LT(first.stature_ratio, 0.8F) << "from the first frame: valid " << first.valid;
   EXPECT_LT(first.valid, 30);
+}
+
+// A silhouette that keeps growing (the segmenter finding more of the runner
+// frame by frame) is never typical of the window: the model is made all the
+// same, one window after it closed, not never.
+TEST(Tracker, AModelIsMadeOneWindowLateWhenNoSilhouetteIsTypical) {
+  Renderer renderer(truth_model(Facing::kRight));
+  Tracker tracker;
+  TrackerConfig config = config_for(FacingChoice::kRight);
+  config.generation_window_s = 0.25F;
+  config.resize_after_s = 0;
+  config.regenerate_after_s = 0;
+  ASSERT_TRUE(tracker.configure(config).is_ok());
+  const int window = static_cast<int>(config.generation_window_s * config.fps);
+  const ConstGrayView whole = renderer.render(cycle_pose(0.0F, Facing::kRight));
+  int top = kHeight, bottom = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x)
+      if (whole.at(x, y)) top = std::min(top, y), bottom = std::max(bottom, y);
+  int made_at = -1;
+  for (int f = 0; f < 3 * window && made_at < 0; ++f) {
+    // From 45 % of her height down to all of it over two windows.
+    const int cut =
+        top + (bottom - top + 1) * (45 + 55 * std::min(f, 2 * window) / (2 * window)) / 100;
+    const std::vector<std::uint8_t> part = cut_below(whole, cut);
+    ASSERT_TRUE(tracker.track({{part.data(), kWidth, kHeight, kWidth}, {}}).is_ok());
+    if (tracker.has_model()) made_at = f;
+  }
+  EXPECT_EQ(made_at, 2 * window);
 }
 
 TEST(Tracker, RefusesAGenerationWindowOutOfRange) {
