@@ -22,7 +22,7 @@ namespace stridecam {
 struct TrackingSetup {
   double fps = 0;
   FacingChoice facing = FacingChoice::kAuto;
-  float subject_height_m = 0;  // 0: not given (the first silhouette's height sets the scale)
+  float subject_height_m = 0;  // 0: not given (the generation silhouette's height sets the scale)
   int learning_frames = 0;     // 0: the segmenter's default learning time
   std::uint64_t tracker_seed = TrackerConfig{}.seed;  // the particle swarm's random sequence
 };

@@ -10,8 +10,9 @@
 //   }
 //   tracker.model();  // the model used (generated or given), for saving
 //
-// Without a given model, the first trackable silhouette generates one
-// (proportional_body_model fitted in scale, facing and pose); a silhouette
+// Without a given model, one is generated from a silhouette typical of the
+// runner's first 0.25 s (TrackerConfig::generation_window_s;
+// proportional_body_model fitted in scale, facing and pose); a silhouette
 // that does not fit (runner gone, a second person) makes the frame invalid
 // and tracking re-acquires by itself. track() never allocates.
 #pragma once

@@ -26,7 +26,7 @@ struct TrackerConfig {
   float fps = 120.0F;
   FacingChoice facing = FacingChoice::kAuto;
   // Stature for the generated model: both known gives it in pixels; else the
-  // first silhouette's height does.
+  // height of the silhouette it is generated from does.
   float subject_height_m = 0.0F;
   float pixels_per_metre = 0.0F;  // at the processing resolution
 
