@@ -324,14 +324,9 @@ int run_analysis_bench(int argc, char** argv) {
   std::vector<SetClip> set_clips;
   std::string title = "set " + o.set;
   if (!clip.empty()) {
-    // A clip directory as stridecam-synth writes it: named after it, its
-    // trial, encoding, scene and body unknown.
-    const std::filesystem::path dir = clip.lexically_normal();
-    const std::string name =
-        dir.filename().empty() ? dir.parent_path().filename().string() : dir.filename().string();
-    set_clips.push_back(SetClip{name, clip, "-", "-", "-", "-"});
-    names.push_back(name);
-    title = "clip " + name;
+    set_clips.push_back(clip_of_directory(clip));
+    names.push_back(set_clips.back().name);
+    title = "clip " + set_clips.back().name;
   } else if (!o.set.empty()) {
     auto clips = prepare_set(o.set);
     if (!clips) {

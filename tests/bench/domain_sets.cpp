@@ -40,6 +40,13 @@ Status lock_set_cache(const std::filesystem::path& root) {
 
 }  // namespace
 
+SetClip clip_of_directory(const std::filesystem::path& dir) {
+  const std::filesystem::path normal = dir.lexically_normal();
+  const std::string name = normal.filename().empty() ? normal.parent_path().filename().string()
+                                                     : normal.filename().string();
+  return SetClip{name, dir, "-", "-", "-", "-"};
+}
+
 Result<std::vector<SetClip>> prepare_set(std::string_view set) {
   auto clips = synth::domain_set(set);
   if (!clips) return clips.status();

@@ -22,6 +22,11 @@ struct SetClip {
 // Renders what is missing; prints to stderr what it rendered and how long it took.
 Result<std::vector<SetClip>> prepare_set(std::string_view set);
 
+// One clip directory as stridecam-synth writes it (a further tuning draw,
+// `--clip DIR`): named after the directory, its trial, encoding, scene and
+// body unknown ("-").
+SetClip clip_of_directory(const std::filesystem::path& dir);
+
 // The clip's video.y4m and masks.y4m while a benchmark reads it (a set is
 // cached packed: tests/synth/domain.hpp), then removed again.
 class UnpackedClip {

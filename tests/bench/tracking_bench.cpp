@@ -314,17 +314,13 @@ int run_set(const Options& o) {
   return run_clips(chosen, "set " + o.set, o);
 }
 
-// One clip directory as stridecam-synth writes it (a further tuning draw):
-// its name is the directory's, its trial, encoding, scene and body unknown.
 int run_clip_dir(const Options& o) {
   if (!std::filesystem::is_directory(o.clip)) {
     std::fprintf(stderr, "tracking bench: --clip %s is not a directory\n", o.clip.c_str());
     return 1;
   }
-  const std::string name = o.clip.lexically_normal().filename().string().empty()
-                               ? o.clip.lexically_normal().parent_path().filename().string()
-                               : o.clip.lexically_normal().filename().string();
-  return run_clips({SetClip{name, o.clip, "-", "-", "-", "-"}}, "clip " + name, o);
+  const SetClip clip = clip_of_directory(o.clip);
+  return run_clips({clip}, "clip " + clip.name, o);
 }
 #endif
 
