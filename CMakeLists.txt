@@ -39,8 +39,11 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_options(stridecam_build_flags INTERFACE -march=x86-64-v2)
 endif()
 if(STRIDECAM_SANITIZE)
+  # -O1: ASan's own advice for usable speed (a Debug build at -O0 tracked ~5 frames/s);
+  # assertions stay on, the build type is still Debug.
   target_compile_options(stridecam_build_flags INTERFACE -fsanitize=address,undefined
-                                                         -fno-sanitize-recover=all -fno-omit-frame-pointer)
+                                                         -fno-sanitize-recover=all -fno-omit-frame-pointer
+                                                         -O1)
   target_link_options(stridecam_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
 target_compile_definitions(stridecam_build_flags INTERFACE

@@ -41,7 +41,7 @@ if(CMAKE_CROSSCOMPILING_EMULATOR)
   target_compile_definitions(device_soak_test PRIVATE STRIDECAM_UNDER_EMULATOR=1)
   target_compile_definitions(device_tracking_e2e_test PRIVATE STRIDECAM_UNDER_EMULATOR=1)
 endif()
-if(STRIDECAM_SANITIZE)  # a Debug build with ASan tracks ~5 frames/s
+if(STRIDECAM_SANITIZE)  # paced for a sanitizer build's speed
   target_compile_definitions(device_tracking_e2e_test PRIVATE STRIDECAM_SANITIZER_BUILD=1)
 endif()
 stridecam_add_test(NAME gait_records_test SOURCES gait_records_test.cpp

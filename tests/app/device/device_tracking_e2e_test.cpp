@@ -45,10 +45,8 @@ using namespace stridecam::device::testing;
 using Clock = std::chrono::steady_clock;
 constexpr std::int64_t kMs = 1'000'000;
 
-#if defined(STRIDECAM_SANITIZER_BUILD)
-constexpr double kPace = 0.06;  // the clip's 60 fps as 3.6 fps: -O0 + ASan tracks ~5
-#elif defined(STRIDECAM_UNDER_EMULATOR)
-constexpr double kPace = 0.25;
+#if defined(STRIDECAM_SANITIZER_BUILD) || defined(STRIDECAM_UNDER_EMULATOR)
+constexpr double kPace = 0.25;  // the clip at 15 fps: ASan at -O1 tracks ~100 frames/s
 #else
 constexpr double kPace = 1.0;
 #endif
@@ -283,8 +281,8 @@ TEST(DeviceTracking, PressLearnTrackPressStreamsAndStoresTheStrides) {
 
 TEST(DeviceTracking, LiveTrackingAllocatesNothingOver1200Frames) {
 #if defined(STRIDECAM_SANITIZER_BUILD)
-  // ASan owns malloc (the guard counts operator new only) and tracks ~5
-  // frames/s: the host and arm64 builds measure this.
+  // ASan owns malloc (the guard counts operator new only): the host and
+  // arm64 builds measure this.
   GTEST_SKIP() << "allocation counting is measured by the non-sanitizer builds";
 #endif
   ASSERT_TRUE(clip().status.is_ok()) << clip().status.message();
