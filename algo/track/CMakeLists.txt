@@ -3,6 +3,7 @@ add_library(stridecam_track STATIC
   body_pose.cpp
   contract_angles.cpp
   leg_identity.cpp
+  leg_labelling.cpp
   polygon_raster.cpp
   fit_quality.cpp
   pose_cost.cpp

@@ -58,6 +58,7 @@ Status LegIdentityResolver::configure(int width_px, int height_px, float fps, fl
 
 void LegIdentityResolver::reset() {
   evidence_ = 0;
+  last_vote_ = 0;
   decided_ = false;
   near_chain_ = 0;
 }
@@ -136,6 +137,7 @@ bool LegIdentityResolver::legs_together(const BodyPose& pose) {
 OcclusionScore LegIdentityResolver::observe(PoseCost& cost, const BodyPose& pose,
                                             ConstGrayView luma) {
   OcclusionScore score;
+  last_vote_ = 0;
   if (luma.empty() || !luma.same_size(width_, height_)) return score;
   if (legs_together(pose)) evidence_ = std::clamp(evidence_, -kTogetherEvidence, kTogetherEvidence);
   RowRange drawn[2];
@@ -166,7 +168,8 @@ OcclusionScore LegIdentityResolver::observe(PoseCost& cost, const BodyPose& pose
     const float edges = edges_seen ? (a - b) / (a + b + 4.0F) : 0.0F;
     // A leaky sum: old evidence fades, so if the optimiser ever exchanges
     // the two chains, the evidence after it turns the decision over.
-    evidence_ = retention_ * evidence_ + edges + shading_weight_ * score.shading;
+    last_vote_ = edges + shading_weight_ * score.shading;
+    evidence_ = retention_ * evidence_ + last_vote_;
     if (evidence_ >= kDecisionEvidence) {
       decided_ = true;
       near_chain_ = 0;

@@ -57,6 +57,9 @@ class LegIdentityResolver {
   // Until decided(), chain 0 (the model's right leg) is taken as the near leg.
   int near_chain() const { return near_chain_; }
   float evidence() const { return evidence_; }
+  // The last observed frame's own vote (edges plus weighted shading; > 0:
+  // chain 0 is the near leg, 0: no evidence that frame).
+  float last_vote() const { return last_vote_; }
 
   static bool legs_together(const BodyPose& pose);
 
@@ -79,6 +82,7 @@ class LegIdentityResolver {
   RowRange rows_;
   float retention_ = 0.97F;  // per frame with a crossing
   float evidence_ = 0;
+  float last_vote_ = 0;
   bool decided_ = false;
   int near_chain_ = 0;
 };

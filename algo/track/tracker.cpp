@@ -363,9 +363,21 @@ PoseEstimate Tracker::make_estimate(const BodyPose& pose, bool valid, float mism
   const Facing facing = cost_.model().facing;
   e.right_is_model_right = (identity_.near_chain() == 0) == (facing == Facing::kRight);
   e.sides_decided = identity_.decided();
+  e.near_chain = identity_.near_chain();
+  e.side_vote = identity_.last_vote();
   e.angles = contract_segment_angles(e.landmarks, facing, e.right_is_model_right);
   e.joints = joint_angles_from(e.angles);
   return e;
+}
+
+LegLabelFrame leg_label_frame_of(const PoseEstimate& e) {
+  LegLabelFrame f;
+  f.tracked = e.state == TrackState::kTracking;
+  f.posed = e.valid;
+  for (int c = 0; c < 2; ++c)
+    f.thigh_rad[c] = e.pose.rotation_rad[index_of(kLegChain[c][0])];
+  f.vote = e.side_vote;
+  return f;
 }
 
 bool Tracker::within_range_of_motion(const BodyPose& pose) const {

@@ -29,6 +29,7 @@
 #include "algo/track/belt_direction.hpp"
 #include "algo/track/body_pose.hpp"
 #include "algo/track/leg_identity.hpp"
+#include "algo/track/leg_labelling.hpp"
 #include "algo/track/pose_cost.hpp"
 #include "algo/track/pose_search.hpp"
 #include "algo/track/tracker_config.hpp"
@@ -53,7 +54,9 @@ struct PoseEstimate {
   std::array<Point2f, kLandmarkCount> landmarks{};  // posed, model's labels, pixels
   bool right_is_model_right = true;                 // anatomical right = the model's right chain
   bool sides_decided = false;                       // near leg known from occlusion evidence yet
-  float mismatch_fraction = 1.0F;                   // mismatched pixels / silhouette area
+  int near_chain = 0;              // the chain (0: model's right) taken as the near leg this frame
+  float side_vote = 0;             // this frame's own evidence, > 0: chain 0 is near (0: none seen)
+  float mismatch_fraction = 1.0F;  // mismatched pixels / silhouette area
   // The frame's fit quality in [0, 1] (fit_quality.hpp) when registered,
   // else 0. A frame registered with a fit below TrackerConfig::min_fit is
   // not valid (its angles are not output) but still tracked from.
@@ -65,6 +68,9 @@ struct PoseEstimate {
 // With a facing given (not kAuto), model generation also screens the mirrored
 // facing, for evidence only: the given one is used either way, and the
 // random sequence is rewound so tracking is what it would be without it.
+// What the whole-clip leg labelling (label_near_chains) needs of a frame.
+LegLabelFrame leg_label_frame_of(const PoseEstimate& e);
+
 struct FacingEvidence {
   bool screened = false;  // a facing was given and its mirror screened
   Facing given = Facing::kRight;

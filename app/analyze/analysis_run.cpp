@@ -200,6 +200,7 @@ Result<std::vector<TrackedFrame>> track_every_frame(const AnalyzeOptions& option
                          "the video ends before the empty background was learned (%lld frames)",
                          static_cast<long long>(tracked.size()));
   }
+  STRIDECAM_RETURN_IF_ERROR(tracking.finish(tracked));
   return tracked;
 }
 

@@ -62,21 +62,23 @@ Status FrameTracking::process(ConstYuvView frame, std::vector<TrackedFrame>& out
   }
   out.emplace_back();
   const PoseEstimate* pose = step->pose;
-  if (pose == nullptr) return Status::ok();
-  out.back() = tracked_from(*pose, stages_.scale());
-  if (!step->sides_decided) {
-    if (provisional_right_is_model_right_.empty()) provisional_begin_ = out.size() - 1;
-    provisional_right_is_model_right_.resize(out.size() - provisional_begin_);
-    provisional_right_is_model_right_.back() = pose->right_is_model_right;
-    return Status::ok();
+  leg_frames_.push_back(pose != nullptr ? leg_label_frame_of(*pose) : LegLabelFrame{});
+  live_near_chain_.push_back(pose != nullptr ? static_cast<std::uint8_t>(pose->near_chain) : 0);
+  if (pose != nullptr) out.back() = tracked_from(*pose, stages_.scale());
+  return Status::ok();
+}
+
+Status FrameTracking::finish(std::vector<TrackedFrame>& out) {
+  if (out.size() != leg_frames_.size()) {
+    return Status::error(StatusCode::kInternal,
+                         "leg labelling: %zu frames tracked but %zu given to relabel",
+                         leg_frames_.size(), out.size());
   }
-  // The near leg is known now: relabel what was output on a guess (once).
-  for (std::size_t i = 0; i < provisional_right_is_model_right_.size(); ++i) {
-    TrackedFrame& t = out[provisional_begin_ + i];
-    if (t.valid && provisional_right_is_model_right_[i] != pose->right_is_model_right)
-      swap_sides(t);
+  std::vector<std::uint8_t> near(out.size());
+  STRIDECAM_RETURN_IF_ERROR(label_near_chains(leg_frames_, LegLabellingConfig{}, near));
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (out[i].valid && near[i] != live_near_chain_[i]) swap_sides(out[i]);
   }
-  provisional_right_is_model_right_.clear();
   return Status::ok();
 }
 

@@ -1,6 +1,8 @@
 // The per-frame half of the offline pipeline: segmentation then registration,
 // turned into TrackedFrames with anatomical sides and input-resolution pixels.
-// Frames tracked before the near leg is known are relabelled once it is.
+// Once every frame is in, finish() labels the legs over the whole clip
+// (label_near_chains): the tracker's own labels are the live ones, decided
+// frame by frame.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +13,7 @@
 #include "algo/core/status.hpp"
 #include "algo/gait/tracked_frame.hpp"
 #include "algo/pipeline/tracking_stages.hpp"
+#include "algo/track/leg_labelling.hpp"
 #include "algo/track/tracker_config.hpp"
 #include "app/analyze/analyze_options.hpp"
 
@@ -28,6 +31,9 @@ class FrameTracking {
   Status set_background_from_samples();
   // Appends one TrackedFrame for `frame` to `out` (invalid when untracked).
   Status process(ConstYuvView frame, std::vector<TrackedFrame>& out);
+  // After the last frame: relabels `out` (every frame process() appended)
+  // with the legs as the whole clip decides them.
+  Status finish(std::vector<TrackedFrame>& out);
 
   bool learned_background() const;
   // The model used, in the documented text format (empty before one exists).
@@ -45,8 +51,8 @@ class FrameTracking {
   TrackingStages stages_;
   double fps_ = 0;
   bool fps_given_ = false;
-  std::size_t provisional_begin_ = 0;  // first frame labelled before the sides were known
-  std::vector<bool> provisional_right_is_model_right_;
+  std::vector<LegLabelFrame> leg_frames_;      // one per frame appended to `out`
+  std::vector<std::uint8_t> live_near_chain_;  // the tracker's label of each
 };
 
 }  // namespace stridecam

@@ -18,6 +18,7 @@ Result<TrackedClip> track_clip(const std::filesystem::path& dir, double fps, int
   ConstYuvView frame;
   while (tracking::next_frame(*video.value(), &frame))
     STRIDECAM_RETURN_IF_ERROR(tracking.process(frame, out.frames));
+  STRIDECAM_RETURN_IF_ERROR(tracking.finish(out.frames));
   out.facing = tracking.facing();
   return out;
 }

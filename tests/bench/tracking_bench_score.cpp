@@ -13,40 +13,13 @@
 
 namespace stridecam::bench::tracking {
 
-namespace {
-
-void fill_row(const SegmentAngles& a, AngleRow* row) {
-  const JointAngles j = joint_angles_from(a);
-  const float v[kColumns] = {a.trunk_deg,         a.pelvis_deg,        a.thigh_deg[kRight],
-                             a.thigh_deg[kLeft],  a.shank_deg[kRight], a.shank_deg[kLeft],
-                             a.foot_deg[kRight],  a.foot_deg[kLeft],   j.hip_deg[kRight],
-                             j.hip_deg[kLeft],    j.knee_deg[kRight],  j.knee_deg[kLeft],
-                             j.ankle_deg[kRight], j.ankle_deg[kLeft]};
-  std::copy(v, v + kColumns, row->value);
-}
-
-}  // namespace
-
 void ScoreInput::add(const AngleRow& t, const PoseEstimate& e) {
   truth.push_back(t);
   fit.push_back(e.valid ? e.fit : 0.0F);
+  leg_frames.push_back(leg_label_frame_of(e));
+  live_near_chain.push_back(static_cast<std::uint8_t>(e.near_chain));
   AngleRow row;
   row.valid = e.valid;
-  if (e.valid && !e.sides_decided) {
-    undecided.push_back(estimate.size());
-    undecided_mapping.push_back(e.right_is_model_right);
-    undecided_angles.push_back(e.angles);
-  }
-  if (e.valid && e.sides_decided && !undecided.empty()) {
-    for (std::size_t k = 0; k < undecided.size(); ++k) {
-      const SegmentAngles& a = undecided_angles[k];
-      fill_row(undecided_mapping[k] == e.right_is_model_right ? a : with_sides_swapped(a),
-               &estimate[undecided[k]]);
-    }
-    undecided.clear();
-    undecided_mapping.clear();
-    undecided_angles.clear();
-  }
   if (e.valid) {
     const SegmentAngles& a = e.angles;
     const float v[kColumns] = {a.trunk_deg,
@@ -66,6 +39,18 @@ void ScoreInput::add(const AngleRow& t, const PoseEstimate& e) {
     std::copy(v, v + kColumns, row.value);
   }
   estimate.push_back(row);
+}
+
+Status ScoreInput::label_legs_over_the_clip() {
+  std::vector<std::uint8_t> near(leg_frames.size());
+  STRIDECAM_RETURN_IF_ERROR(label_near_chains(leg_frames, LegLabellingConfig{}, near));
+  for (std::size_t f = 0; f < near.size(); ++f) {
+    if (!estimate[f].valid || near[f] == live_near_chain[f]) continue;
+    for (int c = 2; c < kColumns; c += 2)  // each right column beside its left one
+      std::swap(estimate[f].value[c], estimate[f].value[c + 1]);
+    live_near_chain[f] = near[f];
+  }
+  return Status::ok();
 }
 
 namespace {
@@ -132,7 +117,12 @@ void score_smoothed(const ScoreInput& in, std::size_t first, ScenarioScore* s) {
 
 }  // namespace
 
-void score_scenario(const ScoreInput& in, ScenarioScore* s) {
+void score_scenario(const ScoreInput& tracked, ScenarioScore* s) {
+  ScoreInput in = tracked;
+  if (const Status labelled = in.label_legs_over_the_clip(); !labelled) {
+    std::fprintf(stderr, "tracking bench: %.*s\n", static_cast<int>(labelled.message().size()),
+                 labelled.message().data());
+  }
   s->facing_truth_right = in.facing_right_truth;
   // STRIDECAM_BENCH_DUMP=PREFIX writes truth and estimate side by side, and
   // the estimate's fit last, for plots, to PREFIX-<clip>.csv.

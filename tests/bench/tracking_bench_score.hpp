@@ -21,12 +21,13 @@ struct ScoreInput {
   std::vector<AngleRow> truth;
   std::vector<AngleRow> estimate;
   std::vector<float> fit;  // per frame, the estimate's fit quality (0 when invalid)
-  // Offline, frames tracked before the near leg was known are re-labelled
-  // once it is (what `stridecam analyze` does before writing angles.csv).
-  std::vector<std::size_t> undecided;   // valid frames output before sides_decided
-  std::vector<bool> undecided_mapping;  // their right_is_model_right
-  std::vector<SegmentAngles> undecided_angles;
+  // Offline, the legs are labelled over the whole clip (label_near_chains),
+  // as `stridecam analyze` labels them before writing angles.csv.
+  std::vector<LegLabelFrame> leg_frames;
+  std::vector<std::uint8_t> live_near_chain;  // the tracker's own label, frame by frame
   void add(const AngleRow& t, const PoseEstimate& e);
+  // The estimate's legs relabelled as the whole clip decides (scoring does it).
+  Status label_legs_over_the_clip();
 };
 
 struct ColumnScore {

@@ -3,6 +3,7 @@ stridecam_add_test(NAME track_kernels_test
                            swarm_optimizer_test.cpp contract_angles_test.cpp
                            leg_identity_test.cpp
                    LIBS stridecam_track)
+stridecam_add_test(NAME leg_labelling_test SOURCES leg_labelling_test.cpp LIBS stridecam_track)
 stridecam_add_test(NAME belt_direction_test SOURCES belt_direction_test.cpp LIBS stridecam_track)
 stridecam_add_test(NAME ankle_slack_test SOURCES ankle_slack_test.cpp LIBS stridecam_track)
 stridecam_add_test(NAME joint_bounds_test SOURCES joint_bounds_test.cpp tracker_bounds_test.cpp

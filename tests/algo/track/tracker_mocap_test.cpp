@@ -3,13 +3,17 @@
 // exact silhouettes (segmentation is scored on its own), and the tracked
 // segment angles are compared with the markers' angles frame by frame. A body
 // model whose shape does not fit a shod runner (the foot tilting to reach the
-// sole, ~10 degrees of bias) or a search that loses a leg fails here.
+// sole, ~10 degrees of bias), a search that loses a leg, or legs labelled
+// wrongly over the clip (label_near_chains) fail here.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "algo/track/contract_angles.hpp"
+#include "algo/track/leg_labelling.hpp"
 #include "algo/track/tracker.hpp"
 #include "tests/support/pearson.hpp"
 #include "tests/synth/clip_renderer.hpp"
@@ -55,6 +59,11 @@ TEST(TrackerOnMotionCapture, LegSegmentsFollowTheMarkers) {
   Pairs pairs[kLegColumns];
   cv::Mat gray, small_gray, small_mask;
   int tracked = 0, running = 0;
+  // Every frame's estimate and truth, for the legs labelled over the whole
+  // clip afterwards (as `stridecam analyze` labels them): the frames before
+  // the live labels were decided count too.
+  std::vector<PoseEstimate> estimates;
+  std::vector<synth::FrameTruth> truths;
   for (int i = renderer.empty_frames(); i < renderer.frame_count(); ++i) {
     synth::FrameTruth truth;
     renderer.render(i, &truth);
@@ -66,24 +75,60 @@ TEST(TrackerOnMotionCapture, LegSegmentsFollowTheMarkers) {
                                 {small_gray.data, w, h, static_cast<int>(small_gray.step)}};
     Result<PoseEstimate> pose = tracker.track(frame);
     ASSERT_TRUE(pose.is_ok());
+    estimates.push_back(*pose);
+    truths.push_back(truth);
+  }
+  // The optimiser exchanging the chains where the legs cross, and the live
+  // labels not following: from the first crossing after mid-clip, every
+  // estimate as if its chains were on each other's legs. The labelling must
+  // find that from the clip's own evidence.
+  std::size_t exchanged_from = estimates.size() / 2;
+  const auto thigh_gap = [&](std::size_t k) {
+    const BodyPose& p = estimates[k].pose;
+    return p.rotation_rad[index_of(kLegChain[0][0])] - p.rotation_rad[index_of(kLegChain[1][0])];
+  };
+  while (exchanged_from + 1 < estimates.size() &&
+         !(estimates[exchanged_from].valid && estimates[exchanged_from + 1].valid &&
+           thigh_gap(exchanged_from) * thigh_gap(exchanged_from + 1) <= 0.0F))
+    ++exchanged_from;
+  ++exchanged_from;
+  for (std::size_t k = exchanged_from; k < estimates.size(); ++k) {
+    PoseEstimate& e = estimates[k];
+    e.pose = with_legs_swapped(e.pose);
+    e.side_vote = -e.side_vote;
+    if (e.valid) e.angles = with_sides_swapped(e.angles);
+  }
+  std::vector<LegLabelFrame> leg_frames;
+  for (const PoseEstimate& e : estimates)
+    leg_frames.push_back(leg_label_frame_of(e));
+  std::vector<std::uint8_t> near(estimates.size());
+  ASSERT_TRUE(label_near_chains(leg_frames, {}, near).is_ok());
+  int relabelled = 0;
+  for (std::size_t k = 0; k < estimates.size(); ++k) {
+    PoseEstimate& pose = estimates[k];
+    const synth::FrameTruth& truth = truths[k];
     // The model is generated at the end of its window (generation_window_s).
-    if (i - renderer.empty_frames() + 1 < static_cast<int>(config.generation_window_s * config.fps))
+    if (static_cast<int>(k) + 1 < static_cast<int>(config.generation_window_s * config.fps))
       continue;
     ++running;
-    if (!pose->valid || !truth.valid) continue;
+    if (!pose.valid || !truth.valid) continue;
     ++tracked;
-    // Before the near leg is known the sides are a guess, which the offline
-    // analysis relabels afterwards; the live stream marks them invalid.
-    if (!pose->sides_decided) continue;
+    if (near[k] != pose.near_chain) {
+      pose.angles = with_sides_swapped(pose.angles);
+      ++relabelled;
+    }
     const float* angles[kLegColumns] = {
-        &pose->angles.thigh_deg[kRight], &pose->angles.thigh_deg[kLeft],
-        &pose->angles.shank_deg[kRight], &pose->angles.shank_deg[kLeft],
-        &pose->angles.foot_deg[kRight],  &pose->angles.foot_deg[kLeft]};
+        &pose.angles.thigh_deg[kRight], &pose.angles.thigh_deg[kLeft],
+        &pose.angles.shank_deg[kRight], &pose.angles.shank_deg[kLeft],
+        &pose.angles.foot_deg[kRight],  &pose.angles.foot_deg[kLeft]};
     for (int c = 0; c < kLegColumns; ++c) {
       pairs[c].tracked.push_back(*angles[c]);
       pairs[c].truth.push_back(truth.angles[static_cast<std::size_t>(kFirstLegColumn + c)]);
     }
   }
+  std::printf("%d of %d tracked frames relabelled; chains exchanged from frame %zu of %zu\n",
+              relabelled, tracked, exchanged_from, estimates.size());
+  EXPECT_LT(exchanged_from, estimates.size() * 3 / 4);
   EXPECT_GE(tracked, running * 99 / 100) << "valid frames once the runner is in view";
   const char* names[kLegColumns] = {"r_thigh", "l_thigh", "r_shank", "l_shank", "r_foot", "l_foot"};
   for (int c = 0; c < kLegColumns; ++c) {
