@@ -61,23 +61,6 @@ std::vector<Stretch> stretches_of(std::span<const LegLabelFrame> frames,
   return out;
 }
 
-// Where inside the frames between two stretches the label changes: at the
-// tracked frame whose thighs are closest (an untracked or unposed one counts
-// as closest).
-std::size_t change_frame(std::span<const LegLabelFrame> frames, std::size_t from, std::size_t to) {
-  std::size_t best = from;
-  float best_gap = INFINITY;
-  for (std::size_t i = from; i < to; ++i) {
-    if (!frames[i].tracked) continue;
-    const float g = thigh_gap(frames[i]);
-    if (g < best_gap) {
-      best_gap = g;
-      best = i;
-    }
-  }
-  return best;
-}
-
 }  // namespace
 
 Status label_near_chains(std::span<const LegLabelFrame> frames, const LegLabellingConfig& config,
@@ -124,12 +107,14 @@ Status label_near_chains(std::span<const LegLabelFrame> frames, const LegLabelli
   for (std::size_t k = s.size() - 1; k > 0; --k)
     chosen[k - 1] = came_from[k][chosen[k]];
 
+  // A crossing's frames keep the label before it: the chains meet (both on
+  // one leg) before the legs cross and part after, so an exchange shows
+  // where the next stretch begins.
   for (std::size_t k = 0; k < s.size(); ++k) {
-    const std::size_t end = k + 1 < s.size() ? s[k + 1].first : frames.size();
-    const std::size_t change = k + 1 < s.size() ? change_frame(frames, s[k].last + 1, end) : end;
     const std::size_t begin = k == 0 ? 0 : s[k].first;
+    const std::size_t end = k + 1 < s.size() ? s[k + 1].first : frames.size();
     for (std::size_t i = begin; i < end; ++i)
-      near_chain[i] = i < change ? chosen[k] : chosen[k + 1];
+      near_chain[i] = chosen[k];
   }
   return Status::ok();
 }

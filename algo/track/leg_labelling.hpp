@@ -12,8 +12,8 @@
 // crossing or a jump is free, exchanging it has a cost (on dev the chains
 // exchanged at 3 % of crossings and 37 % of jumps), across a gap either is
 // free. The labelling of least total cost is found
-// by dynamic programming (Viterbi over the stretches). Inside a crossing the
-// label changes at the frame where the thighs are closest.
+// by dynamic programming (Viterbi over the stretches). A crossing's frames
+// keep the label of the stretch before it.
 #pragma once
 
 #include <cstdint>

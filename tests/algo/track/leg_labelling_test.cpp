@@ -54,8 +54,10 @@ TEST(LegLabelling, ExchangesTheLabelsAtTheCrossingWhereTheChainsExchanged) {
   std::vector<LegLabelFrame> frames = running(600, 0.5F);
   set_votes(frames, 240, 600, -0.5F);
   const std::vector<std::uint8_t> near = labels(frames);
-  EXPECT_EQ(count_of(near, 0, 240, 0), 240);
-  EXPECT_EQ(count_of(near, 240, 600, 1), 360);  // from the frame where the thighs meet
+  // The crossing's frames (thighs within 12 degrees: 237-243) keep the
+  // label before it; the exchange shows where the legs have parted.
+  EXPECT_EQ(count_of(near, 0, 244, 0), 244);
+  EXPECT_EQ(count_of(near, 244, 600, 1), 356);
 }
 
 TEST(LegLabelling, HoldsTheLabelsThroughAStretchOfWeakContraryEvidence) {
@@ -67,8 +69,8 @@ TEST(LegLabelling, HoldsTheLabelsThroughAStretchOfWeakContraryEvidence) {
   // Strong contrary evidence over the same half stride does exchange them.
   set_votes(frames, 300, 360, -0.8F);
   const std::vector<std::uint8_t> near = labels(frames);
-  EXPECT_EQ(count_of(near, 300, 360, 1), 60);
-  EXPECT_EQ(count_of(near, 0, 300, 0) + count_of(near, 360, 600, 0), 540);
+  EXPECT_EQ(count_of(near, 304, 364, 1), 60);  // from after one crossing to after the next
+  EXPECT_EQ(count_of(near, 0, 304, 0) + count_of(near, 364, 600, 0), 540);
 }
 
 TEST(LegLabelling, AGapInTheTrackingFreesTheLabels) {

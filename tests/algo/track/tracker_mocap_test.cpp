@@ -79,9 +79,9 @@ TEST(TrackerOnMotionCapture, LegSegmentsFollowTheMarkers) {
     truths.push_back(truth);
   }
   // The optimiser exchanging the chains where the legs cross, and the live
-  // labels not following: from the first crossing after mid-clip, every
-  // estimate as if its chains were on each other's legs. The labelling must
-  // find that from the clip's own evidence.
+  // labels not following: from where the thighs part after the first
+  // crossing after mid-clip, every estimate as if its chains were on each
+  // other's legs. The labelling must find that from the clip's own evidence.
   std::size_t exchanged_from = estimates.size() / 2;
   const auto thigh_gap = [&](std::size_t k) {
     const BodyPose& p = estimates[k].pose;
@@ -91,7 +91,9 @@ TEST(TrackerOnMotionCapture, LegSegmentsFollowTheMarkers) {
          !(estimates[exchanged_from].valid && estimates[exchanged_from + 1].valid &&
            thigh_gap(exchanged_from) * thigh_gap(exchanged_from + 1) <= 0.0F))
     ++exchanged_from;
-  ++exchanged_from;
+  while (exchanged_from < estimates.size() &&
+         std::fabs(thigh_gap(exchanged_from)) < LegLabellingConfig{}.crossing_gap_rad)
+    ++exchanged_from;
   for (std::size_t k = exchanged_from; k < estimates.size(); ++k) {
     PoseEstimate& e = estimates[k];
     e.pose = with_legs_swapped(e.pose);
