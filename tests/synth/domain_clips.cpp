@@ -66,10 +66,19 @@ Status to_ffv1(const fs::path& y4m, const fs::path& mkv) {
 }
 
 // Encoded video comes back as limited-range yuv420p, what encode_clip_video() decodes to.
+// Decoded beside `y4m` and renamed into place: a benchmark killed while
+// unpacking leaves no partial `y4m` for the next one to read as the clip.
 Status to_y4m(const fs::path& video, const fs::path& y4m) {
   const bool lossless = video.extension() == ".mkv";
-  return run(kFfmpeg + "-i " + quoted(video) + (lossless ? "" : " -pix_fmt yuv420p") +
-             " -f yuv4mpegpipe -strict -1" + kExact + quoted(y4m));
+  fs::path partial = y4m;
+  partial += ".partial";
+  STRIDECAM_RETURN_IF_ERROR(run(kFfmpeg + "-i " + quoted(video) +
+                                (lossless ? "" : " -pix_fmt yuv420p") +
+                                " -f yuv4mpegpipe -strict -1" + kExact + quoted(partial)));
+  std::error_code ec;
+  fs::rename(partial, y4m, ec);
+  if (ec) return Status::error(StatusCode::kIoError, "cannot rename '%s'", partial.c_str());
+  return Status::ok();
 }
 
 }  // namespace
