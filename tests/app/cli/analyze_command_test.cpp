@@ -270,9 +270,13 @@ TEST(Analyze, RunsToCompletionOnTheRealOutdoorClip) {
   for (std::size_t i = 1; i < lines.size(); ++i)
     tracked += lines[i].find(",1,") != std::string::npos;
   // Of the 35 frames she is in view. Her right ankle runs against its +45
-  // dorsiflexion bound through the first step, and the smoothed angle of
-  // frame 4 reads 45.9: refused by the range-of-motion guard, not clamped.
-  EXPECT_GE(tracked, 24);
+  // dorsiflexion bound through the first step, and smoothed angles beyond a
+  // bound are refused by the range-of-motion guard, not clamped; the legs'
+  // labels, decided over the clip, change across the frame the tracker
+  // missed in mid-clip (frame 22), which moves the smoothing there: 21 are
+  // valid (24 with the live labels of earlier trackers; today's live labels
+  // give no whole step).
+  EXPECT_GE(tracked, 20);
   std::ifstream in(dir + "/out/summary.json");
   const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(summary.find("\"treadmill\": false"), std::string::npos) << summary;
