@@ -8,13 +8,16 @@
 //   stridecam-segment-masks VIDEO.y4m [--frames N] [--track]
 //   -> one line per tracked frame "frame digest area", then "total digest frames";
 //      with --track also "pose frame rotations... | thighs feet fit" per valid
-//      frame (to find the first that differs) and "poses digest valid_frames"
+//      frame (to find the first that differs), "poses digest valid_frames" and
+//      "labels digest frames_chain_1_near" (the whole-clip leg labelling's answer)
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <vector>
 
 #include "algo/segment/segmenter.hpp"
+#include "algo/track/leg_labelling.hpp"
 #include "algo/track/tracker.hpp"
 #include "drivers/camera/y4m_file_source.hpp"
 
@@ -63,6 +66,7 @@ int main(int argc, char** argv) {
   bool tracker_configured = false;
   std::uint64_t poses = 1469598103934665603ULL;
   long valid_frames = 0;
+  std::vector<stridecam::LegLabelFrame> leg_frames;  // the whole-clip leg labelling's input
   std::uint64_t total = 1469598103934665603ULL;
   long frames = 0;
   stridecam::Frame frame;
@@ -96,6 +100,7 @@ int main(int argc, char** argv) {
     const auto add = [&](const void* p, std::size_t n) {
       poses = fnv1a(poses, static_cast<const std::uint8_t*>(p), n);
     };
+    leg_frames.push_back(stridecam::leg_label_frame_of(*e));
     const std::uint8_t valid = e->valid ? 1 : 0;
     add(&valid, 1);
     valid_frames += valid;
@@ -112,7 +117,16 @@ int main(int argc, char** argv) {
                 e->angles.foot_deg[0], e->angles.foot_deg[1], e->fit);
   }
   std::printf("total %016llx %ld\n", static_cast<unsigned long long>(total), frames);
-  if (track)
+  if (track) {
     std::printf("poses %016llx %ld\n", static_cast<unsigned long long>(poses), valid_frames);
+    std::vector<std::uint8_t> near(leg_frames.size());
+    if (!stridecam::label_near_chains(leg_frames, {}, near)) return 1;
+    std::uint64_t labels = 1469598103934665603ULL;
+    labels = fnv1a(labels, near.data(), near.size());
+    long chain_one = 0;
+    for (const std::uint8_t n : near)
+      chain_one += n;
+    std::printf("labels %016llx %ld\n", static_cast<unsigned long long>(labels), chain_one);
+  }
   return 0;
 }
