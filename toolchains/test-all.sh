@@ -3,7 +3,7 @@
 # host build + tests, sanitizer build + tests, arm64 cross build + tests under
 # qemu-aarch64 -cpu cortex-a72 (each replays the fuzz corpus), every fuzz
 # target under libFuzzer for STRIDECAM_FUZZ_SECONDS each (default 45; 6
-# targets, about 5 minutes with the clang build; 0 skips), and the
+# targets, two at a time: about 2.5 minutes with the clang build; 0 skips), and the
 # clang-format check.
 set -euo pipefail
 cd "$(dirname "$0")/.."
