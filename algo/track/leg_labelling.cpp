@@ -12,8 +12,7 @@ enum class Boundary : std::uint8_t { kGap, kCrossing, kJump };
 // A stretch of frames in which the chains cannot have exchanged.
 struct Stretch {
   std::size_t first = 0;
-  std::size_t last = 0;  // inclusive
-  int frames = 0;
+  std::size_t last = 0;  // inclusive; the frames between are all the stretch's
   float votes = 0;
   Boundary before = Boundary::kGap;
 };
@@ -50,12 +49,11 @@ std::vector<Stretch> stretches_of(std::span<const LegLabelFrame> frames,
       next = Boundary::kJump;
     }
     if (!open) {
-      out.push_back({i, i, 0, 0.0F, next});
+      out.push_back({i, i, 0.0F, next});
       open = true;
       next = Boundary::kCrossing;
     }
     out.back().last = i;
-    ++out.back().frames;
     out.back().votes += f.vote;
   }
   return out;
@@ -84,7 +82,7 @@ Status label_near_chains(std::span<const LegLabelFrame> frames, const LegLabelli
 
   // cost[n]: the least cost of the stretches so far with the last one's near chain n.
   const auto evidence_cost = [&](const Stretch& st, int n) {
-    const float e = st.votes / (static_cast<float>(st.frames) + config.prior_frames);
+    const float e = st.votes / (static_cast<float>(st.last - st.first + 1) + config.prior_frames);
     return n == 0 ? -e : e;
   };
   std::array<float, 2> cost = {evidence_cost(s[0], 0), evidence_cost(s[0], 1)};
@@ -116,6 +114,14 @@ Status label_near_chains(std::span<const LegLabelFrame> frames, const LegLabelli
     for (std::size_t i = begin; i < end; ++i)
       near_chain[i] = chosen[k];
   }
+  return Status::ok();
+}
+
+Status sides_to_swap(std::span<const LegLabelFrame> frames, const LegLabellingConfig& config,
+                     std::span<std::uint8_t> swap) {
+  STRIDECAM_RETURN_IF_ERROR(label_near_chains(frames, config, swap));
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    swap[i] = swap[i] != frames[i].live_near_chain ? 1 : 0;
   return Status::ok();
 }
 

@@ -11,9 +11,9 @@
 // evidence votes for its near chain; keeping the same near chain across a
 // crossing or a jump is free, exchanging it has a cost (on dev the chains
 // exchanged at 3 % of crossings and 37 % of jumps), across a gap either is
-// free. The labelling of least total cost is found
-// by dynamic programming (Viterbi over the stretches). A crossing's frames
-// keep the label of the stretch before it.
+// free. The labelling of least total cost is found by dynamic programming
+// (Viterbi over the stretches). A crossing's frames keep the label of the
+// stretch before it.
 #pragma once
 
 #include <cstdint>
@@ -26,8 +26,9 @@ namespace stridecam {
 struct LegLabelFrame {
   bool tracked = false;  // registered and tracked from (its pose follows the last one's)
   bool posed = false;    // its pose is known (a valid estimate); tracked but not posed: a boundary
-  float thigh_rad[2] = {0, 0};  // chain 0's and chain 1's thigh rotation (BodyPose)
-  float vote = 0;               // PoseEstimate::side_vote: > 0 says chain 0 is the near leg
+  float thigh_rad[2] = {0, 0};       // chain 0's and chain 1's thigh rotation (BodyPose)
+  float vote = 0;                    // PoseEstimate::side_vote: > 0 says chain 0 is the near leg
+  std::uint8_t live_near_chain = 0;  // PoseEstimate::near_chain: the label the frame was given
 };
 
 struct LegLabellingConfig {
@@ -46,5 +47,11 @@ struct LegLabellingConfig {
 // `frames`). Frames not tracked take their neighbours' label (it is not used).
 Status label_near_chains(std::span<const LegLabelFrame> frames, const LegLabellingConfig& config,
                          std::span<std::uint8_t> near_chain);
+
+// The same decision as what to do with each frame's output: `swap` is 1
+// where the whole-clip near chain is not the frame's live one (its sides are
+// to be exchanged), 0 elsewhere.
+Status sides_to_swap(std::span<const LegLabelFrame> frames, const LegLabellingConfig& config,
+                     std::span<std::uint8_t> swap);
 
 }  // namespace stridecam

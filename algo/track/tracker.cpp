@@ -377,6 +377,7 @@ LegLabelFrame leg_label_frame_of(const PoseEstimate& e) {
   for (int c = 0; c < 2; ++c)
     f.thigh_rad[c] = e.pose.rotation_rad[index_of(kLegChain[c][0])];
   f.vote = e.side_vote;
+  f.live_near_chain = static_cast<std::uint8_t>(e.near_chain);
   return f;
 }
 

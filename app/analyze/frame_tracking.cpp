@@ -63,7 +63,6 @@ Status FrameTracking::process(ConstYuvView frame, std::vector<TrackedFrame>& out
   out.emplace_back();
   const PoseEstimate* pose = step->pose;
   leg_frames_.push_back(pose != nullptr ? leg_label_frame_of(*pose) : LegLabelFrame{});
-  live_near_chain_.push_back(pose != nullptr ? static_cast<std::uint8_t>(pose->near_chain) : 0);
   if (pose != nullptr) out.back() = tracked_from(*pose, stages_.scale());
   return Status::ok();
 }
@@ -74,10 +73,10 @@ Status FrameTracking::finish(std::vector<TrackedFrame>& out) {
                          "leg labelling: %zu frames tracked but %zu given to relabel",
                          leg_frames_.size(), out.size());
   }
-  std::vector<std::uint8_t> near(out.size());
-  STRIDECAM_RETURN_IF_ERROR(label_near_chains(leg_frames_, LegLabellingConfig{}, near));
+  std::vector<std::uint8_t> swap(out.size());
+  STRIDECAM_RETURN_IF_ERROR(sides_to_swap(leg_frames_, LegLabellingConfig{}, swap));
   for (std::size_t i = 0; i < out.size(); ++i) {
-    if (out[i].valid && near[i] != live_near_chain_[i]) swap_sides(out[i]);
+    if (out[i].valid && swap[i] != 0) swap_sides(out[i]);
   }
   return Status::ok();
 }

@@ -51,8 +51,7 @@ class FrameTracking {
   TrackingStages stages_;
   double fps_ = 0;
   bool fps_given_ = false;
-  std::vector<LegLabelFrame> leg_frames_;      // one per frame appended to `out`
-  std::vector<std::uint8_t> live_near_chain_;  // the tracker's label of each
+  std::vector<LegLabelFrame> leg_frames_;  // one per frame appended to `out`
 };
 
 }  // namespace stridecam

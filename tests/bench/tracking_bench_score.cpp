@@ -17,7 +17,6 @@ void ScoreInput::add(const AngleRow& t, const PoseEstimate& e) {
   truth.push_back(t);
   fit.push_back(e.valid ? e.fit : 0.0F);
   leg_frames.push_back(leg_label_frame_of(e));
-  live_near_chain.push_back(static_cast<std::uint8_t>(e.near_chain));
   AngleRow row;
   row.valid = e.valid;
   if (e.valid) {
@@ -42,13 +41,13 @@ void ScoreInput::add(const AngleRow& t, const PoseEstimate& e) {
 }
 
 Status ScoreInput::label_legs_over_the_clip() {
-  std::vector<std::uint8_t> near(leg_frames.size());
-  STRIDECAM_RETURN_IF_ERROR(label_near_chains(leg_frames, LegLabellingConfig{}, near));
-  for (std::size_t f = 0; f < near.size(); ++f) {
-    if (!estimate[f].valid || near[f] == live_near_chain[f]) continue;
+  std::vector<std::uint8_t> swap(leg_frames.size());
+  STRIDECAM_RETURN_IF_ERROR(sides_to_swap(leg_frames, LegLabellingConfig{}, swap));
+  for (std::size_t f = 0; f < swap.size(); ++f) {
+    if (!estimate[f].valid || swap[f] == 0) continue;
     for (int c = 2; c < kColumns; c += 2)  // each right column beside its left one
       std::swap(estimate[f].value[c], estimate[f].value[c + 1]);
-    live_near_chain[f] = near[f];
+    leg_frames[f].live_near_chain ^= 1;  // a second labelling finds nothing to swap
   }
   return Status::ok();
 }

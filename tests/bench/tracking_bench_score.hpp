@@ -23,8 +23,7 @@ struct ScoreInput {
   std::vector<float> fit;  // per frame, the estimate's fit quality (0 when invalid)
   // Offline, the legs are labelled over the whole clip (label_near_chains),
   // as `stridecam analyze` labels them before writing angles.csv.
-  std::vector<LegLabelFrame> leg_frames;
-  std::vector<std::uint8_t> live_near_chain;  // the tracker's own label, frame by frame
+  std::vector<LegLabelFrame> leg_frames;  // with the tracker's own label of each
   void add(const AngleRow& t, const PoseEstimate& e);
   // The estimate's legs relabelled as the whole clip decides (scoring does it).
   Status label_legs_over_the_clip();

@@ -101,6 +101,17 @@ TEST(LegLabelling, AJumpOfAThighBetweenCrossingsIsWhereTheChainsMayHaveExchanged
   EXPECT_EQ(count_of(near, 330, 600, 1), 270);
 }
 
+TEST(LegLabelling, SwapsTheSidesOfFramesWhoseLiveLabelDiffers) {
+  // Live, chain 1 was taken as near until frame 100; the clip says chain 0.
+  std::vector<LegLabelFrame> frames = running(300, 0.5F);
+  for (int i = 0; i < 100; ++i)
+    frames[static_cast<std::size_t>(i)].live_near_chain = 1;
+  std::vector<std::uint8_t> swap(frames.size(), 7);
+  ASSERT_TRUE(sides_to_swap(frames, {}, swap).is_ok());
+  EXPECT_EQ(count_of(swap, 0, 100, 1), 100);
+  EXPECT_EQ(count_of(swap, 100, 300, 0), 200);
+}
+
 TEST(LegLabelling, WithoutEvidenceChainZeroIsNear) {
   const std::vector<std::uint8_t> near = labels(running(300, 0.0F));
   EXPECT_EQ(count_of(near, 0, 300, 0), 300);

@@ -103,8 +103,8 @@ TEST(TrackerOnMotionCapture, LegSegmentsFollowTheMarkers) {
   std::vector<LegLabelFrame> leg_frames;
   for (const PoseEstimate& e : estimates)
     leg_frames.push_back(leg_label_frame_of(e));
-  std::vector<std::uint8_t> near(estimates.size());
-  ASSERT_TRUE(label_near_chains(leg_frames, {}, near).is_ok());
+  std::vector<std::uint8_t> swap(estimates.size());
+  ASSERT_TRUE(sides_to_swap(leg_frames, {}, swap).is_ok());
   int relabelled = 0;
   for (std::size_t k = 0; k < estimates.size(); ++k) {
     PoseEstimate& pose = estimates[k];
@@ -115,7 +115,7 @@ TEST(TrackerOnMotionCapture, LegSegmentsFollowTheMarkers) {
     ++running;
     if (!pose.valid || !truth.valid) continue;
     ++tracked;
-    if (near[k] != pose.near_chain) {
+    if (swap[k] != 0) {
       pose.angles = with_sides_swapped(pose.angles);
       ++relabelled;
     }
