@@ -2,6 +2,7 @@
 add_library(stridecam_gait STATIC
   banded_solver.cpp
   belt_line.cpp
+  belt_slope.cpp
   belt_speed.cpp
   cycle_curves.cpp
   fixed_lag_smoother.cpp

@@ -5,16 +5,6 @@
 #include <vector>
 
 namespace stridecam {
-namespace {
-
-constexpr std::size_t kMinBeltSamples = 20;
-
-// The deepest 20 %: inside stance for stance fractions down to ~25 %.
-std::size_t deepest_fifth_begin(std::size_t n) {
-  return n * 8 / 10;
-}
-
-}  // namespace
 
 std::optional<BeltLine> find_belt_line(std::span<const double> lowest_foot_y_px) {
   std::vector<double> y;

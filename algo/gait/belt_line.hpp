@@ -11,6 +11,15 @@
 
 namespace stridecam {
 
+// Fewer samples than this say nothing about the belt.
+inline constexpr std::size_t kMinBeltSamples = 20;
+
+// Where the deepest 20 % of n sorted samples begin: inside stance for stance
+// fractions down to ~25 %.
+inline std::size_t deepest_fifth_begin(std::size_t n) {
+  return n * 8 / 10;
+}
+
 struct BeltLine {
   double y_px = 0;       // belt surface
   double spread_px = 0;  // robust spread of the stance samples (noise level)

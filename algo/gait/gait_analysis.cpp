@@ -7,6 +7,7 @@
 #include "algo/body/range_of_motion.hpp"
 #include "algo/core/math_constants.hpp"
 #include "algo/gait/belt_line.hpp"
+#include "algo/gait/belt_slope.hpp"
 #include "algo/gait/belt_speed.hpp"
 #include "algo/gait/gait_defaults.hpp"
 #include "algo/gait/noise_level.hpp"
@@ -14,6 +15,9 @@
 
 namespace stridecam {
 namespace {
+
+// A camera rolled by this much or more is worth a note (the mount can be levelled).
+constexpr double kRollNoteDeg = 1.0;
 
 double median(std::vector<double> v) {
   if (v.empty()) return kNaN;
@@ -33,8 +37,10 @@ const Joint kAnkle[2] = {Joint::kRightAnkle, Joint::kLeftAnkle};
 
 // The ball of the foot (metatarsal heads) on the heel-toe sole line: what a
 // forefoot strike lands on and what the foot rolls over before toe-off.
-double ball_y(const TrackedFrame& f, int s) {
-  return ball_of_foot_y(f.joint(kHeel[s]).y, f.joint(kToe[s]).y);
+PixelPoint ball_of(const TrackedFrame& f, int s) {
+  const PixelPoint heel = f.joint(kHeel[s]), toe = f.joint(kToe[s]);
+  return {static_cast<float>(ball_of_foot_y(heel.x, toe.x)),
+          static_cast<float>(ball_of_foot_y(heel.y, toe.y))};
 }
 
 double noise_sigma_px(const std::vector<double>& y) {
@@ -60,13 +66,22 @@ std::vector<double> smooth_foot_points(const std::vector<double>& y, double fps,
   return out;
 }
 
+// +1 when the runner faces right in the image, -1 left: where the toes point.
+double image_facing(std::span<const TrackedFrame> frames) {
+  std::vector<double> toe_ahead;
+  for (const TrackedFrame& f : frames)
+    if (f.valid)
+      for (int s = 0; s < 2; ++s)
+        toe_ahead.push_back(static_cast<double>(f.joint(kToe[s]).x) - f.joint(kHeel[s]).x);
+  return median(toe_ahead) < 0 ? -1.0 : 1.0;
+}
+
 // Per side, the speed of the foot's middle (heel-toe midpoint, smoothed as
 // the contact points are) towards the runner's facing, pixels per frame; NaN
-// where untracked. The facing is where the toes point.
+// where untracked.
 void forward_foot_speeds(std::span<const TrackedFrame> frames, double fps, double cutoff_hz,
                          std::vector<double> out[2]) {
   const std::size_t n = frames.size();
-  std::vector<double> toe_ahead;
   std::vector<double> x[2];
   for (int s = 0; s < 2; ++s) {
     x[s].assign(n, kNaN);
@@ -74,10 +89,9 @@ void forward_foot_speeds(std::span<const TrackedFrame> frames, double fps, doubl
       if (!frames[i].valid) continue;
       const PixelPoint heel = frames[i].joint(kHeel[s]), toe = frames[i].joint(kToe[s]);
       x[s][i] = 0.5 * (static_cast<double>(heel.x) + toe.x);
-      toe_ahead.push_back(static_cast<double>(toe.x) - heel.x);
     }
   }
-  const double facing = median(toe_ahead) < 0 ? -1.0 : 1.0;
+  const double facing = image_facing(frames);
   for (int s = 0; s < 2; ++s) {
     const std::vector<double> smooth = smooth_foot_points(x[s], fps, cutoff_hz);
     out[s].assign(n, kNaN);
@@ -98,7 +112,13 @@ double belt_px_per_frame(const std::vector<double> clearance[2],
   return median(backward);
 }
 
-Status smooth_angles(std::span<const TrackedFrame> frames, double fps, GaitAnalysis& out) {
+// The segment angles smoothed and measured from the belt's vertical. A
+// camera rolled by roll_deg (atan of the belt's slope times the facing: + when
+// the belt sinks towards where the runner faces) adds it to the image's trunk
+// and pelvis angles and takes it from the leg segments' (their axes point
+// down), so it is undone here; the joint angles, differences, never see it.
+Status smooth_angles(std::span<const TrackedFrame> frames, double fps, double roll_deg,
+                     GaitAnalysis& out) {
   const std::size_t n = frames.size();
   std::vector<std::uint8_t> valid(n);
   for (std::size_t i = 0; i < n; ++i)
@@ -109,8 +129,7 @@ Status smooth_angles(std::span<const TrackedFrame> frames, double fps, GaitAnaly
   std::vector<std::uint8_t> smooth_valid(n);
   for (int c = 0; c < kSegmentAngleChannels; ++c) {
     for (std::size_t i = 0; i < n; ++i) {
-      SegmentAngles a = frames[i].angles;
-      raw[i] = segment_angle(a, c);
+      raw[i] = segment_angle(frames[i].angles, c) + (c < 2 ? -roll_deg : roll_deg);
     }
     // Smoothed unwrapped (continuous through +-180), then wrapped back.
     STRIDECAM_RETURN_IF_ERROR(smooth_angle_series_deg(
@@ -132,29 +151,60 @@ Status smooth_angles(std::span<const TrackedFrame> frames, double fps, GaitAnaly
   return Status::ok();
 }
 
-// The tracked foot points of both sides (NaN where untracked), and every
-// tracked frame's foot and leg lengths.
+std::vector<double> both_sides(const std::vector<double> series[2]) {
+  std::vector<double> all;
+  for (int s = 0; s < 2; ++s)
+    all.insert(all.end(), series[s].begin(), series[s].end());
+  return all;
+}
+
+// The tracked foot points of both sides (rows, and columns for the belt's
+// slope; NaN where untracked), and every tracked frame's foot and leg lengths.
 struct FootSeries {
-  std::vector<double> heel[2], ball[2], foot_len, leg_len;
+  std::vector<double> heel[2], ball[2], heel_x[2], ball_x[2], foot_len, leg_len;
 };
 
 FootSeries foot_series(std::span<const TrackedFrame> frames) {
   const std::size_t n = frames.size();
   FootSeries out;
   for (int s = 0; s < 2; ++s) {
-    out.heel[s].assign(n, kNaN);
-    out.ball[s].assign(n, kNaN);
+    for (std::vector<double>* v : {&out.heel[s], &out.ball[s], &out.heel_x[s], &out.ball_x[s]})
+      v->assign(n, kNaN);
     for (std::size_t i = 0; i < n; ++i) {
       const TrackedFrame& f = frames[i];
       if (!f.valid) continue;
-      out.heel[s][i] = f.joint(kHeel[s]).y;
-      out.ball[s][i] = ball_y(f, s);
+      const PixelPoint heel = f.joint(kHeel[s]), ball = ball_of(f, s);
+      out.heel[s][i] = heel.y;
+      out.ball[s][i] = ball.y;
+      out.heel_x[s][i] = heel.x;
+      out.ball_x[s][i] = ball.x;
       out.foot_len.push_back(distance(f.joint(kHeel[s]), f.joint(kToe[s])));
       out.leg_len.push_back(distance(f.joint(kHip[s]), f.joint(kKnee[s])) +
                             distance(f.joint(kKnee[s]), f.joint(kAnkle[s])));
     }
   }
   return out;
+}
+
+// The belt's slope in the image (belt_slope.hpp) from the four sole points,
+// and their rows measured from a belt of that slope through the feet's median
+// column: y - slope * (x - pivot), so a rolled camera's belt reads level.
+void level_foot_rows(FootSeries& f, GaitAnalysis& out) {
+  const SolePointTrack tracks[4] = {{f.heel_x[0], f.heel[0]},
+                                    {f.ball_x[0], f.ball[0]},
+                                    {f.heel_x[1], f.heel[1]},
+                                    {f.ball_x[1], f.ball[1]}};
+  const auto slope = find_belt_slope(tracks, kBeltSlopeSigmaPerFootLength * median(f.foot_len));
+  out.belt_slope = slope ? slope->dy_per_dx : 0.0;
+  std::vector<double> xs = both_sides(f.heel_x);
+  std::erase_if(xs, [](double x) { return !std::isfinite(x); });
+  out.belt_pivot_x_px = xs.empty() ? 0.0 : median(xs);
+  for (int s = 0; s < 2; ++s) {
+    for (std::size_t i = 0; i < f.heel[s].size(); ++i) {
+      f.heel[s][i] -= out.belt_slope * (f.heel_x[s][i] - out.belt_pivot_x_px);
+      f.ball[s][i] -= out.belt_slope * (f.ball_x[s][i] - out.belt_pivot_x_px);
+    }
+  }
 }
 
 // The points' noise (the noisiest of the four series), then the points smoothed.
@@ -167,13 +217,6 @@ double smooth_foot_series(FootSeries& f, double fps, double cutoff_hz) {
     f.ball[s] = smooth_foot_points(f.ball[s], fps, cutoff_hz);
   }
   return sigma;
-}
-
-std::vector<double> both_sides(const std::vector<double> series[2]) {
-  std::vector<double> all;
-  for (int s = 0; s < 2; ++s)
-    all.insert(all.end(), series[s].begin(), series[s].end());
-  return all;
 }
 
 std::vector<double> hip_midpoint_x(std::span<const TrackedFrame> frames) {
@@ -231,6 +274,7 @@ Status find_events(std::span<const TrackedFrame> frames, double fps,
                    std::optional<bool> treadmill_given, GaitAnalysis& out,
                    std::vector<ContactInterval> contacts[2]) {
   FootSeries feet = foot_series(frames);
+  level_foot_rows(feet, out);
   const double foot_cutoff_hz = foot_smoothing_cutoff_hz(fps);
   const double sigma = smooth_foot_series(feet, fps, foot_cutoff_hz);
   const auto heel_level = find_belt_line(both_sides(feet.heel));
@@ -298,7 +342,8 @@ void find_scale_and_speed(std::span<const TrackedFrame> frames, const AnalysisSc
       if (frames[i].valid)
         foot_x[i] = 0.5 * (frames[i].joint(kHeel[s]).x + frames[i].joint(kToe[s]).x);
     if (auto v = stance_foot_velocity_px_per_s(foot_x, contacts[s], out.fps))
-      speeds.push_back(std::abs(*v) / out.px_per_m);
+      // Along a sloped belt the foot travels its x travel times sqrt(1 + slope^2).
+      speeds.push_back(std::abs(*v) * std::hypot(1.0, out.belt_slope) / out.px_per_m);
   }
   if (speeds.empty()) {
     out.notes.push_back("no belt speed: no stance long enough to measure the belt's motion");
@@ -325,7 +370,6 @@ Result<GaitAnalysis> analyze_gait(std::span<const TrackedFrame> frames,
   if (out.valid_frames == 0) {
     return Status::error(StatusCode::kNotFound, "no runner was found in the video");
   }
-  STRIDECAM_RETURN_IF_ERROR(smooth_angles(frames, scene.fps, out));
   if (scene.fps < kMinMeasuredFps) {
     char note[192];
     std::snprintf(note, sizeof note,
@@ -336,6 +380,16 @@ Result<GaitAnalysis> analyze_gait(std::span<const TrackedFrame> frames,
   }
   std::vector<ContactInterval> contacts[2];
   STRIDECAM_RETURN_IF_ERROR(find_events(frames, scene.fps, scene.treadmill, out, contacts));
+  const double roll_deg = std::atan(out.belt_slope) * kDegPerRad;
+  STRIDECAM_RETURN_IF_ERROR(smooth_angles(frames, scene.fps, roll_deg * image_facing(frames), out));
+  if (std::abs(roll_deg) >= kRollNoteDeg) {
+    char note[224];
+    std::snprintf(note, sizeof note,
+                  "the belt runs %.1f degrees off level in the image (the camera is rolled): "
+                  "contacts are measured along the belt and segment angles from its vertical",
+                  std::abs(roll_deg));
+    out.notes.push_back(note);
+  }
   find_scale_and_speed(frames, scene, contacts, out);
   std::optional<double> speed;
   if (std::isfinite(out.belt_speed_mps)) speed = out.belt_speed_mps;

@@ -30,7 +30,11 @@ struct GaitAnalysis {
   std::vector<std::uint8_t> angles_valid;
   // Frames whose smoothed joints left the range of motion: invalid, not clamped.
   std::int64_t out_of_range_frames = 0;
+  // The belt's row under the feet's median column (belt_pivot_x_px) and its
+  // slope in the image, dy/dx (a rolled camera; belt_slope.hpp): the belt's
+  // row at column x is belt_line_y_px + belt_slope * (x - belt_pivot_x_px).
   double belt_line_y_px = 0;
+  double belt_slope = 0, belt_pivot_x_px = 0;
   double contact_threshold_px = 0;
   double foot_length_px = 0, leg_length_px = 0;
   bool treadmill = true;

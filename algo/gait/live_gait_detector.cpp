@@ -243,8 +243,8 @@ void LiveGaitDetector::update_statistics() {
       std::max(threshold_px_, options_.toe_off_clearance_per_foot_length * foot_length_px);
   levels_ready_ = threshold_px_ > 0;
   // The belt's speed from the feet on it (none before the levels are known).
-  constexpr std::size_t kMinBeltSamples = 16;
-  if (belt_speeds_.size() >= kMinBeltSamples) {
+  constexpr std::size_t kMinBeltSpeedSamples = 16;
+  if (belt_speeds_.size() >= kMinBeltSpeedSamples) {
     const std::span<double> speeds = in_scratch(belt_speeds_.values());
     const auto half = speeds.begin() + static_cast<std::ptrdiff_t>(speeds.size() / 2);
     std::nth_element(speeds.begin(), half, speeds.end());

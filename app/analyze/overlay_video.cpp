@@ -111,10 +111,14 @@ Status write_overlay_video(const OverlayRequest& request, std::span<const Tracke
                        const_cast<std::uint8_t*>(frame.luma.data),
                        static_cast<std::size_t>(frame.luma.stride));
     cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
+    const auto belt_y = [&](int x) {  // the belt's row at column x, with its slope
+      return static_cast<float>(analysis.belt_line_y_px +
+                                analysis.belt_slope * (x - analysis.belt_pivot_x_px));
+    };
     for (int x = 0; x < bgr.cols; x += kBeltStepPx) {
-      const auto belt_y = static_cast<float>(analysis.belt_line_y_px);
-      cv::line(bgr, image({static_cast<float>(x), belt_y}),
-               image({static_cast<float>(x + kBeltStepPx), belt_y}), {0, 200, 255}, 1);
+      const int next = x + kBeltStepPx;
+      cv::line(bgr, image({static_cast<float>(x), belt_y(x)}),
+               image({static_cast<float>(next), belt_y(next)}), {0, 200, 255}, 1);
     }
     if (index < frames.size() && frames[index].valid) draw_model(bgr, frames[index], image);
     draw_fit(bgr, index < frames.size() ? &frames[index] : nullptr);

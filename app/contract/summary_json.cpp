@@ -4,6 +4,7 @@
 #include <iterator>
 #include <utility>
 
+#include "algo/core/math_constants.hpp"
 #include "app/contract/summary_keys.hpp"
 
 namespace stridecam::contract {
@@ -74,6 +75,8 @@ std::string format_summary_json(const GaitAnalysis& a) {
   append_json_number(out, {"px_per_m", 3}, a.px_per_m);
   out += ",\n  ";
   append_json_number(out, {"belt_line_y_px", 2}, a.belt_line_y_px);
+  out += ",\n  ";
+  append_json_number(out, {"belt_roll_deg", 2}, std::atan(a.belt_slope) * kDegPerRad);
   out += ",\n  \"per_side\": {\n    \"r\": {\n";
   parameters(out, a.side[kRight], "      ");
   out += "\n    },\n    \"l\": {\n";

@@ -17,6 +17,7 @@
 #include <random>
 #include <string>
 
+#include "algo/core/math_constants.hpp"
 #include "algo/gait/gait_analysis.hpp"
 #include "algo/gait/series_smoother.hpp"
 #include "algo/pipeline/tracked_undistortion.hpp"
@@ -243,14 +244,15 @@ Result<ScenarioResult> run_scenario(const BenchOptions& o) {
       "%-15s events %3zu/%3zu  MAE %5.2f ms (bias %+5.2f)  missed %d false %d | "
       "f %+.2f%%  contact %.2f%%  flight %.2f%%  duty %.2f%%  L(given) %.2f%%  L(calibration, "
       "%.3f m/s) %.2f%%  L(height, %.3f m/s, %.0f vs %.0f px/m) %.2f%% | joint RMSE raw "
-      "%.2f deg, smoothed %.2f deg | belt %.1f px (truth %.1f)\n",
+      "%.2f deg, smoothed %.2f deg | belt %.1f px (truth %.1f), roll %+.2f deg (truth %+.2f)\n",
       o.scenario.c_str(), m.errors_s.size(), truth.events.size(), r.event_mae_ms, 1e3 * m.mean_s(),
       r.missed, r.false_events,
       100 * (given->all.stride_frequency_hz.mean / truth.summary["stride_frequency_hz"] - 1),
       r.contact_err_pct, r.flight_err_pct, r.duty_err_pct, r.stride_len_err_pct,
       est->belt_speed_mps, r.stride_len_est_err_pct, height->belt_speed_mps, height->px_per_m,
       truth.px_per_m, r.stride_len_height_err_pct, r.raw_rmse_deg, r.smoothed_rmse_deg,
-      given->belt_line_y_px, truth.belt_line_y_px);
+      given->belt_line_y_px, truth.belt_line_y_px, std::atan(given->belt_slope) * kDegPerRad,
+      truth.camera_roll_deg);
   return r;
 }
 

@@ -61,6 +61,8 @@ Status load_analysis_truth(const std::filesystem::path& dir, AnalysisTruth* t) {
   t->height = static_cast<int>(json_number(scene, "height"));
   t->px_per_m = json_number(scene, "pixels_per_metre");
   t->belt_line_y_px = json_number(scene, "belt_line_y_px");
+  const double tilt = json_number(scene, "tilt_deg");  // the domain's camera roll
+  t->camera_roll_deg = std::isfinite(tilt) ? tilt : 0.0;
   t->belt_speed_mps = json_number(scene, "belt_speed_mps");
   t->subject_height_m = json_number(scene, "subject_height_m");
   t->lens = lens_from(scene, t->width, t->height);

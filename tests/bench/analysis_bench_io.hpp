@@ -19,6 +19,7 @@ namespace stridecam::bench {
 struct AnalysisTruth {
   int width = 0, height = 0;
   double fps = 0, px_per_m = 0, belt_line_y_px = 0, belt_speed_mps = 0, subject_height_m = 0;
+  double camera_roll_deg = 0;        // the belt's slope in the image, atan(dy/dx)
   std::vector<TrackedFrame> frames;  // truth joints and truth segment angles
   std::vector<GaitEvent> events;
   std::map<std::string, double> summary;  // the numeric top-level keys of summary.json

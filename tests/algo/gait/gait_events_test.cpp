@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "algo/gait/belt_line.hpp"
+#include "algo/gait/belt_slope.hpp"
 #include "algo/gait/belt_speed.hpp"
 
 namespace stridecam {
@@ -258,6 +259,37 @@ TEST(BeltLine, FoundFromNoisyFeetWithinANoiseSigma) {
   EXPECT_GT(belt->spread_px, 1.0);
   EXPECT_LT(belt->spread_px, 6.0);
   EXPECT_FALSE(find_belt_line(std::vector<double>(10, 3.0)).has_value());
+}
+
+// Constructed feet carried back along a belt that slopes by 0.07 (4 degrees)
+// in the image, with 1 px of noise: the slope comes back, and a foot that
+// never moves, or too few samples, give none.
+TEST(BeltSlope, FoundFromFeetCarriedAlongARolledBelt) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0, 1.0);
+  const double fps = 120, slope = 0.07;
+  std::vector<double> x[2], y[2];
+  for (int side = 0; side < 2; ++side) {
+    const auto c = foot(fps, 8, side * 0.35, 0.7, 0.23, 800);
+    const double stride_s = 0.7, contact_s = 0.23;
+    for (std::size_t f = 0; f < c.size(); ++f) {
+      // On the belt the foot moves back 80 px over the contact, in swing forward again.
+      const double t =
+          std::fmod(static_cast<double>(f) / fps - side * 0.35 + 10 * stride_s, stride_s);
+      const double u = t < contact_s ? t / contact_s : 1 - (t - contact_s) / (stride_s - contact_s);
+      x[side].push_back(200 - 80 * u + noise(rng));
+      y[side].push_back(300 + slope * (x[side].back() - 160) - std::min(c[f], 60.0) + noise(rng));
+    }
+  }
+  const SolePointTrack tracks[2] = {{x[0], y[0]}, {x[1], y[1]}};
+  const auto found = find_belt_slope(tracks, 1.0);
+  ASSERT_TRUE(found.has_value());
+  EXPECT_NEAR(found->dy_per_dx, slope, 0.005);
+  EXPECT_GT(found->density, found->level_density);
+  const std::vector<double> still(200, 5.0), few(10, 1.0);
+  const SolePointTrack none[2] = {{still, y[0]}, {few, few}};
+  EXPECT_FALSE(find_belt_slope(none, 1.0).has_value());
+  EXPECT_FALSE(find_belt_slope(tracks, 0.0).has_value());
 }
 
 TEST(BeltSpeed, StanceSlopeAndScale) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -90,6 +91,51 @@ TEST(GaitOutputs, AFarFootLandingHigherInTheImageStillMatchesTheForcePlate) {
       f.joint(j).y -= raise_px;
   ForcePlateCheck check;
   EXPECT_TRUE(check_against_the_force_plate(clip, &check));
+}
+
+// A camera clipped beside the belt with a roll: the belt runs at a slant
+// across the image and a stance foot carried back along it rises (or sinks)
+// by 7 cm over one stance at 5 degrees. Measured against a level line, the
+// contacts ended tens of ms early (or late) and flight times were far off;
+// against the belt's own slope they match the force plate.
+// The segment angles come back measured from the belt's vertical (the
+// image's trunk leans forward by the roll, its legs back by it).
+TEST(GaitOutputs, ACameraRolledByFiveDegreesStillMatchesTheForcePlate) {
+  SKIP_WITHOUT_DATA();
+  const auto level = testing::mocap_clip(0, 12);
+  ForcePlateCheck level_check;
+  ASSERT_TRUE(check_against_the_force_plate(level, &level_check));
+  for (const double roll_deg : {5.0, -5.0}) {
+    SCOPED_TRACE(roll_deg);
+    auto clip = level;  // the runner faces right
+    const double c = std::cos(roll_deg * M_PI / 180), s = std::sin(roll_deg * M_PI / 180);
+    const PixelPoint centre = clip.frames[0].joint(Joint::kRightHip);
+    for (TrackedFrame& f : clip.frames) {
+      for (PixelPoint& p : f.joints_px) {
+        const double dx = p.x - centre.x, dy = p.y - centre.y;
+        p = {static_cast<float>(centre.x + c * dx - s * dy),
+             static_cast<float>(centre.y + s * dx + c * dy)};
+      }
+      for (int ch = 0; ch < kSegmentAngleChannels; ++ch)
+        segment_angle(f.angles, ch) += static_cast<float>(ch < 2 ? roll_deg : -roll_deg);
+    }
+    ForcePlateCheck check;
+    ASSERT_TRUE(check_against_the_force_plate(clip, &check));
+    const GaitAnalysis& a = check.analysis;
+    EXPECT_NEAR(std::atan(a.belt_slope) * 180 / M_PI, roll_deg, 0.3);
+    EXPECT_NEAR(a.all.flight_time_s.mean / 0.116, 1, 0.08);
+    double worst = 0;
+    for (std::size_t i = 0; i < a.angles.size(); ++i)
+      if (a.angles_valid[i] && level_check.analysis.angles_valid[i])
+        for (int ch = 0; ch < kSegmentAngleChannels; ++ch)
+          worst = std::max(worst, static_cast<double>(
+                                      std::abs(segment_angle(a.angles[i], ch) -
+                                               segment_angle(level_check.analysis.angles[i], ch))));
+    EXPECT_LT(worst, 0.3) << "degrees from the level camera's angles";
+    EXPECT_NE(a.notes.end(), std::find_if(a.notes.begin(), a.notes.end(), [](const auto& n) {
+                return n.find("off level") != std::string::npos;
+              }));
+  }
 }
 
 TEST(GaitOutputs, BeltSpeedIsEstimatedFromTheStanceFootWithACalibratedScale) {

@@ -1,0 +1,47 @@
+// The belt's slope in the image, from the feet. A camera clipped beside a
+// treadmill is seldom level: rolled by a few degrees, the belt runs at a
+// slant across the image, and a stance foot carried back along it rises or
+// sinks in the image by the roll times its travel (0.8 m of belt in one
+// stance at 3.5 m/s: 7 cm at 5 degrees, five times the contact threshold).
+// Measured from a level line, such a foot leaves the belt early or late.
+//
+// Every stance puts a sole point on the belt, so in the right slope the
+// stance samples of each sole point collapse onto one level, and in any
+// other they spread along the stance's travel. The slope is the one at which
+// one level holds the most samples: the highest peak of the density of
+// y - slope * x (a Gaussian kernel of sigma_px), summed over the sole points.
+// A peak, not a spread: a tracked foot's outliers (a leg mislabelled for a
+// while, a bad fit) do not move it. On the dev set's tracked feet a sigma of
+// 0.02-0.03 foot lengths found the generator's roll within 0.65 degrees on
+// average (1.9 at worst); the deepest fifth's spread missed by up to 7.8.
+// Image convention: y grows downwards (pixels); slope = dy/dx.
+#pragma once
+
+#include <optional>
+#include <span>
+
+namespace stridecam {
+
+// One sole point's track: x and y per frame, NaN where untracked.
+struct SolePointTrack {
+  std::span<const double> x_px, y_px;
+};
+
+// The steepest belt searched for: about 8.5 degrees of camera roll.
+inline constexpr double kMaxBeltSlope = 0.15;
+
+// The density's kernel, in foot lengths (docs/experiments.md, 2026-12-25).
+inline constexpr double kBeltSlopeSigmaPerFootLength = 0.025;
+
+struct BeltSlope {
+  double dy_per_dx = 0;      // the belt's row grows by this per pixel of x
+  double density = 0;        // the summed peak share of the samples at that slope
+  double level_density = 0;  // ... and at slope 0, for comparison
+};
+
+// Empty when sigma_px is not positive or no track has enough samples
+// (belt_line.hpp's minimum) spread over more than sigma_px of the image.
+std::optional<BeltSlope> find_belt_slope(std::span<const SolePointTrack> tracks, double sigma_px,
+                                         double max_abs_slope = kMaxBeltSlope);
+
+}  // namespace stridecam
