@@ -10,15 +10,9 @@
 namespace stridecam {
 namespace {
 
-constexpr double kCoarseStep = 0.0025;  // 0.14 degrees
-constexpr double kFineStep = 0.0005;
 // The density's histogram: bins of a quarter sigma, a Gaussian kernel of +-3 sigma.
 constexpr int kBinsPerSigma = 4;
 constexpr int kKernelHalfWidth = 3 * kBinsPerSigma;
-
-struct Samples {
-  std::vector<double> x, y;
-};
 
 std::array<double, 2 * kKernelHalfWidth + 1> gaussian_kernel() {
   std::array<double, 2 * kKernelHalfWidth + 1> k{};
@@ -29,51 +23,69 @@ std::array<double, 2 * kKernelHalfWidth + 1> gaussian_kernel() {
   return k;
 }
 
-// The highest density of y - slope * x (a Gaussian kernel of sigma_px, on a
-// histogram), per sample: the share of the samples that one level holds.
-double peak_density(const Samples& s, double slope, double sigma_px, std::vector<double>& bins) {
-  double lo = INFINITY, hi = -INFINITY;
-  for (std::size_t i = 0; i < s.x.size(); ++i) {
-    const double r = s.y[i] - slope * s.x[i];
+// The highest density of y - slope * x over one track's n finite samples, per
+// sample: the share of them that one level holds. NaN when the track has too
+// few samples or never moves (no slope to see).
+double peak_density(const SolePointTrack& t, double slope, double sigma_px,
+                    std::span<double> bins) {
+  const std::size_t size = std::min(t.x_px.size(), t.y_px.size());
+  double lo = INFINITY, hi = -INFINITY, x_lo = INFINITY, x_hi = -INFINITY;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < size; ++i) {
+    const double x = t.x_px[i], r = t.y_px[i] - slope * x;
+    if (!std::isfinite(r)) continue;
+    ++n;
     lo = std::min(lo, r);
     hi = std::max(hi, r);
+    x_lo = std::min(x_lo, x);
+    x_hi = std::max(x_hi, x);
   }
-  const double bin = sigma_px / kBinsPerSigma;
-  const auto n = static_cast<std::size_t>((hi - lo) / bin) + 1;
-  bins.assign(n + 2 * kKernelHalfWidth, 0.0);
-  for (std::size_t i = 0; i < s.x.size(); ++i) {
-    const double r = s.y[i] - slope * s.x[i];
-    bins[static_cast<std::size_t>((r - lo) / bin) + kKernelHalfWidth] += 1;
+  if (n < kMinBeltSamples || x_hi - x_lo < sigma_px) return kNaNDensity;
+  const std::size_t room = bins.size() - 2 * kKernelHalfWidth - 1;
+  const double bin = std::max(sigma_px / kBinsPerSigma, (hi - lo) / static_cast<double>(room));
+  const double sharpness = sigma_px / kBinsPerSigma / bin;  // < 1 where the bins were widened
+  const auto used = static_cast<std::size_t>((hi - lo) / bin) + 1;
+  std::fill(bins.begin(), bins.begin() + static_cast<std::ptrdiff_t>(used + 2 * kKernelHalfWidth),
+            0.0);
+  for (std::size_t i = 0; i < size; ++i) {
+    const double r = t.y_px[i] - slope * t.x_px[i];
+    if (std::isfinite(r)) bins[static_cast<std::size_t>((r - lo) / bin) + kKernelHalfWidth] += 1;
   }
   static const auto kernel = gaussian_kernel();
   double peak = 0;
-  for (std::size_t c = kKernelHalfWidth; c < n + kKernelHalfWidth; ++c) {
+  for (std::size_t c = kKernelHalfWidth; c < used + kKernelHalfWidth; ++c) {
     double d = 0;
     for (std::size_t k = 0; k < kernel.size(); ++k)
       d += kernel[k] * bins[c + k - kKernelHalfWidth];
     peak = std::max(peak, d);
   }
-  return peak / static_cast<double>(s.x.size());
+  return peak * std::min(1.0, sharpness) / static_cast<double>(n);
 }
 
-double total_density(const std::vector<Samples>& tracks, double slope, double sigma_px,
-                     std::vector<double>& bins) {
+}  // namespace
+
+double belt_slope_density(std::span<const SolePointTrack> tracks, double slope, double sigma_px,
+                          std::span<double> bins) {
+  if (!(sigma_px > 0) || bins.size() < kBeltSlopeBins) return kNaNDensity;
   double sum = 0;
-  for (const Samples& s : tracks)
-    sum += peak_density(s, slope, sigma_px, bins);
-  return sum;
+  bool any = false;
+  for (const SolePointTrack& t : tracks) {
+    const double d = peak_density(t, slope, sigma_px, bins);
+    if (std::isnan(d)) continue;
+    sum += d;
+    any = true;
+  }
+  return any ? sum : kNaNDensity;
 }
 
-// The slope of the highest summed density on a grid over [lo, hi]; ties go
-// to the level.
-double best_on_grid(const std::vector<Samples>& tracks, double lo, double hi, double step,
-                    double sigma_px, std::vector<double>& bins) {
+double best_belt_slope_on_grid(std::span<const SolePointTrack> tracks, double lo, double hi,
+                               double step, double sigma_px, std::span<double> bins) {
   double best = 0, best_score = -INFINITY;
   const int n = static_cast<int>(std::lround((hi - lo) / step));
   for (int k = 0; k <= n; ++k) {
     const double b = lo + step * k;
-    const double score = total_density(tracks, b, sigma_px, bins) - 1e-9 * std::abs(b);
-    if (score > best_score) {
+    const double score = belt_slope_density(tracks, b, sigma_px, bins) - 1e-9 * std::abs(b);
+    if (score > best_score) {  // ties go to the level; NaN never wins
       best_score = score;
       best = b;
     }
@@ -81,34 +93,18 @@ double best_on_grid(const std::vector<Samples>& tracks, double lo, double hi, do
   return best;
 }
 
-}  // namespace
-
 std::optional<BeltSlope> find_belt_slope(std::span<const SolePointTrack> tracks, double sigma_px,
                                          double max_abs_slope) {
-  if (!(sigma_px > 0)) return std::nullopt;
-  std::vector<Samples> usable;
-  for (const SolePointTrack& t : tracks) {
-    Samples s;
-    for (std::size_t i = 0; i < std::min(t.x_px.size(), t.y_px.size()); ++i) {
-      if (!std::isfinite(t.x_px[i]) || !std::isfinite(t.y_px[i])) continue;
-      s.x.push_back(t.x_px[i]);
-      s.y.push_back(t.y_px[i]);
-    }
-    if (s.x.size() < kMinBeltSamples) continue;
-    const auto [lo, hi] = std::minmax_element(s.x.begin(), s.x.end());
-    if (*hi - *lo < sigma_px) continue;  // a foot that never moves shows no slope
-    usable.push_back(std::move(s));
-  }
-  if (usable.empty()) return std::nullopt;
-  std::vector<double> bins;
-  const double coarse =
-      best_on_grid(usable, -max_abs_slope, max_abs_slope, kCoarseStep, sigma_px, bins);
-  const double lo = std::max(-max_abs_slope, coarse - kCoarseStep);
-  const double hi = std::min(max_abs_slope, coarse + kCoarseStep);
+  std::vector<double> bins(kBeltSlopeBins);
+  if (std::isnan(belt_slope_density(tracks, 0.0, sigma_px, bins))) return std::nullopt;
+  const double coarse = best_belt_slope_on_grid(tracks, -max_abs_slope, max_abs_slope,
+                                                kBeltSlopeCoarseStep, sigma_px, bins);
+  const double lo = std::max(-max_abs_slope, coarse - kBeltSlopeCoarseStep);
+  const double hi = std::min(max_abs_slope, coarse + kBeltSlopeCoarseStep);
   BeltSlope out;
-  out.dy_per_dx = best_on_grid(usable, lo, hi, kFineStep, sigma_px, bins);
-  out.density = total_density(usable, out.dy_per_dx, sigma_px, bins);
-  out.level_density = total_density(usable, 0.0, sigma_px, bins);
+  out.dy_per_dx = best_belt_slope_on_grid(tracks, lo, hi, kBeltSlopeFineStep, sigma_px, bins);
+  out.density = belt_slope_density(tracks, out.dy_per_dx, sigma_px, bins);
+  out.level_density = belt_slope_density(tracks, 0.0, sigma_px, bins);
   return out;
 }
 

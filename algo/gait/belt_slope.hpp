@@ -17,6 +17,8 @@
 // Image convention: y grows downwards (pixels); slope = dy/dx.
 #pragma once
 
+#include <cstddef>
+#include <limits>
 #include <optional>
 #include <span>
 
@@ -39,9 +41,27 @@ struct BeltSlope {
   double level_density = 0;  // ... and at slope 0, for comparison
 };
 
-// Empty when sigma_px is not positive or no track has enough samples
+// The search: every kBeltSlopeCoarseStep over +-max_abs_slope, then every
+// kBeltSlopeFineStep within a coarse step of the best.
+inline constexpr double kBeltSlopeCoarseStep = 0.0025;  // 0.14 degrees
+inline constexpr double kBeltSlopeFineStep = 0.0005;
+// The histogram's size (bins widen for a wider spread of rows).
+inline constexpr std::size_t kBeltSlopeBins = 4096;
+inline constexpr double kNaNDensity = std::numeric_limits<double>::quiet_NaN();
+
+// Empty when sigma_px is not positive or no track has enough finite samples
 // (belt_line.hpp's minimum) spread over more than sigma_px of the image.
+// Allocates its histogram (offline use).
 std::optional<BeltSlope> find_belt_slope(std::span<const SolePointTrack> tracks, double sigma_px,
                                          double max_abs_slope = kMaxBeltSlope);
+
+// The pieces, allocation-free for the live detector, which spreads one search
+// over several statistics updates. `bins` holds at least kBeltSlopeBins.
+// The summed peak density at one slope (NaN when no track is usable).
+double belt_slope_density(std::span<const SolePointTrack> tracks, double slope, double sigma_px,
+                          std::span<double> bins);
+// The slope of the highest density every `step` over [lo, hi]; ties go to the level.
+double best_belt_slope_on_grid(std::span<const SolePointTrack> tracks, double lo, double hi,
+                               double step, double sigma_px, std::span<double> bins);
 
 }  // namespace stridecam

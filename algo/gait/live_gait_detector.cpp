@@ -6,6 +6,7 @@
 
 #include "algo/core/math_constants.hpp"
 #include "algo/gait/belt_line.hpp"
+#include "algo/gait/belt_slope.hpp"
 #include "algo/gait/noise_level.hpp"
 
 namespace stridecam {
@@ -15,6 +16,11 @@ constexpr std::size_t kSecondDifferenceCapacity = 512;
 constexpr std::size_t kLevelCapacity = 1024;
 constexpr std::size_t kFootLengthCapacity = 256;
 constexpr int kMaxTaps = 9;
+// One search of the belt's slope spread over this many statistics updates (2 s
+// at the default 0.25 s), so no update costs more than a few of its slopes.
+constexpr int kSlopeScanUpdates = 8;
+constexpr int kCoarseSlopes = static_cast<int>(2 * kMaxBeltSlope / kBeltSlopeCoarseStep + 0.5) + 1;
+constexpr int kSlopesPerUpdate = (kCoarseSlopes + kSlopeScanUpdates - 1) / kSlopeScanUpdates;
 
 // Binomial kernel order n (n + 1 taps) has gain cos^n(pi f / fps); the largest
 // even n up to 8 whose half-gain frequency stays at or above the offline foot
@@ -41,9 +47,13 @@ void crossing(double c0, double t0, double f0, double c1, double t1, double f1, 
 }  // namespace
 
 FootPoints foot_points(double heel_x_px, double heel_y_px, double toe_x_px, double toe_y_px) {
-  return {heel_y_px, ball_of_foot_y(heel_y_px, toe_y_px),
-          std::hypot(toe_x_px - heel_x_px, toe_y_px - heel_y_px), 0.5 * (heel_x_px + toe_x_px),
-          toe_x_px - heel_x_px};
+  return {heel_y_px,
+          ball_of_foot_y(heel_y_px, toe_y_px),
+          std::hypot(toe_x_px - heel_x_px, toe_y_px - heel_y_px),
+          0.5 * (heel_x_px + toe_x_px),
+          toe_x_px - heel_x_px,
+          heel_x_px,
+          ball_of_foot_y(heel_x_px, toe_x_px)};
 }
 
 void LiveGaitDetector::Ring::push(double v) {
@@ -77,8 +87,14 @@ Status LiveGaitDetector::configure(const LiveGaitOptions& options) {
   for (Ring& r : second_differences_)
     r.allocate(kSecondDifferenceCapacity);
   for (int side = 0; side < 2; ++side) {
-    heel_levels_[side].allocate(kLevelCapacity / 2);
-    ball_levels_[side].allocate(kLevelCapacity / 2);
+    for (Ring* r :
+         {&heel_levels_[side], &ball_levels_[side], &heel_columns_[side], &ball_columns_[side]})
+      r->allocate(kLevelCapacity / 2);
+  }
+  slope_bins_.assign(kBeltSlopeBins, 0.0);
+  for (int k = 0; k < 4; ++k) {
+    scan_columns_[k].assign(kLevelCapacity / 2, 0.0);
+    scan_rows_[k].assign(kLevelCapacity / 2, 0.0);
   }
   foot_lengths_.allocate(kFootLengthCapacity);
   belt_speeds_.allocate(kLevelCapacity);
@@ -88,10 +104,10 @@ Status LiveGaitDetector::configure(const LiveGaitOptions& options) {
   const double per_window = options.level_window_s * options.fps;
   level_decimation_ = std::max(1, static_cast<int>(std::ceil(per_window / (kLevelCapacity / 2))));
   const auto kept = static_cast<std::size_t>(std::ceil(per_window / level_decimation_));
-  for (int side = 0; side < 2; ++side) {
-    heel_levels_[side].limit_to(kept);
-    ball_levels_[side].limit_to(kept);
-  }
+  for (int side = 0; side < 2; ++side)
+    for (Ring* r :
+         {&heel_levels_[side], &ball_levels_[side], &heel_columns_[side], &ball_columns_[side]})
+      r->limit_to(kept);
   belt_speeds_.limit_to(2 * kept);
   statistics_period_frames_ =
       std::max(1, static_cast<int>(std::lround(options.statistics_period_s * options.fps)));
@@ -107,13 +123,17 @@ void LiveGaitDetector::reset() {
   for (Ring& r : second_differences_)
     r.clear();
   for (int side = 0; side < 2; ++side) {
-    heel_levels_[side].clear();
-    ball_levels_[side].clear();
+    for (Ring* r :
+         {&heel_levels_[side], &ball_levels_[side], &heel_columns_[side], &ball_columns_[side]})
+      r->clear();
     heel_level_px_[side] = ball_level_px_[side] = 0;
   }
   foot_lengths_.clear();
   belt_speeds_.clear();
   belt_px_per_frame_ = 0;
+  belt_slope_ = belt_pivot_x_px_ = 0;
+  slope_scan_next_ = 0;
+  slope_scan_best_ = slope_scan_best_density_ = 0;
   toe_ahead_sum_px_ = 0;
   level_phase_ = 0;
   frames_since_statistics_ = 0;
@@ -182,12 +202,14 @@ void LiveGaitDetector::smooth_and_step(const LiveGaitSample& sample) {
         s.heel[side] += k * w.feet[side].heel_y_px;
         s.ball[side] += k * w.feet[side].ball_y_px;
         s.middle_x[side] += k * w.feet[side].middle_x_px;
+        s.heel_x[side] += k * w.feet[side].heel_x_px;
+        s.ball_x[side] += k * w.feet[side].ball_x_px;
       }
     }
     for (int side = 0; side < 2; ++side) {
-      s.heel[side] /= weight;
-      s.ball[side] /= weight;
-      s.middle_x[side] /= weight;
+      for (double* v :
+           {&s.heel[side], &s.ball[side], &s.middle_x[side], &s.heel_x[side], &s.ball_x[side]})
+        *v /= weight;
     }
   }
   if (!s.valid) {
@@ -210,6 +232,8 @@ void LiveGaitDetector::learn(const Smoothed& s) {
     for (int side = 0; side < 2; ++side) {
       heel_levels_[side].push(s.heel[side]);
       ball_levels_[side].push(s.ball[side]);
+      heel_columns_[side].push(s.heel_x[side]);
+      ball_columns_[side].push(s.ball_x[side]);
     }
   }
   if (++frames_since_statistics_ >= statistics_period_frames_ ||
@@ -227,14 +251,24 @@ void LiveGaitDetector::update_statistics() {
   double sigma = 0;
   for (const Ring& r : second_differences_)
     sigma = std::max(sigma, noise_sigma_from_second_differences(in_scratch(r.values())));
-  for (int side = 0; side < 2; ++side) {
-    heel_level_px_[side] = belt_line_y_in_place(in_scratch(heel_levels_[side].values()));
-    ball_level_px_[side] = belt_line_y_in_place(in_scratch(ball_levels_[side].values()));
-  }
   const std::span<double> lengths = in_scratch(foot_lengths_.values());
   const auto middle = lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2);
   std::nth_element(lengths.begin(), middle, lengths.end());
   const double foot_length_px = *middle;  // scratch_ is reused below
+  scan_belt_slope(foot_length_px);
+  // Each level from its rows measured from the belt of the current slope.
+  auto levelled_in_scratch = [&](const Ring& rows, const Ring& columns) {
+    const auto y = rows.values(), x = columns.values();
+    for (std::size_t i = 0; i < y.size(); ++i)
+      scratch_[i] = levelled(y[i], x[i]);
+    return std::span<double>(scratch_.data(), y.size());
+  };
+  for (int side = 0; side < 2; ++side) {
+    heel_level_px_[side] =
+        belt_line_y_in_place(levelled_in_scratch(heel_levels_[side], heel_columns_[side]));
+    ball_level_px_[side] =
+        belt_line_y_in_place(levelled_in_scratch(ball_levels_[side], ball_columns_[side]));
+  }
   threshold_px_ = std::max(options_.contact_threshold_per_foot_length * foot_length_px,
                            options_.contact_threshold_noise_sigmas * noise_gain_ * sigma);
   leave_threshold_px_ =
@@ -251,6 +285,52 @@ void LiveGaitDetector::update_statistics() {
     const bool moving = *half * options_.fps >= kMinBeltSpeedFootLengthsPerS * foot_length_px;
     belt_px_per_frame_ = moving ? *half : 0.0;
   }
+}
+
+// A few more slopes of the search under way over the level rings' samples;
+// when its grid is done, the fine steps about its best, which becomes the
+// belt's slope, and a new search begins. The pivot follows the heels.
+void LiveGaitDetector::scan_belt_slope(double foot_length_px) {
+  double pivot = 0;
+  std::size_t n = 0;
+  for (const Ring& r : heel_columns_)
+    for (double x : r.values()) {
+      pivot += x;
+      ++n;
+    }
+  if (n > 0) belt_pivot_x_px_ = pivot / static_cast<double>(n);
+  if (slope_scan_next_ == 0) {  // a new search: its samples
+    const Ring* columns[4] = {&heel_columns_[0], &ball_columns_[0], &heel_columns_[1],
+                              &ball_columns_[1]};
+    const Ring* rows[4] = {&heel_levels_[0], &ball_levels_[0], &heel_levels_[1], &ball_levels_[1]};
+    for (int k = 0; k < 4; ++k) {
+      const auto x = columns[k]->values(), y = rows[k]->values();
+      std::copy(x.begin(), x.end(), scan_columns_[k].begin());
+      std::copy(y.begin(), y.end(), scan_rows_[k].begin());
+      scan_samples_[k] = y.size();
+    }
+  }
+  SolePointTrack tracks[4];
+  for (int k = 0; k < 4; ++k)
+    tracks[k] = {{scan_columns_[k].data(), scan_samples_[k]},
+                 {scan_rows_[k].data(), scan_samples_[k]}};
+  const double sigma = kBeltSlopeSigmaPerFootLength * foot_length_px;
+  const int end = std::min(kCoarseSlopes, slope_scan_next_ + kSlopesPerUpdate);
+  for (; slope_scan_next_ < end; ++slope_scan_next_) {
+    const double b = -kMaxBeltSlope + kBeltSlopeCoarseStep * slope_scan_next_;
+    const double d = belt_slope_density(tracks, b, sigma, slope_bins_) - 1e-9 * std::abs(b);
+    if (std::isnan(d)) return;  // nothing to see yet (a foot that never moves): level
+    if (slope_scan_next_ == 0 || d > slope_scan_best_density_) {
+      slope_scan_best_density_ = d;
+      slope_scan_best_ = b;
+    }
+  }
+  if (slope_scan_next_ < kCoarseSlopes) return;
+  belt_slope_ = best_belt_slope_on_grid(
+      tracks, std::max(-kMaxBeltSlope, slope_scan_best_ - kBeltSlopeCoarseStep),
+      std::min(kMaxBeltSlope, slope_scan_best_ + kBeltSlopeCoarseStep), kBeltSlopeFineStep, sigma,
+      slope_bins_);
+  slope_scan_next_ = 0;
 }
 
 // One foot's contact as a state machine. The inputs, in the order a sample
@@ -291,8 +371,8 @@ bool LiveGaitDetector::lifted(Contact c) {
 void LiveGaitDetector::step_side(int side, const Smoothed& s) {
   SideState& st = sides_[side];
   const bool have_previous = st.contact != Contact::kNoHistory;
-  const double clearance =
-      std::min(heel_level_px_[side] - s.heel[side], ball_level_px_[side] - s.ball[side]);
+  const double clearance = std::min(heel_level_px_[side] - levelled(s.heel[side], s.heel_x[side]),
+                                    ball_level_px_[side] - levelled(s.ball[side], s.ball_x[side]));
   // A Schmitt trigger: on the belt below the contact threshold, off it only
   // beyond the leave threshold.
   const bool was_on = on_belt(st.contact);

@@ -12,6 +12,11 @@
 //     the leave threshold is that plus 3 sigma more (kContactLeaveNoiseSigmas).
 //     All are re-estimated every `statistics_period_s`; nothing is reported
 //     before `warm_up_s` of tracked frames.
+//   * The belt's slope in the image (a rolled camera, belt_slope.hpp) from the
+//     level rings' samples; one search over its grid, on the samples of when
+//     it began, is spread over kSlopeScanUpdates statistics updates, and the
+//     rows are measured from a belt of the last slope found (level until the
+//     first search ends).
 //   * A foot lands when min(heel level - heel, ball level - ball) falls below
 //     the contact threshold and stays on the belt until it rises beyond the
 //     leave threshold (the offline Schmitt trigger); crossings are
@@ -58,6 +63,8 @@ struct FootPoints {
   double length_px = 0;       // heel to toe tip
   double middle_x_px = 0;     // the heel-toe midpoint: the foot's horizontal motion
   double toe_ahead_x_px = 0;  // toe x - heel x: which way the runner faces
+  double heel_x_px = 0;       // the sole points' columns: the belt's slope (belt_slope.hpp);
+  double ball_x_px = 0;       // 0 for both on every frame: the belt is taken as level
 };
 FootPoints foot_points(double heel_x_px, double heel_y_px, double toe_x_px, double toe_y_px);
 
@@ -109,12 +116,14 @@ class LiveGaitDetector {
   double leave_threshold_px() const { return leave_threshold_px_; }
   double toe_off_threshold_px() const { return toe_off_threshold_px_; }
   double belt_px_per_frame() const { return belt_px_per_frame_; }  // 0 until known
+  double belt_slope() const { return belt_slope_; }                // dy/dx; 0 until a search ends
 
  private:
   struct Smoothed {
     double time_s = 0, frame = 0;
     bool valid = false;
     double heel[2] = {0, 0}, ball[2] = {0, 0}, middle_x[2] = {0, 0};
+    double heel_x[2] = {0, 0}, ball_x[2] = {0, 0};
   };
   // One foot's contact, as states; the transitions are tabled in
   // live_gait_detector.cpp above step_side().
@@ -176,6 +185,9 @@ class LiveGaitDetector {
   void smooth_and_step(const LiveGaitSample& sample);
   void learn(const Smoothed& s);
   void update_statistics();
+  void scan_belt_slope(double foot_length_px);
+  // A sole point's row measured from the belt of the current slope.
+  double levelled(double y, double x) const { return y - belt_slope_ * (x - belt_pivot_x_px_); }
   static bool on_belt(Contact c);
   static bool lifted(Contact c);
   void step_side(int side, const Smoothed& s);
@@ -203,7 +215,15 @@ class LiveGaitDetector {
 
   Ring second_differences_[4];  // heel r, heel l, ball r, ball l
   Ring heel_levels_[2], ball_levels_[2], foot_lengths_, belt_speeds_;
-  std::vector<double> scratch_;
+  Ring heel_columns_[2], ball_columns_[2];  // beside the level rings, sample for sample
+  std::vector<double> scratch_, slope_bins_;
+  double belt_slope_ = 0, belt_pivot_x_px_ = 0;
+  int slope_scan_next_ = 0;  // the next coarse slope of the search under way
+  double slope_scan_best_ = 0, slope_scan_best_density_ = 0;
+  // The samples the search under way scores every slope on (the level rings
+  // when it began), so its slopes' densities compare: heel r, ball r, heel l, ball l.
+  std::vector<double> scan_columns_[4], scan_rows_[4];
+  std::size_t scan_samples_[4] = {};
   int level_decimation_ = 1, level_phase_ = 0;
   int statistics_period_frames_ = 1, frames_since_statistics_ = 0;
   std::int64_t tracked_frames_ = 0;

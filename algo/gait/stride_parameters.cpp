@@ -57,15 +57,18 @@ void set_lengths(std::optional<double> belt_speed_mps, Stride& s) {
   }
 }
 
-// Drops the entries whose `time` exceeds 1.5x the median (a tracking gap).
-void drop_gaps(std::vector<Stride>& strides, double Stride::*time) {
+// Drops the entries whose `time` exceeds 1.5x the median (a tracking gap: a
+// strike missed) or falls short of the median / 1.5 (a false strike in swing
+// split one).
+void drop_irregular(std::vector<Stride>& strides, double Stride::*time) {
   if (strides.empty()) return;
   std::vector<double> times;
   for (const Stride& s : strides)
     times.push_back(s.*time);
   std::nth_element(times.begin(), times.begin() + static_cast<long>(times.size() / 2), times.end());
   const double median = times[times.size() / 2];
-  std::erase_if(strides, [&](const Stride& s) { return s.*time > 1.5 * median; });
+  std::erase_if(strides,
+                [&](const Stride& s) { return s.*time > 1.5 * median || 1.5 * s.*time < median; });
 }
 
 }  // namespace
@@ -96,7 +99,7 @@ std::vector<Stride> steps_from_events(std::span<const GaitEvent> events,
     set_lengths(belt_speed_mps, s);
     steps.push_back(s);
   }
-  drop_gaps(steps, &Stride::step_time_s);
+  drop_irregular(steps, &Stride::step_time_s);
   return steps;
 }
 
@@ -126,7 +129,7 @@ std::vector<Stride> strides_from_events(std::span<const GaitEvent> events,
     set_lengths(belt_speed_mps, s);
     strides.push_back(s);
   }
-  drop_gaps(strides, &Stride::stride_time_s);
+  drop_irregular(strides, &Stride::stride_time_s);
   return strides;
 }
 

@@ -468,13 +468,16 @@ TEST(LiveGaitDetector, PushNeverAllocates) {
     s.time_s = static_cast<double>(i) / fps;
     s.frame = static_cast<double>(i);
     s.valid = i % 97 != 0;
-    s.feet[kRight] = {kBeltY - right[i], kBeltY - right[i], kFootLength};
-    s.feet[kLeft] = {kBeltY - left[i], kBeltY - left[i], kFootLength};
+    // Feet swinging to and fro (the belt's slope is searched for too).
+    const double x = 200 + 40 * std::sin(2 * M_PI * s.time_s / 0.7);
+    s.feet[kRight] = {kBeltY - right[i], kBeltY - right[i], kFootLength, x, 1, x, x + 20};
+    s.feet[kLeft] = {kBeltY - left[i], kBeltY - left[i], kFootLength, x, 1, x, x + 20};
     live.push(s);
     strides += live.strides().size();
   }
   EXPECT_EQ(guard.allocations(), 0u);
   EXPECT_GT(strides, 10u);
+  EXPECT_LT(std::abs(live.belt_slope()), 0.01);  // searched, and level
 }
 
 // RBDS001: heel (Heel.Bottom) and ball (the lower of the MT1/MT5 markers,
@@ -490,9 +493,16 @@ struct MarkerRun {
 };
 
 // The markers frame by frame into `live`; the left foot `left_raise_mm`
-// higher in the image (a far foot, seen by a camera above the belt).
+// higher in the image (a far foot, seen by a camera above the belt); with
+// `roll_deg`, the image rolled by that much (the sole points' columns given).
 MarkerRun run_markers(const testing::MarkerTable& markers, LiveGaitDetector& live,
-                      double left_raise_mm) {
+                      double left_raise_mm, double roll_deg = 0) {
+  const double c = std::cos(roll_deg * M_PI / 180), sn = std::sin(roll_deg * M_PI / 180);
+  auto rolled = [&](double& x, double& y) {
+    const double rx = c * x - sn * y, ry = sn * x + c * y;
+    x = rx;
+    y = ry;
+  };
   MarkerRun run;
   const std::size_t n = markers.frames();
   const double fps = markers.rate_hz;
@@ -507,11 +517,16 @@ MarkerRun run_markers(const testing::MarkerTable& markers, LiveGaitDetector& liv
       auto at = [&](const char* m, const char* axis) { return markers.column(p + m + axis)[i]; };
       const double raise = side == kLeft ? left_raise_mm : 0.0;
       // Image rows grow downwards: y = -height (mm as pixels).
-      const double heel_x = at("Heel.Bottom", "_X"), heel_y = -at("Heel.Bottom", "_Y") - raise;
-      const double ball_x = 0.5 * (at("MT1", "_X") + at("MT5", "_X"));
-      const double ball_y = std::max(-at("MT1", "_Y"), -at("MT5", "_Y")) - raise;
+      double heel_x = at("Heel.Bottom", "_X"), heel_y = -at("Heel.Bottom", "_Y") - raise;
+      double ball_x = 0.5 * (at("MT1", "_X") + at("MT5", "_X"));
+      double ball_y = std::max(-at("MT1", "_Y"), -at("MT5", "_Y")) - raise;
       const double length = std::hypot(ball_x - heel_x, ball_y - heel_y) / kBallOfFootFraction;
       s.feet[side] = {heel_y, ball_y, length};
+      if (roll_deg != 0) {
+        rolled(heel_x, heel_y);
+        rolled(ball_x, ball_y);
+        s.feet[side] = {heel_y, ball_y, length, 0.5 * (heel_x + ball_x), 1.0, heel_x, ball_x};
+      }
       s.valid = s.valid && std::isfinite(heel_y) && std::isfinite(ball_y);
     }
     live.push(s);
@@ -596,6 +611,23 @@ TEST_F(Rbds001Live, AFarFootLandingHigherInTheImageStillMatchesTheForcePlate) {
   EXPECT_EQ(m.false_events, 0);
   EXPECT_LT(m.mae_s(), 0.008) << "MAE " << 1e3 * m.mae_s() << " ms";
   EXPECT_NEAR(live.heel_level_px(kRight) - live.heel_level_px(kLeft), 60.0, 5.0);
+}
+
+// A camera rolled by 5 degrees: the belt's slope is found from the feet (its
+// first search ends 2 s after the warm-up) and the events after it match the
+// force plate as the level camera's do. Measured from a level line, a stance
+// foot rose or sank by 7 cm along the slanted belt.
+TEST_F(Rbds001Live, ACameraRolledByFiveDegreesStillMatchesTheForcePlate) {
+  for (const double roll_deg : {5.0, -5.0}) {
+    SCOPED_TRACE(roll_deg);
+    const MarkerRun run = run_markers(markers, live, 0.0, roll_deg);
+    const auto m = testing::match_events(truth, run.found, 0.06, 3.5, 29.9);
+    EXPECT_EQ(m.missed, 0);
+    EXPECT_EQ(m.false_events, 0);
+    EXPECT_LT(m.mae_s(), 0.008) << "MAE " << 1e3 * m.mae_s() << " ms";
+    EXPECT_NEAR(std::atan(live.belt_slope()) * 180 / M_PI, roll_deg, 0.3);
+    ASSERT_TRUE(live.configure(o).is_ok());  // a new session for the next roll
+  }
 }
 
 }  // namespace

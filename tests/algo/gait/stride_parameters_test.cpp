@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -80,6 +81,22 @@ TEST(StrideParameters, StridesAcrossAMissingStrikeAreDropped) {
   // Right loses the strides from 1.4 (spans the gap) and 2.1 (gone); left loses
   // the one from 1.75, whose right strike is missing.
   EXPECT_EQ(strides.size(), 15U);
+}
+
+TEST(StrideParameters, AStrideSplitByAFalseStrikeIsDropped) {
+  auto events = regular_running(10, 0.7, 0.23);
+  // A right foot brushing the belt in its swing at 2.5 s (strike 2.1, toe-off
+  // 2.33, left strike 2.45): 2.1 -> 2.5 would be a stride of 0.4 s.
+  events.push_back({kRight, GaitEventType::kFootStrike, 2.5, 0});
+  events.push_back({kRight, GaitEventType::kToeOff, 2.58, 0});
+  std::sort(events.begin(), events.end(),
+            [](const GaitEvent& a, const GaitEvent& b) { return a.time_s < b.time_s; });
+  const auto strides = strides_from_events(events, 3.5);
+  ASSERT_FALSE(strides.empty());
+  for (const Stride& s : strides)
+    EXPECT_NEAR(s.stride_time_s, 0.7, 1e-9);
+  const GaitParameters p = summarize_strides(strides, std::nullopt);
+  EXPECT_NEAR(p.stride_frequency_hz.mean, 1 / 0.7, 1e-9);
 }
 
 TEST(StrideParameters, TooFewEventsGiveNoStride) {
