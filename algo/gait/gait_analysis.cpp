@@ -247,7 +247,7 @@ void foot_clearances(const FootSeries& f, double heel_level_px, double ball_leve
   }
 }
 
-// The thresholds of the event detector; a belt adds the skimming rule.
+// The thresholds of the event detector; a belt times the strikes by its motion.
 GaitEventOptions event_options(const GaitAnalysis& out, double fps, double smoothed_sigma,
                                double belt_px_per_frame) {
   GaitEventOptions o;
@@ -260,8 +260,8 @@ GaitEventOptions event_options(const GaitAnalysis& out, double fps, double smoot
   const double belt = belt_px_per_frame;
   if (out.treadmill && std::isfinite(belt) &&
       belt * fps >= kMinBeltSpeedFootLengthsPerS * out.foot_length_px) {
-    o.skim_speed = kSkimmingSpeedPerBeltSpeed * belt;
     o.landed_speed = kLandedSpeedPerBeltSpeed * belt;
+    o.landed_lead_s = kLandedLeadS;
   }
   return o;
 }

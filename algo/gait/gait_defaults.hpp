@@ -49,15 +49,20 @@ inline constexpr double kStanceLevelHalfWindowS = 1.0;
 // at 240). 0.08 sits just above nominal's leave threshold; higher shortened
 // flight on the markers.
 inline constexpr double kToeOffClearancePerFootLength = 0.08;
-// A foot that comes within the contact threshold while still moving forwards
-// at more than kSkimmingSpeedPerBeltSpeed of the belt's speed is skimming it
-// in late swing (the tracked heel a pixel low): its strike is timed where
-// its backward speed reaches kLandedSpeedPerBeltSpeed of the belt's
-// (GaitEventOptions::skim_speed, landed_speed). Such crossings came tens of
-// ms before the force plate's strike; other strikes are untouched. A strike
-// timed where the foot merely stops moving forwards is still early.
+// On a belt a strike is timed where the foot takes on the belt's motion,
+// its backward speed reaching kLandedSpeedPerBeltSpeed of the belt's
+// (GaitEventOptions::landed_speed): after the clearance crossing for a foot
+// still faster than that there (a tracked heel a pixel low skims the belt in
+// late swing: such crossings came tens of ms before the force plate's
+// strike), before it, by up to kLandedLeadS, for one already carried back
+// (a tracked foot sinking in stance puts its level low and reaches it late:
+// strikes 12-21 ms late on five dev clips). A strike timed where the foot
+// merely stops moving forwards is still early. The live detector keeps the
+// first half only: a crossing while the foot moves forwards faster than
+// kSkimmingSpeedPerBeltSpeed of the belt's speed waits for the landed speed.
 inline constexpr double kSkimmingSpeedPerBeltSpeed = 0.3;
 inline constexpr double kLandedSpeedPerBeltSpeed = 0.6;
+inline constexpr double kLandedLeadS = 0.06;
 // The rule needs a moving belt: stance feet carried back at least this many
 // foot lengths a second (0.26 m/s for a 26 cm foot; treadmills run at 2 m/s
 // and up, a foot on the ground stands still).

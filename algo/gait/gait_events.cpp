@@ -40,20 +40,29 @@ double toe_off_frame(std::span<const double> c, std::size_t first, std::size_t j
 }
 
 // The strike of the contact whose clearance crossing is at `start` and whose
-// last frame on the belt is j: where a foot still moving forwards faster than
-// skim_speed at `start` is moving backwards at landed_speed, if it is by
-// frame j; else `start`.
-double skimming_strike_frame(std::span<const double> v, double start, std::size_t j,
-                             const GaitEventOptions& o) {
-  if (o.skim_speed <= 0 || v.size() <= j) return start;
+// last frame on the belt is j: where the foot's forward speed falls through
+// -landed_speed, searched forwards to j from a foot still faster than that
+// at `start`, or backwards for up to landed_lead_s from one already slower;
+// `start` where the speed is unknown or does not cross in reach.
+double belt_motion_strike_frame(std::span<const double> v, double start, std::size_t j,
+                                const GaitEventOptions& o) {
+  if (o.landed_speed <= 0 || v.size() <= j) return start;
   const auto a = static_cast<std::size_t>(start);
   if (a + 1 >= v.size() || !std::isfinite(v[a]) || !std::isfinite(v[a + 1])) return start;
   const double at_start = v[a] + (start - static_cast<double>(a)) * (v[a + 1] - v[a]);
-  if (!(at_start > o.skim_speed)) return start;
-  const double level = -std::max(0.0, o.landed_speed);
-  for (std::size_t k = a + 1; k <= j; ++k) {
+  const double level = -o.landed_speed;
+  if (at_start > level) {
+    for (std::size_t k = a + 1; k <= j; ++k) {
+      if (!std::isfinite(v[k])) return start;
+      if (v[k] <= level) return crossing(v, k - 1, level);
+    }
+    return start;
+  }
+  const auto lead = static_cast<std::size_t>(std::max(0.0, o.landed_lead_s * o.fps));
+  for (std::size_t back = 0; back <= lead && back <= a; ++back) {
+    const std::size_t k = a - back;
     if (!std::isfinite(v[k])) return start;
-    if (v[k] <= level) return crossing(v, k - 1, level);
+    if (v[k] > level) return std::min(start, crossing(v, k, level));
   }
   return start;
 }
@@ -80,7 +89,7 @@ std::vector<ContactInterval> find_contacts(std::span<const double> c, const Gait
     run.start_frame =
         run.start_seen ? crossing(c, i - 1, o.contact_threshold) : static_cast<double>(i);
     if (run.start_seen)
-      run.start_frame = skimming_strike_frame(forward_speed, run.start_frame, j, o);
+      run.start_frame = belt_motion_strike_frame(forward_speed, run.start_frame, j, o);
     run.lift_frame = run.end_seen ? crossing(c, j, leave) : static_cast<double>(j);
     run.end_frame = run.end_seen ? toe_off_frame(c, i, j, leave, o) : run.lift_frame;
     runs.push_back(run);

@@ -45,19 +45,22 @@ struct GaitEventOptions {
   double toe_off_offset_s = 0;
   double min_contact_s = kMinContactS;  // shorter dips are a swinging foot brushing the line
   double min_swing_s = kMinSwingS;      // shorter lifts are noise inside one stance
-  // A foot on the belt moves backwards with it. One that reaches the contact
-  // threshold while still moving forwards faster than skim_speed (series
-  // units per frame, towards the runner's facing) skims the belt in late
-  // swing: its strike is timed where it has taken on the belt's motion, its
-  // backward speed reaching landed_speed, if that happens within the
-  // contact. skim_speed 0 (or no forward-speed series) turns this off.
-  double skim_speed = 0;
+  // A foot on the belt moves backwards with it, so a strike is timed where the
+  // foot takes on the belt's motion: where its speed towards the runner's
+  // facing (series units per frame) falls through -landed_speed, the
+  // crossing nearest the clearance's. After it, within the contact, for a foot
+  // still faster than that at the clearance crossing (in late swing a tracked
+  // heel a pixel low skims the belt); before it, within landed_lead_s, for a
+  // foot already moving back with the belt (a tracked foot that sinks in
+  // stance puts its level low and reaches it late). landed_speed 0 (or no
+  // forward-speed series) keeps the clearance crossing.
   double landed_speed = 0;
+  double landed_lead_s = 0;
 };
 
 // clearance[side][frame]: height of the foot's lowest point above the belt;
 // NaN where the foot is untracked. forward_speed[side][frame] (optional, for
-// skim_speed): the foot's speed towards the runner's facing, per frame.
+// landed_speed): the foot's speed towards the runner's facing, per frame.
 // Events come out sorted by time.
 Result<std::vector<GaitEvent>> detect_gait_events(std::span<const double> right_clearance,
                                                   std::span<const double> left_clearance,

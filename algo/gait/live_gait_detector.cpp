@@ -385,6 +385,7 @@ void LiveGaitDetector::step_side(int side, const Smoothed& s) {
           : kNaN;
   if (on && std::isfinite(speed)) belt_speeds_.push(-speed);
   if (have_previous) track_rise(st, clearance, s);
+  if (!have_previous) st.speed_count = 0;  // no speed history across a gap
   if (!have_previous) {
     st.contact = on ? Contact::kUnseenStart : Contact::kSwing;
     st.risen = false;
@@ -404,6 +405,11 @@ void LiveGaitDetector::step_side(int side, const Smoothed& s) {
   st.previous_frame = s.frame;
   st.previous_middle_x = s.middle_x[side];
   st.previous_speed = speed;
+  if (std::isfinite(speed)) {
+    st.speeds[st.speed_next] = {s.time_s, s.frame, speed};
+    st.speed_next = (st.speed_next + 1) % st.speeds.size();
+    st.speed_count = std::min(st.speed_count + 1, st.speeds.size());
+  }
   if (lifted(st.contact) && s.time_s - st.lift_s >= options_.min_swing_s) confirm_toe_off(side);
   // On the belt for min_contact_s: whatever follows, this contact is kept.
   if (st.contact == Contact::kLanding && s.time_s - st.start_s >= options_.min_contact_s) {
@@ -468,6 +474,32 @@ void LiveGaitDetector::land(int side, double speed, const Smoothed& s, double t,
   const bool skimming = options_.skimming_speed_per_belt_speed > 0 && belt_px_per_frame_ > 0 &&
                         at_crossing > options_.skimming_speed_per_belt_speed * belt_px_per_frame_;
   st.contact = skimming ? Contact::kSkimming : Contact::kLanding;
+  if (!skimming) time_landed_strike(st, at_crossing);
+}
+
+// A foot landing already carried back at the landed speed: its strike where
+// it took that speed, from the last samples' speeds, up to landed_lead_s
+// before the crossing (the crossing stands beyond, or without a belt).
+void LiveGaitDetector::time_landed_strike(SideState& st, double at_crossing) {
+  const double level = -options_.landed_speed_per_belt_speed * belt_px_per_frame_;
+  if (options_.landed_lead_s <= 0 || belt_px_per_frame_ <= 0 || !std::isfinite(at_crossing) ||
+      at_crossing > level)
+    return;
+  double newer_t = st.start_s, newer_f = st.start_frame, newer_v = at_crossing;
+  const std::size_t n = st.speeds.size();
+  for (std::size_t back = 1; back <= st.speed_count; ++back) {
+    const auto& older = st.speeds[(st.speed_next + n - back) % n];
+    if (older.time_s >= newer_t) continue;  // the sample the crossing follows is newer
+    if (st.start_s - older.time_s > options_.landed_lead_s) return;
+    if (older.speed > level) {
+      crossing(older.speed, older.time_s, older.frame, newer_v, newer_t, newer_f, level,
+               &st.start_s, &st.start_frame);
+      return;
+    }
+    newer_t = older.time_s;
+    newer_f = older.frame;
+    newer_v = older.speed;
+  }
 }
 
 // A skimming foot lands where its backward speed reaches the landed speed

@@ -24,11 +24,13 @@
 //     The offline rules hold exactly: a lift shorter than min_swing_s inside a
 //     stance is merged, a dip shorter than min_contact_s is no contact, an
 //     invalid frame cuts a contact (no event is invented across it).
-//   * A skimming foot (offline's GaitEventOptions::skim_speed): one that
+//   * A skimming foot (offline, GaitEventOptions::landed_speed): one that
 //     crosses the contact threshold still moving forwards faster than
 //     kSkimmingSpeedPerBeltSpeed of the belt's speed strikes where its
 //     backward speed reaches kLandedSpeedPerBeltSpeed of it, within the
-//     contact. The belt's speed (pixels per frame) is the median backward
+//     contact; one already moving back at the landed speed when it crosses
+//     strikes where it took that speed, up to landed_lead_s before (as
+//     offline). The belt's speed (pixels per frame) is the median backward
 //     speed of the feet on the belt over the last level_window_s; the foot's
 //     speed is the backward difference of its smoothed heel-toe midpoint.
 //
@@ -83,6 +85,9 @@ struct LiveGaitOptions {
   double toe_off_clearance_per_foot_length = kToeOffClearancePerFootLength;
   double skimming_speed_per_belt_speed = kSkimmingSpeedPerBeltSpeed;  // 0: no skim rule
   double landed_speed_per_belt_speed = kLandedSpeedPerBeltSpeed;
+  // A foot already carried back at the landed speed when it crosses the
+  // threshold struck where it took that speed, up to this long before (0: off).
+  double landed_lead_s = kLandedLeadS;
   double min_contact_s = kMinContactS;
   double min_swing_s = kMinSwingS;
   double level_window_s = 2.0;
@@ -156,6 +161,13 @@ class LiveGaitDetector {
     // The last rise through the toe-off threshold (which times the toe-off).
     bool risen = false;
     double rise_s = 0, rise_frame = 0;
+    // The last samples' speeds, newest at speeds[(speed_next + n - 1) % n]:
+    // where a foot already moving with the belt at its landing took that speed.
+    struct SpeedSample {
+      double time_s = 0, frame = 0, speed = 0;
+    };
+    std::array<SpeedSample, 64> speeds{};  // 60 ms up to 1,000 fps
+    std::size_t speed_count = 0, speed_next = 0;
     // The stride that the next strike closes.
     StrideStart stride_start = StrideStart::kNone;
     double strike_s = 0, first_toe_off_s = 0, first_other_strike_s = 0;
@@ -195,6 +207,7 @@ class LiveGaitDetector {
   void leave(SideState& st, double clearance, double t, double f);
   void land(int side, double speed, const Smoothed& s, double t, double f);
   void time_skimming_strike(SideState& st, double speed, const Smoothed& s);
+  void time_landed_strike(SideState& st, double at_crossing);
   void cut_contacts();
   void close_unseen(int side);
   void confirm_toe_off(int side);

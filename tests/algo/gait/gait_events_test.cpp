@@ -168,7 +168,7 @@ TEST(GaitEvents, AStanceLiftedBetweenThresholdAndLeaveThresholdStaysOneContact) 
     EXPECT_DOUBLE_EQ((*a)[i].time_s, (*b)[i].time_s);
 }
 
-TEST(GaitEvents, AFootSkimmingTheBeltStrikesWhereItMovesWithTheBelt) {
+TEST(GaitEvents, AStrikeIsTimedWhereTheFootTakesOnTheBeltsMotion) {
   // One contact: the clearance crosses the 10 mm threshold at frame 20.5 and
   // stays at 0 until frame 60. The forward speed (per frame) falls linearly
   // by 1 a frame; the belt carries a stance foot back at 4 a frame.
@@ -186,8 +186,8 @@ TEST(GaitEvents, AFootSkimmingTheBeltStrikesWhereItMovesWithTheBelt) {
     return v;
   };
   GaitEventOptions o = opts(fps);
-  o.skim_speed = 1.2;    // 0.3 x the belt
   o.landed_speed = 2.4;  // 0.6 x the belt
+  o.landed_lead_s = 0.06;
   auto strike_of = [&](const std::vector<double>& v) {
     const auto c = find_contacts(clearance, o, v);
     EXPECT_EQ(c.size(), 1U);
@@ -196,14 +196,19 @@ TEST(GaitEvents, AFootSkimmingTheBeltStrikesWhereItMovesWithTheBelt) {
   // Moving forwards at 6 a frame at the crossing (20.5 -> 5.5): skimming.
   // Its speed is -2.4 at frame 28.4.
   EXPECT_NEAR(strike_of(speed_from(6.0)), 28.4, 1e-9);
-  // Slower than skim_speed at the crossing (1.5 - 0.5 = 1.0): a landing, timed at the crossing.
-  EXPECT_NEAR(strike_of(speed_from(1.5)), 20.5, 1e-9);
-  // Without a speed series, or with skim_speed 0, the crossing decides.
+  // Slowly forwards at the crossing (1.5 - 0.5 = 1.0): -2.4 at frame 23.9.
+  EXPECT_NEAR(strike_of(speed_from(1.5)), 23.9, 1e-9);
+  // Already carried back with the belt (-4) at the crossing (a foot whose level sits
+  // low reaches it late): the strike where it reached -2.4, 2.1 frames before.
+  EXPECT_NEAR(strike_of(speed_from(-4.0)), 18.4, 1e-9);
+  // ... but no further back than landed_lead_s (7.2 frames here).
+  EXPECT_NEAR(strike_of(speed_from(-12.0)), 20.5, 1e-9);
+  // Without a speed series, or with landed_speed 0, the crossing decides.
   EXPECT_NEAR(find_contacts(clearance, o).front().start_frame, 20.5, 1e-9);
-  o.skim_speed = 0;
+  o.landed_speed = 0;
   EXPECT_NEAR(strike_of(speed_from(6.0)), 20.5, 1e-9);
   // A foot that never takes on the belt's motion within the contact keeps its crossing.
-  o.skim_speed = 1.2;
+  o.landed_speed = 2.4;
   std::vector<double> forwards(100, 6.0);
   EXPECT_NEAR(strike_of(forwards), 20.5, 1e-9);
   // detect_gait_events passes each side its own series.

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -240,68 +241,96 @@ std::vector<GaitEvent> run_live_moving(LiveGaitDetector& live, const std::vector
   return found;
 }
 
+// Feet on a belt that carries them back at 3 a frame, with long stances (most
+// samples on the belt move at exactly that, so it is their median), compared
+// from 4 s, once the statistics have settled.
+struct BeltFeet {
+  static constexpr double fps = 120, stride = 1.0, contact = 0.55, phase = 0.3037, seconds = 12;
+  static constexpr double from_s = 4.0;
+  std::vector<double> right = foot(fps, seconds, phase, stride, contact, 250);
+  std::vector<double> left = foot(fps, seconds, phase + stride / 2, stride, contact, 250);
+
+  // skimming_speed's profile, the belt's motion taken on `early_s` sooner.
+  std::array<std::vector<double>, 2> speeds(double early_s) const {
+    return {skimming_speed(fps, seconds, phase - early_s, stride, contact),
+            skimming_speed(fps, seconds, phase + stride / 2 - early_s, stride, contact)};
+  }
+  // Checks that every strike from from_s lies `expected_s` from its contact's
+  // start (the clearance crossing is 40 ms before it); their number.
+  int strikes_at(const std::vector<GaitEvent>& found, double expected_s) const {
+    int n = 0;
+    for (const GaitEvent& e : from_time(found, from_s)) {
+      if (e.type != GaitEventType::kFootStrike) continue;
+      const double start = e.side == kRight ? phase : phase + stride / 2;
+      EXPECT_NEAR(std::remainder(e.time_s - start, stride), expected_s, 1e-9) << e.time_s;
+      ++n;
+    }
+    return n;
+  }
+  // The live detector's events on these feet, configured by `lo`, every
+  // speed `shift` higher.
+  std::vector<GaitEvent> live_events(LiveGaitDetector& live, const LiveGaitOptions& lo,
+                                     const std::array<std::vector<double>, 2>& speed,
+                                     double shift = 0) const {
+    EXPECT_TRUE(live.configure(lo).is_ok());
+    return run_live_moving(live, right, left, speed.data(), shift, fps);
+  }
+  // The offline detector on the same clearances and speeds.
+  std::vector<GaitEvent> offline(const std::array<std::vector<double>, 2>& speed) const {
+    GaitEventOptions o;
+    o.fps = fps;
+    o.contact_threshold = kThreshold;
+    o.toe_off_threshold = kToeOffClearancePerFootLength * kFootLength;
+    o.landed_speed = kLandedSpeedPerBeltSpeed * 3.0;
+    o.landed_lead_s = kLandedLeadS;
+    auto events = detect_gait_events(right, left, o, speed[0], speed[1]);
+    EXPECT_TRUE(events.is_ok());
+    return events.is_ok() ? events.value() : std::vector<GaitEvent>{};
+  }
+};
+
 TEST(LiveGaitDetector, ASkimmingFootStrikesWhereItMovesWithTheBeltAsOffline) {
-  // Long stances, so that most samples on the belt move back at exactly 3 a
-  // frame (the belt's speed is their median); compared once it has settled.
-  const double fps = 120, stride = 1.0, contact = 0.55, v = 250, phase = 0.3037, seconds = 12;
-  const double from_s = 4.0;
-  const auto right = foot(fps, seconds, phase, stride, contact, v);
-  const auto left = foot(fps, seconds, phase + stride / 2, stride, contact, v);
-  const std::vector<double> speed[2] = {
-      skimming_speed(fps, seconds, phase, stride, contact),
-      skimming_speed(fps, seconds, phase + stride / 2, stride, contact)};
+  const BeltFeet feet;
+  const auto speed = feet.speeds(0.0);
   LiveGaitDetector live;
   LiveGaitOptions lo;
-  lo.fps = fps;
-  ASSERT_TRUE(live.configure(lo).is_ok());
-  const std::vector<GaitEvent> found = run_live_moving(live, right, left, speed, 0.0, fps);
+  lo.fps = feet.fps;
+  const std::vector<GaitEvent> found = feet.live_events(live, lo, speed);
   EXPECT_DOUBLE_EQ(live.belt_px_per_frame(), 3.0);
-  // From contact start (phase), the strike is 14.86 frames after the crossing.
-  auto from_contact_s = [&](const GaitEvent& e) {
-    return std::remainder(e.time_s - (e.side == kRight ? phase : phase + stride / 2), stride);
-  };
-  int strikes = 0;
-  for (const GaitEvent& e : from_time(found, from_s)) {
-    if (e.type != GaitEventType::kFootStrike) continue;
-    EXPECT_NEAR(from_contact_s(e), -0.04 + (-10 + 5.8 * 30 / 7) / fps, 1e-9) << e.time_s;
-    ++strikes;
-  }
-  EXPECT_GE(strikes, 14);
+  // The strike is 14.86 frames after the crossing.
+  EXPECT_GE(feet.strikes_at(found, -0.04 + (-10 + 5.8 * 30 / 7) / feet.fps), 14);
   // The offline detector given the same speeds finds the same events.
-  GaitEventOptions o;
-  o.fps = fps;
-  o.contact_threshold = kThreshold;
-  o.toe_off_threshold = kToeOffClearancePerFootLength * kFootLength;
-  o.skim_speed = kSkimmingSpeedPerBeltSpeed * 3.0;
-  o.landed_speed = kLandedSpeedPerBeltSpeed * 3.0;
-  auto offline = detect_gait_events(right, left, o, speed[0], speed[1]);
-  ASSERT_TRUE(offline.is_ok());
-  expect_same_events(from_time(found, from_s), from_time(offline.value(), from_s));
+  expect_same_events(from_time(found, feet.from_s), from_time(feet.offline(speed), feet.from_s));
   // Without the rule the strikes are the crossings, 40 ms before contact.
   lo.skimming_speed_per_belt_speed = 0;
   ASSERT_TRUE(live.configure(lo).is_ok());
-  const LiveRun plain = run_live(live, right, left, fps);
-  int crossings = 0;
-  for (const GaitEvent& e : from_time(plain.events, from_s)) {
-    if (e.type != GaitEventType::kFootStrike) continue;
-    EXPECT_NEAR(from_contact_s(e), -0.04, 1e-9) << e.time_s;
-    ++crossings;
-  }
-  EXPECT_GE(crossings, 14);
+  EXPECT_GE(feet.strikes_at(run_live(live, feet.right, feet.left, feet.fps).events, -0.04), 14);
   // On the ground (every speed 2.9 higher: the stance foot all but stands
   // still, 0.1 a frame or 12 px/s against a 200 px foot) there is no belt to
   // move with, and the crossings time the strikes again.
   lo.skimming_speed_per_belt_speed = kSkimmingSpeedPerBeltSpeed;
-  ASSERT_TRUE(live.configure(lo).is_ok());
-  const std::vector<GaitEvent> ground = run_live_moving(live, right, left, speed, 2.9, fps);
+  const std::vector<GaitEvent> ground = feet.live_events(live, lo, speed, 2.9);
   EXPECT_EQ(live.belt_px_per_frame(), 0.0);
-  int on_ground = 0;
-  for (const GaitEvent& e : from_time(ground, from_s)) {
-    if (e.type != GaitEventType::kFootStrike) continue;
-    EXPECT_NEAR(from_contact_s(e), -0.04, 1e-9) << e.time_s;
-    ++on_ground;
-  }
-  EXPECT_GE(on_ground, 14);
+  EXPECT_GE(feet.strikes_at(ground, -0.04), 14);
+}
+
+// A foot that sinks in stance reaches its level late: here it has taken on
+// the belt's motion 20 frames earlier than the skimming feet above, so at the
+// crossing it already moves back at the belt's speed. Its strike is where its
+// backward speed reached the landed speed, 5.14 frames before the crossing,
+// live as offline; without the lead, the crossing.
+TEST(LiveGaitDetector, AFootAlreadyMovingWithTheBeltStrikesWhereItTookItsSpeedAsOffline) {
+  const BeltFeet feet;
+  const auto speed = feet.speeds(20 / feet.fps);
+  LiveGaitDetector live;
+  LiveGaitOptions lo;
+  lo.fps = feet.fps;
+  const std::vector<GaitEvent> found = feet.live_events(live, lo, speed);
+  ASSERT_DOUBLE_EQ(live.belt_px_per_frame(), 3.0);
+  EXPECT_GE(feet.strikes_at(found, -0.04 + (-10 + 5.8 * 30 / 7 - 20) / feet.fps), 14);
+  expect_same_events(from_time(found, feet.from_s), from_time(feet.offline(speed), feet.from_s));
+  lo.landed_lead_s = 0;
+  EXPECT_GE(feet.strikes_at(feet.live_events(live, lo, speed), -0.04), 14);
 }
 
 // At 60 fps (3-tap kernel): a swinging foot's 72 ms dip to 1 px is no
