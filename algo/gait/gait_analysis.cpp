@@ -39,8 +39,8 @@ const Joint kAnkle[2] = {Joint::kRightAnkle, Joint::kLeftAnkle};
 // forefoot strike lands on and what the foot rolls over before toe-off.
 PixelPoint ball_of(const TrackedFrame& f, int s) {
   const PixelPoint heel = f.joint(kHeel[s]), toe = f.joint(kToe[s]);
-  return {static_cast<float>(ball_of_foot_y(heel.x, toe.x)),
-          static_cast<float>(ball_of_foot_y(heel.y, toe.y))};
+  return {static_cast<float>(ball_of_foot(heel.x, toe.x)),
+          static_cast<float>(ball_of_foot(heel.y, toe.y))};
 }
 
 double noise_sigma_px(const std::vector<double>& y) {
@@ -380,7 +380,7 @@ Result<GaitAnalysis> analyze_gait(std::span<const TrackedFrame> frames,
   }
   std::vector<ContactInterval> contacts[2];
   STRIDECAM_RETURN_IF_ERROR(find_events(frames, scene.fps, scene.treadmill, out, contacts));
-  const double roll_deg = std::atan(out.belt_slope) * kDegPerRad;
+  const double roll_deg = belt_roll_deg(out);
   STRIDECAM_RETURN_IF_ERROR(smooth_angles(frames, scene.fps, roll_deg * image_facing(frames), out));
   if (std::abs(roll_deg) >= kRollNoteDeg) {
     char note[224];

@@ -4,12 +4,14 @@
 // Nothing is invented: unknown quantities stay NaN and become null in JSON.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "algo/core/math_constants.hpp"
 #include "algo/core/status.hpp"
 #include "algo/gait/stride_parameters.hpp"
 #include "algo/gait/tracked_frame.hpp"
@@ -47,6 +49,12 @@ struct GaitAnalysis {
   GaitParameters all, side[2];
   std::vector<std::string> notes;  // human sentences for the summary and report
 };
+
+// The camera's roll the belt's slope shows, degrees (+ when the belt's row
+// grows with x).
+inline double belt_roll_deg(const GaitAnalysis& a) {
+  return std::atan(a.belt_slope) * kDegPerRad;
+}
 
 // Fails (one sentence) when no runner was tracked or not even one step is
 // whole. Without a complete stride the parameters come from whole steps

@@ -57,9 +57,9 @@ inline constexpr double kToeOffClearancePerFootLength = 0.08;
 // strike), before it, by up to kLandedLeadS, for one already carried back
 // (a tracked foot sinking in stance puts its level low and reaches it late:
 // strikes 12-21 ms late on five dev clips). A strike timed where the foot
-// merely stops moving forwards is still early. The live detector keeps the
-// first half only: a crossing while the foot moves forwards faster than
-// kSkimmingSpeedPerBeltSpeed of the belt's speed waits for the landed speed.
+// merely stops moving forwards is still early. The live detector times both,
+// but waits for the landed speed only after a crossing while the foot moves
+// forwards faster than kSkimmingSpeedPerBeltSpeed of the belt's speed.
 inline constexpr double kSkimmingSpeedPerBeltSpeed = 0.3;
 inline constexpr double kLandedSpeedPerBeltSpeed = 0.6;
 inline constexpr double kLandedLeadS = 0.06;
@@ -75,9 +75,10 @@ inline constexpr double kBallOfFootFraction = 0.85;
 // on the real 30 fps outdoor clip the result depends on the tracker's seed.
 inline constexpr double kMinMeasuredFps = 60.0;
 
-// The ball of the foot on the heel-toe sole line (image y, either unit).
-inline double ball_of_foot_y(double heel_y, double toe_y) {
-  return heel_y + kBallOfFootFraction * (toe_y - heel_y);
+// The ball of the foot on the heel-toe sole line: one coordinate (x or y, any
+// unit) from the heel's and the toe's.
+inline double ball_of_foot(double heel, double toe) {
+  return heel + kBallOfFootFraction * (toe - heel);
 }
 // Foot points are smoothed lightly before contact detection (bridging short
 // gaps); 20 Hz keeps the landing's corner.

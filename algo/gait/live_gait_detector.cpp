@@ -48,12 +48,12 @@ void crossing(double c0, double t0, double f0, double c1, double t1, double f1, 
 
 FootPoints foot_points(double heel_x_px, double heel_y_px, double toe_x_px, double toe_y_px) {
   return {heel_y_px,
-          ball_of_foot_y(heel_y_px, toe_y_px),
+          ball_of_foot(heel_y_px, toe_y_px),
           std::hypot(toe_x_px - heel_x_px, toe_y_px - heel_y_px),
           0.5 * (heel_x_px + toe_x_px),
           toe_x_px - heel_x_px,
           heel_x_px,
-          ball_of_foot_y(heel_x_px, toe_x_px)};
+          ball_of_foot(heel_x_px, toe_x_px)};
 }
 
 void LiveGaitDetector::Ring::push(double v) {
@@ -385,8 +385,8 @@ void LiveGaitDetector::step_side(int side, const Smoothed& s) {
           : kNaN;
   if (on && std::isfinite(speed)) belt_speeds_.push(-speed);
   if (have_previous) track_rise(st, clearance, s);
-  if (!have_previous) st.speed_count = 0;  // no speed history across a gap
   if (!have_previous) {
+    st.speed_count = 0;  // no speed history across a gap
     st.contact = on ? Contact::kUnseenStart : Contact::kSwing;
     st.risen = false;
     st.start_s = s.time_s;

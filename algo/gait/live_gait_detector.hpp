@@ -61,7 +61,7 @@ namespace stridecam {
 // One foot in one frame, image pixels (y down).
 struct FootPoints {
   double heel_y_px = 0;
-  double ball_y_px = 0;       // ball_of_foot_y(heel, toe)
+  double ball_y_px = 0;       // ball_of_foot(heel, toe)
   double length_px = 0;       // heel to toe tip
   double middle_x_px = 0;     // the heel-toe midpoint: the foot's horizontal motion
   double toe_ahead_x_px = 0;  // toe x - heel x: which way the runner faces

@@ -4,7 +4,6 @@
 #include <iterator>
 #include <utility>
 
-#include "algo/core/math_constants.hpp"
 #include "app/contract/summary_keys.hpp"
 
 namespace stridecam::contract {
@@ -76,7 +75,7 @@ std::string format_summary_json(const GaitAnalysis& a) {
   out += ",\n  ";
   append_json_number(out, {"belt_line_y_px", 2}, a.belt_line_y_px);
   out += ",\n  ";
-  append_json_number(out, {"belt_roll_deg", 2}, std::atan(a.belt_slope) * kDegPerRad);
+  append_json_number(out, {"belt_roll_deg", 2}, belt_roll_deg(a));
   out += ",\n  \"per_side\": {\n    \"r\": {\n";
   parameters(out, a.side[kRight], "      ");
   out += "\n    },\n    \"l\": {\n";

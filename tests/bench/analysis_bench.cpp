@@ -17,7 +17,6 @@
 #include <random>
 #include <string>
 
-#include "algo/core/math_constants.hpp"
 #include "algo/gait/gait_analysis.hpp"
 #include "algo/gait/series_smoother.hpp"
 #include "algo/pipeline/tracked_undistortion.hpp"
@@ -251,8 +250,7 @@ Result<ScenarioResult> run_scenario(const BenchOptions& o) {
       r.contact_err_pct, r.flight_err_pct, r.duty_err_pct, r.stride_len_err_pct,
       est->belt_speed_mps, r.stride_len_est_err_pct, height->belt_speed_mps, height->px_per_m,
       truth.px_per_m, r.stride_len_height_err_pct, r.raw_rmse_deg, r.smoothed_rmse_deg,
-      given->belt_line_y_px, truth.belt_line_y_px, std::atan(given->belt_slope) * kDegPerRad,
-      truth.camera_roll_deg);
+      given->belt_line_y_px, truth.belt_line_y_px, belt_roll_deg(*given), truth.camera_roll_deg);
   return r;
 }
 
