@@ -1,10 +1,12 @@
 #include "app/calibrate/camera_calibration.hpp"
 
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <numbers>
 #include <span>
@@ -162,19 +164,28 @@ std::string implausible_calibration_fit(const CameraCalibration& c) {
 }
 
 std::string format_calibration(const CameraCalibration& c) {
-  char buf[1024];
-  int n = std::snprintf(buf, sizeof buf,
-                        "%s\nimage_size %d %d\ncamera_matrix %.6f %.6f %.6f %.6f\n"
-                        "distortion %.8g %.8g %.8g %.8g %.8g\nreprojection_error_px %.6f\n"
-                        "views %d\nboard %d %d %.4f\n",
-                        kMagic, c.width_px, c.height_px, c.fx, c.fy, c.cx, c.cy, c.k1, c.k2, c.p1,
-                        c.p2, c.k3, c.reprojection_error_px, c.views, c.board_cols, c.board_rows,
-                        c.square_mm);
-  std::string out(buf, static_cast<std::size_t>(n));
-  if (c.plane_px_per_m) {
-    n = std::snprintf(buf, sizeof buf, "plane_px_per_m %.6f\n", *c.plane_px_per_m);
-    out.append(buf, static_cast<std::size_t>(n));
-  }
+  // Each number in its shortest form that reads back to the same double:
+  // a fixed number of decimals would round a possible value (a 0.00001 mm
+  // square, fy at exactly fx / 2) into an impossible one, and the file
+  // `calibrate` wrote would then be refused by `analyze`.
+  std::string out = std::string(kMagic) + "\n";
+  const auto line = [&out](const char* key, std::initializer_list<double> values) {
+    out += key;
+    for (double v : values) {
+      char buf[32];
+      const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+      out += ' ';
+      out.append(buf, end);
+    }
+    out += '\n';
+  };
+  line("image_size", {double(c.width_px), double(c.height_px)});
+  line("camera_matrix", {c.fx, c.fy, c.cx, c.cy});
+  line("distortion", {c.k1, c.k2, c.p1, c.p2, c.k3});
+  line("reprojection_error_px", {c.reprojection_error_px});
+  line("views", {double(c.views)});
+  line("board", {double(c.board_cols), double(c.board_rows), c.square_mm});
+  if (c.plane_px_per_m) line("plane_px_per_m", {*c.plane_px_per_m});
   return out;
 }
 

@@ -2,12 +2,13 @@
 // --calibration` reads it: pinhole intrinsics with Brown-Conrady distortion
 // (OpenCV's k1 k2 p1 p2 k3, Zhang 2000), the reprojection error it was
 // obtained with, and the metric scale of the running plane in the
-// undistorted image (from a board held in that plane). A small text file:
+// undistorted image (from a board held in that plane). A small text file,
+// each number in the shortest form that reads back to the same double:
 //
 //   stridecam-calibration 1
 //   image_size 1280 720
 //   camera_matrix 1000.5 1001.2 640.3 360.1     (fx fy cx cy, pixels)
-//   distortion -0.21 0.05 0.0001 -0.0002 0      (k1 k2 p1 p2 k3)
+//   distortion -0.21 0.05 1e-04 -2e-04 0        (k1 k2 p1 p2 k3)
 //   reprojection_error_px 0.18
 //   views 14
 //   board 9 6 25                                (inner corners, square mm)

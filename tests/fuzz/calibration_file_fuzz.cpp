@@ -1,7 +1,9 @@
 // Fuzz target: the camera calibration file (`analyze --calibration`).
 // Invariants: no crash; a file that parses formats back into text that parses
-// to the same numbers, and undistorting a pixel never crashes.
+// to the very same doubles (so formats to the same text), and undistorting a
+// pixel never crashes.
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 #include "app/calibrate/camera_calibration.hpp"
@@ -14,11 +16,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   auto parsed = stridecam::parse_calibration(text, "fuzz.txt");
   if (!parsed) return 0;
   const stridecam::CameraCalibration& c = parsed.value();
-  auto again = stridecam::parse_calibration(stridecam::format_calibration(c), "formatted");
+  const std::string formatted = stridecam::format_calibration(c);
+  auto again = stridecam::parse_calibration(formatted, "formatted");
   require(again.is_ok());
   require(again->width_px == c.width_px && again->height_px == c.height_px);
   require(again->board_cols == c.board_cols && again->views == c.views);
-  require(again->plane_px_per_m.has_value() == c.plane_px_per_m.has_value());
+  require(again->plane_px_per_m == c.plane_px_per_m);
+  require(again->fx == c.fx && again->fy == c.fy && again->k1 == c.k1 && again->p2 == c.p2);
+  require(stridecam::format_calibration(again.value()) == formatted);
   double x = 0, y = 0;
   stridecam::undistort_pixel(c, 0.0, 0.0, &x, &y);
   stridecam::undistort_pixel(c, c.width_px - 1.0, c.height_px - 1.0, &x, &y);

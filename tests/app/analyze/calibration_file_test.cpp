@@ -71,6 +71,34 @@ TEST(CalibrationFile, RoundTripsThroughItsTextForm) {
   EXPECT_FALSE(b2->plane_px_per_m.has_value());
 }
 
+// Found by the fuzzer: a fixed number of decimals rounded possible values
+// into impossible ones, so a file `calibrate` wrote was refused on reading.
+TEST(CalibrationFile, EveryPossibleValueReadsBackExactly) {
+  CameraCalibration tiny_square = example();
+  tiny_square.square_mm = 1e-5;  // was written as 0.0000: not above 0
+  CameraCalibration tiny_scale = example();
+  tiny_scale.plane_px_per_m = 1e-7;  // was written as 0.000000
+  CameraCalibration aspect_at_limit = example();
+  aspect_at_limit.fx = 1000.0000006;
+  aspect_at_limit.fy = aspect_at_limit.fx / 2;  // fy rounded below fx / 2
+  CameraCalibration many_digits = example();
+  many_digits.k1 = -0.123456789012345;  // was cut to 8 digits
+  many_digits.cx = 641.123456789;
+  for (const CameraCalibration& c : {tiny_square, tiny_scale, aspect_at_limit, many_digits}) {
+    ASSERT_EQ(impossible_calibration_value(c), "");
+    const std::string text = format_calibration(c);
+    auto back = parse_calibration(text, "cam.txt");
+    ASSERT_TRUE(back.is_ok()) << back.status().message() << "\n" << text;
+    EXPECT_EQ(back->fx, c.fx) << text;
+    EXPECT_EQ(back->fy, c.fy) << text;
+    EXPECT_EQ(back->cx, c.cx) << text;
+    EXPECT_EQ(back->k1, c.k1) << text;
+    EXPECT_EQ(back->square_mm, c.square_mm) << text;
+    EXPECT_EQ(back->plane_px_per_m, c.plane_px_per_m) << text;
+    EXPECT_EQ(format_calibration(back.value()), text);
+  }
+}
+
 TEST(CalibrationFile, CorruptFilesAreRejectedWithTheReason) {
   const std::string good = format_calibration(example());
   auto replace = [&](const std::string& from, const std::string& to) {
@@ -121,14 +149,14 @@ TEST(CalibrationFile, ImpossibleValuesAreRefusedByName) {
   };
   const std::pair<std::string, std::string> cases[] = {
       {replace("distortion -0.21", "distortion 1e30"), "k1 = 1e+30 is impossible (-1000 to 1000)"},
-      {replace("camera_matrix 1001.500000 1000.250000", "camera_matrix 1e-9 1e-9"),
+      {replace("camera_matrix 1001.5 1000.25", "camera_matrix 1e-9 1e-9"),
        "fx = 1e-09 px is impossible (25.6 to 128000 px)"},
-      {replace("board 9 6 25.0000", "board 9 6 -25"),
+      {replace("board 9 6 25\n", "board 9 6 -25\n"),
        "square size = -25 mm is impossible (above 0 and at most 1000 mm)"},
       {replace("image_size 1280 720", "image_size 1e30 720"),
        "image width = 1e+30 px is impossible (a whole number from 1 to 16384 px)"},
       {replace("views 14", "views 2.5"), "views = 2.5 is impossible (a whole number from 1 to"},
-      {replace("0.0001 -0.0002", "5 -0.0002"), "p1 = 5 is impossible (-1 to 1)"},
+      {replace("1e-04 -2e-04", "5 -2e-04"), "p1 = 5 is impossible (-1 to 1)"},
   };
   expect_refusals(cases);
 }
