@@ -35,6 +35,22 @@ inline void wrap_segment_angles(SegmentAngles& s) {
     segment_angle(s, c) = wrap_deg(segment_angle(s, c));
 }
 
+// What a camera rolled by roll_deg does to a segment angle, undone: + roll_deg
+// when the belt sinks towards where the runner faces (the atan of the belt's
+// slope, dy/dx with y down, times the facing, +1 right). The image's trunk and
+// pelvis angles (axes pointing up) gained the roll and the legs' (axes
+// pointing down) lost it; joint angles, differences, never see it.
+inline double belt_level_correction_deg(int channel, double roll_deg) {
+  return channel < 2 ? -roll_deg : roll_deg;
+}
+// The segment angles measured from the belt's vertical, wrapped to (-180, 180].
+inline void level_segment_angles(SegmentAngles& s, double roll_deg) {
+  for (int c = 0; c < kSegmentAngleChannels; ++c) {
+    const double levelled = segment_angle(s, c) + belt_level_correction_deg(c, roll_deg);
+    segment_angle(s, c) = wrap_deg(static_cast<float>(levelled));
+  }
+}
+
 struct JointAngles {
   float hip_deg[2] = {};    // thigh + trunk: flexion +
   float knee_deg[2] = {};   // thigh - shank: flexion +

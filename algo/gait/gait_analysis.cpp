@@ -112,11 +112,8 @@ double belt_px_per_frame(const std::vector<double> clearance[2],
   return median(backward);
 }
 
-// The segment angles smoothed and measured from the belt's vertical. A
-// camera rolled by roll_deg (atan of the belt's slope times the facing: + when
-// the belt sinks towards where the runner faces) adds it to the image's trunk
-// and pelvis angles and takes it from the leg segments' (their axes point
-// down), so it is undone here; the joint angles, differences, never see it.
+// The segment angles smoothed and measured from the belt's vertical (a
+// camera rolled by roll_deg: belt_level_correction_deg).
 Status smooth_angles(std::span<const TrackedFrame> frames, double fps, double roll_deg,
                      GaitAnalysis& out) {
   const std::size_t n = frames.size();
@@ -129,7 +126,7 @@ Status smooth_angles(std::span<const TrackedFrame> frames, double fps, double ro
   std::vector<std::uint8_t> smooth_valid(n);
   for (int c = 0; c < kSegmentAngleChannels; ++c) {
     for (std::size_t i = 0; i < n; ++i) {
-      raw[i] = segment_angle(frames[i].angles, c) + (c < 2 ? -roll_deg : roll_deg);
+      raw[i] = segment_angle(frames[i].angles, c) + belt_level_correction_deg(c, roll_deg);
     }
     // Smoothed unwrapped (continuous through +-180), then wrapped back.
     STRIDECAM_RETURN_IF_ERROR(smooth_angle_series_deg(

@@ -378,7 +378,7 @@ void LiveGaitDetector::step_side(int side, const Smoothed& s) {
   const bool was_on = on_belt(st.contact);
   const double limit = was_on ? leave_threshold_px_ : threshold_px_;
   const bool on = clearance < limit;
-  const double facing = toe_ahead_sum_px_ < 0 ? -1.0 : 1.0;
+  const double facing = image_facing();
   const double speed =
       have_previous && s.frame > st.previous_frame
           ? facing * (s.middle_x[side] - st.previous_middle_x) / (s.frame - st.previous_frame)
@@ -547,6 +547,10 @@ void LiveGaitDetector::cut_contacts() {
     st.contact = Contact::kNoHistory;
     if (st.stride_start == StrideStart::kStrike) st.stride_start = StrideStart::kBeforeGap;
   }
+}
+
+double LiveGaitDetector::camera_roll_deg() const {
+  return std::atan(belt_slope_) * kDegPerRad * image_facing();
 }
 
 void LiveGaitDetector::finish() {

@@ -122,6 +122,10 @@ class LiveGaitDetector {
   double toe_off_threshold_px() const { return toe_off_threshold_px_; }
   double belt_px_per_frame() const { return belt_px_per_frame_; }  // 0 until known
   double belt_slope() const { return belt_slope_; }                // dy/dx; 0 until a search ends
+  // The camera's roll as level_segment_angles takes it: the belt's slope in
+  // degrees times the runner's facing in the image (+1 right); 0 until a
+  // search ends.
+  double camera_roll_deg() const;
 
  private:
   struct Smoothed {
@@ -200,6 +204,7 @@ class LiveGaitDetector {
   void scan_belt_slope(double foot_length_px);
   // A sole point's row measured from the belt of the current slope.
   double levelled(double y, double x) const { return y - belt_slope_ * (x - belt_pivot_x_px_); }
+  double image_facing() const { return toe_ahead_sum_px_ < 0 ? -1.0 : 1.0; }
   static bool on_belt(Contact c);
   static bool lifted(Contact c);
   void step_side(int side, const Smoothed& s);

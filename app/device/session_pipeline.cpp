@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstring>
 
+#include "algo/body/body_angles.hpp"
 #include "algo/core/check.hpp"
 #include "app/device/gait_sample.hpp"
 
@@ -240,6 +241,9 @@ void SessionPipeline::processing_loop() {
       phase = result_.phase;
       on_phase_change(phase, result_);
     }
+    // From the belt's vertical, as analyze measures them, once the live
+    // detector has found the belt's slope (3 s in; level until then).
+    if (result_.valid) level_segment_angles(result_.angles, gait_.camera_roll_deg());
     if (!link_->post_frame(result_)) counters_.link_dropped.fetch_add(1, std::memory_order_relaxed);
     if (!storage_->post_frame(result_))
       counters_.storage_dropped.fetch_add(1, std::memory_order_relaxed);

@@ -89,6 +89,26 @@ TEST(ContractAngles, JointsOfWrappedSegmentsAreWrapped) {
   EXPECT_FLOAT_EQ(j.knee_deg[kLeft], -15);
 }
 
+// A camera rolled by 5 degrees (the belt sinking towards the runner's front):
+// the trunk and pelvis lose the roll, the legs gain it, each wrapped; the
+// joint angles are the same before and after.
+TEST(ContractAngles, LevellingARolledCameraKeepsTheJoints) {
+  SegmentAngles a{12, -178, {30, 20}, {-10, 178}, {95, 90}};
+  const JointAngles before = joint_angles_from(a);
+  level_segment_angles(a, 5);
+  EXPECT_FLOAT_EQ(a.trunk_deg, 7);
+  EXPECT_FLOAT_EQ(a.pelvis_deg, 177);  // -183, wrapped
+  EXPECT_FLOAT_EQ(a.thigh_deg[kRight], 35);
+  EXPECT_FLOAT_EQ(a.shank_deg[kLeft], -177);  // 183, wrapped
+  EXPECT_FLOAT_EQ(a.foot_deg[kLeft], 95);
+  const JointAngles after = joint_angles_from(a);
+  for (int side = 0; side < 2; ++side) {
+    EXPECT_FLOAT_EQ(after.hip_deg[side], before.hip_deg[side]);
+    EXPECT_FLOAT_EQ(after.knee_deg[side], before.knee_deg[side]);
+    EXPECT_FLOAT_EQ(after.ankle_deg[side], before.ankle_deg[side]);
+  }
+}
+
 // The channels run in angles.csv's column order, each naming its own field.
 TEST(ContractAngles, ChannelsFollowTheCsvColumns) {
   SegmentAngles a{1, 2, {3, 4}, {5, 6}, {7, 8}};  // right before left

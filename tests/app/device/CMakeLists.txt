@@ -13,6 +13,8 @@ stridecam_add_test(NAME tracking_processor_test SOURCES tracking_processor_test.
                    LIBS stridecam_device)
 stridecam_add_test(NAME session_pipeline_test SOURCES session_pipeline_test.cpp
                    LIBS stridecam_device_test_support stridecam_allocation_guard)
+stridecam_add_test(NAME rolled_camera_test SOURCES rolled_camera_test.cpp
+                   LIBS stridecam_device_test_support stridecam_gait_test_data)
 stridecam_add_test(NAME device_session_test SOURCES device_session_test.cpp
                    LIBS stridecam_device_test_support)
 stridecam_add_test(NAME device_tracking_e2e_test SOURCES device_tracking_e2e_test.cpp

@@ -71,4 +71,23 @@ class GeneratedCamera final : public DeviceCamera, public FrameSource {
   int locks_ = 0;
 };
 
+// The first `count` frames of a generated camera, then the end of the "file".
+class GeneratedClip final : public FrameSource {
+ public:
+  GeneratedClip(GeneratedCamera& camera, std::uint64_t count) : camera_(camera), count_(count) {
+    (void)camera_.start();
+  }
+  const VideoInfo& info() const override { return camera_.info(); }
+  Status next(Frame& frame) override {
+    if (delivered_ == count_) return Status::error(StatusCode::kEndOfStream, "end of video");
+    ++delivered_;
+    return camera_.next(frame);
+  }
+
+ private:
+  GeneratedCamera& camera_;
+  std::uint64_t count_;
+  std::uint64_t delivered_ = 0;
+};
+
 }  // namespace stridecam::device::testing

@@ -1,0 +1,164 @@
+// A rolled camera in device mode: the live gait detector finds the belt's
+// slope from the feet, and from then on the pipeline posts segment angles
+// measured from the belt's vertical, as `analyze` writes them. The feet are
+// RBDS001's real markers (Fukuchi et al. 2017) in an image rolled by 5
+// degrees; the angles a tracker would measure in that image come from a
+// level pose's segment axes turned by the same roll, not from the
+// correction's own formula.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <mutex>
+#include <vector>
+
+#include "algo/body/body_model.hpp"
+#include "algo/gait/gait_defaults.hpp"
+#include "app/device/session_pipeline.hpp"
+#include "drivers/camera/video_file_device_camera.hpp"
+#include "tests/algo/gait/fukuchi_trial.hpp"
+#include "tests/app/device/pipeline_rig.hpp"
+
+namespace stridecam::device {
+namespace {
+
+using namespace stridecam::device::testing;
+
+constexpr double kRollDeg = 5.0;
+// The level pose (the contract's segment angles).
+constexpr double kTrunkDeg = 10, kThighDeg = 25, kShankDeg = -15, kFootDeg = 95;
+
+struct Rolled {
+  double facing;  // +1: the runner faces right in the image
+  double c = std::cos(kRollDeg * M_PI / 180), s = std::sin(kRollDeg * M_PI / 180);
+  // A point of the runner's sagittal plane (x forward, y up, mm) as image
+  // pixels (y down), facing `facing`, then rolled.
+  Point2f image(double forward, double up) const {
+    const double x = facing * forward, y = -up;
+    return {static_cast<float>(c * x - s * y), static_cast<float>(s * x + c * y)};
+  }
+  // The contract angle of a segment whose axis makes `level_deg` with the
+  // vertical (up for the trunk, down for the legs) as the rolled image shows it.
+  float image_angle(double level_deg, bool axis_up) const {
+    const double a = level_deg * M_PI / 180;
+    const Point2f from = image(0, 0);
+    const Point2f to = axis_up ? image(std::sin(a), std::cos(a)) : image(std::sin(a), -std::cos(a));
+    const double dx = facing * (to.x - from.x), dy = to.y - from.y;
+    return static_cast<float>((axis_up ? std::atan2(dx, -dy) : std::atan2(dx, dy)) * 180 / M_PI);
+  }
+};
+
+// Stands in for the segmenter and tracker: every frame tracked, the feet
+// RBDS001's markers at the frame's index, the angles the rolled level pose's.
+class RolledMarkersProcessor final : public FrameProcessor {
+ public:
+  RolledMarkersProcessor(const stridecam::testing::MarkerTable& markers, Rolled rolled)
+      : markers_(markers), rolled_(rolled) {}
+  Status configure(int, int) override { return Status::ok(); }
+  void begin_session() override {}
+  void process(const Frame& frame, FrameResult& result) override {
+    result = FrameResult{};
+    result.sequence = frame.sequence;
+    result.timestamp_ns = frame.timestamp_ns;
+    result.phase = ProcessingPhase::kTracking;
+    const std::size_t i = std::min<std::size_t>(frame.sequence, markers_.frames() - 1);
+    result.valid = true;
+    for (int side = 0; side < 2; ++side) {
+      const std::string p = side == kRight ? "R." : "L.";
+      auto at = [&](const char* m, const char* axis) { return markers_.column(p + m + axis)[i]; };
+      const double heel_x = at("Heel.Bottom", "_X"), heel_y = at("Heel.Bottom", "_Y");
+      const double ball_x = 0.5 * (at("MT1", "_X") + at("MT5", "_X"));
+      const double ball_y = std::min(at("MT1", "_Y"), at("MT5", "_Y"));
+      if (!std::isfinite(heel_x + heel_y + ball_x + ball_y)) result.valid = false;
+      // The toe tip beyond the ball, so that the ball of foot_points() is the markers'.
+      const double toe_x = heel_x + (ball_x - heel_x) / kBallOfFootFraction;
+      const double toe_y = heel_y + (ball_y - heel_y) / kBallOfFootFraction;
+      result.joints_px[index_of(Landmark::kRightHeel) + side] = rolled_.image(heel_x, heel_y);
+      result.joints_px[index_of(Landmark::kRightToe) + side] = rolled_.image(toe_x, toe_y);
+    }
+    SegmentAngles& a = result.angles;
+    a.trunk_deg = a.pelvis_deg = rolled_.image_angle(kTrunkDeg, true);
+    for (int side = 0; side < 2; ++side) {
+      a.thigh_deg[side] = rolled_.image_angle(kThighDeg, false);
+      a.shank_deg[side] = rolled_.image_angle(kShankDeg, false);
+      a.foot_deg[side] = rolled_.image_angle(kFootDeg, false);
+    }
+  }
+  std::size_t describe_model(std::span<char>) const override { return 0; }
+
+ private:
+  const stridecam::testing::MarkerTable& markers_;
+  Rolled rolled_;
+};
+
+// Keeps every posted frame's time and angles.
+class AngleSink final : public CountingSink {
+ public:
+  void on_frame(const FrameResult& r) override {
+    CountingSink::on_frame(r);
+    std::lock_guard<std::mutex> lock(mutex);
+    if (r.valid) posted.push_back({static_cast<double>(r.timestamp_ns) * 1e-9, r.angles});
+  }
+  struct Posted {
+    double time_s;
+    SegmentAngles angles;
+  };
+  std::mutex mutex;
+  std::vector<Posted> posted;
+};
+
+// The posted angles of `seconds` of RBDS001 in an image rolled by kRollDeg.
+std::vector<AngleSink::Posted> posted_angles(const stridecam::testing::MarkerTable& markers,
+                                             double facing, double seconds) {
+  GeneratedCameraSettings cam;
+  cam.fps = markers.rate_hz;
+  GeneratedCamera generated(cam);
+  const auto frames = static_cast<std::uint64_t>(seconds * cam.fps);
+  VideoFileDeviceCamera camera(std::make_unique<GeneratedClip>(generated, frames), false);
+  RolledMarkersProcessor processor(markers, Rolled{facing});
+  AngleSink link;
+  CountingSink storage;
+  PipelineSettings settings = pipeline_settings_for(cam);
+  settings.exposure_settle_frames = 0;
+  settings.finite_source = true;
+  SessionPipeline pipeline(camera, processor, link, storage, settings);
+  EXPECT_TRUE(pipeline.configure().is_ok());
+  EXPECT_TRUE(pipeline.start_session().is_ok());
+  EXPECT_TRUE(wait_for([&] { return pipeline.progress().source_ended; }));
+  (void)pipeline.finish_session(SessionEnd::kShutdown);
+  EXPECT_TRUE(pipeline.wait_sinks_finished(10'000));
+  std::lock_guard<std::mutex> lock(link.mutex);
+  return link.posted;
+}
+
+TEST(RolledCamera, TheDevicePostsAnglesFromTheBeltsVerticalOnceItsSlopeIsFound) {
+  if (!stridecam::testing::fukuchi_available()) GTEST_SKIP() << "no fukuchi-rbds001 data";
+  const auto markers = stridecam::testing::load_markers(stridecam::testing::fukuchi_dir() +
+                                                        "/RBDS001runT35_markers.csv");
+  for (const double facing : {1.0, -1.0}) {
+    SCOPED_TRACE(facing > 0 ? "facing right" : "facing left");
+    const auto posted = posted_angles(markers, facing, 6.0);
+    ASSERT_GT(posted.size(), 800u);
+    // In the first second the slope is not known yet: the image's angles, off
+    // by the roll (the trunk leans more facing right, the image turned
+    // clockwise carries its top forward).
+    const SegmentAngles& early = posted.front().angles;
+    EXPECT_NEAR(early.trunk_deg, kTrunkDeg + facing * kRollDeg, 0.01);
+    EXPECT_NEAR(early.thigh_deg[kRight], kThighDeg - facing * kRollDeg, 0.01);
+    int late = 0;
+    for (const AngleSink::Posted& p : posted) {
+      if (p.time_s - posted.front().time_s < 4.5) continue;
+      ++late;
+      ASSERT_NEAR(p.angles.trunk_deg, kTrunkDeg, 0.3) << p.time_s;
+      ASSERT_NEAR(p.angles.pelvis_deg, kTrunkDeg, 0.3) << p.time_s;
+      for (int side = 0; side < 2; ++side) {
+        ASSERT_NEAR(p.angles.thigh_deg[side], kThighDeg, 0.3) << p.time_s;
+        ASSERT_NEAR(p.angles.shank_deg[side], kShankDeg, 0.3) << p.time_s;
+        ASSERT_NEAR(p.angles.foot_deg[side], kFootDeg, 0.3) << p.time_s;
+      }
+    }
+    EXPECT_GT(late, 150);
+  }
+}
+
+}  // namespace
+}  // namespace stridecam::device
