@@ -41,6 +41,14 @@ inline PipelineSettings pipeline_settings_for(const GeneratedCameraSettings& cam
   return pipeline_settings_for(camera.width, camera.height, camera.fps);
 }
 
+// `stridecam replay`'s: a finite source (no frame dropped), no settling.
+inline PipelineSettings replay_settings_for(const GeneratedCameraSettings& camera) {
+  PipelineSettings s = pipeline_settings_for(camera);
+  s.exposure_settle_frames = 0;
+  s.finite_source = true;
+  return s;
+}
+
 inline ControllerSettings quiet_controller() {
   ControllerSettings s;
   s.log_transitions = false;

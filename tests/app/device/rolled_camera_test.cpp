@@ -117,10 +117,7 @@ std::vector<AngleSink::Posted> posted_angles(const stridecam::testing::MarkerTab
   RolledMarkersProcessor processor(markers, Rolled{facing});
   AngleSink link;
   CountingSink storage;
-  PipelineSettings settings = pipeline_settings_for(cam);
-  settings.exposure_settle_frames = 0;
-  settings.finite_source = true;
-  SessionPipeline pipeline(camera, processor, link, storage, settings);
+  SessionPipeline pipeline(camera, processor, link, storage, replay_settings_for(cam));
   EXPECT_TRUE(pipeline.configure().is_ok());
   EXPECT_TRUE(pipeline.start_session().is_ok());
   EXPECT_TRUE(wait_for([&] { return pipeline.progress().source_ended; }));

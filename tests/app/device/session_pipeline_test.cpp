@@ -202,10 +202,7 @@ TEST(SessionPipeline, AFiniteSourceWaitsForProcessingAndEndsCleanly) {
   VideoFileDeviceCamera camera(std::make_unique<GeneratedClip>(generated, kFrames), false);
   SlowProcessor processor;
   CountingSink link, storage;
-  PipelineSettings settings = pipeline_settings_for(cam_settings);
-  settings.exposure_settle_frames = 0;
-  settings.finite_source = true;
-  SessionPipeline pipeline(camera, processor, link, storage, settings);
+  SessionPipeline pipeline(camera, processor, link, storage, replay_settings_for(cam_settings));
   ASSERT_TRUE(pipeline.configure().is_ok());
   ASSERT_TRUE(pipeline.start_session().is_ok());
   ASSERT_TRUE(wait_for([&] { return pipeline.progress().source_ended; }));
@@ -274,10 +271,7 @@ TEST(SessionPipeline, EveryFrameReachesTheProcessorWithItsOwnChroma) {
   VideoFileDeviceCamera camera(std::make_unique<GeneratedClip>(generated, kFrames), false);
   ChromaCheckingProcessor processor;
   CountingSink link, storage;
-  PipelineSettings settings = pipeline_settings_for(cam_settings);
-  settings.exposure_settle_frames = 0;
-  settings.finite_source = true;
-  SessionPipeline pipeline(camera, processor, link, storage, settings);
+  SessionPipeline pipeline(camera, processor, link, storage, replay_settings_for(cam_settings));
   ASSERT_TRUE(pipeline.configure().is_ok());
   ASSERT_TRUE(pipeline.start_session().is_ok());
   ASSERT_TRUE(wait_for([&] { return pipeline.progress().source_ended; }));
