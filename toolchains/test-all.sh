@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The project's whole test run (README: "run the tests"; CI calls it):
 # host build + tests, sanitizer build + tests, arm64 cross build + tests under
-# qemu-aarch64 -cpu cortex-a72 (each replays the fuzz corpus), every fuzz
+# qemu-aarch64 -cpu cortex-a72 (each replays the fuzz corpus), the arm64
+# build's analyze output against the host's (tests/e2e/arm64_equals_host.sh), every fuzz
 # target under libFuzzer for STRIDECAM_FUZZ_SECONDS each (default 45; 6
 # targets, two at a time: about 2.5 minutes with the clang build; 0 skips), and the
 # clang-format check.
@@ -31,6 +32,14 @@ for preset in "${presets[@]}"; do
   ctest --preset "$preset" -j "$jobs"
   echo "=== $preset: done in $((SECONDS - start)) s"
 done
+
+# The arm64 build's analyze output byte for byte the host's (both just built).
+if [[ " ${presets[*]} " == *" host "* && " ${presets[*]} " == *" aarch64 "* ]]; then
+  echo "=== arm64 = host: analyze under qemu-aarch64 against the host"
+  start=$SECONDS
+  ./tests/e2e/arm64_equals_host.sh build/host build/aarch64
+  echo "=== arm64 = host: done in $((SECONDS - start)) s"
+fi
 
 fuzz_seconds=${STRIDECAM_FUZZ_SECONDS:-45}
 if [ "$fuzz_seconds" -gt 0 ]; then
