@@ -118,8 +118,7 @@ std::uint32_t PoseCost::full_mismatch(const BodyPose& pose) {
       static_cast<std::size_t>(moving_.words_per_row),
       static_cast<std::size_t>(rows.last - rows.first), static_cast<std::size_t>(w.words())));
   last_full_pose_ = pose;
-  last_full_mismatch_ =
-      mismatch + below_floor_cost(moving_, moving_drawn_) - sole_band_discount(moving_, nullptr);
+  last_full_mismatch_ = mismatch + below_floor_cost(moving_, moving_drawn_);
   last_full_valid_ = true;
   return last_full_mismatch_;
 }
@@ -133,26 +132,6 @@ std::uint32_t PoseCost::below_floor_cost(const BitMaskView& mask, RowRange drawn
       count += static_cast<std::uint32_t>(std::popcount(m[w]));
   }
   return count * floor_weight_;
-}
-
-std::uint32_t PoseCost::sole_band_discount(const BitMaskView& a, const BitMaskView* b) const {
-  if (sole_band_rows_ <= 0 || floor_row_ < 0) return 0;
-  std::uint32_t count = 0;
-  const int first = std::max(floor_row_ - sole_band_rows_ + 1, 0);
-  const int last = std::min(floor_row_ + 1, height_);
-  for (int y = first; y < last; ++y) {
-    const std::uint64_t* m = a.row(y);
-    const std::uint64_t* s = silhouette_.row(y);
-    if (b == nullptr) {
-      for (int w = 0; w < a.words_per_row; ++w)
-        count += static_cast<std::uint32_t>(std::popcount(m[w] & ~s[w]));
-      continue;
-    }
-    const std::uint64_t* n = b->row(y);
-    for (int w = 0; w < a.words_per_row; ++w)
-      count += static_cast<std::uint32_t>(std::popcount((m[w] | n[w]) & ~s[w]));
-  }
-  return count;
 }
 
 std::uint32_t PoseCost::uncovered_from_row(int first_row) const {
@@ -248,7 +227,7 @@ std::uint32_t PoseCost::leg_mismatch(const BodyPose& pose) {
   }
   const std::uint32_t total =
       base_area_mismatch({0, height_}, {0, 2 * (area_stride_ - 1)}) + base_below_floor_;
-  if (moving_drawn_.empty()) return total - sole_band_discount(base_, nullptr);
+  if (moving_drawn_.empty()) return total;
   // Outside the leg's rows and columns the body is the base alone.
   const RowRange r = moving_drawn_;
   const WordWindow w = vector_words(moving_columns_);
@@ -256,8 +235,7 @@ std::uint32_t PoseCost::leg_mismatch(const BodyPose& pose) {
       base_.row(r.first) + w.first, moving_.row(r.first) + w.first,
       silhouette_.row(r.first) + w.first, static_cast<std::size_t>(moving_.words_per_row),
       static_cast<std::size_t>(r.last - r.first), static_cast<std::size_t>(w.words())));
-  return total - base_area_mismatch(r, w) + inside + below_floor_cost(moving_, r) -
-         sole_band_discount(base_, &moving_);
+  return total - base_area_mismatch(r, w) + inside + below_floor_cost(moving_, r);
 }
 
 std::uint32_t PoseCost::leg_overlap() const {

@@ -68,19 +68,10 @@ class PoseCost {
   // The floor: model pixels in rows below `row` cost `weight` extra each (a
   // foot cannot go through the belt, even where the silhouette lost the
   // shoe). A negative row or weight 0: no floor.
-  // The sole band, its `sole_band_rows` rows up to the floor: model pixels
-  // there where the silhouette is empty cost nothing. In those rows the
-  // segmenter's shadow test cannot tell a grey shoe on the belt from its
-  // shadow and often drops it; a stance foot drawn where the shoe was lost
-  // then cost as much as one tipped away from the belt (toe up, or pointing
-  // down), and the wrong pose won. Silhouette pixels the model leaves
-  // uncovered there still cost. 0 rows: no band.
-  void set_floor(int row, std::uint32_t weight, int sole_band_rows = 0) {
-    if (row != floor_row_ || weight != floor_weight_ || sole_band_rows != sole_band_rows_)
-      last_full_valid_ = false;
+  void set_floor(int row, std::uint32_t weight) {
+    if (row != floor_row_ || weight != floor_weight_) last_full_valid_ = false;
     floor_row_ = row;
     floor_weight_ = weight;
-    sole_band_rows_ = sole_band_rows;
   }
 
   // Whole-body mismatch (every segment drawn per call), plus the floor's cost.
@@ -115,8 +106,6 @@ class PoseCost {
   void update_stats();
   // Set bits of `mask` in the rows of `drawn` below the floor, times the weight.
   std::uint32_t below_floor_cost(const BitMaskView& mask, RowRange drawn) const;
-  // Set bits of `a` (OR `b`, when given) outside the silhouette in the sole band.
-  std::uint32_t sole_band_discount(const BitMaskView& a, const BitMaskView* b) const;
   // Mismatch of base vs silhouette in a window (from the summed-area table).
   std::uint32_t base_area_mismatch(RowRange rows, WordWindow words) const;
 
@@ -140,7 +129,6 @@ class PoseCost {
   Rigid2 leg_parent_;  // the moving leg's parent (pelvis) transform in this leg stage
   int floor_row_ = -1;
   std::uint32_t floor_weight_ = 0;
-  int sole_band_rows_ = 0;
   std::uint32_t base_below_floor_ = 0;
   SilhouetteStats stats_;
   BodyPose last_full_pose_;

@@ -136,11 +136,8 @@ void Tracker::update_floor() {
 
 void Tracker::apply_floor() {
   const int row = floor_row_ < 0 ? -1 : static_cast<int>(floor_row_ + 0.5F);
-  const int band_rows =
-      static_cast<int>(config_.sole_band_per_stature * generated_stature_px() + 0.5F);
   cost_.set_floor(row,
-                  config_.floor_weight > 0 ? static_cast<std::uint32_t>(config_.floor_weight) : 0U,
-                  band_rows);
+                  config_.floor_weight > 0 ? static_cast<std::uint32_t>(config_.floor_weight) : 0U);
 }
 
 bool Tracker::silhouette_plausible() const {

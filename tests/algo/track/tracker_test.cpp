@@ -416,56 +416,6 @@ TEST(PoseCost, FloorCostsEveryModelPixelBelowIt) {
   EXPECT_GT(cost.full_mismatch(moved), with_floor);
 }
 
-// The sole band: where the segmenter's shadow test dropped the shoe's last
-// rows, a model drawn there costs nothing; what the model leaves uncovered
-// there still costs, and the leg stage counts the same.
-TEST(PoseCost, ModelPixelsInTheSoleBandWhereTheShoeWasLostCostNothing) {
-  Renderer renderer(truth_model(Facing::kRight));
-  const BodyPose pose = cycle_pose(0.3F, Facing::kRight);
-  const ConstGrayView whole = renderer.render(pose);
-  std::vector<std::uint8_t> lost(whole.data, whole.data + kWidth * kHeight);
-  PoseCost cost;
-  ASSERT_TRUE(cost.configure(kWidth, kHeight).is_ok());
-  cost.set_model(truth_model(Facing::kRight));
-  cost.set_silhouette(whole);
-  const int bottom = cost.silhouette_stats().rows.last - 1;
-  std::uint32_t removed = 0;
-  for (int y = bottom - 2; y <= bottom; ++y)
-    for (int x = 0; x < kWidth; ++x)
-      if (lost[y * kWidth + x] != 0) {
-        lost[y * kWidth + x] = 0;
-        ++removed;
-      }
-  ASSERT_GT(removed, 5U);
-  BodyPose moved = pose;
-  moved.rotation_rad[index_of(BodySegment::kRightFoot)] += 0.3F;
-  moved.rotation_rad[index_of(BodySegment::kLeftFoot)] -= 0.3F;
-  // The whole silhouette: the band changes nothing for the true pose, and a
-  // moved foot's uncovered pixels in the band still cost.
-  cost.set_floor(bottom, 2, 3);
-  EXPECT_EQ(cost.full_mismatch(pose), 0U);
-  const std::uint32_t moved_with_band = cost.full_mismatch(moved);
-  cost.set_floor(bottom, 2, 0);
-  EXPECT_GT(moved_with_band, 0U);
-  EXPECT_LE(moved_with_band, cost.full_mismatch(moved));
-  // The shoe's last three rows lost.
-  cost.set_silhouette(ConstGrayView{lost.data(), kWidth, kHeight, kWidth});
-  EXPECT_EQ(cost.full_mismatch(pose), removed);
-  cost.set_floor(bottom, 2, 3);
-  EXPECT_EQ(cost.full_mismatch(pose), 0U);
-  EXPECT_GT(cost.full_mismatch(moved), 0U);
-  for (int chain = 0; chain < 2; ++chain) {
-    BodyPose one_foot = pose;  // the leg stage moves only its own leg
-    one_foot.rotation_rad[index_of(kLegChain[chain][2])] += 0.3F;
-    const std::uint32_t expected = cost.full_mismatch(one_foot);
-    for (int first_moving : {0, 2}) {
-      cost.begin_leg_stage(pose, chain, first_moving);
-      EXPECT_EQ(cost.leg_mismatch(pose), 0U) << chain << " " << first_moving;
-      EXPECT_EQ(cost.leg_mismatch(one_foot), expected) << chain << " " << first_moving;
-    }
-  }
-}
-
 TEST(Tracker, RejectsWrongSizes) {
   Tracker tracker;
   std::vector<std::uint8_t> small(100, 0);
