@@ -655,7 +655,8 @@ TEST_F(Rbds001Live, ACameraRolledByFiveDegreesStillMatchesTheForcePlate) {
     EXPECT_EQ(m.false_events, 0);
     EXPECT_LT(m.mae_s(), 0.008) << "MAE " << 1e3 * m.mae_s() << " ms";
     EXPECT_NEAR(std::atan(live.belt_slope()) * 180 / M_PI, roll_deg, 0.3);
-    EXPECT_NEAR(live.camera_roll_deg(), roll_deg, 0.3);  // the runner faces right (+x)
+    // The runner faces right (+x): the camera's roll is the belt's.
+    EXPECT_NEAR(live.camera_roll_deg(), roll_deg, 0.3);
     ASSERT_TRUE(live.configure(o).is_ok());  // a new session for the next roll
   }
 }
