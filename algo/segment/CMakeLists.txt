@@ -1,6 +1,7 @@
 add_library(stridecam_segment STATIC
   background_model.cpp
   background_model_kernels.cpp
+  belt_slope_from_scene.cpp
   bit_morphology.cpp
   blob_labeller.cpp
   chroma_model.cpp

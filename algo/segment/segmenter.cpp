@@ -69,6 +69,8 @@ Status Segmenter::configure(const SegmenterConfig& config, int input_width, int 
   STRIDECAM_RETURN_IF_ERROR(
       chroma_noise_.configure(width_, height_, config_.chroma_noise_floor_per_level, 0,
                               cap(config.chroma_noise_floor_max), config.frame_rate_hz));
+  STRIDECAM_RETURN_IF_ERROR(scene_slope_finder_.configure(width_, height_));
+  scene_slope_.reset();
   words_per_row_ = BitMaskView::words_per_row_for(width_);
   const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   smooth_rows_.assign(static_cast<std::size_t>(width_), 0);
@@ -167,6 +169,7 @@ Status Segmenter::set_background(ConstYuvView frame) {
   }
   take_brightness_reference();
   refresh_background_edges(0, height_);
+  measure_scene_slope();
   calibrate_texture_threshold(false);  // one image says nothing about noise
   start_tracking_on_given_background();
   return Status::ok();
@@ -271,6 +274,7 @@ void Segmenter::learn(ConstGrayView small) {
   }
   take_brightness_reference();
   refresh_background_edges(0, height_);
+  measure_scene_slope();
   calibrate_texture_threshold(true);  // model_input_ still holds the last learning frame
   phase_ = SegmentationPhase::kTracking;
 }

@@ -23,6 +23,7 @@
 #include "algo/core/status.hpp"
 #include "algo/image/bit_mask.hpp"
 #include "algo/segment/background_model.hpp"
+#include "algo/segment/belt_slope_from_scene.hpp"
 #include "algo/segment/blob_labeller.hpp"
 #include "algo/segment/chroma_model.hpp"
 #include "algo/segment/luma_downsampler.hpp"
@@ -101,6 +102,10 @@ class Segmenter {
   const SegmenterConfig& config() const { return config_; }
   // For diagnostics and tests: the model and the gate the next frame will use.
   const BackgroundModel& model() const { return model_; }
+  // The belt's slope in the image (dy/dx) from the learnt background's
+  // straight near-horizontal lines (belt_slope_from_scene.hpp): the camera's
+  // roll. Empty when the scene shows none or nothing is learnt yet.
+  std::optional<float> scene_belt_slope() const { return scene_slope_; }
   ConstGrayView gate() const { return {gate_.data(), width_, height_, width_}; }
 
  private:
@@ -113,6 +118,7 @@ class Segmenter {
   void keep_cue_outside_dark_shadow(int y, int x_begin, int count);
   void add_two_sided_texture_cue(int y, const PixelBox& near);
   void refresh_background_edges(int first_row, int rows);
+  void measure_scene_slope();  // from background_luma_
   void calibrate_texture_threshold(bool from_noise);
   void start_tracking_on_given_background();
   std::size_t emptiest_background_sample() const;
@@ -174,6 +180,8 @@ class Segmenter {
   // the background as luma and its Sobel response (refreshed a few rows a
   // frame as the model adapts), and one row of the frame's Sobel response.
   std::vector<std::uint8_t> contrast_, background_luma_, background_edges_, frame_edges_;
+  SceneSlopeFinder scene_slope_finder_;
+  std::optional<float> scene_slope_;
   std::vector<std::uint8_t> brighter_;     // 0xFF where the frame is brighter than the background
   std::vector<std::uint8_t> cue_row_;      // the texture cue of one shadow-band row
   std::vector<std::uint8_t> rim_scratch_;  // two_sided_texture_cue_row_neon scratch, one row

@@ -94,6 +94,7 @@ Status Segmenter::set_background_from_samples() {
   }
   take_brightness_reference();
   refresh_background_edges(0, height_);
+  measure_scene_slope();
   // The texture threshold from the noise of the emptiest sample.
   const std::size_t emptiest = emptiest_background_sample();
   std::copy_n(background_samples_.begin() + static_cast<std::ptrdiff_t>(plane * emptiest), plane,

@@ -32,6 +32,12 @@ void Segmenter::refresh_background_edges(int first_row, int rows) {
   }
 }
 
+// Once per background learnt (a few million instructions at 320x180, not
+// per frame).
+void Segmenter::measure_scene_slope() {
+  scene_slope_ = scene_slope_finder_.find({background_luma_.data(), width_, height_, width_});
+}
+
 void Segmenter::calibrate_texture_threshold(bool from_noise) {
   const int configured = std::clamp(config_.texture_min_drop, 1, 255);
   texture_min_drop_ = static_cast<std::uint8_t>(configured);
