@@ -377,6 +377,14 @@ Result<GaitAnalysis> analyze_gait(std::span<const TrackedFrame> frames,
   }
   std::vector<ContactInterval> contacts[2];
   STRIDECAM_RETURN_IF_ERROR(find_events(frames, scene.fps, scene.treadmill, out, contacts));
+  // The segment angles are levelled by the camera's roll: the scene's lines
+  // show it (0.26 degrees off on dev against 0.64 for the tracked feet), the
+  // feet when the scene has none. The feet's own slope still levels their
+  // rows: it is the line they were tracked along (dev, the scene's slope
+  // there instead: event MAE 10.93 -> 11.10 ms, missed 94 -> 99).
+  out.camera_roll_deg = scene.scene_slope && std::isfinite(*scene.scene_slope)
+                            ? std::atan(*scene.scene_slope) * kDegPerRad
+                            : std::atan(out.belt_slope) * kDegPerRad;
   const double roll_deg = belt_roll_deg(out);
   STRIDECAM_RETURN_IF_ERROR(smooth_angles(frames, scene.fps, roll_deg * image_facing(frames), out));
   if (std::abs(roll_deg) >= kRollNoteDeg) {

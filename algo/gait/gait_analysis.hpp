@@ -37,6 +37,10 @@ struct GaitAnalysis {
   // row at column x is belt_line_y_px + belt_slope * (x - belt_pivot_x_px).
   double belt_line_y_px = 0;
   double belt_slope = 0, belt_pivot_x_px = 0;
+  // The camera's roll, degrees (+ when the belt's row grows with x): from the
+  // scene's lines (AnalysisScene::scene_slope) when given, else the belt's
+  // slope. The segment angles are levelled by it.
+  double camera_roll_deg = 0;
   double contact_threshold_px = 0;
   double foot_length_px = 0, leg_length_px = 0;
   bool treadmill = true;
@@ -50,10 +54,9 @@ struct GaitAnalysis {
   std::vector<std::string> notes;  // human sentences for the summary and report
 };
 
-// The camera's roll the belt's slope shows, degrees (+ when the belt's row
-// grows with x).
+// The camera's roll, degrees (+ when the belt's row grows with x).
 inline double belt_roll_deg(const GaitAnalysis& a) {
-  return std::atan(a.belt_slope) * kDegPerRad;
+  return a.camera_roll_deg;
 }
 
 // Fails (one sentence) when no runner was tracked or not even one step is

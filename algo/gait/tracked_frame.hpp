@@ -44,6 +44,10 @@ struct AnalysisScene {
   std::optional<double> subject_height_m;  // scale from the body when px_per_m is absent
   std::optional<double> belt_speed_mps;    // given on the command line
   std::optional<bool> treadmill;           // empty: decided from the hip's travel
+  // The slope in the image (dy/dx) of the empty scene's lines along the belt
+  // (the segmenter's): the camera's roll, which levels the segment angles.
+  // Empty: the belt's slope from the tracked feet (belt_slope.hpp) does.
+  std::optional<double> scene_slope;
 };
 
 }  // namespace stridecam

@@ -250,6 +250,10 @@ Result<AnalysisReport> write_outputs(const AnalyzeOptions& options, AnalysisInpu
   if (in.calibration) {
     undistort_tracked_frames(*in.calibration, tracking.facing(), tracked);
     if (in.calibration->plane_px_per_m) scene.px_per_m = *in.calibration->plane_px_per_m;
+  } else {
+    // Measured in the distorted image: with a lens calibration the
+    // undistorted feet give the belt's slope instead.
+    scene.scene_slope = tracking.scene_belt_slope();
   }
   std::vector<std::string> warnings;
   if (std::string facing = facing_contradiction(tracking.facing_evidence()); !facing.empty())

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,11 @@ class FrameTracking {
   std::string model_text() const;
   // Which way the tracked runner faces (meaningful once a frame was tracked).
   Facing facing() const { return stages_.tracker().facing(); }
+  // The belt's slope from the empty scene (Segmenter::scene_belt_slope).
+  std::optional<double> scene_belt_slope() const {
+    const std::optional<float> s = stages_.segmenter().scene_belt_slope();
+    return s ? std::optional<double>(*s) : std::nullopt;
+  }
   // With --facing given: how its model and the mirrored one fitted the runner.
   const FacingEvidence& facing_evidence() const { return stages_.tracker().facing_evidence(); }
 

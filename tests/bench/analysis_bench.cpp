@@ -128,8 +128,10 @@ double pct(double found, double truth) {
 
 // The parameters of the clip as a user without a calibration would get them
 // (its events as the distorted joints give them).
-void print_uncalibrated(const std::vector<TrackedFrame>& tracked, const AnalysisTruth& truth) {
+void print_uncalibrated(const std::vector<TrackedFrame>& tracked, const AnalysisTruth& truth,
+                        std::optional<double> scene_slope) {
   AnalysisScene scene;
+  scene.scene_slope = scene_slope;
   scene.fps = truth.fps;
   scene.belt_speed_mps = truth.belt_speed_mps;
   auto r = analyze_gait(tracked, scene);
@@ -150,6 +152,9 @@ Result<ScenarioResult> run_scenario(const BenchOptions& o) {
   AnalysisTruth truth;
   STRIDECAM_RETURN_IF_ERROR(load_analysis_truth(dir.value(), &truth));
   std::vector<TrackedFrame> tracked;
+  // The belt's slope from the empty scene, as `analyze` takes it (not with a
+  // lens calibration, whose undistorted feet give it).
+  std::optional<double> scene_slope;
   if (o.tracker_input) {
     auto t = track_clip(dir.value(), truth.fps, truth.width, truth.height, o.tracker_seed);
     if (!t) return t.status();
@@ -157,8 +162,10 @@ Result<ScenarioResult> run_scenario(const BenchOptions& o) {
     tracked.resize(truth.frames.size());
     // A wide lens is calibrated, as `analyze --calibration` undistorts the tracked joints.
     if (truth.lens) {
-      print_uncalibrated(tracked, truth);
+      print_uncalibrated(tracked, truth, t->belt_slope);
       undistort_tracked_frames(*truth.lens, t->facing, tracked);
+    } else {
+      scene_slope = t->belt_slope;
     }
   } else {
     tracked = with_tracking_noise(truth.frames, o);
@@ -182,6 +189,7 @@ Result<ScenarioResult> run_scenario(const BenchOptions& o) {
   AnalysisScene scene;
   scene.fps = truth.fps;
   scene.belt_speed_mps = truth.belt_speed_mps;
+  scene.scene_slope = scene_slope;
   auto given = analyze_gait(tracked, scene);
   if (!given) return given.status();
   std::vector<std::uint8_t> tracked_smoothed(tracked.size());
@@ -225,6 +233,7 @@ Result<ScenarioResult> run_scenario(const BenchOptions& o) {
   r.stride_len_err_pct = pct(given->all.stride_length_m.mean, truth.summary["stride_length_m"]);
 
   AnalysisScene calibrated;
+  calibrated.scene_slope = scene_slope;
   calibrated.fps = truth.fps;
   calibrated.px_per_m = truth.px_per_m;
   auto est = analyze_gait(tracked, calibrated);
@@ -232,6 +241,7 @@ Result<ScenarioResult> run_scenario(const BenchOptions& o) {
   r.stride_len_est_err_pct = pct(est->all.stride_length_m.mean, truth.summary["stride_length_m"]);
 
   AnalysisScene by_height;
+  by_height.scene_slope = scene_slope;
   by_height.fps = truth.fps;
   by_height.subject_height_m = truth.subject_height_m;
   auto height = analyze_gait(tracked, by_height);

@@ -20,6 +20,7 @@ Result<TrackedClip> track_clip(const std::filesystem::path& dir, double fps, int
     STRIDECAM_RETURN_IF_ERROR(tracking.process(frame, out.frames));
   STRIDECAM_RETURN_IF_ERROR(tracking.finish(out.frames));
   out.facing = tracking.facing();
+  out.belt_slope = tracking.scene_belt_slope();
   return out;
 }
 

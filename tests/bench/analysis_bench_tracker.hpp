@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "algo/core/status.hpp"
@@ -14,7 +15,8 @@ namespace stridecam::bench {
 
 struct TrackedClip {
   std::vector<TrackedFrame> frames;
-  Facing facing = Facing::kRight;  // the tracked runner's
+  Facing facing = Facing::kRight;    // the tracked runner's
+  std::optional<double> belt_slope;  // the scene's (FrameTracking::scene_belt_slope)
 };
 
 // dir holds video.y4m and scene.json (fps, size) from the generator.

@@ -138,6 +138,55 @@ TEST(GaitOutputs, ACameraRolledByFiveDegreesStillMatchesTheForcePlate) {
   }
 }
 
+// The scene's lines (the segmenter's slope of the empty treadmill's edges)
+// give the camera's roll: the segment angles are levelled by it, while the
+// feet's rows stay levelled by the slope the tracked feet travel along, so
+// the events are the same with or without it.
+TEST(GaitOutputs, TheScenesSlopeLevelsTheAnglesAndTheFeetsSlopeTheirRows) {
+  SKIP_WITHOUT_DATA();
+  constexpr double kRollDeg = 5.0;
+  auto clip = testing::mocap_clip(0, 12);
+  const double c = std::cos(kRollDeg * M_PI / 180), s = std::sin(kRollDeg * M_PI / 180);
+  const PixelPoint centre = clip.frames[0].joint(Joint::kRightHip);
+  for (TrackedFrame& f : clip.frames) {
+    for (PixelPoint& p : f.joints_px) {
+      const double dx = p.x - centre.x, dy = p.y - centre.y;
+      p = {static_cast<float>(centre.x + c * dx - s * dy),
+           static_cast<float>(centre.y + s * dx + c * dy)};
+    }
+    for (int ch = 0; ch < kSegmentAngleChannels; ++ch)
+      segment_angle(f.angles, ch) += static_cast<float>(ch < 2 ? kRollDeg : -kRollDeg);
+  }
+  AnalysisScene scene = scene_for(clip);
+  scene.belt_speed_mps = 3.5;
+  const auto feet_only = analyze_gait(clip.frames, scene);
+  ASSERT_TRUE(feet_only.is_ok()) << feet_only.status().message();
+  // A scene whose lines say 6 degrees: the angles follow the scene, by the
+  // one degree it differs from the feet's belt.
+  scene.scene_slope = std::tan((kRollDeg + 1.0) * M_PI / 180);
+  const auto with_scene = analyze_gait(clip.frames, scene);
+  ASSERT_TRUE(with_scene.is_ok()) << with_scene.status().message();
+  EXPECT_NEAR(belt_roll_deg(*with_scene), kRollDeg + 1.0, 1e-6);
+  EXPECT_NEAR(belt_roll_deg(*feet_only), kRollDeg, 0.3);
+  EXPECT_EQ(with_scene->belt_slope, feet_only->belt_slope);
+  ASSERT_EQ(with_scene->events.size(), feet_only->events.size());
+  for (std::size_t i = 0; i < feet_only->events.size(); ++i)
+    EXPECT_EQ(with_scene->events[i].time_s, feet_only->events[i].time_s) << i;
+  int compared = 0;
+  for (std::size_t i = 0; i < clip.frames.size(); ++i) {
+    if (!with_scene->angles_valid[i] || !feet_only->angles_valid[i]) continue;
+    ++compared;
+    // Trunk and pelvis lean back by the scene's extra roll, the legs forward.
+    const double shift = belt_roll_deg(*with_scene) - belt_roll_deg(*feet_only);
+    for (int ch = 0; ch < kSegmentAngleChannels; ++ch) {
+      const double d =
+          segment_angle(with_scene->angles[i], ch) - segment_angle(feet_only->angles[i], ch);
+      ASSERT_NEAR(d, ch < 2 ? -shift : shift, 1e-3) << i << " " << ch;
+    }
+  }
+  EXPECT_GT(compared, 500);
+}
+
 TEST(GaitOutputs, BeltSpeedIsEstimatedFromTheStanceFootWithACalibratedScale) {
   SKIP_WITHOUT_DATA();
   const auto clip = testing::mocap_clip(0, 12);
