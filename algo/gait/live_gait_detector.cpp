@@ -550,7 +550,17 @@ void LiveGaitDetector::cut_contacts() {
 }
 
 double LiveGaitDetector::camera_roll_deg() const {
-  return std::atan(belt_slope_) * kDegPerRad * image_facing();
+  const double slope = scene_slope_ && std::isfinite(*scene_slope_)
+                           ? static_cast<double>(*scene_slope_)
+                           : belt_slope_;
+  return std::atan(slope) * kDegPerRad * image_facing();
+}
+
+double LiveGaitDetector::camera_roll_deg(const LiveGaitSample& current) const {
+  const double roll = camera_roll_deg();
+  if (toe_ahead_sum_px_ != 0 || !current.valid) return roll;
+  const double ahead = current.feet[0].toe_ahead_x_px + current.feet[1].toe_ahead_x_px;
+  return ahead < 0 ? -roll : roll;  // image_facing() said +1
 }
 
 void LiveGaitDetector::finish() {

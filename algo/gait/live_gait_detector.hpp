@@ -48,6 +48,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -122,10 +123,17 @@ class LiveGaitDetector {
   double toe_off_threshold_px() const { return toe_off_threshold_px_; }
   double belt_px_per_frame() const { return belt_px_per_frame_; }  // 0 until known
   double belt_slope() const { return belt_slope_; }                // dy/dx; 0 until a search ends
-  // The camera's roll as level_segment_angles takes it: the belt's slope in
-  // degrees times the runner's facing in the image (+1 right); 0 until a
-  // search ends.
+  // The camera's roll as level_segment_angles takes it: the scene's slope
+  // (set_scene_slope) or else the belt's, in degrees, times the runner's
+  // facing in the image (+1 right); 0 until one is known.
   double camera_roll_deg() const;
+  // The same for a frame not pushed yet: before any frame has shown the
+  // facing, `current`'s feet show it (the scene's slope is known from the
+  // first frame, the facing the feet have summed only a smoothing window later).
+  double camera_roll_deg(const LiveGaitSample& current) const;
+  // The slope of the empty scene's lines along the belt (the segmenter's);
+  // empty: the belt's slope from the feet gives the roll.
+  void set_scene_slope(std::optional<float> slope) { scene_slope_ = slope; }
 
  private:
   struct Smoothed {
@@ -236,6 +244,7 @@ class LiveGaitDetector {
   Ring heel_columns_[2], ball_columns_[2];  // beside the level rings, sample for sample
   std::vector<double> scratch_, slope_bins_;
   double belt_slope_ = 0, belt_pivot_x_px_ = 0;
+  std::optional<float> scene_slope_;
   int slope_scan_next_ = 0;  // the next coarse slope of the search under way
   double slope_scan_best_ = 0, slope_scan_best_density_ = 0;
   // The samples the search under way scores every slope on (the level rings

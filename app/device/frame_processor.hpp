@@ -9,6 +9,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 
 #include "algo/body/body_angles.hpp"
@@ -30,6 +31,9 @@ struct FrameResult {
   std::array<Point2f, kLandmarkCount> joints_px{};
   float fit = 0;                    // the tracker's fit quality in [0, 1] when valid
   std::uint32_t foreground_px = 0;  // silhouette size, for status and diagnostics
+  // The belt's slope in the image (dy/dx) from the empty scene's lines, once
+  // the background is learnt (Segmenter::scene_belt_slope): the camera's roll.
+  std::optional<float> scene_slope;
 };
 
 class FrameProcessor {

@@ -241,9 +241,13 @@ void SessionPipeline::processing_loop() {
       phase = result_.phase;
       on_phase_change(phase, result_);
     }
-    // From the belt's vertical, as analyze measures them, once the live
-    // detector has found the belt's slope (3 s in; level until then).
-    if (result_.valid) level_segment_angles(result_.angles, gait_.camera_roll_deg());
+    // From the belt's vertical, as analyze measures them: the scene's lines
+    // give the camera's roll from the first frame; without them the live
+    // detector's belt slope does, from its first search (3 s in; level until
+    // then).
+    gait_.set_scene_slope(result_.scene_slope);
+    if (result_.valid)
+      level_segment_angles(result_.angles, gait_.camera_roll_deg(gait_sample_from(result_)));
     if (!link_->post_frame(result_)) counters_.link_dropped.fetch_add(1, std::memory_order_relaxed);
     if (!storage_->post_frame(result_))
       counters_.storage_dropped.fetch_add(1, std::memory_order_relaxed);

@@ -49,6 +49,7 @@ void TrackingProcessor::process(const Frame& frame, FrameResult& result) {
     return;
   }
   phase_ = result.phase = phase_of(step.value());
+  result.scene_slope = stages_.segmenter().scene_belt_slope();
   result.foreground_px = static_cast<std::uint32_t>(std::max(0, step->runner_area_px));
   const PoseEstimate* pose = step->pose;
   if (pose == nullptr) return;

@@ -1,6 +1,7 @@
-// A rolled camera in device mode: the live gait detector finds the belt's
-// slope from the feet, and from then on the pipeline posts segment angles
-// measured from the belt's vertical, as `analyze` writes them. The feet are
+// A rolled camera in device mode: the pipeline posts segment angles
+// measured from the belt's vertical, as `analyze` writes them, the roll from
+// the scene's lines (the segmenter's) from the first frame or, without them,
+// from the belt's slope the live gait detector finds from the feet. The feet are
 // RBDS001's real markers (Fukuchi et al. 2017) in an image rolled by 5
 // degrees; the angles a tracker would measure in that image come from a
 // level pose's segment axes turned by the same roll, not from the
@@ -51,8 +52,11 @@ struct Rolled {
 // RBDS001's markers at the frame's index, the angles the rolled level pose's.
 class RolledMarkersProcessor final : public FrameProcessor {
  public:
-  RolledMarkersProcessor(const stridecam::testing::MarkerTable& markers, Rolled rolled)
-      : markers_(markers), rolled_(rolled) {}
+  // `scene_shows_lines`: the frames report the scene's slope, as the
+  // segmenter does once it has learnt a background with straight lines.
+  RolledMarkersProcessor(const stridecam::testing::MarkerTable& markers, Rolled rolled,
+                         bool scene_shows_lines)
+      : markers_(markers), rolled_(rolled), scene_shows_lines_(scene_shows_lines) {}
   Status configure(int, int) override { return Status::ok(); }
   void begin_session() override {}
   void process(const Frame& frame, FrameResult& result) override {
@@ -60,6 +64,8 @@ class RolledMarkersProcessor final : public FrameProcessor {
     result.sequence = frame.sequence;
     result.timestamp_ns = frame.timestamp_ns;
     result.phase = ProcessingPhase::kTracking;
+    // A level line of the runner's plane, turned by the roll.
+    if (scene_shows_lines_) result.scene_slope = static_cast<float>(rolled_.s / rolled_.c);
     const std::size_t i = std::min<std::size_t>(frame.sequence, markers_.frames() - 1);
     result.valid = true;
     for (int side = 0; side < 2; ++side) {
@@ -88,6 +94,7 @@ class RolledMarkersProcessor final : public FrameProcessor {
  private:
   const stridecam::testing::MarkerTable& markers_;
   Rolled rolled_;
+  bool scene_shows_lines_;
 };
 
 // Keeps every posted frame's time and angles.
@@ -108,13 +115,14 @@ class AngleSink final : public CountingSink {
 
 // The posted angles of `seconds` of RBDS001 in an image rolled by kRollDeg.
 std::vector<AngleSink::Posted> posted_angles(const stridecam::testing::MarkerTable& markers,
-                                             double facing, double seconds) {
+                                             double facing, double seconds,
+                                             bool scene_shows_lines = false) {
   GeneratedCameraSettings cam;
   cam.fps = markers.rate_hz;
   GeneratedCamera generated(cam);
   const auto frames = static_cast<std::uint64_t>(seconds * cam.fps);
   VideoFileDeviceCamera camera(std::make_unique<GeneratedClip>(generated, frames), false);
-  RolledMarkersProcessor processor(markers, Rolled{facing});
+  RolledMarkersProcessor processor(markers, Rolled{facing}, scene_shows_lines);
   AngleSink link;
   CountingSink storage;
   SessionPipeline pipeline(camera, processor, link, storage, replay_settings_for(cam));
@@ -154,6 +162,31 @@ TEST(RolledCamera, TheDevicePostsAnglesFromTheBeltsVerticalOnceItsSlopeIsFound) 
       }
     }
     EXPECT_GT(late, 150);
+  }
+}
+
+void expect_level(const SegmentAngles& a, double time_s) {
+  EXPECT_NEAR(a.trunk_deg, kTrunkDeg, 0.3) << time_s;
+  EXPECT_NEAR(a.pelvis_deg, kTrunkDeg, 0.3) << time_s;
+  for (int side = 0; side < 2; ++side) {
+    EXPECT_NEAR(a.thigh_deg[side], kThighDeg, 0.3) << time_s;
+    EXPECT_NEAR(a.shank_deg[side], kShankDeg, 0.3) << time_s;
+    EXPECT_NEAR(a.foot_deg[side], kFootDeg, 0.3) << time_s;
+  }
+}
+
+TEST(RolledCamera, WithTheScenesLinesTheAnglesAreLevelFromTheFirstFrame) {
+  if (!stridecam::testing::fukuchi_available()) GTEST_SKIP() << "no fukuchi-rbds001 data";
+  const auto markers = stridecam::testing::load_markers(stridecam::testing::fukuchi_dir() +
+                                                        "/RBDS001runT35_markers.csv");
+  for (const double facing : {1.0, -1.0}) {
+    SCOPED_TRACE(facing > 0 ? "facing right" : "facing left");
+    const auto posted = posted_angles(markers, facing, 2.0, true);
+    ASSERT_GT(posted.size(), 200u);
+    for (const AngleSink::Posted& p : posted) {
+      expect_level(p.angles, p.time_s);
+      if (::testing::Test::HasFailure()) return;
+    }
   }
 }
 
