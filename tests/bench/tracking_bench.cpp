@@ -99,7 +99,8 @@ namespace {}  // namespace
   }
   Result<SegmentationFrame> r = p.segmenter.process(frame);
   if (r.is_ok() && r->phase == SegmentationPhase::kTracking) {
-    p.frame = {r->silhouette, r->luma, r->silhouette_bits};
+    p.frame = {r->silhouette, r->luma, r->silhouette_bits,
+               p.segmenter.scene_belt_slope().value_or(0.0F)};
     p.have_frame = true;
   }
 }
