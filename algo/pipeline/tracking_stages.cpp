@@ -52,8 +52,7 @@ Result<TrackingStep> TrackingStages::process(ConstYuvView frame) {
   step.runner_area_px = seg->runner_area_px;
   step.sides_decided = sides_decided_;
   if (seg->phase != SegmentationPhase::kTracking) return step;
-  Result<PoseEstimate> pose = tracker_->track({seg->silhouette, seg->luma, seg->silhouette_bits,
-                                               segmenter_->scene_belt_slope().value_or(0.0F)});
+  Result<PoseEstimate> pose = tracker_->track({seg->silhouette, seg->luma, seg->silhouette_bits});
   if (!pose || !pose->valid) return step;
   pose_ = pose.value();
   step.pose = &pose_;

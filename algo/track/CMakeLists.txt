@@ -1,6 +1,5 @@
 add_library(stridecam_track STATIC
   belt_direction.cpp
-  belt_floor.cpp
   body_pose.cpp
   contract_angles.cpp
   leg_identity.cpp

@@ -26,12 +26,6 @@ Status PoseCost::configure(int width_px, int height_px) {
   silhouette_ = BitMaskView::over(silhouette_words_, width_px, height_px);
   base_ = BitMaskView::over(base_words_, width_px, height_px);
   moving_ = BitMaskView::over(moving_words_, width_px, height_px);
-  floor_columns_.assign(static_cast<std::size_t>(width_px), -1);
-  floor_below_words_.assign(words, 0);
-  floor_band_words_.assign(words, 0);
-  floor_below_ = BitMaskView::over(floor_below_words_, width_px, height_px);
-  floor_band_ = BitMaskView::over(floor_band_words_, width_px, height_px);
-  floor_first_ = floor_last_ = -1;
   area_stride_ = base_.words_per_row / 2 + 1;
   base_area_.assign(static_cast<std::size_t>(height_px + 1) * area_stride_, 0);
   base_drawn_ = {};
@@ -124,89 +118,20 @@ std::uint32_t PoseCost::full_mismatch(const BodyPose& pose) {
       static_cast<std::size_t>(moving_.words_per_row),
       static_cast<std::size_t>(rows.last - rows.first), static_cast<std::size_t>(w.words())));
   last_full_pose_ = pose;
-  last_full_mismatch_ =
-      mismatch + below_floor_cost(moving_, moving_drawn_) - sole_band_discount(moving_, nullptr);
+  last_full_mismatch_ = mismatch + below_floor_cost(moving_, moving_drawn_);
   last_full_valid_ = true;
   return last_full_mismatch_;
 }
 
-void PoseCost::set_floor(const FloorLine& line, std::uint32_t weight, int sole_band_rows) {
-  bool changed = weight != floor_weight_ || sole_band_rows != sole_band_rows_;
-  const bool none = line.row < 0 || width_ == 0;
-  for (int x = 0; x < width_; ++x) {
-    int row = -1;
-    if (!none) {
-      const float at = line.row_at(static_cast<float>(x)) + 0.5F;
-      row = at <= 0.0F ? 0 : std::min(static_cast<int>(at), height_ - 1);
-    }
-    std::int16_t& column = floor_columns_[static_cast<std::size_t>(x)];
-    changed = changed || column != row;
-    column = static_cast<std::int16_t>(row);
-  }
-  floor_weight_ = weight;
-  sole_band_rows_ = sole_band_rows < 0 ? 0 : sole_band_rows;
-  if (!changed) return;
-  last_full_valid_ = false;
-  build_floor_masks();
-}
-
-int PoseCost::floor_row_at(int x) const {
-  if (x < 0 || x >= width_) return -1;
-  return floor_columns_[static_cast<std::size_t>(x)];
-}
-
-void PoseCost::build_floor_masks() {
-  clear_rows(floor_below_, {floor_first_ < 0 ? 0 : floor_first_, floor_last_ + 1});
-  clear_rows(floor_band_, {floor_first_ < 0 ? 0 : floor_first_, floor_last_ + 1});
-  floor_first_ = floor_last_ = floor_min_ = -1;
-  if (width_ == 0 || floor_columns_[0] < 0) return;
-  const auto [lowest, highest] = std::minmax_element(floor_columns_.begin(), floor_columns_.end());
-  floor_min_ = *lowest;
-  floor_last_ = *highest;
-  floor_first_ = std::max(floor_min_ - sole_band_rows_ + 1, 0);
-  for (int x = 0; x < width_; ++x) {
-    const int f = floor_columns_[static_cast<std::size_t>(x)];
-    for (int y = std::max(f - sole_band_rows_ + 1, 0); y <= f; ++y)
-      floor_band_.set(x, y, true);
-    for (int y = f + 1; y <= floor_last_; ++y)
-      floor_below_.set(x, y, true);
-  }
-}
-
 std::uint32_t PoseCost::below_floor_cost(const BitMaskView& mask, RowRange drawn) const {
-  if (floor_weight_ == 0 || floor_first_ < 0 || drawn.empty()) return 0;
+  if (floor_weight_ == 0 || floor_row_ < 0 || drawn.empty()) return 0;
   std::uint32_t count = 0;
-  for (int y = std::max(drawn.first, floor_min_ + 1); y < drawn.last; ++y) {
+  for (int y = drawn.first > floor_row_ + 1 ? drawn.first : floor_row_ + 1; y < drawn.last; ++y) {
     const std::uint64_t* m = mask.row(y);
-    if (y > floor_last_) {  // below the floor in every column
-      for (int w = 0; w < mask.words_per_row; ++w)
-        count += static_cast<std::uint32_t>(std::popcount(m[w]));
-      continue;
-    }
-    const std::uint64_t* below = floor_below_.row(y);
     for (int w = 0; w < mask.words_per_row; ++w)
-      count += static_cast<std::uint32_t>(std::popcount(m[w] & below[w]));
+      count += static_cast<std::uint32_t>(std::popcount(m[w]));
   }
   return count * floor_weight_;
-}
-
-std::uint32_t PoseCost::sole_band_discount(const BitMaskView& a, const BitMaskView* b) const {
-  if (sole_band_rows_ <= 0 || floor_first_ < 0) return 0;
-  std::uint32_t count = 0;
-  for (int y = floor_first_; y <= floor_last_; ++y) {
-    const std::uint64_t* m = a.row(y);
-    const std::uint64_t* s = silhouette_.row(y);
-    const std::uint64_t* band = floor_band_.row(y);
-    if (b == nullptr) {
-      for (int w = 0; w < a.words_per_row; ++w)
-        count += static_cast<std::uint32_t>(std::popcount(m[w] & band[w] & ~s[w]));
-      continue;
-    }
-    const std::uint64_t* n = b->row(y);
-    for (int w = 0; w < a.words_per_row; ++w)
-      count += static_cast<std::uint32_t>(std::popcount((m[w] | n[w]) & band[w] & ~s[w]));
-  }
-  return count;
 }
 
 std::uint32_t PoseCost::uncovered_from_row(int first_row) const {
@@ -302,7 +227,7 @@ std::uint32_t PoseCost::leg_mismatch(const BodyPose& pose) {
   }
   const std::uint32_t total =
       base_area_mismatch({0, height_}, {0, 2 * (area_stride_ - 1)}) + base_below_floor_;
-  if (moving_drawn_.empty()) return total - sole_band_discount(base_, nullptr);
+  if (moving_drawn_.empty()) return total;
   // Outside the leg's rows and columns the body is the base alone.
   const RowRange r = moving_drawn_;
   const WordWindow w = vector_words(moving_columns_);
@@ -310,8 +235,7 @@ std::uint32_t PoseCost::leg_mismatch(const BodyPose& pose) {
       base_.row(r.first) + w.first, moving_.row(r.first) + w.first,
       silhouette_.row(r.first) + w.first, static_cast<std::size_t>(moving_.words_per_row),
       static_cast<std::size_t>(r.last - r.first), static_cast<std::size_t>(w.words())));
-  return total - base_area_mismatch(r, w) + inside + below_floor_cost(moving_, r) -
-         sole_band_discount(base_, &moving_);
+  return total - base_area_mismatch(r, w) + inside + below_floor_cost(moving_, r);
 }
 
 std::uint32_t PoseCost::leg_overlap() const {

@@ -40,15 +40,6 @@ struct Overlap {
   }
 };
 
-// A line across the image, the belt's: `row` at column `pivot_x`, rising by
-// `slope` rows per column (image rows grow downwards).
-struct FloorLine {
-  float row = -1;  // negative: no line
-  float slope = 0;
-  float pivot_x = 0;
-  float row_at(float x) const { return row + slope * (x - pivot_x); }
-};
-
 struct SilhouetteStats {
   std::uint32_t area_px = 0;
   RowRange rows;
@@ -74,26 +65,14 @@ class PoseCost {
   const BodyModel& model() const { return model_; }
   Point2f trunk_pivot() const { return trunk_pivot_; }
 
-  // The floor: model pixels below the belt's line cost `weight` extra each (a
+  // The floor: model pixels in rows below `row` cost `weight` extra each (a
   // foot cannot go through the belt, even where the silhouette lost the
-  // shoe). The line is a row per column, `line.row` at `line.pivot_x` and
-  // `line.slope` rows per column (a rolled camera's belt slants). A pixel in
-  // column x is below it in rows past round(row + slope * (x - pivot_x)).
-  // A negative row or weight 0: no floor.
-  // The sole band, its `sole_band_rows` rows up to the floor line: model
-  // pixels there where the silhouette is empty cost nothing. In those rows
-  // the segmenter's shadow test cannot tell a grey shoe on the belt from its
-  // shadow and often drops it; a stance foot drawn where the shoe was lost
-  // then cost as much as one tipped away from the belt (toe up, or pointing
-  // down), and the wrong pose won. Silhouette pixels the model leaves
-  // uncovered there still cost. 0 rows: no band.
-  void set_floor(const FloorLine& line, std::uint32_t weight, int sole_band_rows = 0);
-  // A level floor at `row`.
-  void set_floor(int row, std::uint32_t weight, int sole_band_rows = 0) {
-    set_floor(FloorLine{static_cast<float>(row), 0.0F, 0.0F}, weight, sole_band_rows);
+  // shoe). A negative row or weight 0: no floor.
+  void set_floor(int row, std::uint32_t weight) {
+    if (row != floor_row_ || weight != floor_weight_) last_full_valid_ = false;
+    floor_row_ = row;
+    floor_weight_ = weight;
   }
-  // The floor's row in column x (-1: no floor).
-  int floor_row_at(int x) const;
 
   // Whole-body mismatch (every segment drawn per call), plus the floor's cost.
   // The same pose again, with nothing drawn or changed in between, returns
@@ -125,12 +104,8 @@ class PoseCost {
 
  private:
   void update_stats();
-  // The floor's per-row column masks from floor_columns_.
-  void build_floor_masks();
   // Set bits of `mask` in the rows of `drawn` below the floor, times the weight.
   std::uint32_t below_floor_cost(const BitMaskView& mask, RowRange drawn) const;
-  // Set bits of `a` (OR `b`, when given) outside the silhouette in the sole band.
-  std::uint32_t sole_band_discount(const BitMaskView& a, const BitMaskView* b) const;
   // Mismatch of base vs silhouette in a window (from the summed-area table).
   std::uint32_t base_area_mismatch(RowRange rows, WordWindow words) const;
 
@@ -152,16 +127,8 @@ class PoseCost {
   int leg_chain_ = 0;
   int first_moving_ = 0;
   Rigid2 leg_parent_;  // the moving leg's parent (pelvis) transform in this leg stage
-  // The floor: each column's last row above it (-1: none); rows past
-  // floor_last_ are below it in every column, rows before floor_first_ in
-  // none; between them floor_below_ (and the sole band's band_) hold a
-  // word mask per row of the columns below the floor (in the band).
-  std::vector<std::int16_t> floor_columns_;
-  std::vector<std::uint64_t> floor_below_words_, floor_band_words_;
-  BitMaskView floor_below_, floor_band_;
-  int floor_first_ = -1, floor_min_ = -1, floor_last_ = -1;
+  int floor_row_ = -1;
   std::uint32_t floor_weight_ = 0;
-  int sole_band_rows_ = 0;
   std::uint32_t base_below_floor_ = 0;
   SilhouetteStats stats_;
   BodyPose last_full_pose_;

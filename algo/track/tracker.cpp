@@ -78,9 +78,6 @@ Status Tracker::configure(const TrackerConfig& config) {
   const auto height = static_cast<float>(config.height_px);
   belt_.configure(4.7F * height / config.fps, 0.25F * height,
                   std::max(1, static_cast<int>(0.25F * config.fps)));
-  const Status floor =
-      floor_.configure(config.width_px, config.floor_release_px_per_s / config.fps);
-  if (!floor.is_ok()) return floor;
   const bool scale = config.budget_per_frame_period;
   trunk_budget_ =
       for_frame_period(config.trunk_particles, config.trunk_iterations, config.fps, scale);
@@ -114,7 +111,7 @@ void Tracker::reset() {
   reference_area_px_ = 0;
   typical_mismatch_ = -1;
   typical_deficit_px_ = -1;
-  floor_.reset();
+  floor_row_ = -1;
   belt_.reset();
   calibrated_ = false;
   facing_evidence_ = {};
@@ -127,21 +124,20 @@ void Tracker::reset() {
   search_.set_overlap_weight(config_.leg_overlap_weight);
 }
 
-void Tracker::update_floor(float belt_slope) {
+void Tracker::update_floor() {
   const SilhouetteStats& s = cost_.silhouette_stats();
-  if (s.area_px > 0)
-    floor_.observe(cost_.silhouette_bits(), s.rows,
-                   config_.floor_follows_belt_slope ? belt_slope : 0.0F);
+  if (s.area_px > 0 && !s.rows.empty()) {
+    const auto bottom = static_cast<float>(s.rows.last - 1);
+    const float released = floor_row_ - config_.floor_release_px_per_s / config_.fps;
+    floor_row_ = bottom > released ? bottom : released;
+  }
   apply_floor();
 }
 
 void Tracker::apply_floor() {
-  const FloorLine line = floor_.line();
-  const int band_rows =
-      static_cast<int>(config_.sole_band_per_stature * generated_stature_px() + 0.5F);
-  cost_.set_floor(line,
-                  config_.floor_weight > 0 ? static_cast<std::uint32_t>(config_.floor_weight) : 0U,
-                  band_rows);
+  const int row = floor_row_ < 0 ? -1 : static_cast<int>(floor_row_ + 0.5F);
+  cost_.set_floor(row,
+                  config_.floor_weight > 0 ? static_cast<std::uint32_t>(config_.floor_weight) : 0U);
 }
 
 bool Tracker::silhouette_plausible() const {
@@ -459,10 +455,8 @@ Result<PoseEstimate> Tracker::track(const SilhouetteFrame& frame) {
   load_silhouette(frame);
   const std::int64_t index = frame_index_++;
   const SilhouetteStats& stats = cost_.silhouette_stats();
-  update_floor(frame.belt_slope);
-  const FloorLine floor = floor_.line();
-  belt_.observe(cost_.silhouette_bits(), stats.rows,
-                floor.row < 0 ? -1.0F : floor.row_at(stats.centroid_x));
+  update_floor();
+  belt_.observe(cost_.silhouette_bits(), stats.rows, floor_row_);
   BodyPose pose;
   bool registered = register_frame(index, &pose);
   float fraction = 1.0F;

@@ -27,7 +27,6 @@
 #include "algo/core/image_view.hpp"
 #include "algo/core/status.hpp"
 #include "algo/track/belt_direction.hpp"
-#include "algo/track/belt_floor.hpp"
 #include "algo/track/body_pose.hpp"
 #include "algo/track/leg_identity.hpp"
 #include "algo/track/leg_labelling.hpp"
@@ -43,9 +42,6 @@ struct SilhouetteFrame {
   // Optional: the same silhouette already bit-packed (the segmenter's
   // silhouette_bits); used instead of packing `silhouette` again.
   BitMaskView silhouette_bits{};
-  // The belt's slope in the image (dy/dx; the segmenter's belt_slope): the
-  // floor follows it. 0: level.
-  float belt_slope = 0.0F;
 };
 
 enum class TrackState : std::uint8_t { kNoModel, kTracking, kLost };
@@ -128,7 +124,7 @@ class Tracker {
   void forget_a_model_that_fits_nothing(std::int64_t index);
   void forget_a_model_facing_the_wrong_way();
   void forget_model();
-  void update_floor(float belt_slope);
+  void update_floor();
   void apply_floor();
   // Model generation's best screened candidate so far.
   struct ModelCandidate {
@@ -193,7 +189,7 @@ class Tracker {
   float reference_area_px_ = 0;
   float unlike_area_rate_ = 0;     // running share of silhouettes unlike the reference area
   BeltDirection belt_;             // the facing the stance foot's travel shows
-  BeltFloor floor_;                // the belt's line (see TrackerConfig::floor_weight)
+  float floor_row_ = -1;           // the floor's row (see TrackerConfig::floor_weight)
   float typical_mismatch_ = -1;    // running mean over valid frames; < 0 before the first
   float typical_deficit_px_ = -1;  // running mean of uncovered leg pixels
   int recoveries_ = 0;

@@ -101,11 +101,6 @@ struct TrackerConfig {
   // of tipping into it.
   int floor_weight = 2;
   float floor_release_px_per_s = 2.0F;
-  // The floor follows the belt's slope (belt_floor.hpp); false: level.
-  bool floor_follows_belt_slope = true;
-  // The sole band's height above the floor (PoseCost::set_floor), in
-  // statures of the generated model.
-  float sole_band_per_stature = 0.035F;
 
   // Cost per pixel where the two legs overlap (see PoseSearch).
   float leg_overlap_weight = 0.0F;  // off: a weight raised left/right swaps

@@ -95,8 +95,7 @@ int main(int argc, char** argv) {
       if (!tracker.configure(tc)) return 1;
       tracker_configured = true;
     }
-    auto e = tracker.track(
-        {r->silhouette, r->luma, r->silhouette_bits, segmenter.scene_belt_slope().value_or(0.0F)});
+    auto e = tracker.track({r->silhouette, r->luma, r->silhouette_bits});
     if (!e) return 1;
     const auto add = [&](const void* p, std::size_t n) {
       poses = fnv1a(poses, static_cast<const std::uint8_t*>(p), n);

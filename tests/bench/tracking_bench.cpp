@@ -99,8 +99,7 @@ namespace {}  // namespace
   }
   Result<SegmentationFrame> r = p.segmenter.process(frame);
   if (r.is_ok() && r->phase == SegmentationPhase::kTracking) {
-    p.frame = {r->silhouette, r->luma, r->silhouette_bits,
-               p.segmenter.scene_belt_slope().value_or(0.0F)};
+    p.frame = {r->silhouette, r->luma, r->silhouette_bits};
     p.have_frame = true;
   }
 }

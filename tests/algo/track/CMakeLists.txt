@@ -13,4 +13,3 @@ stridecam_add_test(NAME tracker_test SOURCES tracker_test.cpp tracker_range_sear
 stridecam_add_test(NAME fit_quality_test SOURCES fit_quality_test.cpp LIBS stridecam_track)
 stridecam_add_test(NAME tracker_mocap_test SOURCES tracker_mocap_test.cpp
                    LIBS stridecam_track stridecam_synth OFFLINE)
-stridecam_add_test(NAME belt_floor_test SOURCES belt_floor_test.cpp LIBS stridecam_track)
