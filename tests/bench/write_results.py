@@ -181,6 +181,8 @@ ANALYSIS_FIELDS = [  # (column, regex on the scenario line)
     ("L(height) %", r"L\(height, [^)]*\) ([\d.]+)%"),
     ("joints raw deg", r"joint RMSE raw ([\d.]+) deg"),
     ("joints smoothed deg", r"smoothed ([\d.]+) deg"),
+    ("roll deg", r"roll ([+-][\d.]+) deg"),
+    ("roll truth deg", r"roll [+-][\d.]+ deg \(truth ([+-][\d.]+)\)"),
 ]
 SUB_RE = re.compile(r"^\s+(foot strike|toe-off|live)\s+MAE\s+([\d.]+) ms.*?missed (\d+), false (\d+)")
 
@@ -220,6 +222,13 @@ def analysis_md(an):
     cols = [c for c, _ in ANALYSIS_FIELDS]
     out.append(table(["scenario"] + cols, [[s["name"]] + [s["fields"][c] for c in cols]
                                            for s in sc]))
+    rolls = [(abs(float(s["fields"]["roll deg"]) - float(s["fields"]["roll truth deg"])), s["name"])
+             for s in sc if s["fields"]["roll deg"] and s["fields"]["roll truth deg"]]
+    if rolls:
+        worst = max(rolls)
+        out.append(f"\nThe camera's roll (the segment angles are levelled by it): "
+                   f"{sum(r for r, _ in rolls) / len(rolls):.2f} degrees off on average, "
+                   f"{worst[0]:.2f} at worst ({worst[1]}), over {len(rolls)} clips.")
     kinds = ["foot strike", "toe-off", "live"]
     out.append("\nEvents by kind (MAE ms, missed / false); `live` is the device's detector on "
                "the same tracked frames:\n")
