@@ -356,6 +356,7 @@ SessionSummary SessionPipeline::finish_session(SessionEnd end) {
   summary.first_timestamp_ns = first_timestamp_ns_;
   summary.last_timestamp_ns = last_timestamp_ns_;
   summary.storage_full = storage_gave_up_ || storage_->sink_gave_up();
+  summary.belt_roll_deg = gait_.camera_roll_deg();  // the processing thread has ended
   record.kind = SinkRecord::Kind::kEnd;
   record.summary = summary;
   post_both(record);

@@ -153,7 +153,7 @@ void SessionRecorder::on_session_end(const SessionSummary& summary) {
       " \"camera_dropped\": %llu, \"link_frames_dropped\": %llu, \"storage_frames_dropped\": "
       "%llu,\n"
       " \"records_lost\": %llu, \"duration_s\": %.3f, \"storage_full\": %s,\n"
-      " \"fps\": %.3f, \"frames\": %llu, ",
+      " \"belt_roll_deg\": %.2f, \"fps\": %.3f, \"frames\": %llu, ",
       folder_name(dir_.substr(0, dir_.size() - SessionStore::kPartialSuffix.size())).c_str(),
       session_end_name(summary.end), static_cast<unsigned long long>(c.frames_captured),
       static_cast<unsigned long long>(c.frames_processed),
@@ -166,7 +166,8 @@ void SessionRecorder::on_session_end(const SessionSummary& summary) {
       static_cast<unsigned long long>(c.storage_frames_dropped),
       static_cast<unsigned long long>(c.records_lost),
       static_cast<double>(summary.last_timestamp_ns - summary.first_timestamp_ns) * 1e-9,
-      summary.storage_full || gave_up() ? "true" : "false", fps_,
+      summary.storage_full || gave_up() ? "true" : "false",
+      std::isfinite(summary.belt_roll_deg) ? summary.belt_roll_deg : 0.0, fps_,
       static_cast<unsigned long long>(c.frames_processed));
   auto committed = store_.commit_session(
       dir_, json + contract::session_stride_summary_json(stride_totals_) + "}\n");

@@ -72,6 +72,10 @@ struct SessionSummary {
   std::int64_t first_timestamp_ns = 0;
   std::int64_t last_timestamp_ns = 0;
   bool storage_full = false;
+  // The camera's roll the posted segment angles were levelled by at the end,
+  // degrees times the runner's facing (LiveGaitDetector::camera_roll_deg;
+  // 0 while none was known).
+  double belt_roll_deg = 0;
 };
 
 class SessionSink {

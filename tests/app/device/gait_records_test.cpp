@@ -59,7 +59,9 @@ TEST(GaitRecords, TheRecorderWritesTheContractsEventsAndTheStrideSummary) {
   recorder.on_gait_event(event(kLeft, GaitEventType::kToeOff, 1.5));
   recorder.on_stride(stride(kRight, 1.0, 0.7, 0.25, 0.1));
   recorder.on_stride(stride(kLeft, 1.35, 0.8, 0.3, 0.1));
-  recorder.on_session_end({});
+  SessionSummary summary;
+  summary.belt_roll_deg = -4.256;
+  recorder.on_session_end(summary);
   const std::string dir = recorder.last_session_dir();
   ASSERT_FALSE(dir.empty()) << recorder.last_error().message();
   EXPECT_EQ(read_file(dir + "/events.csv"),
@@ -72,6 +74,7 @@ TEST(GaitRecords, TheRecorderWritesTheContractsEventsAndTheStrideSummary) {
             "r,1.000000,0.700000,0.250000,0.100000,0.350000,0.357143\n"
             "l,1.350000,0.800000,0.300000,0.100000,0.400000,0.375000\n");
   const std::string json = read_file(dir + "/summary.json");
+  EXPECT_NE(json.find("\"belt_roll_deg\": -4.26,"), std::string::npos) << json;
   // Both sides: mean stride 0.75 s -> 1.3333 Hz, 160 steps/min, duty 0.275 / 0.75.
   EXPECT_NE(json.find("\"strides\": 2, \"stride_frequency_hz\": 1.3333, \"cadence_spm\": 160.00, "
                       "\"stride_time_s\": 0.7500, \"contact_time_s\": 0.2750, \"flight_time_s\": "

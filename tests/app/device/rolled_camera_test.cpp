@@ -129,7 +129,9 @@ std::vector<AngleSink::Posted> posted_angles(const stridecam::testing::MarkerTab
   EXPECT_TRUE(pipeline.configure().is_ok());
   EXPECT_TRUE(pipeline.start_session().is_ok());
   EXPECT_TRUE(wait_for([&] { return pipeline.progress().source_ended; }));
-  (void)pipeline.finish_session(SessionEnd::kShutdown);
+  const SessionSummary summary = pipeline.finish_session(SessionEnd::kShutdown);
+  // The session's summary tells the roll the angles were levelled by.
+  EXPECT_NEAR(summary.belt_roll_deg, kRollDeg * facing, 0.3);
   EXPECT_TRUE(pipeline.wait_sinks_finished(10'000));
   std::lock_guard<std::mutex> lock(link.mutex);
   return link.posted;
