@@ -2,11 +2,11 @@
 // near-horizontal straight edges. A treadmill's deck, the floor's edge
 // against the wall, a skirting board: the lines a treadmill stands among run
 // along the belt, and a camera rolled by a few degrees slants them all by the
-// same angle in the image (a line parallel to the image plane stays parallel
-// to the image's x axis under pitch; roll turns it). So the belt's slope is
+// same angle in the image (a line along the camera's x axis stays level in
+// the image however the camera is pitched; roll turns it). So the roll is
 // known from the learnt background before the runner steps on, from edges
-// hundreds of pixels long, where the feet give it only over a stance's
-// travel and integer rows (belt_floor.hpp).
+// hundreds of pixels long, where the tracked feet give it only over a
+// stance's travel (belt_slope.hpp: 0.64 degrees off on dev, against 0.23).
 //
 // A Hough vote restricted to near-horizontal lines: every pixel at the
 // centre of a vertical luma step of at least `min_step` (the column's largest
