@@ -246,12 +246,12 @@ void SessionPipeline::processing_loop() {
     // detector's belt slope does, from its first search (3 s in; level until
     // then).
     gait_.set_scene_slope(result_.scene_slope);
-    if (result_.valid)
-      level_segment_angles(result_.angles, gait_.camera_roll_deg(gait_sample_from(result_)));
+    const LiveGaitSample sample = gait_sample_from(result_);  // the feet: levelling leaves them
+    if (result_.valid) level_segment_angles(result_.angles, gait_.camera_roll_deg(sample));
     if (!link_->post_frame(result_)) counters_.link_dropped.fetch_add(1, std::memory_order_relaxed);
     if (!storage_->post_frame(result_))
       counters_.storage_dropped.fetch_add(1, std::memory_order_relaxed);
-    feed_gait(result_);
+    feed_gait(sample);
     if (!storage_gave_up_.load(std::memory_order_relaxed) && storage_->sink_gave_up()) {
       storage_gave_up_.store(true, std::memory_order_release);
       record_.kind = SinkRecord::Kind::kEvent;
@@ -275,8 +275,8 @@ void SessionPipeline::processing_loop() {
     source_ended_.store(true, std::memory_order_release);
 }
 
-void SessionPipeline::feed_gait(const FrameResult& r) {
-  gait_.push(gait_sample_from(r));
+void SessionPipeline::feed_gait(const LiveGaitSample& sample) {
+  gait_.push(sample);
   post_gait_outputs();
 }
 

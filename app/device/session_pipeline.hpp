@@ -94,7 +94,7 @@ class SessionPipeline final : public SessionRunner {
   void fail(const Status& status, bool camera);
   void post_both(const SinkRecord& record);
   void on_phase_change(ProcessingPhase phase, const FrameResult& result);
-  void feed_gait(const FrameResult& result);
+  void feed_gait(const LiveGaitSample& sample);
   void post_gait_outputs();
 
   DeviceCamera& camera_;

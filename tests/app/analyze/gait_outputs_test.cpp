@@ -60,6 +60,24 @@ bool check_against_the_force_plate(const testing::MocapClip& clip, ForcePlateChe
   return true;
 }
 
+// The clip as a camera rolled by `roll_deg` sees it (the runner faces right):
+// the joints turned about the first frame's hip, the image's segment angles
+// with them (the trunk leans forward by the roll, the legs back by it).
+testing::MocapClip rolled(testing::MocapClip clip, double roll_deg) {
+  const double c = std::cos(roll_deg * M_PI / 180), s = std::sin(roll_deg * M_PI / 180);
+  const PixelPoint centre = clip.frames[0].joint(Joint::kRightHip);
+  for (TrackedFrame& f : clip.frames) {
+    for (PixelPoint& p : f.joints_px) {
+      const double dx = p.x - centre.x, dy = p.y - centre.y;
+      p = {static_cast<float>(centre.x + c * dx - s * dy),
+           static_cast<float>(centre.y + s * dx + c * dy)};
+    }
+    for (int ch = 0; ch < kSegmentAngleChannels; ++ch)
+      segment_angle(f.angles, ch) += static_cast<float>(ch < 2 ? roll_deg : -roll_deg);
+  }
+  return clip;
+}
+
 TEST(GaitOutputs, EventsAndParametersOfRealRunningMatchTheForcePlate) {
   SKIP_WITHOUT_DATA();
   const auto clip = testing::mocap_clip(0, 12);
@@ -107,18 +125,7 @@ TEST(GaitOutputs, ACameraRolledByFiveDegreesStillMatchesTheForcePlate) {
   ASSERT_TRUE(check_against_the_force_plate(level, &level_check));
   for (const double roll_deg : {5.0, -5.0}) {
     SCOPED_TRACE(roll_deg);
-    auto clip = level;  // the runner faces right
-    const double c = std::cos(roll_deg * M_PI / 180), s = std::sin(roll_deg * M_PI / 180);
-    const PixelPoint centre = clip.frames[0].joint(Joint::kRightHip);
-    for (TrackedFrame& f : clip.frames) {
-      for (PixelPoint& p : f.joints_px) {
-        const double dx = p.x - centre.x, dy = p.y - centre.y;
-        p = {static_cast<float>(centre.x + c * dx - s * dy),
-             static_cast<float>(centre.y + s * dx + c * dy)};
-      }
-      for (int ch = 0; ch < kSegmentAngleChannels; ++ch)
-        segment_angle(f.angles, ch) += static_cast<float>(ch < 2 ? roll_deg : -roll_deg);
-    }
+    const auto clip = rolled(level, roll_deg);  // the runner faces right
     ForcePlateCheck check;
     ASSERT_TRUE(check_against_the_force_plate(clip, &check));
     const GaitAnalysis& a = check.analysis;
@@ -145,18 +152,7 @@ TEST(GaitOutputs, ACameraRolledByFiveDegreesStillMatchesTheForcePlate) {
 TEST(GaitOutputs, TheScenesSlopeLevelsTheAnglesAndTheFeetsSlopeTheirRows) {
   SKIP_WITHOUT_DATA();
   constexpr double kRollDeg = 5.0;
-  auto clip = testing::mocap_clip(0, 12);
-  const double c = std::cos(kRollDeg * M_PI / 180), s = std::sin(kRollDeg * M_PI / 180);
-  const PixelPoint centre = clip.frames[0].joint(Joint::kRightHip);
-  for (TrackedFrame& f : clip.frames) {
-    for (PixelPoint& p : f.joints_px) {
-      const double dx = p.x - centre.x, dy = p.y - centre.y;
-      p = {static_cast<float>(centre.x + c * dx - s * dy),
-           static_cast<float>(centre.y + s * dx + c * dy)};
-    }
-    for (int ch = 0; ch < kSegmentAngleChannels; ++ch)
-      segment_angle(f.angles, ch) += static_cast<float>(ch < 2 ? kRollDeg : -kRollDeg);
-  }
+  const auto clip = rolled(testing::mocap_clip(0, 12), kRollDeg);
   AnalysisScene scene = scene_for(clip);
   scene.belt_speed_mps = 3.5;
   const auto feet_only = analyze_gait(clip.frames, scene);

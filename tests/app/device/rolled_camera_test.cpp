@@ -137,10 +137,25 @@ std::vector<AngleSink::Posted> posted_angles(const stridecam::testing::MarkerTab
   return link.posted;
 }
 
+// Every angle within 0.3 degrees of the level pose's.
+void expect_level(const SegmentAngles& a, double time_s) {
+  EXPECT_NEAR(a.trunk_deg, kTrunkDeg, 0.3) << time_s;
+  EXPECT_NEAR(a.pelvis_deg, kTrunkDeg, 0.3) << time_s;
+  for (int side = 0; side < 2; ++side) {
+    EXPECT_NEAR(a.thigh_deg[side], kThighDeg, 0.3) << time_s;
+    EXPECT_NEAR(a.shank_deg[side], kShankDeg, 0.3) << time_s;
+    EXPECT_NEAR(a.foot_deg[side], kFootDeg, 0.3) << time_s;
+  }
+}
+
+stridecam::testing::MarkerTable rbds001_markers() {
+  return stridecam::testing::load_markers(stridecam::testing::fukuchi_dir() +
+                                          "/RBDS001runT35_markers.csv");
+}
+
 TEST(RolledCamera, TheDevicePostsAnglesFromTheBeltsVerticalOnceItsSlopeIsFound) {
   if (!stridecam::testing::fukuchi_available()) GTEST_SKIP() << "no fukuchi-rbds001 data";
-  const auto markers = stridecam::testing::load_markers(stridecam::testing::fukuchi_dir() +
-                                                        "/RBDS001runT35_markers.csv");
+  const auto markers = rbds001_markers();
   for (const double facing : {1.0, -1.0}) {
     SCOPED_TRACE(facing > 0 ? "facing right" : "facing left");
     const auto posted = posted_angles(markers, facing, 6.0);
@@ -155,32 +170,16 @@ TEST(RolledCamera, TheDevicePostsAnglesFromTheBeltsVerticalOnceItsSlopeIsFound) 
     for (const AngleSink::Posted& p : posted) {
       if (p.time_s - posted.front().time_s < 4.5) continue;
       ++late;
-      ASSERT_NEAR(p.angles.trunk_deg, kTrunkDeg, 0.3) << p.time_s;
-      ASSERT_NEAR(p.angles.pelvis_deg, kTrunkDeg, 0.3) << p.time_s;
-      for (int side = 0; side < 2; ++side) {
-        ASSERT_NEAR(p.angles.thigh_deg[side], kThighDeg, 0.3) << p.time_s;
-        ASSERT_NEAR(p.angles.shank_deg[side], kShankDeg, 0.3) << p.time_s;
-        ASSERT_NEAR(p.angles.foot_deg[side], kFootDeg, 0.3) << p.time_s;
-      }
+      expect_level(p.angles, p.time_s);
+      if (::testing::Test::HasFailure()) return;
     }
     EXPECT_GT(late, 150);
   }
 }
 
-void expect_level(const SegmentAngles& a, double time_s) {
-  EXPECT_NEAR(a.trunk_deg, kTrunkDeg, 0.3) << time_s;
-  EXPECT_NEAR(a.pelvis_deg, kTrunkDeg, 0.3) << time_s;
-  for (int side = 0; side < 2; ++side) {
-    EXPECT_NEAR(a.thigh_deg[side], kThighDeg, 0.3) << time_s;
-    EXPECT_NEAR(a.shank_deg[side], kShankDeg, 0.3) << time_s;
-    EXPECT_NEAR(a.foot_deg[side], kFootDeg, 0.3) << time_s;
-  }
-}
-
 TEST(RolledCamera, WithTheScenesLinesTheAnglesAreLevelFromTheFirstFrame) {
   if (!stridecam::testing::fukuchi_available()) GTEST_SKIP() << "no fukuchi-rbds001 data";
-  const auto markers = stridecam::testing::load_markers(stridecam::testing::fukuchi_dir() +
-                                                        "/RBDS001runT35_markers.csv");
+  const auto markers = rbds001_markers();
   for (const double facing : {1.0, -1.0}) {
     SCOPED_TRACE(facing > 0 ? "facing right" : "facing left");
     const auto posted = posted_angles(markers, facing, 2.0, true);
