@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "algo/body/model_text_format.hpp"
+#include "algo/gait/far_leg_repair.hpp"
 #include "algo/track/contract_angles.hpp"
 
 namespace stridecam {
@@ -78,6 +79,23 @@ Status FrameTracking::finish(std::vector<TrackedFrame>& out) {
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (out[i].valid && swap[i] != 0) swap_sides(out[i]);
   }
+  return repair_far_leg_of(out);
+}
+
+// The far leg's angles where the tracker lost it, from the near leg half a
+// stride away (far_leg_repair.hpp). Its landmarks stay as tracked.
+Status FrameTracking::repair_far_leg_of(std::vector<TrackedFrame>& out) const {
+  std::vector<SegmentAngles> angles(out.size());
+  std::vector<std::uint8_t> valid(out.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    angles[i] = out[i].angles;
+    valid[i] = out[i].valid ? 1 : 0;
+  }
+  const Side near = facing() == Facing::kRight ? kRight : kLeft;
+  auto repaired = repair_far_leg(angles, valid, near, fps_);
+  if (!repaired) return repaired.status();
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i].angles = angles[i];
   return Status::ok();
 }
 

@@ -2,7 +2,8 @@
 // turned into TrackedFrames with anatomical sides and input-resolution pixels.
 // Once every frame is in, finish() labels the legs over the whole clip
 // (label_near_chains): the tracker's own labels are the live ones, decided
-// frame by frame.
+// frame by frame. Then the far leg's angles are repaired from the near leg
+// half a stride away where they stray (far_leg_repair.hpp).
 #pragma once
 
 #include <cstdint>
@@ -53,6 +54,7 @@ class FrameTracking {
   // Fewer still frames than this before motion: the runner was in view.
   static constexpr int kMinStillFramesForShortLeadIn = 3;
   Status no_empty_background() const;
+  Status repair_far_leg_of(std::vector<TrackedFrame>& out) const;
 
   TrackingStages stages_;
   double fps_ = 0;

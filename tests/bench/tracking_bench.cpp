@@ -221,7 +221,9 @@ Status run_clip(const std::string& name, const std::filesystem::path& dir, const
     CALLGRIND_STOP_INSTRUMENTATION;
     std::printf("callgrind frames=%d\n", static_cast<int>(input.truth.size()) - scene.empty_frames);
   }
+  input.near_right = pipeline->tracker.facing() == Facing::kRight;
 #if !STRIDECAM_TRACKING_BENCH_NO_SYNTH
+  recorded.near_right = input.near_right;
   ScenarioScore without;  // first: STRIDECAM_BENCH_DUMP keeps the last one scored
   if (lens) score_scenario(recorded, &without);
 #endif

@@ -1,5 +1,6 @@
 #include "tests/bench/tracking_bench_score.hpp"
 
+#include "algo/gait/far_leg_repair.hpp"
 #include "algo/gait/gait_defaults.hpp"
 #include "algo/gait/series_smoother.hpp"
 #include "algo/track/contract_angles.hpp"
@@ -48,6 +49,28 @@ Status ScoreInput::label_legs_over_the_clip() {
     for (int c = 2; c < kColumns; c += 2)  // each right column beside its left one
       std::swap(estimate[f].value[c], estimate[f].value[c + 1]);
     leg_frames[f].live_near_chain ^= 1;  // a second labelling finds nothing to swap
+  }
+  return Status::ok();
+}
+
+Status ScoreInput::repair_far_leg_over_the_clip() {
+  std::vector<SegmentAngles> angles(estimate.size());
+  std::vector<std::uint8_t> valid(estimate.size());
+  for (std::size_t f = 0; f < estimate.size(); ++f) {
+    valid[f] = estimate[f].valid ? 1 : 0;
+    for (int c = 0; c < kSegmentAngleChannels; ++c)
+      segment_angle(angles[f], c) = estimate[f].value[c];
+  }
+  auto repaired = repair_far_leg(angles, valid, near_right ? kRight : kLeft, fps);
+  if (!repaired) return repaired.status();
+  for (std::size_t f = 0; f < estimate.size(); ++f) {
+    if (!valid[f]) continue;
+    for (int c = 2; c < kSegmentAngleChannels; ++c)
+      estimate[f].value[c] = segment_angle(angles[f], c);
+    const JointAngles j = joint_angles_from(angles[f]);
+    const float joints[6] = {j.hip_deg[kRight], j.hip_deg[kLeft],    j.knee_deg[kRight],
+                             j.knee_deg[kLeft], j.ankle_deg[kRight], j.ankle_deg[kLeft]};
+    std::copy(joints, joints + 6, estimate[f].value + kSegmentAngleChannels);
   }
   return Status::ok();
 }
@@ -121,6 +144,10 @@ void score_scenario(const ScoreInput& tracked, ScenarioScore* s) {
   if (const Status labelled = in.label_legs_over_the_clip(); !labelled) {
     std::fprintf(stderr, "tracking bench: %.*s\n", static_cast<int>(labelled.message().size()),
                  labelled.message().data());
+  }
+  if (const Status repaired = in.repair_far_leg_over_the_clip(); !repaired) {
+    std::fprintf(stderr, "tracking bench: %.*s\n", static_cast<int>(repaired.message().size()),
+                 repaired.message().data());
   }
   s->facing_truth_right = in.facing_right_truth;
   // STRIDECAM_BENCH_DUMP=PREFIX writes truth and estimate side by side, and

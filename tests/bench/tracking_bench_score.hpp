@@ -27,6 +27,10 @@ struct ScoreInput {
   void add(const AngleRow& t, const PoseEstimate& e);
   // The estimate's legs relabelled as the whole clip decides (scoring does it).
   Status label_legs_over_the_clip();
+  // Then the far leg repaired from the near one half a stride away, as
+  // `stridecam analyze` does (far_leg_repair.hpp); joints follow the segments.
+  bool near_right = true;  // the tracker's facing: right shows the right leg
+  Status repair_far_leg_over_the_clip();
 };
 
 struct ColumnScore {

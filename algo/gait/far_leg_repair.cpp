@@ -1,0 +1,139 @@
+#include "algo/gait/far_leg_repair.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "algo/body/range_of_motion.hpp"
+
+namespace stridecam {
+namespace {
+
+// Of the lags whose autocorrelation is within this share of the best, the
+// shortest local peak is the stride (two strides correlate as well as one).
+constexpr double kPeakShare = 0.9;
+
+// Normalised autocorrelation of one thigh at `lag` over the valid pairs.
+double autocorrelation(const std::vector<double>& x, std::span<const std::uint8_t> valid, int lag) {
+  double xy = 0, xx = 0, yy = 0;
+  for (std::size_t t = 0; t + static_cast<std::size_t>(lag) < x.size(); ++t) {
+    const std::size_t u = t + static_cast<std::size_t>(lag);
+    if (!valid[t] || !valid[u]) continue;
+    xy += x[t] * x[u];
+    xx += x[t] * x[t];
+    yy += x[u] * x[u];
+  }
+  return xx > 0 && yy > 0 ? xy / std::sqrt(xx * yy) : 0.0;
+}
+
+// The side's thigh angles about their mean over the valid frames.
+std::vector<double> centred_thigh(std::span<const SegmentAngles> angles,
+                                  std::span<const std::uint8_t> valid, int side) {
+  std::vector<double> x(angles.size(), 0.0);
+  double sum = 0;
+  int n = 0;
+  for (std::size_t t = 0; t < angles.size(); ++t) {
+    if (!valid[t]) continue;
+    x[t] = angles[t].thigh_deg[side];
+    sum += x[t];
+    ++n;
+  }
+  const double mean = n > 0 ? sum / n : 0.0;
+  for (std::size_t t = 0; t < angles.size(); ++t)
+    if (valid[t]) x[t] -= mean;
+  return x;
+}
+
+float difference_deg(float a, float b) {
+  return wrap_deg(a - b);
+}
+
+}  // namespace
+
+std::optional<int> stride_period_frames(std::span<const SegmentAngles> angles,
+                                        std::span<const std::uint8_t> valid, double fps,
+                                        const FarLegRepairConfig& config) {
+  if (valid.size() != angles.size() || !(fps > 0)) return std::nullopt;
+  const int lo = std::max(2, static_cast<int>(std::lround(config.min_period_s * fps)));
+  const int hi = static_cast<int>(std::lround(config.max_period_s * fps));
+  if (static_cast<std::size_t>(2 * lo) >= angles.size() || hi <= lo) return std::nullopt;
+  const std::vector<double> right = centred_thigh(angles, valid, kRight);
+  const std::vector<double> left = centred_thigh(angles, valid, kLeft);
+  // One lag beyond each end, so that a peak at either end can be told.
+  std::vector<double> r(static_cast<std::size_t>(hi - lo + 3), 0.0);
+  for (int lag = lo - 1; lag <= hi + 1; ++lag) {
+    if (static_cast<std::size_t>(lag) >= angles.size()) break;
+    r[static_cast<std::size_t>(lag - lo + 1)] =
+        0.5 * (autocorrelation(right, valid, lag) + autocorrelation(left, valid, lag));
+  }
+  const double best = *std::max_element(r.begin() + 1, r.end() - 1);
+  if (best < config.min_periodicity) return std::nullopt;
+  for (std::size_t k = 1; k + 1 < r.size(); ++k) {
+    if (r[k] < kPeakShare * best || r[k] < r[k - 1] || r[k] < r[k + 1]) continue;
+    // A stride, not a drift: half a stride later each thigh swings the other
+    // way (a slowly wandering series correlates with itself at every lag).
+    const int period = lo + static_cast<int>(k) - 1;
+    const int half = (period + 1) / 2;
+    if (autocorrelation(right, valid, half) + autocorrelation(left, valid, half) > 0)
+      return std::nullopt;
+    return period;
+  }
+  return std::nullopt;
+}
+
+Result<FarLegRepair> repair_far_leg(std::span<SegmentAngles> angles,
+                                    std::span<const std::uint8_t> valid, Side near_side, double fps,
+                                    const FarLegRepairConfig& config,
+                                    std::span<std::uint8_t> repaired) {
+  if (valid.size() != angles.size() || (!repaired.empty() && repaired.size() != angles.size()))
+    return Status::error(StatusCode::kInvalidArgument,
+                         "far leg repair: %zu frames of angles, %zu valid flags, %zu marks",
+                         angles.size(), valid.size(), repaired.size());
+  std::fill(repaired.begin(), repaired.end(), std::uint8_t{0});
+  FarLegRepair out;
+  const std::optional<int> period = stride_period_frames(angles, valid, fps, config);
+  if (!period) return out;
+  out.period_frames = *period;
+  const auto half = static_cast<std::ptrdiff_t>(std::lround(*period / 2.0));
+  const int near = near_side, far = 1 - near;
+  const auto n = static_cast<std::ptrdiff_t>(angles.size());
+  // Predictions from the near leg as tracked, before any far segment changes.
+  const std::vector<SegmentAngles> tracked(angles.begin(), angles.end());
+  for (std::ptrdiff_t t = half; t + half < n; ++t) {
+    if (!valid[static_cast<std::size_t>(t)] || !valid[static_cast<std::size_t>(t - half)] ||
+        !valid[static_cast<std::size_t>(t + half)])
+      continue;
+    const SegmentAngles& before = tracked[static_cast<std::size_t>(t - half)];
+    const SegmentAngles& after = tracked[static_cast<std::size_t>(t + half)];
+    SegmentAngles& now = angles[static_cast<std::size_t>(t)];
+    const SegmentAngles as_tracked = now;
+    int changed = 0;
+    const auto repair = [&](float(SegmentAngles::*segment)[2]) {
+      const float a = (before.*segment)[near], b = (after.*segment)[near];
+      const float disagreement = difference_deg(b, a);
+      if (std::fabs(disagreement) > config.max_disagreement_deg) return;
+      const float predicted = wrap_deg(a + 0.5F * disagreement);
+      float& value = (now.*segment)[far];
+      if (std::fabs(difference_deg(value, predicted)) <= config.max_deviation_deg) return;
+      value = predicted;
+      ++changed;
+    };
+    repair(&SegmentAngles::thigh_deg);
+    repair(&SegmentAngles::shank_deg);
+    repair(&SegmentAngles::foot_deg);
+    if (changed == 0) continue;
+    // A far leg joined from two sources must still be a possible pose.
+    if (!within_range_of_motion(joint_angles_from(now), RangeOfMotion{})) {
+      now = as_tracked;
+      continue;
+    }
+    out.repaired_segments += changed;
+    {
+      ++out.repaired_frames;
+      if (!repaired.empty()) repaired[static_cast<std::size_t>(t)] = 1;
+    }
+  }
+  return out;
+}
+
+}  // namespace stridecam
