@@ -10,6 +10,7 @@ add_library(stridecam_gait STATIC
   gait_analysis.cpp
   gait_events.cpp
   live_angle_smoother.cpp
+  live_far_leg_repair.cpp
   live_gait_detector.cpp
   noise_level.cpp
   series_smoother.cpp

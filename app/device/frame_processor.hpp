@@ -30,6 +30,7 @@ struct FrameResult {
   // The body model's landmarks (by Landmark), anatomical sides, input pixels.
   std::array<Point2f, kLandmarkCount> joints_px{};
   float fit = 0;                    // the tracker's fit quality in [0, 1] when valid
+  Side near_side = kRight;          // the leg toward the camera (the tracker's facing)
   std::uint32_t foreground_px = 0;  // silhouette size, for status and diagnostics
   // The belt's slope in the image (dy/dx) from the empty scene's lines, once
   // the background is learnt (Segmenter::scene_belt_slope): the camera's roll.

@@ -32,6 +32,7 @@ Status SessionPipeline::configure() {
   LiveGaitOptions gait;
   gait.fps = settings_.fps;
   STRIDECAM_RETURN_IF_ERROR(gait_.configure(gait));
+  STRIDECAM_RETURN_IF_ERROR(far_leg_.configure(settings_.fps));
   slots_.resize(kFramePoolSize);
   const std::size_t chroma_bytes = static_cast<std::size_t>(chroma_width()) * chroma_height();
   for (Slot& slot : slots_) {
@@ -73,6 +74,7 @@ Status SessionPipeline::start_session() {
   last_sequence_ = 0;
   processor_.begin_session();
   gait_.reset();
+  far_leg_.reset();
 
   STRIDECAM_RETURN_IF_ERROR(camera_.start());
   ++sessions_started_;
@@ -247,6 +249,9 @@ void SessionPipeline::processing_loop() {
     // then).
     gait_.set_scene_slope(result_.scene_slope);
     const LiveGaitSample sample = gait_sample_from(result_);  // the feet: levelling leaves them
+    // The far leg from the near one a stride apart where it strays
+    // (live_far_leg_repair.hpp), in the image's frame, before levelling.
+    far_leg_.push(result_.angles, result_.valid, result_.near_side);
     if (result_.valid) level_segment_angles(result_.angles, gait_.camera_roll_deg(sample));
     if (!link_->post_frame(result_)) counters_.link_dropped.fetch_add(1, std::memory_order_relaxed);
     if (!storage_->post_frame(result_))
@@ -287,6 +292,7 @@ void SessionPipeline::post_gait_outputs() {
     post_both(record_);
   }
   for (const Stride& stride : gait_.strides()) {
+    far_leg_.add_stride(stride.stride_time_s);
     record_.kind = SinkRecord::Kind::kStride;
     record_.stride = stride;
     post_both(record_);

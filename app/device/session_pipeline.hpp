@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "algo/gait/live_far_leg_repair.hpp"
 #include "algo/gait/live_gait_detector.hpp"
 #include "app/common/spsc_queue.hpp"
 #include "app/device/frame_processor.hpp"
@@ -117,6 +118,7 @@ class SessionPipeline final : public SessionRunner {
   // scripted one), and its events and strides are control records that the
   // pipeline posts to both sinks in order with the frames.
   LiveGaitDetector gait_;
+  LiveFarLegRepair far_leg_;
 
   bool configured_ = false;
   bool running_ = false;

@@ -60,6 +60,7 @@ void TrackingProcessor::process(const Frame& frame, FrameResult& result) {
   result.valid = true;
   result.angles = pose->angles;
   result.fit = pose->fit;
+  result.near_side = stages_.tracker().facing() == Facing::kRight ? kRight : kLeft;
   result.joints_px = anatomical_landmarks(*pose, stages_.scale());
 }
 

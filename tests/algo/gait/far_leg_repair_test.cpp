@@ -1,4 +1,5 @@
 #include "algo/gait/far_leg_repair.hpp"
+#include "algo/gait/live_far_leg_repair.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,6 +8,8 @@
 #include <random>
 #include <utility>
 #include <vector>
+
+#include "tests/support/allocation_guard.hpp"
 
 namespace stridecam {
 namespace {
@@ -175,6 +178,86 @@ TEST(FarLegRepair, MismatchedSizesAreAnError) {
   std::vector<SegmentAngles> a(100);
   const std::vector<std::uint8_t> valid(99, 1);
   EXPECT_FALSE(repair_far_leg(a, valid, kRight, kFps).is_ok());
+}
+
+// Live: the same runner frame by frame, strides told as the live detector
+// closes them.
+TEST(LiveFarLegRepair, NothingChangesBeforeTheFirstStride) {
+  std::vector<SegmentAngles> a = runner(4 * kPeriod);
+  LiveFarLegRepair live;
+  ASSERT_TRUE(live.configure(kFps).is_ok());
+  for (std::size_t t = 0; t < a.size(); ++t) {
+    a[t].shank_deg[kLeft] += 60;
+    const SegmentAngles given = a[t];
+    EXPECT_FALSE(live.push(a[t], true, kRight));
+    EXPECT_EQ(a[t].shank_deg[kLeft], given.shank_deg[kLeft]);
+  }
+}
+
+TEST(LiveFarLegRepair, TheLostFarShankComesBackOnceAStrideIsKnown) {
+  const std::vector<SegmentAngles> truth = runner(20 * kPeriod);
+  std::vector<SegmentAngles> a = truth;
+  LiveFarLegRepair live;
+  ASSERT_TRUE(live.configure(kFps).is_ok());
+  live.add_stride(kPeriod / kFps);
+  EXPECT_EQ(live.period_frames(), kPeriod);
+  int repaired = 0, lost = 0;
+  stridecam::testing::AllocationGuard guard;
+  for (std::size_t t = 0; t < a.size(); ++t) {
+    const bool is_lost = lost_phase(static_cast<int>(t)) && t >= kHalf + kPeriod;
+    if (lost_phase(static_cast<int>(t))) a[t].shank_deg[kLeft] += 60;
+    const bool changed = live.push(a[t], true, kRight);
+    EXPECT_EQ(changed, is_lost) << "frame " << t;
+    if (t < kHalf + kPeriod) continue;
+    lost += is_lost;
+    repaired += changed;
+    EXPECT_NEAR(a[t].shank_deg[kLeft], truth[t].shank_deg[kLeft], 3.0F) << "frame " << t;
+    EXPECT_EQ(a[t].shank_deg[kRight], truth[t].shank_deg[kRight]);
+  }
+  EXPECT_EQ(guard.allocations(), 0);
+  EXPECT_GT(lost, 300);
+  EXPECT_EQ(repaired, lost);
+}
+
+TEST(LiveFarLegRepair, ThePeriodIsTheMedianOfTheLastThreeStrides) {
+  LiveFarLegRepair live;
+  ASSERT_TRUE(live.configure(kFps).is_ok());
+  live.add_stride(5.0);  // no stride: a tracking gap
+  EXPECT_EQ(live.period_frames(), 0);
+  live.add_stride(0.7);
+  live.add_stride(0.7);
+  live.add_stride(1.9);
+  EXPECT_EQ(live.period_frames(), 84);
+  live.add_stride(0.8);  // the oldest 0.7 goes
+  EXPECT_EQ(live.period_frames(), 96);
+  live.reset();
+  EXPECT_EQ(live.period_frames(), 0);
+}
+
+TEST(LiveFarLegRepair, AFrameNotTrackedIsNeitherChangedNorUsed) {
+  std::vector<SegmentAngles> a = runner(6 * kPeriod);
+  LiveFarLegRepair live;
+  ASSERT_TRUE(live.configure(kFps).is_ok());
+  live.add_stride(kPeriod / kFps);
+  const std::size_t t = 4 * kPeriod + 30;
+  for (std::size_t f = 0; f < a.size(); ++f) {
+    if (f == t || f == t + 1) a[f].shank_deg[kLeft] += 60;
+    // The near leg half a stride before t + 1 was not tracked.
+    const bool valid = f != t && f != t + 1 - kHalf;
+    const SegmentAngles given = a[f];
+    live.push(a[f], valid, kRight);
+    if (f == t || f == t + 1) {
+      EXPECT_EQ(a[f].shank_deg[kLeft], given.shank_deg[kLeft]) << f;
+    }
+  }
+}
+
+TEST(LiveFarLegRepair, ABadConfigurationIsRefused) {
+  LiveFarLegRepair live;
+  EXPECT_FALSE(live.configure(0).is_ok());
+  FarLegRepairConfig c;
+  c.max_period_s = c.min_period_s;
+  EXPECT_FALSE(live.configure(kFps, c).is_ok());
 }
 
 }  // namespace

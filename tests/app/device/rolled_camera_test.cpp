@@ -5,7 +5,8 @@
 // RBDS001's real markers (Fukuchi et al. 2017) in an image rolled by 5
 // degrees; the angles a tracker would measure in that image come from a
 // level pose's segment axes turned by the same roll, not from the
-// correction's own formula.
+// correction's own formula. Last, the far leg lost for part of every stride
+// is posted from the near one (live_far_leg_repair.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -48,15 +49,56 @@ struct Rolled {
   }
 };
 
+SegmentAngles level_pose() {
+  SegmentAngles a;
+  for (int side = 0; side < 2; ++side) {
+    a.thigh_deg[side] = kThighDeg;
+    a.shank_deg[side] = kShankDeg;
+    a.foot_deg[side] = kFootDeg;
+  }
+  return a;
+}
+
+double heel_forward_mm(const stridecam::testing::MarkerTable& m, std::size_t i, int side) {
+  const std::vector<double>& x = m.column(side == kRight ? "R.Heel.Bottom_X" : "L.Heel.Bottom_X");
+  double sum = 0;
+  int n = 0;
+  for (double v : x)
+    if (std::isfinite(v)) sum += v, ++n;
+  return std::isfinite(x[i]) ? x[i] - sum / n : 0.0;
+}
+
+// Each leg's level angles from its heel's travel (see moving_legs).
+SegmentAngles leg_following_heel(const stridecam::testing::MarkerTable& m, std::size_t i) {
+  SegmentAngles a;
+  for (int side = 0; side < 2; ++side) {
+    a.thigh_deg[side] = static_cast<float>(10 + 0.08 * heel_forward_mm(m, i, side));
+    a.shank_deg[side] = a.thigh_deg[side] - 40;
+    a.foot_deg[side] = a.shank_deg[side] + 90;
+  }
+  return a;
+}
+
+bool far_lost(const stridecam::testing::MarkerTable& m, std::size_t i, int side) {
+  return heel_forward_mm(m, i, side) < -150;
+}
+
 // Stands in for the segmenter and tracker: every frame tracked, the feet
 // RBDS001's markers at the frame's index, the angles the rolled level pose's.
 class RolledMarkersProcessor final : public FrameProcessor {
  public:
   // `scene_shows_lines`: the frames report the scene's slope, as the
   // segmenter does once it has learnt a background with straight lines.
+  // `moving_legs`: each leg's angles follow its own heel (the level pose's
+  // thigh swings with the heel's travel, the knee bent 40°, the foot square
+  // to the shank), and the far shank reads 60° off while its heel is more
+  // than 150 mm behind (lost, as a far leg that matches the background is).
   RolledMarkersProcessor(const stridecam::testing::MarkerTable& markers, Rolled rolled,
-                         bool scene_shows_lines)
-      : markers_(markers), rolled_(rolled), scene_shows_lines_(scene_shows_lines) {}
+                         bool scene_shows_lines, bool moving_legs = false)
+      : markers_(markers),
+        rolled_(rolled),
+        scene_shows_lines_(scene_shows_lines),
+        moving_legs_(moving_legs) {}
   Status configure(int, int) override { return Status::ok(); }
   void begin_session() override {}
   void process(const Frame& frame, FrameResult& result) override {
@@ -83,10 +125,14 @@ class RolledMarkersProcessor final : public FrameProcessor {
     }
     SegmentAngles& a = result.angles;
     a.trunk_deg = a.pelvis_deg = rolled_.image_angle(kTrunkDeg, true);
+    result.near_side = rolled_.facing > 0 ? kRight : kLeft;
     for (int side = 0; side < 2; ++side) {
-      a.thigh_deg[side] = rolled_.image_angle(kThighDeg, false);
-      a.shank_deg[side] = rolled_.image_angle(kShankDeg, false);
-      a.foot_deg[side] = rolled_.image_angle(kFootDeg, false);
+      const SegmentAngles level = moving_legs_ ? leg_following_heel(markers_, i) : level_pose();
+      a.thigh_deg[side] = rolled_.image_angle(level.thigh_deg[side], false);
+      a.shank_deg[side] = rolled_.image_angle(level.shank_deg[side], false);
+      a.foot_deg[side] = rolled_.image_angle(level.foot_deg[side], false);
+      if (moving_legs_ && side != result.near_side && far_lost(markers_, i, side))
+        a.shank_deg[side] += 60;
     }
   }
   std::size_t describe_model(std::span<char>) const override { return 0; }
@@ -94,7 +140,7 @@ class RolledMarkersProcessor final : public FrameProcessor {
  private:
   const stridecam::testing::MarkerTable& markers_;
   Rolled rolled_;
-  bool scene_shows_lines_;
+  bool scene_shows_lines_, moving_legs_;
 };
 
 // Keeps every posted frame's time and angles.
@@ -103,11 +149,13 @@ class AngleSink final : public CountingSink {
   void on_frame(const FrameResult& r) override {
     CountingSink::on_frame(r);
     std::lock_guard<std::mutex> lock(mutex);
-    if (r.valid) posted.push_back({static_cast<double>(r.timestamp_ns) * 1e-9, r.angles});
+    if (r.valid)
+      posted.push_back({static_cast<double>(r.timestamp_ns) * 1e-9, r.angles, r.sequence});
   }
   struct Posted {
     double time_s;
     SegmentAngles angles;
+    std::uint64_t sequence;
   };
   std::mutex mutex;
   std::vector<Posted> posted;
@@ -116,13 +164,14 @@ class AngleSink final : public CountingSink {
 // The posted angles of `seconds` of RBDS001 in an image rolled by kRollDeg.
 std::vector<AngleSink::Posted> posted_angles(const stridecam::testing::MarkerTable& markers,
                                              double facing, double seconds,
-                                             bool scene_shows_lines = false) {
+                                             bool scene_shows_lines = false,
+                                             bool moving_legs = false) {
   GeneratedCameraSettings cam;
   cam.fps = markers.rate_hz;
   GeneratedCamera generated(cam);
   const auto frames = static_cast<std::uint64_t>(seconds * cam.fps);
   VideoFileDeviceCamera camera(std::make_unique<GeneratedClip>(generated, frames), false);
-  RolledMarkersProcessor processor(markers, Rolled{facing}, scene_shows_lines);
+  RolledMarkersProcessor processor(markers, Rolled{facing}, scene_shows_lines, moving_legs);
   AngleSink link;
   CountingSink storage;
   SessionPipeline pipeline(camera, processor, link, storage, replay_settings_for(cam));
@@ -188,6 +237,36 @@ TEST(RolledCamera, WithTheScenesLinesTheAnglesAreLevelFromTheFirstFrame) {
       expect_level(p.angles, p.time_s);
       if (::testing::Test::HasFailure()) return;
     }
+  }
+}
+
+TEST(RolledCamera, AFarShankLostInEveryStrideIsPostedFromTheNearLeg) {
+  if (!stridecam::testing::fukuchi_available()) GTEST_SKIP() << "no fukuchi-rbds001 data";
+  const auto markers = rbds001_markers();
+  for (const double facing : {1.0, -1.0}) {
+    SCOPED_TRACE(facing > 0 ? "facing right" : "facing left");
+    const int far = facing > 0 ? kLeft : kRight, near = 1 - far;
+    const auto posted = posted_angles(markers, facing, 8.0, true, true);
+    ASSERT_GT(posted.size(), 1000u);
+    int lost_early = 0, posted_lost_early = 0, lost_late = 0, repaired_late = 0;
+    for (const AngleSink::Posted& p : posted) {
+      const SegmentAngles truth = leg_following_heel(markers, p.sequence);
+      // The near leg is posted as tracked.
+      ASSERT_NEAR(p.angles.shank_deg[near], truth.shank_deg[near], 0.3) << p.time_s;
+      if (!far_lost(markers, p.sequence, far)) continue;
+      const double off = std::fabs(p.angles.shank_deg[far] - truth.shank_deg[far]);
+      if (p.time_s - posted.front().time_s < 0.8) {  // before the first stride closes
+        ++lost_early;
+        posted_lost_early += off > 55;
+      } else if (p.time_s - posted.front().time_s > 3.0) {
+        ++lost_late;
+        repaired_late += off < 8;
+      }
+    }
+    EXPECT_GT(lost_early, 20);
+    EXPECT_EQ(posted_lost_early, lost_early);
+    EXPECT_GT(lost_late, 150);
+    EXPECT_GE(repaired_late, 0.95 * lost_late);
   }
 }
 
