@@ -5,6 +5,7 @@ add_library(stridecam_gait STATIC
   belt_slope.cpp
   belt_speed.cpp
   cycle_curves.cpp
+  far_leg_pose.cpp
   far_leg_repair.cpp
   fixed_lag_smoother.cpp
   gait_analysis.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "algo/body/model_text_format.hpp"
+#include "algo/gait/far_leg_pose.hpp"
 #include "algo/gait/far_leg_repair.hpp"
 #include "algo/track/contract_angles.hpp"
 
@@ -92,10 +93,12 @@ Status FrameTracking::repair_far_leg_of(std::vector<TrackedFrame>& out) const {
     valid[i] = out[i].valid ? 1 : 0;
   }
   const Side near = facing() == Facing::kRight ? kRight : kLeft;
-  auto repaired = repair_far_leg(angles, valid, near, fps_);
+  std::vector<std::uint8_t> changed(out.size());
+  auto repaired = repair_far_leg(angles, valid, near, fps_, {}, changed);
   if (!repaired) return repaired.status();
   for (std::size_t i = 0; i < out.size(); ++i)
     out[i].angles = angles[i];
+  pose_far_leg(out, changed, near, facing());
   return Status::ok();
 }
 

@@ -10,7 +10,7 @@ stridecam_add_test(NAME smoothing_accuracy_test SOURCES smoothing_accuracy_test.
                    LIBS stridecam_gait stridecam_gait_test_data)
 stridecam_add_test(NAME gait_events_test SOURCES fukuchi_events_test.cpp gait_events_test.cpp
                    LIBS stridecam_gait stridecam_gait_test_data)
-stridecam_add_test(NAME far_leg_repair_test SOURCES far_leg_repair_test.cpp
+stridecam_add_test(NAME far_leg_repair_test SOURCES far_leg_repair_test.cpp far_leg_pose_test.cpp
                    LIBS stridecam_gait stridecam_allocation_guard)
 stridecam_add_test(NAME stride_parameters_test SOURCES stride_parameters_test.cpp LIBS stridecam_gait)
 stridecam_add_test(NAME live_gait_detector_test SOURCES live_gait_detector_test.cpp

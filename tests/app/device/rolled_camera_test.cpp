@@ -9,8 +9,11 @@
 // is posted from the near one (live_far_leg_repair.hpp).
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <mutex>
+#include <thread>
 #include <vector>
 
 #include "algo/body/body_model.hpp"
@@ -93,15 +96,25 @@ class RolledMarkersProcessor final : public FrameProcessor {
   // thigh swings with the heel's travel, the knee bent 40°, the foot square
   // to the shank), and the far shank reads 60° off while its heel is more
   // than 150 mm behind (lost, as a far leg that matches the background is).
+  // `consumed`: the link's count of frames handled; the stand-in waits while
+  // more than kInFlight frames are queued for it, so that a loaded machine
+  // (the sink thread starved) loses no frame from the queue (SinkWorker's
+  // kFrameLimit).
+  static constexpr std::uint64_t kInFlight = 100;
   RolledMarkersProcessor(const stridecam::testing::MarkerTable& markers, Rolled rolled,
-                         bool scene_shows_lines, bool moving_legs = false)
+                         bool scene_shows_lines, bool moving_legs,
+                         const std::atomic<std::uint64_t>& consumed)
       : markers_(markers),
         rolled_(rolled),
         scene_shows_lines_(scene_shows_lines),
-        moving_legs_(moving_legs) {}
+        moving_legs_(moving_legs),
+        consumed_(consumed) {}
   Status configure(int, int) override { return Status::ok(); }
   void begin_session() override {}
   void process(const Frame& frame, FrameResult& result) override {
+    for (int waited_ms = 0; frame.sequence > consumed_.load() + kInFlight && waited_ms < 10'000;
+         ++waited_ms)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     result = FrameResult{};
     result.sequence = frame.sequence;
     result.timestamp_ns = frame.timestamp_ns;
@@ -141,6 +154,7 @@ class RolledMarkersProcessor final : public FrameProcessor {
   const stridecam::testing::MarkerTable& markers_;
   Rolled rolled_;
   bool scene_shows_lines_, moving_legs_;
+  const std::atomic<std::uint64_t>& consumed_;
 };
 
 // Keeps every posted frame's time and angles.
@@ -171,8 +185,9 @@ std::vector<AngleSink::Posted> posted_angles(const stridecam::testing::MarkerTab
   GeneratedCamera generated(cam);
   const auto frames = static_cast<std::uint64_t>(seconds * cam.fps);
   VideoFileDeviceCamera camera(std::make_unique<GeneratedClip>(generated, frames), false);
-  RolledMarkersProcessor processor(markers, Rolled{facing}, scene_shows_lines, moving_legs);
   AngleSink link;
+  RolledMarkersProcessor processor(markers, Rolled{facing}, scene_shows_lines, moving_legs,
+                                   link.frames);
   CountingSink storage;
   SessionPipeline pipeline(camera, processor, link, storage, replay_settings_for(cam));
   EXPECT_TRUE(pipeline.configure().is_ok());
