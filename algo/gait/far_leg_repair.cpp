@@ -99,12 +99,29 @@ Result<FarLegRepair> repair_far_leg(std::span<SegmentAngles> angles,
   const auto n = static_cast<std::ptrdiff_t>(angles.size());
   // Predictions from the near leg as tracked, before any far segment changes.
   const std::vector<SegmentAngles> tracked(angles.begin(), angles.end());
-  for (std::ptrdiff_t t = half; t + half < n; ++t) {
-    if (!valid[static_cast<std::size_t>(t)] || !valid[static_cast<std::size_t>(t - half)] ||
-        !valid[static_cast<std::size_t>(t + half)])
-      continue;
-    const SegmentAngles& before = tracked[static_cast<std::size_t>(t - half)];
-    const SegmentAngles& after = tracked[static_cast<std::size_t>(t + half)];
+  const auto tracked_at = [&](std::ptrdiff_t t) {
+    return t >= 0 && t < n && valid[static_cast<std::size_t>(t)] != 0;
+  };
+  const auto stride = static_cast<std::ptrdiff_t>(*period);
+  for (std::ptrdiff_t t = 0; t < n; ++t) {
+    if (!tracked_at(t)) continue;
+    // The near leg at the far one's phase, twice a stride apart: half a
+    // stride before and after; where one of those was not tracked (the
+    // clip's first and last half stride, a gap), both after or both before.
+    std::ptrdiff_t first = t - half, second = t + half;
+    if (!tracked_at(first) || !tracked_at(second)) {
+      if (tracked_at(t + half) && tracked_at(t + half + stride)) {
+        first = t + half;
+        second = t + half + stride;
+      } else if (tracked_at(t - half - stride) && tracked_at(t - half)) {
+        first = t - half - stride;
+        second = t - half;
+      } else {
+        continue;
+      }
+    }
+    const SegmentAngles& before = tracked[static_cast<std::size_t>(first)];
+    const SegmentAngles& after = tracked[static_cast<std::size_t>(second)];
     SegmentAngles& now = angles[static_cast<std::size_t>(t)];
     const SegmentAngles as_tracked = now;
     int changed = 0;

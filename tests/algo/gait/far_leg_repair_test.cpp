@@ -120,18 +120,32 @@ TEST(FarLegRepair, NoPredictionWhereTheNearLegDisagreesWithItselfAStrideApart) {
 }
 
 TEST(FarLegRepair, InvalidFramesAreNeitherChangedNorUsed) {
-  std::vector<SegmentAngles> a = runner(20 * kPeriod);
+  const std::vector<SegmentAngles> truth = runner(20 * kPeriod);
+  std::vector<SegmentAngles> a = truth;
   std::vector<std::uint8_t> valid(a.size(), 1);
   const std::size_t t = 10 * kPeriod + 30;
   a[t].shank_deg[kLeft] += 60;
-  valid[t] = 0;                     // not tracked: left alone
-  a[t + 5].shank_deg[kLeft] += 60;  // tracked, but its prediction's source
-  valid[t + 5 + kHalf] = 0;         // half a stride later was not
-  const std::vector<SegmentAngles> before = a;
+  valid[t] = 0;  // not tracked: left alone
+  // Tracked, but the near leg half a stride later was not: the prediction
+  // comes from half and one and a half strides before.
+  a[t + 5].shank_deg[kLeft] += 60;
+  valid[t + 5 + kHalf] = 0;
+  // Here half a stride before was not tracked: from half and one and a half
+  // strides after.
+  const std::size_t late = t + 30;
+  a[late].shank_deg[kLeft] += 60;
+  valid[late - kHalf] = 0;
+  const std::vector<SegmentAngles> given = a;
   auto r = repair_far_leg(a, valid, kRight, kFps);
   ASSERT_TRUE(r.is_ok());
-  EXPECT_EQ(a[t].shank_deg[kLeft], before[t].shank_deg[kLeft]);
-  EXPECT_EQ(a[t + 5].shank_deg[kLeft], before[t + 5].shank_deg[kLeft]);
+  EXPECT_EQ(a[t].shank_deg[kLeft], given[t].shank_deg[kLeft]);
+  EXPECT_NEAR(a[t + 5].shank_deg[kLeft], truth[t + 5].shank_deg[kLeft], 3.0F);
+  EXPECT_NEAR(a[late].shank_deg[kLeft], truth[late].shank_deg[kLeft], 3.0F);
+  // With one and a half strides after gone too, no prediction at all.
+  valid[late + kHalf + kPeriod] = 0;
+  a = given;
+  ASSERT_TRUE(repair_far_leg(a, valid, kRight, kFps).is_ok());
+  EXPECT_EQ(a[late].shank_deg[kLeft], given[late].shank_deg[kLeft]);
 }
 
 TEST(FarLegRepair, ARepairThatWouldMakeAnImpossibleKneeIsNotMade) {
