@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The house's layering, checked on the includes (docs: algo/core/README.md,
-# README "Where things live"): algo/ is pure computation and knows no device,
+# docs/design/README.md, "Where things live"): algo/ is pure computation and knows no device,
 # driver, board or app; drivers/ and board/ see only algo/core of algo/;
 # drivers/ never reach up into board/ or app/, board/ never into app/; and no
 # command-line flag is named in algo/ (algo says what is wrong, the app which

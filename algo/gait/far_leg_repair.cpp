@@ -44,11 +44,31 @@ std::vector<double> centred_thigh(std::span<const SegmentAngles> angles,
   return x;
 }
 
-float difference_deg(float a, float b) {
-  return wrap_deg(a - b);
-}
-
 }  // namespace
+
+int repair_far_leg_frame(SegmentAngles& now, const LegAngles& a, const LegAngles& b, Side near_side,
+                         const FarLegRepairConfig& config) {
+  const int far = 1 - near_side;
+  const SegmentAngles as_tracked = now;
+  int changed = 0;
+  const auto repair = [&](float(&segment)[2], float from_a, float from_b) {
+    const float disagreement = wrap_deg(from_b - from_a);
+    if (std::fabs(disagreement) > config.max_disagreement_deg) return;
+    const float predicted = wrap_deg(from_a + 0.5F * disagreement);
+    if (std::fabs(wrap_deg(segment[far] - predicted)) <= config.max_deviation_deg) return;
+    segment[far] = predicted;
+    ++changed;
+  };
+  repair(now.thigh_deg, a.thigh_deg, b.thigh_deg);
+  repair(now.shank_deg, a.shank_deg, b.shank_deg);
+  repair(now.foot_deg, a.foot_deg, b.foot_deg);
+  // A far leg joined from two sources must still be a possible pose.
+  if (changed > 0 && !within_range_of_motion(joint_angles_from(now), RangeOfMotion{})) {
+    now = as_tracked;
+    return 0;
+  }
+  return changed;
+}
 
 std::optional<int> stride_period_frames(std::span<const SegmentAngles> angles,
                                         std::span<const std::uint8_t> valid, double fps,
@@ -94,11 +114,8 @@ Result<FarLegRepair> repair_far_leg(std::span<SegmentAngles> angles,
   const std::optional<int> period = stride_period_frames(angles, valid, fps, config);
   if (!period) return out;
   out.period_frames = *period;
-  const auto half = static_cast<std::ptrdiff_t>(std::lround(*period / 2.0));
-  const int near = near_side, far = 1 - near;
+  const auto half = static_cast<std::ptrdiff_t>((*period + 1) / 2);
   const auto n = static_cast<std::ptrdiff_t>(angles.size());
-  // Predictions from the near leg as tracked, before any far segment changes.
-  const std::vector<SegmentAngles> tracked(angles.begin(), angles.end());
   const auto tracked_at = [&](std::ptrdiff_t t) {
     return t >= 0 && t < n && valid[static_cast<std::size_t>(t)] != 0;
   };
@@ -120,35 +137,15 @@ Result<FarLegRepair> repair_far_leg(std::span<SegmentAngles> angles,
         continue;
       }
     }
-    const SegmentAngles& before = tracked[static_cast<std::size_t>(first)];
-    const SegmentAngles& after = tracked[static_cast<std::size_t>(second)];
-    SegmentAngles& now = angles[static_cast<std::size_t>(t)];
-    const SegmentAngles as_tracked = now;
-    int changed = 0;
-    const auto repair = [&](float(SegmentAngles::*segment)[2]) {
-      const float a = (before.*segment)[near], b = (after.*segment)[near];
-      const float disagreement = difference_deg(b, a);
-      if (std::fabs(disagreement) > config.max_disagreement_deg) return;
-      const float predicted = wrap_deg(a + 0.5F * disagreement);
-      float& value = (now.*segment)[far];
-      if (std::fabs(difference_deg(value, predicted)) <= config.max_deviation_deg) return;
-      value = predicted;
-      ++changed;
-    };
-    repair(&SegmentAngles::thigh_deg);
-    repair(&SegmentAngles::shank_deg);
-    repair(&SegmentAngles::foot_deg);
+    const int changed = repair_far_leg_frame(
+        angles[static_cast<std::size_t>(t)],
+        // Only far segments change, so the near leg read here is as tracked.
+        leg_angles_of(angles[static_cast<std::size_t>(first)], near_side),
+        leg_angles_of(angles[static_cast<std::size_t>(second)], near_side), near_side, config);
     if (changed == 0) continue;
-    // A far leg joined from two sources must still be a possible pose.
-    if (!within_range_of_motion(joint_angles_from(now), RangeOfMotion{})) {
-      now = as_tracked;
-      continue;
-    }
     out.repaired_segments += changed;
-    {
-      ++out.repaired_frames;
-      if (!repaired.empty()) repaired[static_cast<std::size_t>(t)] = 1;
-    }
+    ++out.repaired_frames;
+    if (!repaired.empty()) repaired[static_cast<std::size_t>(t)] = 1;
   }
   return out;
 }

@@ -37,6 +37,22 @@ struct FarLegRepair {
   int repaired_segments = 0;
 };
 
+// One leg's thigh, shank and foot angles.
+struct LegAngles {
+  float thigh_deg = 0, shank_deg = 0, foot_deg = 0;
+};
+inline LegAngles leg_angles_of(const SegmentAngles& a, int side) {
+  return {a.thigh_deg[side], a.shank_deg[side], a.foot_deg[side]};
+}
+
+// The rule for one frame, shared by repair_far_leg and the live repair:
+// `a` and `b` are the near leg at the far one's phase, a stride apart. Each
+// far segment more than max_deviation_deg off their mean, where they agree
+// within max_disagreement_deg, takes the mean; a repaired pose outside the
+// range of motion is undone. Returns the segments changed (0-3).
+int repair_far_leg_frame(SegmentAngles& now, const LegAngles& a, const LegAngles& b, Side near_side,
+                         const FarLegRepairConfig& config);
+
 // The stride period in frames from both thighs' autocorrelation over the
 // valid frames, or none when the series is too short or not periodic.
 std::optional<int> stride_period_frames(std::span<const SegmentAngles> angles,

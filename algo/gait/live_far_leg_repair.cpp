@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "algo/body/range_of_motion.hpp"
-
 namespace stridecam {
 
 Status LiveFarLegRepair::configure(double fps, const FarLegRepairConfig& config) {
@@ -50,36 +48,15 @@ const LiveFarLegRepair::NearLeg& LiveFarLegRepair::back(int frames) const {
 
 bool LiveFarLegRepair::push(SegmentAngles& angles, bool valid, Side near_side) {
   if (ring_.empty()) return false;
-  const int near = near_side, far = 1 - near;
   bool changed = false;
   const int half = (period_frames_ + 1) / 2;
   if (valid && period_frames_ > 0 && pushed_ >= half + period_frames_) {
     const NearLeg& a = back(half);
     const NearLeg& b = back(half + period_frames_);
-    if (a.valid && b.valid) {
-      const SegmentAngles as_tracked = angles;
-      const auto repair = [&](float(&segment)[2], float from_a, float from_b) {
-        const float disagreement = wrap_deg(from_b - from_a);
-        if (std::fabs(disagreement) > config_.max_disagreement_deg) return;
-        const float predicted = wrap_deg(from_a + 0.5F * disagreement);
-        if (std::fabs(wrap_deg(segment[far] - predicted)) <= config_.max_deviation_deg) return;
-        segment[far] = predicted;
-        changed = true;
-      };
-      repair(angles.thigh_deg, a.thigh, b.thigh);
-      repair(angles.shank_deg, a.shank, b.shank);
-      repair(angles.foot_deg, a.foot, b.foot);
-      if (changed && !within_range_of_motion(joint_angles_from(angles), RangeOfMotion{})) {
-        angles = as_tracked;
-        changed = false;
-      }
-    }
+    if (a.valid && b.valid)
+      changed = repair_far_leg_frame(angles, a.angles, b.angles, near_side, config_) > 0;
   }
-  NearLeg& slot = ring_[next_];
-  slot.valid = valid;
-  slot.thigh = angles.thigh_deg[near];
-  slot.shank = angles.shank_deg[near];
-  slot.foot = angles.foot_deg[near];
+  ring_[next_] = {valid, leg_angles_of(angles, near_side)};
   next_ = (next_ + 1) % ring_.size();
   ++pushed_;
   return changed;

@@ -32,7 +32,7 @@ class LiveFarLegRepair {
  private:
   struct NearLeg {
     bool valid = false;
-    float thigh = 0, shank = 0, foot = 0;
+    LegAngles angles;
   };
   const NearLeg& back(int frames) const;  // the near leg `frames` ago (1 = last frame)
   void update_period();

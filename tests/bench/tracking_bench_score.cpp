@@ -10,9 +10,24 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <string>
 
 namespace stridecam::bench::tracking {
+
+namespace {
+
+// A row in angles.csv's column order: the segments, then the joints.
+void fill_row(SegmentAngles a, const JointAngles& j, AngleRow& row) {
+  for (int c = 0; c < kSegmentAngleChannels; ++c)
+    row.value[c] = segment_angle(a, c);
+  const float joints[] = {j.hip_deg[kRight], j.hip_deg[kLeft],    j.knee_deg[kRight],
+                          j.knee_deg[kLeft], j.ankle_deg[kRight], j.ankle_deg[kLeft]};
+  static_assert(kSegmentAngleChannels + std::size(joints) == kColumns);
+  std::copy(std::begin(joints), std::end(joints), row.value + kSegmentAngleChannels);
+}
+
+}  // namespace
 
 void ScoreInput::add(const AngleRow& t, const PoseEstimate& e) {
   truth.push_back(t);
@@ -20,24 +35,7 @@ void ScoreInput::add(const AngleRow& t, const PoseEstimate& e) {
   leg_frames.push_back(leg_label_frame_of(e));
   AngleRow row;
   row.valid = e.valid;
-  if (e.valid) {
-    const SegmentAngles& a = e.angles;
-    const float v[kColumns] = {a.trunk_deg,
-                               a.pelvis_deg,
-                               a.thigh_deg[kRight],
-                               a.thigh_deg[kLeft],
-                               a.shank_deg[kRight],
-                               a.shank_deg[kLeft],
-                               a.foot_deg[kRight],
-                               a.foot_deg[kLeft],
-                               e.joints.hip_deg[kRight],
-                               e.joints.hip_deg[kLeft],
-                               e.joints.knee_deg[kRight],
-                               e.joints.knee_deg[kLeft],
-                               e.joints.ankle_deg[kRight],
-                               e.joints.ankle_deg[kLeft]};
-    std::copy(v, v + kColumns, row.value);
-  }
+  if (e.valid) fill_row(e.angles, e.joints, row);
   estimate.push_back(row);
 }
 
@@ -63,15 +61,8 @@ Status ScoreInput::repair_far_leg_over_the_clip() {
   }
   auto repaired = repair_far_leg(angles, valid, near_right ? kRight : kLeft, fps);
   if (!repaired) return repaired.status();
-  for (std::size_t f = 0; f < estimate.size(); ++f) {
-    if (!valid[f]) continue;
-    for (int c = 2; c < kSegmentAngleChannels; ++c)
-      estimate[f].value[c] = segment_angle(angles[f], c);
-    const JointAngles j = joint_angles_from(angles[f]);
-    const float joints[6] = {j.hip_deg[kRight], j.hip_deg[kLeft],    j.knee_deg[kRight],
-                             j.knee_deg[kLeft], j.ankle_deg[kRight], j.ankle_deg[kLeft]};
-    std::copy(joints, joints + 6, estimate[f].value + kSegmentAngleChannels);
-  }
+  for (std::size_t f = 0; f < estimate.size(); ++f)
+    if (valid[f]) fill_row(angles[f], joint_angles_from(angles[f]), estimate[f]);
   return Status::ok();
 }
 

@@ -62,29 +62,39 @@ SegmentAngles level_pose() {
   return a;
 }
 
-double heel_forward_mm(const stridecam::testing::MarkerTable& m, std::size_t i, int side) {
-  const std::vector<double>& x = m.column(side == kRight ? "R.Heel.Bottom_X" : "L.Heel.Bottom_X");
-  double sum = 0;
-  int n = 0;
-  for (double v : x)
-    if (std::isfinite(v)) sum += v, ++n;
-  return std::isfinite(x[i]) ? x[i] - sum / n : 0.0;
-}
-
-// Each leg's level angles from its heel's travel (see moving_legs).
-SegmentAngles leg_following_heel(const stridecam::testing::MarkerTable& m, std::size_t i) {
-  SegmentAngles a;
-  for (int side = 0; side < 2; ++side) {
-    a.thigh_deg[side] = static_cast<float>(10 + 0.08 * heel_forward_mm(m, i, side));
-    a.shank_deg[side] = a.thigh_deg[side] - 40;
-    a.foot_deg[side] = a.shank_deg[side] + 90;
+// Each leg's level angles from its heel's travel (see moving_legs), the
+// heels' mean positions taken once.
+class HeelTravel {
+ public:
+  explicit HeelTravel(const stridecam::testing::MarkerTable& m)
+      : x_{&m.column("R.Heel.Bottom_X"), &m.column("L.Heel.Bottom_X")} {
+    for (int side = 0; side < 2; ++side) {
+      double sum = 0;
+      int n = 0;
+      for (double v : *x_[side])
+        if (std::isfinite(v)) sum += v, ++n;
+      mean_[side] = sum / n;
+    }
   }
-  return a;
-}
+  double forward_mm(std::size_t i, int side) const {
+    const double x = (*x_[side])[i];
+    return std::isfinite(x) ? x - mean_[side] : 0.0;
+  }
+  SegmentAngles legs(std::size_t i) const {
+    SegmentAngles a;
+    for (int side = 0; side < 2; ++side) {
+      a.thigh_deg[side] = static_cast<float>(10 + 0.08 * forward_mm(i, side));
+      a.shank_deg[side] = a.thigh_deg[side] - 40;
+      a.foot_deg[side] = a.shank_deg[side] + 90;
+    }
+    return a;
+  }
+  bool far_lost(std::size_t i, int side) const { return forward_mm(i, side) < -150; }
 
-bool far_lost(const stridecam::testing::MarkerTable& m, std::size_t i, int side) {
-  return heel_forward_mm(m, i, side) < -150;
-}
+ private:
+  const std::vector<double>* x_[2];
+  double mean_[2] = {};
+};
 
 // Stands in for the segmenter and tracker: every frame tracked, the feet
 // RBDS001's markers at the frame's index, the angles the rolled level pose's.
@@ -105,6 +115,7 @@ class RolledMarkersProcessor final : public FrameProcessor {
                          bool scene_shows_lines, bool moving_legs,
                          const std::atomic<std::uint64_t>& consumed)
       : markers_(markers),
+        heels_(markers),
         rolled_(rolled),
         scene_shows_lines_(scene_shows_lines),
         moving_legs_(moving_legs),
@@ -139,12 +150,12 @@ class RolledMarkersProcessor final : public FrameProcessor {
     SegmentAngles& a = result.angles;
     a.trunk_deg = a.pelvis_deg = rolled_.image_angle(kTrunkDeg, true);
     result.near_side = rolled_.facing > 0 ? kRight : kLeft;
+    const SegmentAngles level = moving_legs_ ? heels_.legs(i) : level_pose();
     for (int side = 0; side < 2; ++side) {
-      const SegmentAngles level = moving_legs_ ? leg_following_heel(markers_, i) : level_pose();
       a.thigh_deg[side] = rolled_.image_angle(level.thigh_deg[side], false);
       a.shank_deg[side] = rolled_.image_angle(level.shank_deg[side], false);
       a.foot_deg[side] = rolled_.image_angle(level.foot_deg[side], false);
-      if (moving_legs_ && side != result.near_side && far_lost(markers_, i, side))
+      if (moving_legs_ && side != result.near_side && heels_.far_lost(i, side))
         a.shank_deg[side] += 60;
     }
   }
@@ -152,6 +163,7 @@ class RolledMarkersProcessor final : public FrameProcessor {
 
  private:
   const stridecam::testing::MarkerTable& markers_;
+  HeelTravel heels_;
   Rolled rolled_;
   bool scene_shows_lines_, moving_legs_;
   const std::atomic<std::uint64_t>& consumed_;
@@ -258,6 +270,7 @@ TEST(RolledCamera, WithTheScenesLinesTheAnglesAreLevelFromTheFirstFrame) {
 TEST(RolledCamera, AFarShankLostInEveryStrideIsPostedFromTheNearLeg) {
   if (!stridecam::testing::fukuchi_available()) GTEST_SKIP() << "no fukuchi-rbds001 data";
   const auto markers = rbds001_markers();
+  const HeelTravel heels(markers);
   for (const double facing : {1.0, -1.0}) {
     SCOPED_TRACE(facing > 0 ? "facing right" : "facing left");
     const int far = facing > 0 ? kLeft : kRight, near = 1 - far;
@@ -265,10 +278,10 @@ TEST(RolledCamera, AFarShankLostInEveryStrideIsPostedFromTheNearLeg) {
     ASSERT_GT(posted.size(), 1000u);
     int lost_early = 0, posted_lost_early = 0, lost_late = 0, repaired_late = 0;
     for (const AngleSink::Posted& p : posted) {
-      const SegmentAngles truth = leg_following_heel(markers, p.sequence);
+      const SegmentAngles truth = heels.legs(p.sequence);
       // The near leg is posted as tracked.
       ASSERT_NEAR(p.angles.shank_deg[near], truth.shank_deg[near], 0.3) << p.time_s;
-      if (!far_lost(markers, p.sequence, far)) continue;
+      if (!heels.far_lost(p.sequence, far)) continue;
       const double off = std::fabs(p.angles.shank_deg[far] - truth.shank_deg[far]);
       if (p.time_s - posted.front().time_s < 0.8) {  // before the first stride closes
         ++lost_early;
