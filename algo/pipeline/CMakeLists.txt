@@ -3,6 +3,7 @@
 # and the tracked frames carried through the lens model afterwards.
 add_library(stridecam_pipeline STATIC
   tracked_undistortion.cpp
+  stance_foot_keep_out.cpp
   tracking_stages.cpp
 )
 target_link_libraries(stridecam_pipeline PUBLIC stridecam_core stridecam_segment stridecam_track

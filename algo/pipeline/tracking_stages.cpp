@@ -23,6 +23,7 @@ Status TrackingStages::configure(const TrackingSetup& setup, int width_px, int h
   STRIDECAM_RETURN_IF_ERROR(tracker_->configure(tc));
   scale_ = static_cast<float>(width_px) / static_cast<float>(tc.width_px);
   sides_decided_ = false;
+  stance_feet_.reset();
   return Status::ok();
 }
 
@@ -30,6 +31,7 @@ void TrackingStages::restart() {
   segmenter_->restart_learning();
   tracker_->reset();
   sides_decided_ = false;
+  stance_feet_.reset();
 }
 
 Status TrackingStages::set_background(ConstYuvView frame) {
@@ -53,7 +55,9 @@ Result<TrackingStep> TrackingStages::process(ConstYuvView frame) {
   step.sides_decided = sides_decided_;
   if (seg->phase != SegmentationPhase::kTracking) return step;
   Result<PoseEstimate> pose = tracker_->track({seg->silhouette, seg->luma, seg->silhouette_bits});
-  if (!pose || !pose->valid) return step;
+  const bool posed = pose && pose->valid;
+  stance_feet_.update(posed ? &pose.value() : nullptr, tracker_->model(), *segmenter_);
+  if (!posed) return step;
   pose_ = pose.value();
   step.pose = &pose_;
   sides_decided_ = sides_decided_ || pose_.sides_decided;

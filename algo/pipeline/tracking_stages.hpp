@@ -1,7 +1,8 @@
 // The per-frame tracking that `stridecam analyze` (FrameTracking) and the
 // device (TrackingProcessor) both run, configured in one place: segmentation
 // at the processing size, then registration of the body model once the
-// background is learned. The landmarks come out with anatomical sides, in
+// background is learned; the pose's stance feet go back to the segmenter
+// (StanceFootKeepOut). The landmarks come out with anatomical sides, in
 // input pixels. configure() sizes everything; process() never allocates.
 #pragma once
 
@@ -14,6 +15,7 @@
 #include "algo/body/body_model.hpp"
 #include "algo/core/image_view.hpp"
 #include "algo/core/status.hpp"
+#include "algo/pipeline/stance_foot_keep_out.hpp"
 #include "algo/segment/segmenter.hpp"
 #include "algo/track/tracker.hpp"
 
@@ -75,6 +77,7 @@ class TrackingStages {
   float scale_ = 1;
   PoseEstimate pose_;
   bool sides_decided_ = false;
+  StanceFootKeepOut stance_feet_;
 };
 
 // The pose's landmarks with the model's leg chains mapped to anatomical sides

@@ -23,6 +23,14 @@ constexpr float kMaxUngatedRiseSteps = 4.0F;
 // A block needs this many visible samples (of its 32) to measure itself.
 constexpr int kMinSamples = 8;
 
+bool inside_any(std::span<const BlockNoise::KeepOut> discs, int x, int y) {
+  for (const BlockNoise::KeepOut& d : discs) {
+    const float dx = static_cast<float>(x) - d.x, dy = static_cast<float>(y) - d.y;
+    if (dx * dx + dy * dy <= d.radius * d.radius) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 void keep_above_floor_row_scalar(const std::uint8_t* contrast, const std::uint8_t* floor, int count,
@@ -71,7 +79,7 @@ void BlockNoise::reset() {
 }
 
 void BlockNoise::mark_samples(const std::uint8_t* gate, const std::uint8_t* silhouette,
-                              Rows closable) {
+                              Rows closable, std::span<const KeepOut> keep_out) {
   const int c = kClearancePx;
   const std::size_t dy = static_cast<std::size_t>(c) * width_;
   std::fill(samples_.begin(), samples_.end(), 1);
@@ -91,7 +99,7 @@ void BlockNoise::mark_samples(const std::uint8_t* gate, const std::uint8_t* silh
         clear = (silhouette[i] | silhouette[i - c] | silhouette[i + c] | silhouette[i - dy] |
                  silhouette[i + dy]) == 0;
       }
-      *out++ = clear;
+      *out++ = clear && !inside_any(keep_out, x, y);
     }
   }
 }

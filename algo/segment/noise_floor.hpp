@@ -45,10 +45,17 @@ class BlockNoise {
   struct Rows {
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   };
+  // A disc where the runner is known to be whatever the silhouette shows
+  // (the tracked pose's feet): no sample inside it is background, so a part
+  // the silhouette missed cannot raise its own floor.
+  struct KeepOut {
+    float x = 0, y = 0, radius = 0;  // processing pixels
+  };
   static constexpr int kClearancePx = 3;
   static constexpr int kSampleColumns = 4;
   static constexpr int kSampleRows = 2;
-  void mark_samples(const std::uint8_t* gate, const std::uint8_t* silhouette, Rows closable);
+  void mark_samples(const std::uint8_t* gate, const std::uint8_t* silhouette, Rows closable,
+                    std::span<const KeepOut> keep_out = {});
   // Read access for tests: the marks, row-major over the sample grid.
   std::span<const std::uint8_t> samples() const { return samples_; }
   // One frame: `contrast` = each pixel's difference from the background (the

@@ -114,6 +114,7 @@ void Segmenter::restart_learning() {
   if (width_ == 0) return;
   model_.begin_learning();
   noise_.reset();
+  keep_out_count_ = 0;
   chroma_.begin_learning();
   chroma_noise_.reset();
   chroma_learning_frames_ = 0;
@@ -177,6 +178,7 @@ Status Segmenter::set_background(ConstYuvView frame) {
 
 void Segmenter::start_tracking_on_given_background() {
   noise_.reset();
+  keep_out_count_ = 0;
   chroma_noise_.reset();
   std::fill(gate_.begin(), gate_.end(), kGateOpen);
   runner_found_ = false;

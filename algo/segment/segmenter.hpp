@@ -16,6 +16,7 @@
 //   }
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -100,6 +101,14 @@ class Segmenter {
     return first_moving_frame_ < 0 ? learning_seen_ : first_moving_frame_;
   }
   const SegmenterConfig& config() const { return config_; }
+  // Where the tracker last saw the runner's feet, for the next frames'
+  // encoder-noise samples (BlockNoise::KeepOut): at most kMaxKeepOut discs
+  // are kept; an empty span forgets them.
+  static constexpr int kMaxKeepOut = 2;
+  void set_noise_keep_out(std::span<const BlockNoise::KeepOut> discs);
+  std::span<const BlockNoise::KeepOut> noise_keep_out() const {
+    return {keep_out_.data(), keep_out_count_};
+  }
   // For diagnostics and tests: the model and the gate the next frame will use.
   const BackgroundModel& model() const { return model_; }
   // The belt's slope in the image (dy/dx) from the learnt background's
@@ -167,6 +176,8 @@ class Segmenter {
   std::vector<std::uint8_t> floor_row_;  // one row of the noise floor
 
   std::vector<std::uint8_t> luma_, previous_luma_, gate_, raw_, silhouette_;
+  std::array<BlockNoise::KeepOut, kMaxKeepOut> keep_out_{};
+  std::size_t keep_out_count_ = 0;
   std::vector<std::uint64_t> raw_bits_, clean_bits_, silhouette_bits_, scratch_bits_;
 
   // Brightness compensation: the learned background on a sparse grid.

@@ -153,7 +153,8 @@ void Segmenter::track() {
                              {shadow_rim_begin_, shadow_row_begin_, shadow_row_end_});
   // The background samples of the encoder-noise estimates (luma and colour).
   noise_.mark_samples(gate_.data(), silhouette_.data(),
-                      {gated_box_.x0, gated_box_.y0, gated_box_.x1, gated_box_.y1});
+                      {gated_box_.x0, gated_box_.y0, gated_box_.x1, gated_box_.y1},
+                      std::span(keep_out_.data(), keep_out_count_));
   drop_encoder_noise();
   add_cues();
   add_colour();
@@ -167,6 +168,11 @@ void Segmenter::track() {
   }
   unpack_silhouette();
   prepare_gate();
+}
+
+void Segmenter::set_noise_keep_out(std::span<const BlockNoise::KeepOut> discs) {
+  keep_out_count_ = std::min(discs.size(), keep_out_.size());
+  std::copy_n(discs.begin(), keep_out_count_, keep_out_.begin());
 }
 
 void Segmenter::drop_encoder_noise() {

@@ -28,6 +28,7 @@
 
 #include <valgrind/callgrind.h>
 
+#include "algo/pipeline/stance_foot_keep_out.hpp"
 #include "algo/segment/segmenter.hpp"
 #include "algo/track/tracker.hpp"
 #include "drivers/camera/y4m_file_source.hpp"
@@ -72,6 +73,7 @@ struct Options {
 struct Pipeline {
   Segmenter segmenter;
   Tracker tracker;
+  StanceFootKeepOut stance_feet;  // as TrackingStages: the stance feet back to the segmenter
   std::vector<std::uint8_t> mask_small, luma_small;
   SilhouetteFrame frame;
   bool have_frame = false;
@@ -107,6 +109,8 @@ namespace {}  // namespace
 [[gnu::noinline]] PoseEstimate tracking_register_step(Pipeline& p) {
   if (!p.have_frame) return {};
   Result<PoseEstimate> r = p.tracker.track(p.frame);
+  const bool posed = r.is_ok() && r->valid;
+  p.stance_feet.update(posed ? &r.value() : nullptr, p.tracker.model(), p.segmenter);
   return r.is_ok() ? r.value() : PoseEstimate{};
 }
 
