@@ -16,6 +16,7 @@ constexpr std::array<FootLandmarks, 2> kFeet{{
     {Landmark::kRightAnkle, Landmark::kRightHeel, Landmark::kRightToe},
     {Landmark::kLeftAnkle, Landmark::kLeftHeel, Landmark::kLeftToe},
 }};
+static_assert(kFeet.size() <= Segmenter::kMaxKeepOut, "the segmenter keeps a disc for each foot");
 
 float foot_reach_px(const BodyModel& model, const FootLandmarks& foot) {
   const Point2f a = landmark(model, foot.ankle);
@@ -36,7 +37,7 @@ void StanceFootKeepOut::update(const PoseEstimate* pose, const BodyModel& model,
     return;
   }
   const float forwards = model.facing == Facing::kRight ? 1.0F : -1.0F;
-  std::array<BlockNoise::KeepOut, 2> discs{};
+  std::array<BlockNoise::KeepOut, kFeet.size()> discs{};
   std::size_t count = 0;
   for (std::size_t k = 0; k < kFeet.size(); ++k) {
     const Point2f ankle = pose->landmarks[index_of(kFeet[k].ankle)];

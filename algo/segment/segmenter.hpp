@@ -106,7 +106,7 @@ class Segmenter {
   // are kept; an empty span forgets them.
   static constexpr int kMaxKeepOut = 2;
   void set_noise_keep_out(std::span<const BlockNoise::KeepOut> discs);
-  std::span<const BlockNoise::KeepOut> noise_keep_out() const {
+  std::span<const BlockNoise::KeepOut> noise_keep_out() const {  // for tests
     return {keep_out_.data(), keep_out_count_};
   }
   // For diagnostics and tests: the model and the gate the next frame will use.
