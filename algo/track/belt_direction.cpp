@@ -35,8 +35,15 @@ void BeltDirection::configure(float max_step_px, float min_travel_px, int min_st
 
 void BeltDirection::reset() {
   previous_bottom_ = -1;
-  travel_px_ = 0.0F;
-  steps_ = 0;
+  rows_ = {};
+  previous_lower_ = -1;
+  ankles_ = {};
+}
+
+void BeltDirection::add_step(float step, Travel* travel) const {
+  if (std::abs(step) > max_step_px_) return;  // a foot landing or leaving, not the belt
+  travel->px += step;
+  ++travel->steps;
 }
 
 void BeltDirection::observe(const BitMaskView& silhouette, RowRange rows, float floor_row) {
@@ -55,21 +62,29 @@ void BeltDirection::observe(const BitMaskView& silhouette, RowRange rows, float 
     return;
   }
   const auto x = static_cast<float>(sum_x / count);
-  if (previous_bottom_ >= 0 && std::abs(bottom - previous_bottom_) <= 1) {
-    const float step = x - previous_x_;
-    if (std::abs(step) <= max_step_px_) {
-      travel_px_ += step;
-      ++steps_;
-    }
-  }
+  if (previous_bottom_ >= 0 && std::abs(bottom - previous_bottom_) <= 1)
+    add_step(x - previous_x_, &rows_);
   previous_x_ = x;
   previous_bottom_ = bottom;
 }
 
-std::optional<Facing> BeltDirection::facing() const {
-  if (steps_ < min_steps_ || std::abs(travel_px_) < min_travel_px_) return std::nullopt;
+void BeltDirection::observe_ankles(Point2f first, Point2f second) {
+  const int lower = second.y > first.y ? 1 : 0;
+  const float x = lower == 1 ? second.x : first.x;
+  if (lower == previous_lower_) add_step(x - previous_ankle_x_, &ankles_);
+  previous_lower_ = lower;
+  previous_ankle_x_ = x;
+}
+
+std::optional<Facing> BeltDirection::facing_of(const Travel& travel) const {
+  if (travel.steps < min_steps_ || std::abs(travel.px) < min_travel_px_) return std::nullopt;
   // Carried to the right: the runner faces left.
-  return travel_px_ > 0 ? Facing::kLeft : Facing::kRight;
+  return travel.px > 0 ? Facing::kLeft : Facing::kRight;
+}
+
+std::optional<Facing> BeltDirection::facing() const {
+  if (const std::optional<Facing> rows = facing_of(rows_)) return rows;
+  return facing_of(ankles_);
 }
 
 }  // namespace stridecam

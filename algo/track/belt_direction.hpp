@@ -26,19 +26,39 @@ class BeltDirection {
   // One frame: the silhouette, its rows (`rows.last` exclusive) and the
   // belt's row (the lowest the feet reach; < 0 unknown).
   void observe(const BitMaskView& silhouette, RowRange rows, float floor_row);
-  // The facing the belt's travel shows, once it has travelled far enough.
+  // One tracked pose: its two ankles (either chain). The lower one is the
+  // foot nearest the belt; its steps, while it stays the lower one and each
+  // is no larger than the belt could carry it, are summed as the silhouette's
+  // are. The same evidence where the silhouette's lowest rows are not the
+  // feet (a blob below them, a contact shadow the belt does not carry).
+  void observe_ankles(Point2f first, Point2f second);
+  void no_pose() { previous_lower_ = -1; }
+  // The facing the belt's travel shows, once it has travelled far enough:
+  // the silhouette's lowest rows' if they have, else the tracked ankles'.
   std::optional<Facing> facing() const;
-  float travel_px() const { return travel_px_; }  // summed; > 0: to the right
-  int steps() const { return steps_; }
+  float travel_px() const { return rows_.px; }  // summed; > 0: to the right
+  int steps() const { return rows_.steps; }
+  float ankle_travel_px() const { return ankles_.px; }
+  int ankle_steps() const { return ankles_.steps; }
 
  private:
+  // A sum of steps, each no larger than the belt could carry a foot.
+  struct Travel {
+    float px = 0.0F;
+    int steps = 0;
+  };
+  void add_step(float step, Travel* travel) const;
+  std::optional<Facing> facing_of(const Travel& travel) const;
+
   float max_step_px_ = 4.0F;
   float min_travel_px_ = 40.0F;
   int min_steps_ = 30;
   float previous_x_ = 0.0F;
   int previous_bottom_ = -1;
-  float travel_px_ = 0.0F;
-  int steps_ = 0;
+  Travel rows_;              // the silhouette's lowest rows
+  int previous_lower_ = -1;  // which ankle was the lower one, -1 none
+  float previous_ankle_x_ = 0.0F;
+  Travel ankles_;  // the tracked lower ankle
 };
 
 }  // namespace stridecam

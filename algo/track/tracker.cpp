@@ -381,6 +381,13 @@ LegLabelFrame leg_label_frame_of(const PoseEstimate& e) {
   return f;
 }
 
+// The posed ankles to the belt's second cue (BeltDirection::observe_ankles).
+void Tracker::observe_ankles(const BodyPose& pose) {
+  const SegmentTransforms t = segment_transforms(cost_.model(), cost_.trunk_pivot(), pose);
+  const std::array<Point2f, kLandmarkCount> at = posed_landmarks(cost_.model(), t);
+  belt_.observe_ankles(at[index_of(Landmark::kRightAnkle)], at[index_of(Landmark::kLeftAnkle)]);
+}
+
 bool Tracker::within_range_of_motion(const BodyPose& pose) const {
   const SegmentTransforms t = segment_transforms(cost_.model(), cost_.trunk_pivot(), pose);
   const SegmentAngles a =
@@ -480,9 +487,11 @@ Result<PoseEstimate> Tracker::track(const SilhouetteFrame& frame) {
       lost_since_ = index + 1;
       history_ = 0;
     }
+    belt_.no_pose();
     return make_estimate(pose, false, fraction, 0.0F);
   }
   keep_pose(fraction, frame.luma, &pose);
+  observe_ankles(pose);
   // Too poor a fit to trust the angles, not enough to call the runner lost
   // (the mismatch rule above does that): tracked from, not output.
   return make_estimate(pose, fit >= config_.min_fit, fraction, fit);

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -84,6 +85,59 @@ TEST(BeltDirection, AFootOffTheBeltIsNoEvidence) {
   }
   EXPECT_EQ(belt.steps(), 0);
   EXPECT_EQ(belt.facing(), std::nullopt);
+}
+
+// Strides of tracked ankles: the stance ankle (the lower one) carried by
+// `step_px` a frame while the swing ankle, higher, moves forwards fast; then
+// they exchange (the swing foot lands `stride_px` ahead).
+void run_ankles(BeltDirection& belt, float step_px, float stride_px, int stances, int frames) {
+  Point2f stance{80.0F, 100.0F}, swing{70.0F, 90.0F};
+  for (int s = 0; s < stances; ++s) {
+    for (int f = 0; f < frames; ++f) {
+      if (s % 2 == 0)
+        belt.observe_ankles(stance, swing);
+      else
+        belt.observe_ankles(swing, stance);
+      stance.x += step_px;
+      swing.x -= 3.0F * step_px;
+    }
+    swing = {stance.x + stride_px, stance.y};
+    stance.y -= 10.0F;
+    std::swap(stance, swing);
+  }
+}
+
+TEST(BeltDirection, TheTrackedStanceAnkleShowsTheBeltWhereTheRowsDoNot) {
+  for (const float step : {-1.5F, 1.5F}) {
+    BeltDirection belt;
+    belt.configure(6.0F, 20.0F, 10);
+    run_ankles(belt, step, -12.0F * step, 4, 12);
+    EXPECT_EQ(belt.steps(), 0) << "no silhouette was observed";
+    // Each stance's 11 steps are summed; the exchange of the lower ankle is not a step.
+    EXPECT_EQ(belt.ankle_steps(), 44);
+    EXPECT_FLOAT_EQ(belt.ankle_travel_px(), 44 * step);
+    EXPECT_EQ(belt.facing(), step < 0 ? Facing::kRight : Facing::kLeft);
+  }
+}
+
+TEST(BeltDirection, TheSilhouettesRowsDecideBeforeTheAnkles) {
+  BeltDirection belt;
+  belt.configure(6.0F, 20.0F, 10);
+  run_ankles(belt, 1.5F, -18.0F, 4, 12);  // the ankles say left
+  EXPECT_EQ(belt.facing(), Facing::kLeft);
+  EXPECT_EQ(run(belt, -1.5F, 40.0F, 3, 12), Facing::kRight);  // the rows say right
+}
+
+TEST(BeltDirection, AFrameWithoutAPoseBreaksTheAnklesSteps) {
+  BeltDirection belt;
+  belt.configure(6.0F, 20.0F, 10);
+  belt.observe_ankles({80, 100}, {70, 90});
+  belt.no_pose();
+  belt.observe_ankles({78, 100}, {74, 90});
+  EXPECT_EQ(belt.ankle_steps(), 0);
+  belt.observe_ankles({76, 100}, {78, 90});
+  EXPECT_EQ(belt.ankle_steps(), 1);
+  EXPECT_FLOAT_EQ(belt.ankle_travel_px(), -2.0F);
 }
 
 }  // namespace

@@ -26,9 +26,12 @@ BodyModel truth_model(Facing facing) {
   return test_model(facing);
 }
 
-// A running-like cycle (image rotations; facing right, + turns the distal end backwards).
+// A running-like cycle (image rotations; facing right, + turns the distal end
+// backwards). Its phase runs backwards so that the straight leg sweeps back
+// as a stance leg does: the lower ankle moves behind the runner, as the belt
+// carries it (BeltDirection reads that).
 BodyPose cycle_pose(float phase, Facing facing) {
-  const float w = 2 * 3.14159265F * phase;
+  const float w = -2 * 3.14159265F * phase;
   const float sign = facing == Facing::kRight ? 1.0F : -1.0F;
   BodyPose p;
   p.tx_px = 1.5F * std::sin(w);
@@ -292,7 +295,7 @@ TEST(Tracker, ASlowerCameraGetsTheBudgetOfItsFramePeriod) {
 // with the legs apart (later segments drawn over earlier ones, near leg last).
 TEST(Tracker, TracksWithAHandLabelledModel) {
   const BodyModel reference = truth_model(Facing::kRight);
-  const BodyPose labelled_frame = cycle_pose(0.25F, Facing::kRight);
+  const BodyPose labelled_frame = cycle_pose(0.75F, Facing::kRight);  // the legs apart
   PoseCost painter;
   ASSERT_TRUE(painter.configure(kWidth, kHeight).is_ok());
   painter.set_model(reference);
