@@ -30,7 +30,7 @@ has no OpenCV videoio: valgrind 3.19 cannot load it).
   --scenario NAME  one of: nominal low-contrast lighting-drift facing-left 60fps
                    1080p-wide long-presence real, or all
   --seconds S      clip length for the synthetic scenarios (default per scenario)
-  --clip DIR       a generated clip directory (video.y4m + masks.y4m) instead
+  --clip DIR       a generated clip directory (video.y4m + masks.y4m, or packed) instead
   --set NAME       the randomised domain's dev, tune or holdout set (rendered on first use;
                    default: holdout when neither --scenario nor --clip is given)
 )";
@@ -62,14 +62,25 @@ int run_segmentation_bench(int argc, char** argv) {
       return std::strcmp(argv[i], "--help") == 0 ? 0 : 2;
     }
   }
+  if (!clip_dir.empty() && !std::filesystem::is_directory(clip_dir)) {
+    std::fprintf(stderr, "stridecam-bench: --clip %s is not a directory\n", clip_dir.c_str());
+    return 1;
+  }
   // Neither a scenario nor a clip: the domain's holdout set (issue 22).
   if (set.empty() && only.empty() && clip_dir.empty()) set = "holdout";
   cv::setNumThreads(1);  // one core each: the device gives segmentation one core
 
   std::vector<ScenarioRow> rows;
   const auto run_one = [&](const std::string& name) {
+    // A packed clip (the sets' cache, `stridecam-synth --set`) is unpacked
+    // for the run, as the tracking benchmark does.
+    const auto run_directory = [&]() -> Result<ScenarioRow> {
+      const UnpackedClip unpacked(clip_of_directory(clip_dir));
+      if (!unpacked.status().is_ok()) return unpacked.status();
+      return run_clip_directory(clip_dir);
+    };
     Result<ScenarioRow> row = name == "real"      ? run_real_clip()
-                              : !clip_dir.empty() ? run_clip_directory(clip_dir)
+                              : !clip_dir.empty() ? run_directory()
                                                   : run_synthetic(name, seconds);
     if (!row) {
       std::fprintf(stderr, "stridecam-bench: %s: %.*s\n", name.c_str(),
