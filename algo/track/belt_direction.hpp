@@ -5,7 +5,8 @@
 // (a runner's outline is nearly the same both ways round). The cue reads the
 // silhouette's two lowest rows while they lie on the belt: their centre's
 // step from one frame to the next, summed over steps too small to be a new
-// foot landing.
+// foot landing. Where those rows are not the feet, the tracked poses' lower
+// ankle gives the same sum, kept apart (observe_ankles).
 #pragma once
 
 #include <optional>
