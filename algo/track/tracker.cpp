@@ -358,8 +358,7 @@ PoseEstimate Tracker::make_estimate(const BodyPose& pose, bool valid, float mism
   e.cost_evaluations = search_.evaluations();
   if (!valid) return e;
   e.pose = pose;
-  const SegmentTransforms t = segment_transforms(cost_.model(), cost_.trunk_pivot(), pose);
-  e.landmarks = posed_landmarks(cost_.model(), t);
+  e.landmarks = landmarks_of(pose);
   const Facing facing = cost_.model().facing;
   e.right_is_model_right = (identity_.near_chain() == 0) == (facing == Facing::kRight);
   e.sides_decided = identity_.decided();
@@ -381,17 +380,13 @@ LegLabelFrame leg_label_frame_of(const PoseEstimate& e) {
   return f;
 }
 
-// The posed ankles to the belt's second cue (BeltDirection::observe_ankles).
-void Tracker::observe_ankles(const BodyPose& pose) {
-  const SegmentTransforms t = segment_transforms(cost_.model(), cost_.trunk_pivot(), pose);
-  const std::array<Point2f, kLandmarkCount> at = posed_landmarks(cost_.model(), t);
-  belt_.observe_ankles(at[index_of(Landmark::kRightAnkle)], at[index_of(Landmark::kLeftAnkle)]);
+std::array<Point2f, kLandmarkCount> Tracker::landmarks_of(const BodyPose& pose) const {
+  return posed_landmarks(cost_.model(),
+                         segment_transforms(cost_.model(), cost_.trunk_pivot(), pose));
 }
 
 bool Tracker::within_range_of_motion(const BodyPose& pose) const {
-  const SegmentTransforms t = segment_transforms(cost_.model(), cost_.trunk_pivot(), pose);
-  const SegmentAngles a =
-      contract_segment_angles(posed_landmarks(cost_.model(), t), cost_.model().facing, true);
+  const SegmentAngles a = contract_segment_angles(landmarks_of(pose), cost_.model().facing, true);
   return stridecam::within_range_of_motion(joint_angles_from(a), config_.range_of_motion);
 }
 
@@ -491,10 +486,13 @@ Result<PoseEstimate> Tracker::track(const SilhouetteFrame& frame) {
     return make_estimate(pose, false, fraction, 0.0F);
   }
   keep_pose(fraction, frame.luma, &pose);
-  observe_ankles(pose);
   // Too poor a fit to trust the angles, not enough to call the runner lost
   // (the mismatch rule above does that): tracked from, not output.
-  return make_estimate(pose, fit >= config_.min_fit, fraction, fit);
+  PoseEstimate e = make_estimate(pose, fit >= config_.min_fit, fraction, fit);
+  // Every registered pose's ankles go to the belt's second cue, output or not.
+  const std::array<Point2f, kLandmarkCount> at = e.valid ? e.landmarks : landmarks_of(pose);
+  belt_.observe_ankles(at[index_of(Landmark::kRightAnkle)], at[index_of(Landmark::kLeftAnkle)]);
+  return e;
 }
 
 }  // namespace stridecam

@@ -119,7 +119,7 @@ class Tracker {
   bool silhouette_plausible() const;
   bool area_like_reference() const;
   void forget_a_model_of_another_size();
-  void observe_ankles(const BodyPose& pose);
+  std::array<Point2f, kLandmarkCount> landmarks_of(const BodyPose& pose) const;  // posed
   bool within_range_of_motion(const BodyPose& pose) const;
   bool shaped_like_a_runner() const;  // fit to generate a model from
   void forget_a_model_that_fits_nothing(std::int64_t index);
