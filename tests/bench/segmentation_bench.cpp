@@ -38,6 +38,14 @@ has no OpenCV videoio: valgrind 3.19 cannot load it).
 const char* const kAllScenarios[] = {"nominal", "low-contrast", "lighting-drift", "facing-left",
                                      "60fps",   "1080p-wide",   "long-presence",  "real"};
 
+// A packed clip (the sets' cache, `stridecam-synth --set`) is unpacked for
+// the run, as the tracking benchmark does.
+Result<ScenarioRow> run_unpacked_directory(const std::string& dir) {
+  const UnpackedClip unpacked(clip_of_directory(dir));
+  if (!unpacked.status().is_ok()) return unpacked.status();
+  return run_clip_directory(dir);
+}
+
 }  // namespace
 
 int run_segmentation_bench(int argc, char** argv) {
@@ -72,15 +80,8 @@ int run_segmentation_bench(int argc, char** argv) {
 
   std::vector<ScenarioRow> rows;
   const auto run_one = [&](const std::string& name) {
-    // A packed clip (the sets' cache, `stridecam-synth --set`) is unpacked
-    // for the run, as the tracking benchmark does.
-    const auto run_directory = [&]() -> Result<ScenarioRow> {
-      const UnpackedClip unpacked(clip_of_directory(clip_dir));
-      if (!unpacked.status().is_ok()) return unpacked.status();
-      return run_clip_directory(clip_dir);
-    };
     Result<ScenarioRow> row = name == "real"      ? run_real_clip()
-                              : !clip_dir.empty() ? run_directory()
+                              : !clip_dir.empty() ? run_unpacked_directory(clip_dir)
                                                   : run_synthetic(name, seconds);
     if (!row) {
       std::fprintf(stderr, "stridecam-bench: %s: %.*s\n", name.c_str(),
